@@ -1,0 +1,1 @@
+//! Exact geometry on grid maps under the no-squeezing rule.

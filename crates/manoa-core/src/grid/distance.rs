@@ -1,0 +1,198 @@
+//! The Euclidean distance field of a map: the clearance of any point, computed once per map.
+//!
+//! The field stores, per cell, the exact Euclidean distance transform over cell centres
+//! (Felzenszwalb & Huttenlocher's linear-time algorithm), with the outside of the map counted
+//! as blocked. From it, every cell gets a guaranteed lower bound on the clearance of any point
+//! inside it; [`DistanceField::clearance`] and [`DistanceField::clearance_capped`] then return the
+//! **exact** distance from a point to the nearest blocked square (or the map border) by scanning
+//! only the cells that could be nearer.
+
+use super::map::GridMap;
+
+/// √2/2: the distance from a cell centre to its corners, in grid units.
+const HALF_DIAG: f64 = std::f64::consts::FRAC_1_SQRT_2;
+
+/// Distance field of one [`GridMap`], in grid units (cell side = 1).
+#[derive(Debug, Clone)]
+pub struct DistanceField {
+    width: usize,
+    height: usize,
+    /// Squared distance from each cell centre to the nearest blocked cell centre (outside
+    /// counted as blocked), bottom row first.
+    centre_d2: Vec<f64>,
+    /// A lower bound on the clearance of every point of each cell (0 for blocked cells).
+    cell_lower: Vec<f64>,
+}
+
+/// Stand-in for "infinitely far" in the transform (every padded column has blocked ends, so
+/// all values are finite after the first pass).
+const FAR: f64 = 1e30;
+
+/// One pass of the 1-D squared Euclidean distance transform (Felzenszwalb & Huttenlocher 2012).
+fn edt_1d(f: &[f64], out: &mut [f64], v: &mut [usize], z: &mut [f64]) {
+    let n = f.len();
+    let mut k = 0usize;
+    v[0] = 0;
+    z[0] = f64::NEG_INFINITY;
+    z[1] = f64::INFINITY;
+    for q in 1..n {
+        let fq = f[q] + (q * q) as f64;
+        let mut s;
+        loop {
+            let p = v[k];
+            s = (fq - (f[p] + (p * p) as f64)) / (2.0 * (q as f64 - p as f64));
+            if s <= z[k] {
+                k -= 1; // z[0] = −∞, so k never underflows
+            } else {
+                break;
+            }
+        }
+        k += 1;
+        v[k] = q;
+        z[k] = s;
+        z[k + 1] = f64::INFINITY;
+    }
+    k = 0;
+    for (q, o) in out.iter_mut().enumerate() {
+        while z[k + 1] < q as f64 {
+            k += 1;
+        }
+        let d = q as f64 - v[k] as f64;
+        *o = d * d + f[v[k]];
+    }
+}
+
+impl DistanceField {
+    /// Computes the field of `map` (O(cells)).
+    pub fn compute(map: &GridMap) -> DistanceField {
+        // Work on the padded grid so the outside ring counts as blocked.
+        let (pw, ph) = (map.width() + 2, map.height() + 2);
+        let pad = map.padded();
+        let mut g: Vec<f64> = pad.iter().map(|&b| if b { 0.0 } else { FAR }).collect();
+        let n = pw.max(ph);
+        let (mut f, mut out) = (vec![0.0; n], vec![0.0; n]);
+        let (mut v, mut z) = (vec![0usize; n], vec![0.0; n + 1]);
+        for x in 0..pw {
+            for y in 0..ph {
+                f[y] = g[y * pw + x];
+            }
+            edt_1d(&f[..ph], &mut out[..ph], &mut v, &mut z);
+            for y in 0..ph {
+                g[y * pw + x] = out[y];
+            }
+        }
+        for y in 0..ph {
+            f[..pw].copy_from_slice(&g[y * pw..(y + 1) * pw]);
+            edt_1d(&f[..pw], &mut out[..pw], &mut v, &mut z);
+            g[y * pw..(y + 1) * pw].copy_from_slice(&out[..pw]);
+        }
+        let (w, h) = (map.width(), map.height());
+        let mut centre_d2 = vec![0.0; w * h];
+        let mut cell_lower = vec![0.0; w * h];
+        for j in 0..h {
+            for i in 0..w {
+                let d2 = g[(j + 1) * pw + i + 1];
+                centre_d2[j * w + i] = d2;
+                // Any point p of the cell is within √2/2 of the centre, and any blocked square
+                // is within √2/2 of its own centre: clearance(p) ≥ d − √2.
+                cell_lower[j * w + i] = if d2 == 0.0 {
+                    0.0
+                } else {
+                    (d2.sqrt() - 2.0 * HALF_DIAG).max(0.0)
+                };
+            }
+        }
+        DistanceField {
+            width: w,
+            height: h,
+            centre_d2,
+            cell_lower,
+        }
+    }
+
+    /// Distance in grid units from the centre of cell `(i, j)` to the nearest blocked cell
+    /// **centre** (the outside counted as blocked); 0 for a blocked cell.
+    pub fn centre_distance(&self, i: usize, j: usize) -> f64 {
+        self.centre_d2[j * self.width + i].sqrt()
+    }
+
+    /// A lower bound (grid units) on the clearance of every point of cell `(i, j)`.
+    #[inline]
+    pub fn cell_lower_bound(&self, i: usize, j: usize) -> f64 {
+        self.cell_lower[j * self.width + i]
+    }
+
+    /// Exact clearance in grid units of the point `(gx, gy)` (grid units): the distance to the
+    /// nearest blocked square or to the map border; 0 inside a blocked cell or outside the map.
+    pub fn clearance(&self, map: &GridMap, gx: f64, gy: f64) -> f64 {
+        let Some((i, j)) = self.cell_of(gx, gy) else {
+            return 0.0;
+        };
+        // The nearest blocked centre is within √(d2) + √2/2 of the point, and its square nearer.
+        let upper = self.centre_d2[j * self.width + i].sqrt() + HALF_DIAG;
+        self.clearance_capped(map, gx, gy, upper + 1e-9)
+    }
+
+    fn cell_of(&self, gx: f64, gy: f64) -> Option<(usize, usize)> {
+        if !(gx >= 0.0 && gy >= 0.0 && gx <= self.width as f64 && gy <= self.height as f64) {
+            return None;
+        }
+        Some((
+            (gx.floor() as usize).min(self.width - 1),
+            (gy.floor() as usize).min(self.height - 1),
+        ))
+    }
+
+    /// `min(clearance(gx, gy), cap)`, exact, in grid units; cheap when the point is far from
+    /// every obstacle (one look-up) or `cap` is small (a scan of the cells within `cap`).
+    pub fn clearance_capped(&self, map: &GridMap, gx: f64, gy: f64, cap: f64) -> f64 {
+        let Some((ci, cj)) = self.cell_of(gx, gy) else {
+            return 0.0;
+        };
+        if map.is_blocked(ci as i64, cj as i64) {
+            return 0.0; // inside (or on the boundary of) a blocked square
+        } else if self.cell_lower[cj * self.width + ci] >= cap {
+            return cap;
+        }
+        let border = gx
+            .min(gy)
+            .min(self.width as f64 - gx)
+            .min(self.height as f64 - gy);
+        let mut best2 = border.min(cap).powi(2);
+        let r = best2.sqrt();
+        let i0 = ((gx - r).floor() as i64).max(0);
+        let i1 = ((gx + r).ceil() as i64).min(self.width as i64) - 1;
+        let j0 = ((gy - r).floor() as i64).max(0);
+        let j1 = ((gy + r).ceil() as i64).min(self.height as i64) - 1;
+        for j in j0..=j1 {
+            let dy = if gy < j as f64 {
+                j as f64 - gy
+            } else if gy > (j + 1) as f64 {
+                gy - (j + 1) as f64
+            } else {
+                0.0
+            };
+            let dy2 = dy * dy;
+            if dy2 >= best2 {
+                continue;
+            }
+            for i in i0..=i1 {
+                if !map.is_blocked(i, j) {
+                    continue;
+                }
+                let dx = if gx < i as f64 {
+                    i as f64 - gx
+                } else if gx > (i + 1) as f64 {
+                    gx - (i + 1) as f64
+                } else {
+                    0.0
+                };
+                let d2 = dx * dx + dy2;
+                if d2 < best2 {
+                    best2 = d2;
+                }
+            }
+        }
+        best2.sqrt()
+    }
+}

@@ -1,0 +1,1 @@
+//! Random maps with a target obstacle coverage that stay solvable.

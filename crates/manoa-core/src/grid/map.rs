@@ -1,0 +1,343 @@
+//! The occupancy grid and the coordinate convention (see the crate docs).
+
+use crate::error::{Error, Result};
+use std::sync::OnceLock;
+
+use super::distance::DistanceField;
+
+/// A cell index `(i, j)`: column `i` from the left, row `j` from the **bottom**.
+pub type Cell = (usize, usize);
+
+/// A 2-D occupancy grid. Cells are free or blocked; everything outside the map is blocked.
+///
+/// Storage is padded by one ring of blocked cells so that neighbour look-ups never branch on
+/// the border. The distance field is computed once, on first use, and shared by clones.
+///
+/// ```
+/// use manoa_core::GridMap;
+/// let m = GridMap::from_ascii(&["..#", "...",]).unwrap();
+/// assert_eq!((m.width(), m.height()), (3, 2));
+/// assert!(m.is_blocked(2, 1)); // top row, right column
+/// assert!(!m.is_blocked(2, 0));
+/// assert!(m.is_blocked(-1, 0)); // outside is blocked
+/// assert_eq!(m.cell_centre(2, 1), (2.5, 1.5));
+/// ```
+#[derive(Debug, Clone)]
+pub struct GridMap {
+    width: usize,
+    height: usize,
+    resolution_m: f64,
+    /// `(width + 2) × (height + 2)`, bottom row first, `true` = blocked.
+    padded: Vec<bool>,
+    distance: OnceLock<DistanceField>,
+}
+
+impl PartialEq for GridMap {
+    fn eq(&self, other: &Self) -> bool {
+        self.width == other.width
+            && self.height == other.height
+            && self.resolution_m == other.resolution_m
+            && self.padded == other.padded
+    }
+}
+
+/// Largest accepted side length in cells (guards against absurd headers).
+pub const MAX_SIDE_CELLS: usize = 1 << 15;
+
+impl GridMap {
+    /// An all-free map of `width × height` cells of `resolution_m` metres.
+    pub fn new(width: usize, height: usize, resolution_m: f64) -> Result<Self> {
+        if width == 0 || width > MAX_SIDE_CELLS {
+            return Err(Error::param(
+                "width",
+                width,
+                format!("must be in 1..={MAX_SIDE_CELLS} cells"),
+            ));
+        }
+        if height == 0 || height > MAX_SIDE_CELLS {
+            return Err(Error::param(
+                "height",
+                height,
+                format!("must be in 1..={MAX_SIDE_CELLS} cells"),
+            ));
+        }
+        if !(resolution_m.is_finite() && resolution_m > 0.0) {
+            return Err(Error::param(
+                "resolution",
+                resolution_m,
+                "must be a finite number > 0 (metres per cell)",
+            ));
+        }
+        let stride = width + 2;
+        let mut padded = vec![true; stride * (height + 2)];
+        for j in 0..height {
+            let row = (j + 1) * stride;
+            padded[row + 1..row + 1 + width].fill(false);
+        }
+        Ok(GridMap {
+            width,
+            height,
+            resolution_m,
+            padded,
+            distance: OnceLock::new(),
+        })
+    }
+
+    /// A map whose cell `(i, j)` is blocked when `blocked(i, j)` (row `j` from the bottom).
+    pub fn from_fn(
+        width: usize,
+        height: usize,
+        resolution_m: f64,
+        mut blocked: impl FnMut(usize, usize) -> bool,
+    ) -> Result<Self> {
+        let mut m = GridMap::new(width, height, resolution_m)?;
+        for j in 0..height {
+            for i in 0..width {
+                if blocked(i, j) {
+                    m.set_blocked(i, j, true);
+                }
+            }
+        }
+        Ok(m)
+    }
+
+    /// A map from rows of text, **top row first** (`.` free; `#`, `@`, `O`, `T`, `W` blocked),
+    /// at 1 m per cell. Rows must have equal length.
+    pub fn from_ascii(rows: &[&str]) -> Result<Self> {
+        super::io::ascii::parse_rows(rows.iter().copied(), "<ascii>")
+    }
+
+    /// Width in cells.
+    pub fn width(&self) -> usize {
+        self.width
+    }
+
+    /// Height in cells.
+    pub fn height(&self) -> usize {
+        self.height
+    }
+
+    /// Metres per cell.
+    pub fn resolution_m(&self) -> f64 {
+        self.resolution_m
+    }
+
+    /// Sets the resolution (metres per cell); the cells do not change.
+    pub fn set_resolution_m(&mut self, resolution_m: f64) -> Result<()> {
+        if !(resolution_m.is_finite() && resolution_m > 0.0) {
+            return Err(Error::param(
+                "resolution",
+                resolution_m,
+                "must be a finite number > 0 (metres per cell)",
+            ));
+        }
+        self.resolution_m = resolution_m;
+        Ok(())
+    }
+
+    /// Width and height of the map in metres.
+    pub fn size_m(&self) -> (f64, f64) {
+        (
+            self.width as f64 * self.resolution_m,
+            self.height as f64 * self.resolution_m,
+        )
+    }
+
+    /// Stride of the padded storage (`width + 2`).
+    #[inline]
+    pub fn stride(&self) -> usize {
+        self.width + 2
+    }
+
+    /// Index of cell `(i, j)` in the padded storage; `i, j ∈ −1..=width/height`.
+    #[inline]
+    pub fn padded_index(&self, i: i64, j: i64) -> usize {
+        ((j + 1) as usize) * self.stride() + (i + 1) as usize
+    }
+
+    /// The padded storage: `(width + 2) × (height + 2)` flags, bottom row first, `true` = blocked.
+    #[inline]
+    pub fn padded(&self) -> &[bool] {
+        &self.padded
+    }
+
+    /// Whether cell `(i, j)` is blocked; any cell outside the map is blocked.
+    #[inline]
+    pub fn is_blocked(&self, i: i64, j: i64) -> bool {
+        if i < 0 || j < 0 || i >= self.width as i64 || j >= self.height as i64 {
+            return true;
+        }
+        self.padded[self.padded_index(i, j)]
+    }
+
+    /// Whether cell `(i, j)` is inside the map and free.
+    #[inline]
+    pub fn is_free(&self, i: i64, j: i64) -> bool {
+        !self.is_blocked(i, j)
+    }
+
+    /// Blocks or frees cell `(i, j)` (which must be inside the map).
+    ///
+    /// # Panics
+    /// If `(i, j)` is outside the map (a programming error, not bad input).
+    pub fn set_blocked(&mut self, i: usize, j: usize, blocked: bool) {
+        assert!(
+            i < self.width && j < self.height,
+            "cell ({i}, {j}) outside the map"
+        );
+        let k = self.padded_index(i as i64, j as i64);
+        self.padded[k] = blocked;
+        self.distance = OnceLock::new();
+    }
+
+    /// Number of blocked cells inside the map.
+    pub fn blocked_count(&self) -> usize {
+        (0..self.height)
+            .map(|j| {
+                let row = (j + 1) * self.stride() + 1;
+                self.padded[row..row + self.width]
+                    .iter()
+                    .filter(|&&b| b)
+                    .count()
+            })
+            .sum()
+    }
+
+    /// Fraction of blocked cells (obstacle coverage), in `[0, 1]`.
+    pub fn coverage(&self) -> f64 {
+        self.blocked_count() as f64 / (self.width * self.height) as f64
+    }
+
+    /// Centre of cell `(i, j)` in world metres.
+    #[inline]
+    pub fn cell_centre(&self, i: usize, j: usize) -> (f64, f64) {
+        (
+            (i as f64 + 0.5) * self.resolution_m,
+            (j as f64 + 0.5) * self.resolution_m,
+        )
+    }
+
+    /// The cell containing the world point `(x, y)`, or `None` outside the map (or for NaN).
+    /// Points on a shared edge belong to the cell above / to the right; the map's top and
+    /// right borders belong to the last row / column.
+    pub fn world_to_cell(&self, x: f64, y: f64) -> Option<Cell> {
+        let (gx, gy) = self.to_grid(x, y);
+        if !(gx >= 0.0 && gy >= 0.0 && gx <= self.width as f64 && gy <= self.height as f64) {
+            return None;
+        }
+        let i = (gx.floor() as usize).min(self.width - 1);
+        let j = (gy.floor() as usize).min(self.height - 1);
+        Some((i, j))
+    }
+
+    /// World metres → grid units (cell side = 1).
+    #[inline]
+    pub fn to_grid(&self, x: f64, y: f64) -> (f64, f64) {
+        (x / self.resolution_m, y / self.resolution_m)
+    }
+
+    /// Grid units → world metres.
+    #[inline]
+    pub fn to_world(&self, gx: f64, gy: f64) -> (f64, f64) {
+        (gx * self.resolution_m, gy * self.resolution_m)
+    }
+
+    /// Whether the world point lies inside the map (borders included).
+    pub fn contains_world(&self, x: f64, y: f64) -> bool {
+        self.world_to_cell(x, y).is_some()
+    }
+
+    /// Row counted from the top (Moving AI's `y`) of row `j` counted from the bottom.
+    #[inline]
+    pub fn row_from_top(&self, j: usize) -> usize {
+        self.height - 1 - j
+    }
+
+    /// The paper's grid serial number of cell `(i, j)`: cells numbered row by row from the
+    /// top-left, starting at 0 (`serial = row_from_top · width + i`), as the GA grid planners
+    /// the paper builds on number them.
+    #[inline]
+    pub fn serial(&self, i: usize, j: usize) -> usize {
+        self.row_from_top(j) * self.width + i
+    }
+
+    /// The rows of the map as text, **top row first** (`.` free, `@` blocked).
+    pub fn to_ascii_rows(&self) -> Vec<String> {
+        (0..self.height)
+            .rev()
+            .map(|j| {
+                (0..self.width)
+                    .map(|i| {
+                        if self.is_blocked(i as i64, j as i64) {
+                            '@'
+                        } else {
+                            '.'
+                        }
+                    })
+                    .collect()
+            })
+            .collect()
+    }
+
+    /// Row-major blocked flags, **top row first** (the layout of an image or a numpy array
+    /// of shape `(height, width)`).
+    pub fn to_top_first_flags(&self) -> Vec<bool> {
+        let mut out = Vec::with_capacity(self.width * self.height);
+        for j in (0..self.height).rev() {
+            for i in 0..self.width {
+                out.push(self.is_blocked(i as i64, j as i64));
+            }
+        }
+        out
+    }
+
+    /// A map from row-major blocked flags, **top row first** (`flags.len() == width·height`).
+    pub fn from_top_first_flags(
+        width: usize,
+        height: usize,
+        resolution_m: f64,
+        flags: &[bool],
+    ) -> Result<Self> {
+        if flags.len() != width * height {
+            return Err(Error::param(
+                "array",
+                flags.len(),
+                format!("expected {width}×{height} = {} cells", width * height),
+            ));
+        }
+        GridMap::from_fn(width, height, resolution_m, |i, j| {
+            flags[(height - 1 - j) * width + i]
+        })
+    }
+
+    /// The Euclidean distance field of this map, computed once on first use.
+    pub fn distance_field(&self) -> &DistanceField {
+        self.distance.get_or_init(|| DistanceField::compute(self))
+    }
+
+    /// Clearance of a world point: its distance in metres to the nearest blocked cell or to
+    /// the map border (0 inside an obstacle or outside the map).
+    pub fn clearance_m(&self, x: f64, y: f64) -> f64 {
+        let (gx, gy) = self.to_grid(x, y);
+        self.distance_field().clearance(self, gx, gy) * self.resolution_m
+    }
+
+    /// A copy in which every cell whose centre lies closer than `radius_m` to a blocked cell
+    /// or the border is blocked (the configuration space of a disc robot of that radius, on
+    /// cell centres). `radius_m = 0` returns an identical map.
+    pub fn inflate(&self, radius_m: f64) -> Result<GridMap> {
+        if !(radius_m.is_finite() && radius_m >= 0.0) {
+            return Err(Error::param(
+                "radius",
+                radius_m,
+                "must be a finite number ≥ 0 (metres)",
+            ));
+        }
+        let r = radius_m / self.resolution_m;
+        let field = self.distance_field();
+        GridMap::from_fn(self.width, self.height, self.resolution_m, |i, j| {
+            self.is_blocked(i as i64, j as i64)
+                || field.clearance(self, i as f64 + 0.5, j as f64 + 0.5) < r
+        })
+    }
+}

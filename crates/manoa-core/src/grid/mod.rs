@@ -1,0 +1,9 @@
+//! Grid maps: the occupancy grid, its file formats, random maps and the distance field.
+
+pub mod distance;
+pub mod generate;
+pub mod io;
+mod map;
+
+pub use distance::DistanceField;
+pub use map::{Cell, GridMap};

@@ -1,0 +1,24 @@
+//! `manoa._native`: the PyO3 bindings of manoa. Conversions and error mapping only; all logic
+//! lives in `manoa-core` and `manoa-optim`.
+#![deny(missing_docs)]
+#![allow(unsafe_code)] // pyo3's macros expand to unsafe blocks
+
+use pyo3::prelude::*;
+
+mod errors;
+
+/// Derives a trial seed from a master seed and names (see `manoa_optim::derive_seed`).
+#[pyfunction]
+fn derive_seed(master: u64, names: Vec<String>) -> u64 {
+    let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+    manoa_optim::derive_seed(master, &refs)
+}
+
+/// The native module.
+#[pymodule]
+fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add_function(wrap_pyfunction!(derive_seed, m)?)?;
+    errors::register(m)?;
+    Ok(())
+}
