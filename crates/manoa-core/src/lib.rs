@@ -14,7 +14,11 @@
 
 pub mod error;
 pub mod geom;
+pub mod global;
 pub mod grid;
+pub mod local;
+pub mod path;
+pub mod sim;
 
 pub use error::{Error, Result};
 pub use grid::GridMap;

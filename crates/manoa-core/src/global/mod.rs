@@ -1,0 +1,1 @@
+//! Global planners on grid maps behind one [`GlobalPlanner`] trait (to be filled).

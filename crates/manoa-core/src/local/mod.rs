@@ -1,0 +1,1 @@
+//! Local planning: the unicycle robot, the dynamic window, rollouts and critics (DWA, IDWA).

@@ -1,0 +1,1 @@
+//! Paths (polylines in world metres) and their metrics.

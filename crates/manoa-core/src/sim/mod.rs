@@ -1,0 +1,1 @@
+//! Simulation: moving obstacles, robots, the fixed-dt episode loop, metrics and traces.
