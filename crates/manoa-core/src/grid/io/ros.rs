@@ -1,0 +1,283 @@
+//! ROS `map_server` maps: a YAML file (`image`, `resolution`, `origin`, `negate`,
+//! `occupied_thresh`, `free_thresh`, optional `mode`) next to a PGM/PNG image.
+//!
+//! Occupancy follows map_server's *trinary* reading: `p = (255 − grey)/255` (or `grey/255`
+//! with `negate: 1`); `p > occupied_thresh` is occupied, `p < free_thresh` free, anything in
+//! between unknown. manoa treats **unknown as blocked** (a robot should not plan through space
+//! it has not seen). The image's top row is the map's top row. manoa's world frame has its
+//! origin at the map's lower-left corner; the YAML `origin` is kept for reference and written
+//! back on save, but not applied to coordinates.
+
+use super::image::{self, GreyImage};
+use crate::error::{Error, Result};
+use crate::grid::GridMap;
+
+/// The keys of a map_server YAML file, as manoa reads them.
+#[derive(Debug, Clone, PartialEq)]
+pub struct RosMapMeta {
+    /// Image path as written (relative to the YAML file's folder unless absolute).
+    pub image: String,
+    /// Metres per pixel (> 0).
+    pub resolution: f64,
+    /// `[x, y, yaw]` of the lower-left pixel in the ROS map frame (recorded, not applied).
+    pub origin: [f64; 3],
+    /// Whether white means occupied.
+    pub negate: bool,
+    /// Occupancy probability above which a pixel is occupied.
+    pub occupied_thresh: f64,
+    /// Occupancy probability below which a pixel is free.
+    pub free_thresh: f64,
+}
+
+impl Default for RosMapMeta {
+    fn default() -> Self {
+        RosMapMeta {
+            image: String::new(),
+            resolution: 1.0,
+            origin: [0.0; 3],
+            negate: false,
+            occupied_thresh: 0.65,
+            free_thresh: 0.196,
+        }
+    }
+}
+
+fn strip_quotes(s: &str) -> &str {
+    let s = s.trim();
+    if s.len() >= 2
+        && ((s.starts_with('"') && s.ends_with('"')) || (s.starts_with('\'') && s.ends_with('\'')))
+    {
+        &s[1..s.len() - 1]
+    } else {
+        s
+    }
+}
+
+/// Parses the flat YAML of a map_server map (one `key: value` per line; `#` comments).
+pub fn parse_yaml(text: &str, source: &str) -> Result<RosMapMeta> {
+    let mut meta = RosMapMeta::default();
+    let mut seen_image = false;
+    let mut seen_res = false;
+    for (k, raw) in text.lines().enumerate() {
+        let line = k + 1;
+        let l = raw.split(" #").next().unwrap_or("").trim();
+        if l.is_empty() || l.starts_with('#') {
+            continue;
+        }
+        let Some((key, value)) = l.split_once(':') else {
+            return Err(Error::parse(
+                source,
+                Some(line),
+                format!("expected `key: value`, got {l:?}"),
+            ));
+        };
+        let key = key.trim();
+        let value = strip_quotes(value);
+        let num = |what: &str| -> Result<f64> {
+            value
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| {
+                    Error::parse(
+                        source,
+                        Some(line),
+                        format!("`{what}` must be a finite number, got {value:?}"),
+                    )
+                })
+        };
+        match key {
+            "image" => {
+                if value.is_empty() {
+                    return Err(Error::parse(source, Some(line), "`image` is empty"));
+                }
+                meta.image = value.to_string();
+                seen_image = true;
+            }
+            "resolution" => {
+                meta.resolution = num("resolution")?;
+                if meta.resolution <= 0.0 {
+                    return Err(Error::parse(
+                        source,
+                        Some(line),
+                        format!("`resolution` must be > 0, got {value}"),
+                    ));
+                }
+                seen_res = true;
+            }
+            "origin" => {
+                let inner = value.trim_start_matches('[').trim_end_matches(']');
+                let parts: Vec<f64> = inner
+                    .split(',')
+                    .filter_map(|p| p.trim().parse::<f64>().ok())
+                    .collect();
+                if parts.len() != 3 || parts.iter().any(|v| !v.is_finite()) {
+                    return Err(Error::parse(
+                        source,
+                        Some(line),
+                        format!("`origin` must be [x, y, yaw], got {value:?}"),
+                    ));
+                }
+                meta.origin = [parts[0], parts[1], parts[2]];
+            }
+            "negate" => {
+                meta.negate = match value {
+                    "0" | "false" | "False" => false,
+                    "1" | "true" | "True" => true,
+                    _ => {
+                        return Err(Error::parse(
+                            source,
+                            Some(line),
+                            format!("`negate` must be 0 or 1, got {value:?}"),
+                        ));
+                    }
+                }
+            }
+            "occupied_thresh" | "free_thresh" => {
+                let v = num(key)?;
+                if !(0.0..=1.0).contains(&v) {
+                    return Err(Error::parse(
+                        source,
+                        Some(line),
+                        format!("`{key}` must be in [0, 1], got {value}"),
+                    ));
+                }
+                if key == "occupied_thresh" {
+                    meta.occupied_thresh = v;
+                } else {
+                    meta.free_thresh = v;
+                }
+            }
+            "mode" => {
+                if value != "trinary" {
+                    return Err(Error::parse(
+                        source,
+                        Some(line),
+                        format!("`mode: {value}` is not supported (only trinary)"),
+                    ));
+                }
+            }
+            _ => {
+                return Err(Error::parse(
+                    source,
+                    Some(line),
+                    format!("unknown key `{key}` in a map_server YAML"),
+                ));
+            }
+        }
+    }
+    if !seen_image {
+        return Err(Error::parse(source, None, "missing key `image`"));
+    }
+    if !seen_res {
+        return Err(Error::parse(source, None, "missing key `resolution`"));
+    }
+    if meta.free_thresh > meta.occupied_thresh {
+        return Err(Error::parse(
+            source,
+            None,
+            "`free_thresh` must not exceed `occupied_thresh`",
+        ));
+    }
+    Ok(meta)
+}
+
+/// Occupancy of a grey image under the thresholds of `meta` (unknown counts as blocked).
+pub fn image_to_map(img: &GreyImage, meta: &RosMapMeta) -> Result<GridMap> {
+    let flags: Vec<bool> = img
+        .pixels
+        .iter()
+        .map(|&g| {
+            let p = if meta.negate {
+                g as f64 / 255.0
+            } else {
+                (255.0 - g as f64) / 255.0
+            };
+            p >= meta.free_thresh // occupied (> occupied_thresh) or unknown: blocked
+        })
+        .collect();
+    GridMap::from_top_first_flags(img.width, img.height, meta.resolution, &flags)
+}
+
+/// The map as a grey image: free 254, blocked 0 (map_server's own saver's levels).
+pub fn map_to_image(map: &GridMap) -> GreyImage {
+    let pixels = map
+        .to_top_first_flags()
+        .iter()
+        .map(|&b| if b { 0 } else { 254 })
+        .collect();
+    GreyImage {
+        width: map.width(),
+        height: map.height(),
+        pixels,
+    }
+}
+
+/// The YAML text of a map_server map whose image is `image_name`.
+pub fn to_yaml(map: &GridMap, image_name: &str, origin: [f64; 3]) -> String {
+    format!(
+        "image: {image_name}\nresolution: {}\norigin: [{}, {}, {}]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+        map.resolution_m(),
+        origin[0],
+        origin[1],
+        origin[2]
+    )
+}
+
+/// Loads a map_server map from its YAML text; `read_image(path)` reads the image bytes given the
+/// image path resolved against the YAML file's folder.
+pub fn load(
+    yaml_text: &str,
+    source: &str,
+    read_image: impl FnOnce(&str) -> Result<(Vec<u8>, String)>,
+) -> Result<GridMap> {
+    let meta = parse_yaml(yaml_text, source)?;
+    let (bytes, image_source) = read_image(&meta.image)?;
+    let img = image::read(&bytes, &image_source)?;
+    image_to_map(&img, &meta)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn yaml_and_thresholds() {
+        let y = "image: m.pgm\nresolution: 0.05\norigin: [-1.0, 2.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n";
+        let meta = parse_yaml(y, "m.yaml").unwrap();
+        assert_eq!(meta.resolution, 0.05);
+        // top row: black (occupied), white (free); bottom row: grey 205 (unknown), 254 (free)
+        let img = GreyImage {
+            width: 2,
+            height: 2,
+            pixels: vec![0, 255, 205, 254],
+        };
+        let m = image_to_map(&img, &meta).unwrap();
+        assert!(
+            m.is_blocked(0, 1) && !m.is_blocked(1, 1) && m.is_blocked(0, 0) && !m.is_blocked(1, 0)
+        );
+        assert_eq!(m.resolution_m(), 0.05);
+    }
+
+    #[test]
+    fn yaml_errors_name_line_and_key() {
+        assert_eq!(
+            parse_yaml("image: a.pgm\nresolution: -1\n", "m.yaml")
+                .unwrap_err()
+                .to_string(),
+            "m.yaml:2: `resolution` must be > 0, got -1"
+        );
+        assert!(
+            parse_yaml("resolution: 1\n", "m.yaml")
+                .unwrap_err()
+                .to_string()
+                .contains("missing key `image`")
+        );
+        assert!(
+            parse_yaml("image: a\nresolution: 1\nfoo: 2\n", "m.yaml")
+                .unwrap_err()
+                .to_string()
+                .contains("m.yaml:3: unknown key `foo`")
+        );
+    }
+}
