@@ -1,12 +1,15 @@
 """manoa — fast multi-robot path planning (MANOA, NOA and peers, A*, Theta*, exact optima, DWA/IDWA).
 
-The coordinate convention: world metres, x right, y up, origin at the lower-left corner of the map;
-cell (i, j) is column i, row j counted from the bottom; its centre is ((i + 0.5)·res, (j + 0.5)·res).
+Coordinate convention: world metres, x right, y up, origin at the lower-left corner of the map; cell
+(i, j) is column i, row j counted from the bottom, with its centre at ((i + 0.5)·res, (j + 0.5)·res).
+Arrays (``GridMap.to_array``/``from_array``) use the image layout: row 0 is the top row.
 """
 
 from . import _native
+from ._native import GridMap
 from .exceptions import Error, MapError, ParameterError, PointError
+from .planning import Plan, plan
 
 __version__ = _native.__version__
 
-__all__ = ["Error", "MapError", "ParameterError", "PointError", "__version__"]
+__all__ = ["Error", "GridMap", "MapError", "ParameterError", "Plan", "PointError", "plan", "__version__"]

@@ -6,6 +6,8 @@
 use pyo3::prelude::*;
 
 mod errors;
+mod map;
+mod scen;
 
 /// Derives a trial seed from a master seed and names (see `manoa_optim::derive_seed`).
 #[pyfunction]
@@ -20,5 +22,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
     m.add_function(wrap_pyfunction!(derive_seed, m)?)?;
     errors::register(m)?;
+    m.add_class::<map::PyGridMap>()?;
+    m.add_function(wrap_pyfunction!(scen::load_scen, m)?)?;
+    m.add_function(wrap_pyfunction!(scen::random_query, m)?)?;
     Ok(())
 }

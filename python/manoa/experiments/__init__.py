@@ -1,0 +1,14 @@
+"""The experiment registry: suite name → :class:`~manoa.experiments.runner.Suite`."""
+
+from __future__ import annotations
+
+from typing import Dict
+
+from .runner import Suite, run_suite, trial_seed
+from . import planners as _planners
+
+SUITES: Dict[str, Suite] = {
+    _planners.SUITE.name: _planners.SUITE,
+}
+
+__all__ = ["SUITES", "Suite", "run_suite", "trial_seed"]
