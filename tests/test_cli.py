@@ -1,0 +1,80 @@
+"""The command line: JSON contract, exit codes, and the bad-input corpus (one line on stderr, exit 2)."""
+
+import json
+import math
+
+import pytest
+
+PLANNERS = ["astar", "theta", "shortcut", "optimal"]
+
+
+@pytest.mark.parametrize("planner", PLANNERS)
+def test_plan_json_contract(cli, small_map, planner):
+    r = cli("plan", small_map, "--start", 0.5, 0.5, "--goal", 4.5, 3.5, "--planner", planner, "--json")
+    assert r.returncode == 0, r.stderr
+    d = json.loads(r.stdout)
+    for key in ["planner", "status", "length_m", "nodes", "turns", "path", "wall_ms", "seed"]:
+        assert key in d
+    assert d["planner"] == planner and d["status"] == "ok"
+    assert d["path"][0] == [0.5, 0.5] and d["path"][-1] == [4.5, 3.5]
+    length = sum(math.dist(a, b) for a, b in zip(d["path"], d["path"][1:]))
+    assert abs(length - d["length_m"]) < 1e-9
+    assert d["nodes"] == len(d["path"])
+
+
+def test_plan_no_path_is_exit_1(cli, tmp_path):
+    p = tmp_path / "enclosed.txt"
+    p.write_text(".....\n.###.\n.#.#.\n.###.\n.....\n")
+    r = cli("plan", p, "--start", 0.5, 0.5, "--goal", 2.5, 2.5, "--json")
+    assert r.returncode == 1, r.stderr
+    d = json.loads(r.stdout)
+    assert d["status"] == "no_path" and d["path"] == []
+
+
+def test_plan_plot(cli, small_map, tmp_path):
+    out = tmp_path / "p.png"
+    r = cli("plan", small_map, "--start", 0.5, 0.5, "--goal", 4.5, 3.5, "--plot", out)
+    assert r.returncode == 0, r.stderr
+    assert out.stat().st_size > 1000
+
+
+BAD = [
+    (["plan", "{missing}", "--start", "0.5", "0.5", "--goal", "1.5", "1.5"], "no such file"),
+    (["plan", "{header}", "--start", "0.5", "0.5", "--goal", "1.5", "1.5"], "header.map:2"),
+    (["plan", "{ragged}", "--start", "0.5", "0.5", "--goal", "1.5", "1.5"], "ragged.map:6"),
+    (["plan", "{short}", "--start", "0.5", "0.5", "--goal", "1.5", "1.5"], "short.map"),
+    (["plan", "{garbage}", "--start", "0.5", "0.5", "--goal", "1.5", "1.5"], "garbage.map"),
+    (["plan", "{good}", "--start", "1.5", "2.5", "--goal", "4.5", "3.5"], "start"),
+    (["plan", "{good}", "--start", "0.5", "0.5", "--goal", "9.5", "3.5"], "goal"),
+    (["plan", "{good}", "--start", "nan", "0.5", "--goal", "4.5", "3.5"], "--start"),
+    (["plan", "{good}", "--start", "0.5", "inf", "--goal", "4.5", "3.5"], "--start"),
+    (["plan", "{good}", "--start", "0.5", "0.5", "--goal", "4.5", "3.5", "--clearance", "-1"], "--clearance"),
+    (["plan", "{good}", "--start", "0.5", "0.5", "--goal", "4.5", "3.5", "--planner", "bogus"], "bogus"),
+    (["plan", "{good}", "--start", "0.5", "0.5", "--goal", "4.5", "3.5", "--population", "0"], "--population"),
+    (["plan", "{good}", "--start", "0.5", "--goal", "4.5", "3.5"], "--start"),
+    (["plan", "{good}", "--start", "0.5", "0.5", "--goal", "4.5", "3.5", "--bogus"], "--bogus"),
+    (["experiment", "nope"], "nope"),
+]
+
+
+@pytest.mark.parametrize("argv,needle", BAD)
+def test_bad_input(cli, tmp_path, small_map, argv, needle):
+    files = {
+        "missing": tmp_path / "missing.map",
+        "header": tmp_path / "header.map",
+        "ragged": tmp_path / "ragged.map",
+        "short": tmp_path / "short.map",
+        "garbage": tmp_path / "garbage.map",
+        "good": small_map,
+    }
+    files["header"].write_text("type octile\nheight two\nwidth 3\nmap\n...\n...\n")
+    files["ragged"].write_text("type octile\nheight 2\nwidth 3\nmap\n...\n....\n")
+    files["short"].write_text("type octile\nheight 3\nwidth 3\nmap\n...\n")
+    files["garbage"].write_bytes(bytes(range(256)) * 4)
+    argv = [a.format(**files) for a in argv]
+    r = cli(*argv)
+    assert r.returncode == 2, (r.returncode, r.stdout, r.stderr)
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1, r.stderr
+    assert needle in lines[0], lines[0]
+    assert "Traceback" not in r.stderr and "panicked" not in r.stderr
