@@ -125,10 +125,10 @@ def plan(map: MapLike, start: Sequence[float], goal: Sequence[float], planner: s
     g = _point("goal", goal)
     if not isinstance(seed, (int, np.integer)) or isinstance(seed, bool) or seed < 0:
         raise ParameterError(f"seed = {seed!r}: expected a whole number ≥ 0")
-    opts: Dict[str, float] = {}
+    opts: Dict[str, Any] = {}
     for k, v in options.items():
-        if isinstance(v, bool):
-            opts[k] = 1.0 if v else 0.0
+        if isinstance(v, (bool, np.bool_)):
+            opts[k] = bool(v)
         elif isinstance(v, (int, float, np.integer, np.floating)):
             opts[k] = float(v)
         else:

@@ -7,6 +7,7 @@ use pyo3::prelude::*;
 
 mod errors;
 mod map;
+mod planning;
 mod scen;
 
 /// Derives a trial seed from a master seed and names (see `manoa_optim::derive_seed`).
@@ -24,6 +25,8 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     errors::register(m)?;
     m.add_class::<map::PyGridMap>()?;
     m.add_function(wrap_pyfunction!(scen::load_scen, m)?)?;
+    m.add_function(wrap_pyfunction!(planning::plan, m)?)?;
+    m.add_function(wrap_pyfunction!(planning::planner_names, m)?)?;
     m.add_function(wrap_pyfunction!(scen::random_query, m)?)?;
     Ok(())
 }

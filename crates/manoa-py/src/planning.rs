@@ -1,0 +1,71 @@
+//! `plan()` for Python: a planner by name with options, run with the GIL released.
+
+use std::time::Instant;
+
+use manoa_core::global::{OptionValue, PlanRequest, PlanStatus, PlannerOptions, planner_with_options};
+use manoa_core::rng_from_seed;
+use pyo3::prelude::*;
+use pyo3::types::{PyBool, PyDict};
+
+use crate::errors::{ParameterError, to_pyerr};
+use crate::map::PyGridMap;
+
+/// Plans a path; returns a dict (see ``manoa.planning.Plan`` for the keys).
+#[pyfunction]
+#[pyo3(signature = (map, start, goal, planner = "astar", seed = 0, clearance = 0.0, options = None))]
+#[allow(clippy::too_many_arguments)]
+pub fn plan<'py>(
+    py: Python<'py>,
+    map: &PyGridMap,
+    start: (f64, f64),
+    goal: (f64, f64),
+    planner: &str,
+    seed: u64,
+    clearance: f64,
+    options: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let mut opts = PlannerOptions::new();
+    if let Some(d) = options {
+        for (k, v) in d.iter() {
+            let name: String = k.extract()?;
+            if v.is_instance_of::<PyBool>() {
+                opts.set(&name, OptionValue::Bool(v.extract()?));
+            } else if let Ok(x) = v.extract::<f64>() {
+                opts.set(&name, OptionValue::F64(x));
+            } else {
+                return Err(ParameterError::new_err(format!("{name} = {v}: expected a number or a bool")));
+            }
+        }
+    }
+    let p = planner_with_options(planner, &opts).map_err(to_pyerr)?;
+    let m = map.inner.clone();
+    let req = PlanRequest::new(start, goal, clearance);
+    let t0 = Instant::now();
+    let result = py.detach(|| {
+        let mut rng = rng_from_seed(seed);
+        p.plan(&m, &req, &mut rng)
+    });
+    let wall_ms = t0.elapsed().as_secs_f64() * 1e3;
+    let plan = result.map_err(to_pyerr)?;
+    let d = PyDict::new(py);
+    d.set_item("planner", p.name())?;
+    let ok = plan.status == PlanStatus::Ok;
+    d.set_item("status", if ok { "ok" } else { "no_path" })?;
+    d.set_item("path", plan.path.points.clone())?;
+    d.set_item("length_m", if ok { Some(plan.length_m) } else { None })?;
+    d.set_item("nodes", plan.path.nodes())?;
+    d.set_item("turns", plan.path.turns())?;
+    d.set_item("smoothness", if ok { Some(plan.path.smoothness()) } else { None })?;
+    d.set_item("wall_ms", wall_ms)?;
+    d.set_item("seed", seed)?;
+    d.set_item("evaluations", plan.evaluations)?;
+    d.set_item("expansions", plan.expansions)?;
+    d.set_item("exact", plan.exact)?;
+    Ok(d)
+}
+
+/// The names of the registered global planners.
+#[pyfunction]
+pub fn planner_names() -> Vec<String> {
+    manoa_core::global::registry::PlannerRegistry::default().names().iter().map(|s| s.to_string()).collect()
+}
