@@ -47,7 +47,7 @@ impl Path {
         self.points
             .windows(2)
             .map(|w| (w[1].0 - w[0].0).hypot(w[1].1 - w[0].1))
-            .sum()
+            .fold(0.0, |a, b| a + b) // (`sum` of nothing is −0.0)
     }
 
     /// Number of points.
@@ -79,7 +79,7 @@ impl Path {
 
     /// Total absolute heading change along the path, radians.
     pub fn total_turning_rad(&self) -> f64 {
-        self.heading_changes().sum()
+        self.heading_changes().fold(0.0, |a, b| a + b)
     }
 
     /// Smoothness: total absolute heading change per metre (rad/m); 0 for length 0.

@@ -1,1 +1,140 @@
-//! Global planners on grid maps behind one [`GlobalPlanner`] trait (to be filled).
+//! Global planners on grid maps behind one [`GlobalPlanner`] trait.
+//!
+//! Every planner answers a [`PlanRequest`] (start and goal in world metres, a clearance) with a
+//! [`Plan`]. Bad input (a start or goal that is not finite, outside the map, inside an obstacle,
+//! or closer than the clearance to one; a negative clearance) is an [`Error`]; an unreachable
+//! goal is a plan with [`PlanStatus::NoPath`]. Planners are created by name from the
+//! [`registry`] ([`planner_by_name`]).
+//!
+//! Cell-based planners (A*, Theta*, A* + shortcut) search over cell centres; the start point is
+//! linked to the centre of its cell and the goal cell's centre to the goal point (no link when
+//! the point is that centre). Their diagonal steps follow the Moving AI rule: both orthogonal
+//! neighbours free.
+//!
+//! ```
+//! use manoa_core::{GridMap, rng_from_seed};
+//! use manoa_core::global::{planner_by_name, PlanRequest, PlanStatus};
+//! let map = GridMap::from_ascii(&["....", ".##.", "...."]).unwrap();
+//! let req = PlanRequest::new((0.5, 0.5), (3.5, 2.5), 0.0);
+//! let mut rng = rng_from_seed(1);
+//! let astar = planner_by_name("astar").unwrap().plan(&map, &req, &mut rng).unwrap();
+//! let best = planner_by_name("optimal").unwrap().plan(&map, &req, &mut rng).unwrap();
+//! assert_eq!(astar.status, PlanStatus::Ok);
+//! assert!(best.length_m <= astar.length_m + 1e-12 && best.exact);
+//! assert!(best.path.is_valid(&map, 0.0));
+//! ```
+
+mod astar;
+mod endpoints;
+mod optimal;
+pub mod registry;
+mod search;
+mod shortcut;
+mod theta;
+mod visibility;
+
+pub use astar::AStar;
+pub use endpoints::{Endpoints, validate_request};
+pub use optimal::Optimal;
+pub use registry::{
+    OptionSpec, OptionValue, PlannerEntry, PlannerOptions, PlannerRegistry, planner_by_name,
+    planner_with_options,
+};
+pub use shortcut::{Shortcut, simplify, simplify_grid};
+pub use theta::ThetaStar;
+pub use visibility::convex_corners;
+
+use crate::Rng;
+use crate::error::Error;
+use crate::grid::GridMap;
+use crate::path::Path;
+
+/// A planning query: start and goal in world metres and the safety distance to keep.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PlanRequest {
+    /// Start point, world metres.
+    pub start: (f64, f64),
+    /// Goal point, world metres.
+    pub goal: (f64, f64),
+    /// Distance (metres) the path must keep from every obstacle and the map border;
+    /// 0 = pure geometry (grazing allowed).
+    pub clearance_m: f64,
+}
+
+impl PlanRequest {
+    /// A request from `start` to `goal` (world metres) keeping `clearance_m`.
+    pub fn new(start: (f64, f64), goal: (f64, f64), clearance_m: f64) -> Self {
+        PlanRequest {
+            start,
+            goal,
+            clearance_m,
+        }
+    }
+}
+
+/// Outcome of a search.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PlanStatus {
+    /// A path was found.
+    Ok,
+    /// The goal cannot be reached (under the planner's motion model and the clearance).
+    NoPath,
+}
+
+/// The answer to a [`PlanRequest`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Plan {
+    /// Whether a path was found.
+    pub status: PlanStatus,
+    /// The path in world metres, start first and goal last; empty for [`PlanStatus::NoPath`].
+    pub path: Path,
+    /// Path length in metres (`f64::INFINITY` for no path).
+    pub length_m: f64,
+    /// Search nodes expanded (popped and processed).
+    pub expansions: u64,
+    /// Segment tests (line-of-sight / clearance evaluations) performed.
+    pub evaluations: u64,
+    /// Wall-clock time of the `plan` call, seconds.
+    pub wall_time_s: f64,
+    /// Whether `length_m` is the proven optimum of the any-angle problem (only the `optimal`
+    /// planner with clearance 0 sets this).
+    pub exact: bool,
+}
+
+impl Plan {
+    /// A plan without a path.
+    pub fn no_path(expansions: u64, evaluations: u64) -> Plan {
+        Plan {
+            status: PlanStatus::NoPath,
+            path: Path::default(),
+            length_m: f64::INFINITY,
+            expansions,
+            evaluations,
+            wall_time_s: 0.0,
+            exact: false,
+        }
+    }
+
+    /// A plan along `path` (world metres).
+    pub fn found(path: Path, expansions: u64, evaluations: u64) -> Plan {
+        Plan {
+            status: PlanStatus::Ok,
+            length_m: path.length(),
+            path,
+            expansions,
+            evaluations,
+            wall_time_s: 0.0,
+            exact: false,
+        }
+    }
+}
+
+/// A global planner: from a start to a goal on a grid map.
+pub trait GlobalPlanner {
+    /// The planner's registry name (`"astar"`, `"theta"`, …).
+    fn name(&self) -> &str;
+
+    /// Plans a path. Bad input is an `Err` naming the point or value; an unreachable goal is
+    /// `Ok` with [`PlanStatus::NoPath`]. Deterministic planners ignore `rng`.
+    fn plan(&self, map: &GridMap, req: &PlanRequest, rng: &mut Rng) -> Result<Plan, Error>;
+}

@@ -1,0 +1,103 @@
+//! Convex obstacle corners and the geometric pruning rules of taut any-angle paths.
+
+use crate::geom::Point;
+use crate::grid::GridMap;
+
+/// A convex obstacle corner: a grid vertex with exactly one blocked cell among its four (the
+/// outside counting as blocked). `quadrant` names the blocked cell: 0 = NE, 1 = NW, 2 = SW,
+/// 3 = SE of the vertex.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Corner {
+    /// The vertex, grid units.
+    pub at: Point,
+    /// Which of the four cells around the vertex is blocked (0 NE, 1 NW, 2 SW, 3 SE).
+    pub quadrant: u8,
+}
+
+/// All convex obstacle corners of `map`, row by row from the bottom.
+///
+/// ```
+/// use manoa_core::{GridMap, global::convex_corners};
+/// let m = GridMap::from_ascii(&["...", ".#.", "..."]).unwrap();
+/// let c = convex_corners(&m);
+/// assert_eq!(c.len(), 4); // the four corners of the single blocked cell
+/// assert_eq!((c[0].at, c[0].quadrant), ((1.0, 1.0), 0));
+/// ```
+pub fn convex_corners(map: &GridMap) -> Vec<Corner> {
+    let mut out = Vec::new();
+    for y in 1..map.height() as i64 {
+        for x in 1..map.width() as i64 {
+            let q = [
+                map.is_blocked(x, y),
+                map.is_blocked(x - 1, y),
+                map.is_blocked(x - 1, y - 1),
+                map.is_blocked(x, y - 1),
+            ];
+            if q.iter().filter(|&&b| b).count() == 1 {
+                let quadrant = q.iter().position(|&b| b).unwrap_or(0) as u8;
+                out.push(Corner {
+                    at: (x as f64, y as f64),
+                    quadrant,
+                });
+            }
+        }
+    }
+    out
+}
+
+/// `r` rotated so that the blocked quadrant `q` becomes NE.
+#[inline]
+fn canon(q: u8, r: Point) -> Point {
+    match q {
+        0 => r,
+        1 => (r.1, -r.0),
+        2 => (-r.0, -r.1),
+        _ => (-r.1, r.0),
+    }
+}
+
+/// Side of a ray leaving a corner whose blocked cell is (canonically) NE: 1 = below the
+/// blocked cell (x > 0, y ≤ 0), 2 = left of it (x ≤ 0, y > 0), 0 = neither (a path along it
+/// cannot wrap round the corner).
+#[inline]
+fn side(r: Point) -> u8 {
+    if r.0 > 0.0 && r.1 <= 0.0 {
+        1
+    } else if r.0 <= 0.0 && r.1 > 0.0 {
+        2
+    } else {
+        0
+    }
+}
+
+/// Tangent rule: a path arriving at corner `c` from `from` can only bend usefully there if
+/// the line from `from` through the corner is tangent to the corner's blocked cell.
+#[inline]
+pub(crate) fn tangent(c: &Corner, from: Point) -> bool {
+    side(canon(c.quadrant, (from.0 - c.at.0, from.1 - c.at.1))) != 0
+}
+
+/// Taut rule: a path `from → c → to` bending at corner `c` must wrap round the blocked cell:
+/// the two rays lie on opposite sides of it and the turn (less than 180°) goes round it.
+#[inline]
+pub(crate) fn taut(c: &Corner, from: Point, to: Point) -> bool {
+    let a = canon(c.quadrant, (from.0 - c.at.0, from.1 - c.at.1));
+    let b = canon(c.quadrant, (to.0 - c.at.0, to.1 - c.at.1));
+    let (sa, sb) = (side(a), side(b));
+    if sa == 0 || sb == 0 || sa == sb {
+        return false;
+    }
+    let cr = robust::orient2d(
+        robust::Coord {
+            x: c.at.0,
+            y: c.at.1,
+        },
+        robust::Coord {
+            x: from.0,
+            y: from.1,
+        },
+        robust::Coord { x: to.0, y: to.1 },
+    );
+    // the orientation test is rotation invariant
+    if sa == 1 { cr > 0.0 } else { cr < 0.0 }
+}
