@@ -1,0 +1,323 @@
+//! Benchmark functions, each a [`Problem`] on `[-100, 100]^D` with optimum value 0:
+//! sphere, Rastrigin, Ackley, Rosenbrock, Bent Cigar, Schwefel, optionally shifted and
+//! rotated in the CEC2017 style (`f(x) = g(M·(x − o))`).
+//!
+//! **Names** (for [`by_name`]): `[shifted_][rotated_]<base>` with `<base>` one of `sphere`,
+//! `rastrigin`, `ackley`, `rosenbrock`, `bent_cigar`, `schwefel`; e.g. `"rastrigin"`,
+//! `"shifted_rastrigin"`, `"shifted_rotated_rastrigin"`.
+//!
+//! - The shift `o` is drawn uniformly in the middle 80 % of each interval (`[-80, 80]`); the
+//!   rotation `M` is a random orthogonal matrix, Gram–Schmidt of a matrix of normal
+//!   deviates. Both come from seeds derived from the function's seed and its base name, so
+//!   `shifted_rastrigin` and `shifted_rotated_rastrigin` with the same seed share `o`.
+//! - Inner scalings: Rastrigin has none (opfunu's `F42017` without the official 5.12/100);
+//!   Rosenbrock uses CEC2017's `z = 0.02048·M(x − o) + 1`; Schwefel uses CEC2017's
+//!   `z = 10·M(x − o) + 420.968 746 227 503 6` with its out-of-range treatment. No CEC bias is
+//!   added: the error of a point is its value.
+
+use crate::error::OptimError;
+use crate::problem::{Bounds, Evaluation, Problem};
+use crate::random::Random;
+use crate::rng::{derive_seed, rng_from_seed};
+
+/// The base (unshifted, unrotated) functions.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Base {
+    /// `Σ z²`.
+    Sphere,
+    /// `Σ (z² − 10 cos 2πz + 10)`.
+    Rastrigin,
+    /// `−20 exp(−0.2 √(Σz²/D)) − exp(Σ cos(2πz)/D) + 20 + e`.
+    Ackley,
+    /// `Σ 100 (z_{i+1} − z_i²)² + (z_i − 1)²`, with `z = 0.02048·y + 1`.
+    Rosenbrock,
+    /// `z_1² + 10⁶ Σ_{i≥2} z_i²`.
+    BentCigar,
+    /// CEC2017 modified Schwefel, `z = 10·y + 420.97…`.
+    Schwefel,
+}
+
+impl Base {
+    /// Every base with its name.
+    pub const ALL: [(&'static str, Base); 6] = [
+        ("sphere", Base::Sphere),
+        ("rastrigin", Base::Rastrigin),
+        ("ackley", Base::Ackley),
+        ("rosenbrock", Base::Rosenbrock),
+        ("bent_cigar", Base::BentCigar),
+        ("schwefel", Base::Schwefel),
+    ];
+
+    /// The base's name.
+    pub fn name(self) -> &'static str {
+        Self::ALL
+            .iter()
+            .find(|(_, b)| *b == self)
+            .map(|(n, _)| *n)
+            .unwrap_or("")
+    }
+
+    /// Value at the transformed point `y = M·(x − o)` (before the base's own scaling).
+    pub fn value(self, y: &[f64]) -> f64 {
+        let d = y.len() as f64;
+        match self {
+            Base::Sphere => y.iter().map(|v| v * v).sum(),
+            Base::Rastrigin => y
+                .iter()
+                .map(|v| v * v - 10.0 * (std::f64::consts::TAU * v).cos() + 10.0)
+                .sum(),
+            Base::Ackley => {
+                let s2 = y.iter().map(|v| v * v).sum::<f64>() / d;
+                let sc = y
+                    .iter()
+                    .map(|v| (std::f64::consts::TAU * v).cos())
+                    .sum::<f64>()
+                    / d;
+                let f = -20.0 * (-0.2 * s2.sqrt()).exp() - sc.exp() + 20.0 + std::f64::consts::E;
+                f.max(0.0)
+            }
+            Base::Rosenbrock => y
+                .windows(2)
+                .map(|w| {
+                    let (a, b) = (0.02048 * w[0] + 1.0, 0.02048 * w[1] + 1.0);
+                    100.0 * (b - a * a).powi(2) + (a - 1.0).powi(2)
+                })
+                .sum(),
+            Base::BentCigar => y[0] * y[0] + 1e6 * y[1..].iter().map(|v| v * v).sum::<f64>(),
+            Base::Schwefel => {
+                const OPT: f64 = 420.968_746_227_503_6;
+                const PEAK: f64 = 418.982_887_272_433_8;
+                let g: f64 = y
+                    .iter()
+                    .map(|v| {
+                        let z = 10.0 * v + OPT;
+                        if z.abs() <= 500.0 {
+                            z * z.abs().sqrt().sin()
+                        } else if z > 500.0 {
+                            let m = 500.0 - z % 500.0;
+                            m * m.abs().sqrt().sin() - (z - 500.0).powi(2) / (10_000.0 * d)
+                        } else {
+                            let m = z.abs() % 500.0 - 500.0;
+                            m * m.abs().sqrt().sin() - (z + 500.0).powi(2) / (10_000.0 * d)
+                        }
+                    })
+                    .sum();
+                (PEAK * d - g).max(0.0)
+            }
+        }
+    }
+}
+
+/// A benchmark function: base, bounds `[-100, 100]^D`, optional shift and rotation.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TestFunction {
+    name: String,
+    base: Base,
+    bounds: Bounds,
+    shift: Option<Vec<f64>>,
+    rotation: Option<Vec<f64>>,
+}
+
+impl TestFunction {
+    /// A function of dimension `dim >= 1` (Bent Cigar and Rosenbrock need `dim >= 2`).
+    pub fn new(
+        base: Base,
+        dim: usize,
+        shifted: bool,
+        rotated: bool,
+        seed: u64,
+    ) -> Result<Self, OptimError> {
+        let min_dim = if matches!(base, Base::BentCigar | Base::Rosenbrock) {
+            2
+        } else {
+            1
+        };
+        if dim < min_dim {
+            return Err(OptimError::InvalidParameter {
+                name: "dim".into(),
+                value: dim as f64,
+                expected: format!("a whole number >= {min_dim} for {}", base.name()),
+            });
+        }
+        let bounds = Bounds::uniform(dim, -100.0, 100.0)?;
+        let shift = shifted.then(|| {
+            let mut r = rng_from_seed(derive_seed(seed, &["functions", base.name(), "shift"]));
+            (0..dim)
+                .map(|j| bounds.low()[j] + bounds.width(j) * (0.1 + 0.8 * r.uniform()))
+                .collect()
+        });
+        let rotation = rotated.then(|| {
+            let mut r = rng_from_seed(derive_seed(seed, &["functions", base.name(), "rotation"]));
+            random_orthogonal(dim, &mut r)
+        });
+        let name = format!(
+            "{}{}{}",
+            if shifted { "shifted_" } else { "" },
+            if rotated { "rotated_" } else { "" },
+            base.name()
+        );
+        Ok(Self {
+            name,
+            base,
+            bounds,
+            shift,
+            rotation,
+        })
+    }
+
+    /// The function's name in the [`by_name`] scheme.
+    pub fn name(&self) -> &str {
+        &self.name
+    }
+
+    /// The global minimiser (the shift, or the origin); the value there is 0.
+    pub fn optimum(&self) -> Vec<f64> {
+        self.shift
+            .clone()
+            .unwrap_or_else(|| vec![0.0; self.bounds.dim()])
+    }
+
+    fn value(&self, x: &[f64]) -> f64 {
+        let d = x.len();
+        let mut stack = [0.0f64; 2 * STACK_DIM];
+        let mut heap;
+        let (y, tmp) = if d <= STACK_DIM {
+            stack.split_at_mut(STACK_DIM)
+        } else {
+            heap = vec![0.0; 2 * d];
+            heap.split_at_mut(d)
+        };
+        let (y, tmp) = (&mut y[..d], &mut tmp[..d]);
+        match &self.shift {
+            Some(o) => y
+                .iter_mut()
+                .zip(x)
+                .zip(o)
+                .for_each(|((y, x), o)| *y = x - o),
+            None => y.copy_from_slice(x),
+        }
+        if let Some(m) = &self.rotation {
+            for (i, t) in tmp.iter_mut().enumerate() {
+                *t = m[i * d..(i + 1) * d]
+                    .iter()
+                    .zip(y.iter())
+                    .map(|(a, b)| a * b)
+                    .sum();
+            }
+            y.copy_from_slice(tmp);
+        }
+        self.base.value(y)
+    }
+}
+
+const STACK_DIM: usize = 64;
+
+impl Problem for TestFunction {
+    fn bounds(&self) -> &Bounds {
+        &self.bounds
+    }
+
+    fn evaluate(&self, x: &[f64]) -> Evaluation {
+        Evaluation::feasible(self.value(x))
+    }
+}
+
+/// A random orthogonal `dim × dim` matrix (row-major): modified Gram–Schmidt on the rows of
+/// a matrix of standard normal deviates (rows that degenerate are redrawn).
+pub fn random_orthogonal(dim: usize, rng: &mut dyn Random) -> Vec<f64> {
+    let mut m = vec![0.0; dim * dim];
+    let mut i = 0;
+    while i < dim {
+        let (done, row) = m.split_at_mut(i * dim);
+        let row = &mut row[..dim];
+        row.iter_mut().for_each(|v| *v = rng.normal());
+        for k in 0..i {
+            let q = &done[k * dim..(k + 1) * dim];
+            let p: f64 = row.iter().zip(q).map(|(a, b)| a * b).sum();
+            row.iter_mut().zip(q).for_each(|(a, b)| *a -= p * b);
+        }
+        let norm = row.iter().map(|v| v * v).sum::<f64>().sqrt();
+        if norm > 1e-8 {
+            row.iter_mut().for_each(|v| *v /= norm);
+            i += 1;
+        }
+    }
+    m
+}
+
+/// A benchmark function by name (see the module documentation for the scheme).
+///
+/// ```
+/// use manoa_optim::{functions, Problem};
+/// let f = functions::by_name("shifted_rotated_rastrigin", 10, 42).unwrap();
+/// assert!(f.evaluate(&f.optimum()).cost.abs() < 1e-9);
+/// assert!(functions::by_name("rastrigin", 10, 0).unwrap().evaluate(&[0.0; 10]).cost == 0.0);
+/// assert!(functions::by_name("griewank", 10, 0).is_err());
+/// ```
+pub fn by_name(name: &str, dim: usize, seed: u64) -> Result<TestFunction, OptimError> {
+    let (shifted, rest) = match name.strip_prefix("shifted_") {
+        Some(r) => (true, r),
+        None => (false, name),
+    };
+    let (rotated, rest) = match rest.strip_prefix("rotated_") {
+        Some(r) => (true, r),
+        None => (false, rest),
+    };
+    let base = Base::ALL
+        .iter()
+        .find(|(n, _)| *n == rest)
+        .map(|(_, b)| *b)
+        .ok_or_else(|| OptimError::UnknownFunction(name.to_string()))?;
+    TestFunction::new(base, dim, shifted, rotated, seed)
+}
+
+/// Every valid function name.
+pub fn names() -> Vec<String> {
+    let mut out = Vec::new();
+    for prefix in ["", "shifted_", "rotated_", "shifted_rotated_"] {
+        for (b, _) in Base::ALL {
+            out.push(format!("{prefix}{b}"));
+        }
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_function_is_zero_at_its_optimum_and_positive_elsewhere() {
+        for name in names() {
+            let f = by_name(&name, 7, 3).unwrap();
+            let o = f.optimum();
+            assert!(
+                f.evaluate(&o).cost.abs() < 1e-6,
+                "{name}: {}",
+                f.evaluate(&o).cost
+            );
+            let mut x = o.clone();
+            x[0] += 1.0;
+            assert!(f.evaluate(&x).cost > 0.0, "{name}");
+            assert!(o.iter().all(|v| (-80.0..=80.0).contains(v)));
+        }
+    }
+
+    #[test]
+    fn rotation_is_orthogonal() {
+        let m = random_orthogonal(5, &mut rng_from_seed(1));
+        for i in 0..5 {
+            for k in 0..5 {
+                let dot: f64 = (0..5).map(|j| m[i * 5 + j] * m[k * 5 + j]).sum();
+                let want = if i == k { 1.0 } else { 0.0 };
+                assert!((dot - want).abs() < 1e-12);
+            }
+        }
+    }
+
+    #[test]
+    fn large_dimensions_use_the_heap_path() {
+        let f = by_name("shifted_rotated_sphere", 100, 0).unwrap();
+        assert!(f.evaluate(&f.optimum()).cost < 1e-9);
+    }
+}

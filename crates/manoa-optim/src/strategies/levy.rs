@@ -1,0 +1,100 @@
+//! Lévy-flight steps by Mantegna's algorithm (used by NOA's `RL`, γ, λ, τ5 and by HHO's
+//! rapid dives).
+//!
+//! `step = u / |v|^(1/β)`, `u ~ N(0, σu²)`, `v ~ N(0, 1)`,
+//! `σu = [Γ(1+β)·sin(πβ/2) / (Γ((1+β)/2)·β·2^((β−1)/2))]^(1/β)`.
+
+use crate::random::Random;
+
+/// Mantegna's Lévy-step generator with exponent β and an output scale.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Levy {
+    beta: f64,
+    sigma_u: f64,
+    scale: f64,
+}
+
+impl Levy {
+    /// A generator for `0 < beta <= 2` whose steps are multiplied by `scale` (NOA: β = 1.5,
+    /// scale 0.05; HHO: β = 1.5, scale 1 as in `HHO.m`, 0.01 in the HHO paper).
+    ///
+    /// ```
+    /// let l = manoa_optim::strategies::levy::Levy::new(1.5, 1.0);
+    /// assert!((l.sigma_u() - 0.696_574_5).abs() < 1e-6);
+    /// ```
+    pub fn new(beta: f64, scale: f64) -> Self {
+        let num = gamma(1.0 + beta) * (std::f64::consts::PI * beta / 2.0).sin();
+        let den = gamma((1.0 + beta) / 2.0) * beta * 2f64.powf((beta - 1.0) / 2.0);
+        Self {
+            beta,
+            sigma_u: (num / den).powf(1.0 / beta),
+            scale,
+        }
+    }
+
+    /// σu of Mantegna's algorithm.
+    pub fn sigma_u(&self) -> f64 {
+        self.sigma_u
+    }
+
+    /// One scaled step; draws two normals (u first, then v).
+    pub fn step(&self, rng: &mut dyn Random) -> f64 {
+        let u = rng.normal() * self.sigma_u;
+        let v = rng.normal();
+        self.scale * u / v.abs().powf(1.0 / self.beta)
+    }
+
+    /// Fills `out` with scaled steps.
+    pub fn fill(&self, out: &mut [f64], rng: &mut dyn Random) {
+        for o in out {
+            *o = self.step(rng);
+        }
+    }
+}
+
+/// Γ(x) for `x > 0` by the Lanczos approximation (g = 7, 9 terms; relative error ~1e-15).
+pub fn gamma(x: f64) -> f64 {
+    const G: f64 = 7.0;
+    const C: [f64; 9] = [
+        0.999_999_999_999_809_9,
+        676.520_368_121_885_1,
+        -1_259.139_216_722_402_8,
+        771.323_428_777_653_1,
+        -176.615_029_162_140_6,
+        12.507_343_278_686_905,
+        -0.138_571_095_265_720_12,
+        9.984_369_578_019_572e-6,
+        1.505_632_735_149_311_6e-7,
+    ];
+    if x < 0.5 {
+        return std::f64::consts::PI / ((std::f64::consts::PI * x).sin() * gamma(1.0 - x));
+    }
+    let x = x - 1.0;
+    let mut a = C[0];
+    let t = x + G + 0.5;
+    for (i, c) in C.iter().enumerate().skip(1) {
+        a += c / (x + i as f64);
+    }
+    (2.0 * std::f64::consts::PI).sqrt() * t.powf(x + 0.5) * (-t).exp() * a
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::random::Scripted;
+
+    #[test]
+    fn gamma_matches_known_values() {
+        assert!((gamma(5.0) - 24.0).abs() < 1e-12);
+        assert!((gamma(0.5) - std::f64::consts::PI.sqrt()).abs() < 1e-12);
+        assert!((gamma(2.5) - 1.329_340_388_179_137).abs() < 1e-12);
+    }
+
+    #[test]
+    fn step_is_mantegna() {
+        let l = Levy::new(1.5, 0.05);
+        let mut s = Scripted::new().normals(&[1.0, -0.5]);
+        let expected = 0.05 * l.sigma_u() / 0.5f64.powf(1.0 / 1.5);
+        assert!((l.step(&mut s) - expected).abs() < 1e-15);
+    }
+}

@@ -1,0 +1,4 @@
+//! Building blocks shared by algorithms: Lévy steps and the chaotic inertia weight.
+
+pub mod inertia;
+pub mod levy;
