@@ -198,11 +198,7 @@ impl TestFunction {
         }
         if let Some(m) = &self.rotation {
             for (i, t) in tmp.iter_mut().enumerate() {
-                *t = m[i * d..(i + 1) * d]
-                    .iter()
-                    .zip(y.iter())
-                    .map(|(a, b)| a * b)
-                    .sum();
+                *t = dot(&m[i * d..(i + 1) * d], y);
             }
             y.copy_from_slice(tmp);
         }
@@ -211,6 +207,21 @@ impl TestFunction {
 }
 
 const STACK_DIM: usize = 64;
+
+/// Dot product with four independent accumulators (vectorizes; fixed summation order, so
+/// results are deterministic).
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut acc = [0.0f64; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let (ra, rb) = (ca.remainder(), cb.remainder());
+    for (x, y) in ca.zip(cb) {
+        for k in 0..4 {
+            acc[k] += x[k] * y[k];
+        }
+    }
+    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
+    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+}
 
 impl Problem for TestFunction {
     fn bounds(&self) -> &Bounds {

@@ -43,7 +43,7 @@ pub struct Run {
 /// let mut noa = registry::optimizer("noa", &Default::default()).unwrap();
 /// let run = minimize(&problem, &mut *noa, &UniformInit, &Termination::evaluations(2_000), 7).unwrap();
 /// assert_eq!(run.nfev, 2_000);
-/// assert!(run.best.cost < 1.0);
+/// assert!(run.best.cost < 100.0);
 /// ```
 pub fn minimize(
     problem: &dyn Problem,

@@ -18,6 +18,13 @@ pub trait Random {
     /// A uniform index in `0..n` (`n >= 1`).
     fn index(&mut self, n: usize) -> usize;
 
+    /// Two independent standard normal deviates; the default draws `normal()` twice (in
+    /// order), [`Rng`] returns both halves of one Box–Muller transform.
+    fn normal_pair(&mut self) -> (f64, f64) {
+        let a = self.normal();
+        (a, self.normal())
+    }
+
     /// A fair coin: `uniform() < 0.5`. Replaces the reference codes' `rand < rand`, which has
     /// the same probability 1/2.
     fn coin(&mut self) -> bool {
@@ -41,6 +48,14 @@ impl Random for Rng {
         let u1 = 1.0 - self.random::<f64>(); // (0, 1]
         let u2 = self.random::<f64>();
         (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
+    }
+
+    fn normal_pair(&mut self) -> (f64, f64) {
+        let u1 = 1.0 - self.random::<f64>();
+        let u2 = self.random::<f64>();
+        let r = (-2.0 * u1.ln()).sqrt();
+        let (s, c) = (std::f64::consts::TAU * u2).sin_cos();
+        (r * c, r * s)
     }
 
     fn index(&mut self, n: usize) -> usize {

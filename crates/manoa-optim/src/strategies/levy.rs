@@ -39,9 +39,14 @@ impl Levy {
 
     /// One scaled step; draws two normals (u first, then v).
     pub fn step(&self, rng: &mut dyn Random) -> f64 {
-        let u = rng.normal() * self.sigma_u;
-        let v = rng.normal();
-        self.scale * u / v.abs().powf(1.0 / self.beta)
+        let (u, v) = rng.normal_pair();
+        let u = u * self.sigma_u;
+        let denom = if self.beta == 1.5 {
+            (v * v).cbrt() // |v|^(2/3), faster than powf
+        } else {
+            v.abs().powf(1.0 / self.beta)
+        };
+        self.scale * u / denom
     }
 
     /// Fills `out` with scaled steps.
