@@ -1,0 +1,97 @@
+//! Criterion benchmarks of `astar`, `theta`, `shortcut` and `optimal` on seeded random-block
+//! maps (20/50/100 cells, 35% coverage, corner-to-corner queries).
+//!
+//! The maps come from a small local generator (not the project's official one): square blocks
+//! of 1–3 cells in seeded random order, skipping any block that would disconnect the start
+//! cell from the goal cell (4-connectivity = the no-squeezing connectivity), until the target
+//! coverage is reached.
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use manoa_core::global::{PlanRequest, planner_by_name};
+use manoa_core::{GridMap, rng_from_seed};
+use std::hint::black_box;
+
+struct XorShift(u64);
+impl XorShift {
+    fn next(&mut self) -> u64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        self.0
+    }
+}
+
+fn connected(m: &GridMap, s: (usize, usize), g: (usize, usize)) -> bool {
+    let (w, h) = (m.width(), m.height());
+    let mut seen = vec![false; w * h];
+    let mut stack = vec![s];
+    seen[s.1 * w + s.0] = true;
+    while let Some((i, j)) = stack.pop() {
+        if (i, j) == g {
+            return true;
+        }
+        for (di, dj) in [(1i64, 0i64), (-1, 0), (0, 1), (0, -1)] {
+            let (a, b) = (i as i64 + di, j as i64 + dj);
+            if !m.is_blocked(a, b) && !seen[b as usize * w + a as usize] {
+                seen[b as usize * w + a as usize] = true;
+                stack.push((a as usize, b as usize));
+            }
+        }
+    }
+    false
+}
+
+/// A solvable random-block map of `n × n` cells with about `coverage` blocked.
+pub fn block_map(n: usize, coverage: f64, seed: u64) -> GridMap {
+    let mut m = GridMap::new(n, n, 1.0).unwrap();
+    let mut r = XorShift(seed.wrapping_mul(0x9E37_79B9_7F4A_7C15) | 1);
+    let (s, g) = ((0, 0), (n - 1, n - 1));
+    let target = (coverage * (n * n) as f64) as usize;
+    let mut tries = 0;
+    while m.blocked_count() < target && tries < 50 * n * n {
+        tries += 1;
+        let k = 1 + (r.next() % 3) as usize;
+        let (x, y) = ((r.next() as usize) % n, (r.next() as usize) % n);
+        let cells: Vec<(usize, usize)> = (y..(y + k).min(n))
+            .flat_map(|j| (x..(x + k).min(n)).map(move |i| (i, j)))
+            .filter(|&c| c != s && c != g && !m.is_blocked(c.0 as i64, c.1 as i64))
+            .collect();
+        if cells.is_empty() {
+            continue;
+        }
+        for &(i, j) in &cells {
+            m.set_blocked(i, j, true);
+        }
+        if !connected(&m, s, g) {
+            for &(i, j) in &cells {
+                m.set_blocked(i, j, false);
+            }
+        }
+    }
+    m
+}
+
+fn bench(c: &mut Criterion) {
+    for n in [20usize, 50, 100] {
+        let maps: Vec<GridMap> = (0..5).map(|s| block_map(n, 0.35, s + 1)).collect();
+        let req = PlanRequest::new((0.5, 0.5), (n as f64 - 0.5, n as f64 - 0.5), 0.0);
+        for name in ["astar", "theta", "shortcut", "optimal"] {
+            let p = planner_by_name(name).unwrap();
+            let mut rng = rng_from_seed(0);
+            c.bench_function(&format!("{name}/{n}x{n}"), |b| {
+                b.iter(|| {
+                    for m in &maps {
+                        black_box(p.plan(m, &req, &mut rng).unwrap());
+                    }
+                })
+            });
+        }
+    }
+}
+
+criterion_group! {
+    name = benches;
+    config = Criterion::default().sample_size(10).warm_up_time(std::time::Duration::from_millis(300)).measurement_time(std::time::Duration::from_secs(1));
+    targets = bench
+}
+criterion_main!(benches);
