@@ -2,7 +2,9 @@
 
 use std::time::Instant;
 
-use manoa_core::global::{OptionValue, PlanRequest, PlanStatus, PlannerOptions, planner_with_options};
+use manoa_core::global::{
+    OptionValue, PlanRequest, PlanStatus, PlannerOptions, planner_with_options,
+};
 use manoa_core::rng_from_seed;
 use pyo3::prelude::*;
 use pyo3::types::{PyBool, PyDict};
@@ -33,7 +35,9 @@ pub fn plan<'py>(
             } else if let Ok(x) = v.extract::<f64>() {
                 opts.set(&name, OptionValue::F64(x));
             } else {
-                return Err(ParameterError::new_err(format!("{name} = {v}: expected a number or a bool")));
+                return Err(ParameterError::new_err(format!(
+                    "{name} = {v}: expected a number or a bool"
+                )));
             }
         }
     }
@@ -55,7 +59,14 @@ pub fn plan<'py>(
     d.set_item("length_m", if ok { Some(plan.length_m) } else { None })?;
     d.set_item("nodes", plan.path.nodes())?;
     d.set_item("turns", plan.path.turns())?;
-    d.set_item("smoothness", if ok { Some(plan.path.smoothness()) } else { None })?;
+    d.set_item(
+        "smoothness",
+        if ok {
+            Some(plan.path.smoothness())
+        } else {
+            None
+        },
+    )?;
     d.set_item("wall_ms", wall_ms)?;
     d.set_item("seed", seed)?;
     d.set_item("evaluations", plan.evaluations)?;
@@ -67,5 +78,9 @@ pub fn plan<'py>(
 /// The names of the registered global planners.
 #[pyfunction]
 pub fn planner_names() -> Vec<String> {
-    manoa_core::global::registry::PlannerRegistry::default().names().iter().map(|s| s.to_string()).collect()
+    manoa_core::global::registry::PlannerRegistry::default()
+        .names()
+        .iter()
+        .map(|s| s.to_string())
+        .collect()
 }

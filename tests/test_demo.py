@@ -1,0 +1,7 @@
+def test_demo_writes_figures_and_summary(cli, tmp_path):
+    out = tmp_path / "demo"
+    r = cli("demo", "--out", out)
+    assert r.returncode == 0, r.stderr
+    assert str(out) in r.stdout
+    assert (out / "summary.md").read_text().startswith("# manoa")
+    assert len(list(out.glob("*.png"))) >= 2
