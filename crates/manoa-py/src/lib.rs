@@ -27,6 +27,9 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(scen::load_scen, m)?)?;
     m.add_function(wrap_pyfunction!(planning::plan, m)?)?;
     m.add_function(wrap_pyfunction!(planning::planner_names, m)?)?;
+    m.add_function(wrap_pyfunction!(planning::convex_corners, m)?)?;
+    m.add_function(wrap_pyfunction!(planning::segment_valid, m)?)?;
+    m.add_function(wrap_pyfunction!(planning::visibility_edges, m)?)?;
     m.add_function(wrap_pyfunction!(scen::random_query, m)?)?;
     Ok(())
 }

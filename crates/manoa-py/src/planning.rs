@@ -84,3 +84,39 @@ pub fn planner_names() -> Vec<String> {
         .map(|s| s.to_string())
         .collect()
 }
+
+/// The convex obstacle corners of ``map`` in world metres (the nodes of the exact visibility graph).
+#[pyfunction]
+pub fn convex_corners(map: &PyGridMap) -> Vec<(f64, f64)> {
+    let m = &map.inner;
+    manoa_core::global::convex_corners(m).iter().map(|c| m.to_world(c.at.0, c.at.1)).collect()
+}
+
+/// Whether the segment between two world points is valid under the no-squeezing rule and keeps
+/// ``clearance`` metres from every obstacle.
+#[pyfunction]
+#[pyo3(signature = (map, p, q, clearance = 0.0))]
+pub fn segment_valid(map: &PyGridMap, p: (f64, f64), q: (f64, f64), clearance: f64) -> bool {
+    let m = &map.inner;
+    let (a, b) = (m.to_grid(p.0, p.1), m.to_grid(q.0, q.1));
+    manoa_core::geom::segment_clear(m, a, b, clearance / m.resolution_m())
+}
+
+/// All index pairs ``(a, b)``, ``a < b``, of ``points`` (world metres) joined by a valid segment:
+/// the full visibility graph (O(n²) segment tests; for benchmarks against graph libraries).
+#[pyfunction]
+pub fn visibility_edges(py: Python<'_>, map: &PyGridMap, points: Vec<(f64, f64)>) -> Vec<(usize, usize)> {
+    let m = map.inner.clone();
+    py.detach(|| {
+        let g: Vec<(f64, f64)> = points.iter().map(|p| m.to_grid(p.0, p.1)).collect();
+        let mut out = Vec::new();
+        for a in 0..g.len() {
+            for b in a + 1..g.len() {
+                if manoa_core::geom::segment_valid(&m, g[a], g[b]) {
+                    out.push((a, b));
+                }
+            }
+        }
+        out
+    })
+}
