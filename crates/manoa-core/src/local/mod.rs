@@ -1,1 +1,24 @@
 //! Local planning: the unicycle robot, the dynamic window, rollouts and critics (DWA, IDWA).
+//!
+//! One control cycle (Nav2 DWB's lifecycle in MPPI's batch shape): sample the dynamic window
+//! (Eq. 21) → roll out each `(v, ω)` on the exact arc → every critic scores every candidate
+//! into a column → drop [`critics::Score::Illegal`] rows and tally the reasons → normalize each
+//! column over the admissible candidates → weighted sum (Eq. 22 for DWA, Eq. 47 for IDWA) →
+//! argmax; brake at maximum deceleration when nothing is admissible.
+
+pub mod context;
+pub mod critics;
+pub mod evaluator;
+pub mod guide;
+pub mod planner;
+pub mod robot;
+pub mod rollout;
+pub mod window;
+
+pub use context::{LocalContext, Observation, ObstacleView};
+pub use evaluator::{CandidateRow, Decision, Evaluation, Evaluator, Normalization};
+pub use guide::GuidePath;
+pub use planner::{LocalPlanner, PlannerKind, PlannerParams, dwa, idwa};
+pub use robot::{RobotLimits, RobotState, wrap_angle};
+pub use rollout::Rollouts;
+pub use window::{DynamicWindow, WindowParams};

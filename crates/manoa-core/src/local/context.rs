@@ -1,0 +1,85 @@
+//! What the local planner sees in one control cycle.
+
+use super::robot::{RobotLimits, RobotState};
+use super::rollout::Rollouts;
+use crate::grid::GridMap;
+
+/// A sensed moving obstacle (or another robot): a disc with a constant velocity.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ObstacleView {
+    /// Centre x, m.
+    pub x_m: f64,
+    /// Centre y, m.
+    pub y_m: f64,
+    /// Velocity x component, m/s.
+    pub vx_mps: f64,
+    /// Velocity y component, m/s.
+    pub vy_mps: f64,
+    /// Disc radius, m.
+    pub radius_m: f64,
+}
+
+impl ObstacleView {
+    /// Speed, m/s.
+    pub fn speed_mps(&self) -> f64 {
+        self.vx_mps.hypot(self.vy_mps)
+    }
+
+    /// Heading `θ_obstacle` of its velocity, rad in `[−π, π]`.
+    pub fn heading_rad(&self) -> f64 {
+        self.vy_mps.atan2(self.vx_mps)
+    }
+
+    /// Centre after `t_s` seconds at constant velocity (or now, if `predict` is false).
+    #[inline]
+    pub fn at(&self, t_s: f64, predict: bool) -> [f64; 2] {
+        if predict {
+            [self.x_m + self.vx_mps * t_s, self.y_m + self.vy_mps * t_s]
+        } else {
+            [self.x_m, self.y_m]
+        }
+    }
+}
+
+/// The input of one control cycle.
+#[derive(Debug, Clone, Copy)]
+pub struct Observation<'a> {
+    /// The static map (raw, not inflated).
+    pub map: &'a GridMap,
+    /// The robot's current state.
+    pub state: RobotState,
+    /// Interim start point `start_i`, m.
+    pub interim_start_m: [f64; 2],
+    /// Interim goal point `goal_i`, m.
+    pub interim_goal_m: [f64; 2],
+    /// Sensed moving obstacles (within the sensing range), including other robots.
+    pub obstacles: &'a [ObstacleView],
+}
+
+/// Everything a critic may read in one cycle: the observation, the robot, the rollouts.
+#[derive(Debug, Clone, Copy)]
+pub struct LocalContext<'a> {
+    /// The static map.
+    pub map: &'a GridMap,
+    /// The robot's current state `x0`.
+    pub state: RobotState,
+    /// The robot's limits.
+    pub limits: RobotLimits,
+    /// Interim start point `start_i`, m.
+    pub interim_start_m: [f64; 2],
+    /// Interim goal point `goal_i`, m.
+    pub interim_goal_m: [f64; 2],
+    /// Sensed moving obstacles.
+    pub obstacles: &'a [ObstacleView],
+    /// Whether moving obstacles are predicted at constant velocity along the rollouts
+    /// (IDWA) or frozen where they are now (classic DWA's snapshot).
+    pub predict_obstacles: bool,
+    /// The candidates' rollouts.
+    pub rollouts: &'a Rollouts,
+}
+
+/// Euclidean distance between two points, m.
+#[inline]
+pub fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
+    (a[0] - b[0]).hypot(a[1] - b[1])
+}

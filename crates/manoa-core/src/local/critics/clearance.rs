@@ -1,0 +1,147 @@
+//! Clearance term `dist(v, ω)` (paper Eqs. 22, 47) and the admissibility gate. Higher is
+//! better.
+//!
+//! For each pose `k ≥ 1` of a rollout, the *gap* is the distance from the robot's disc
+//! (radius `radius_m`) to the nearest static obstacle (blocked square or map border, exact,
+//! via the map's distance field) or moving-obstacle disc — where the obstacle is now (DWA's
+//! snapshot) or predicted at constant velocity at the pose's time (IDWA). The score is the
+//! rollout's minimum gap, capped at `cap_m` (metres).
+//!
+//! **Admissibility.** A rollout is [`Score::Illegal`]`("collision")` when some pose's gap is
+//! below the safety margin `safety_distance_m` (the disc of radius robot + safety meets an
+//! obstacle). When the robot is *already* inside that margin (gap `g0 < safety` at the
+//! current pose, e.g. an obstacle came close), the margin shrinks to `g0`: a rollout is then
+//! admissible only if it gets no closer than now — otherwise every candidate would be illegal
+//! and the robot could only brake, even away from the obstacle. A gap ≤ 0 is always illegal.
+
+use super::{Critic, Score};
+use crate::local::context::LocalContext;
+
+/// The clearance critic (see the module docs).
+#[derive(Debug, Clone)]
+pub struct ClearanceCritic {
+    /// Cap of the score, m (chosen: 2.0).
+    pub cap_m: f64,
+    near: Vec<usize>,
+    rel: Vec<usize>,
+    margin_m: f64,
+}
+
+impl ClearanceCritic {
+    /// A critic with the given cap (metres).
+    pub fn new(cap_m: f64) -> Self {
+        ClearanceCritic {
+            cap_m,
+            near: Vec::new(),
+            rel: Vec::new(),
+            margin_m: 0.0,
+        }
+    }
+
+    fn cap_eff(&self, ctx: &LocalContext<'_>) -> f64 {
+        self.cap_m.max(ctx.limits.safety_distance_m)
+    }
+}
+
+impl Default for ClearanceCritic {
+    fn default() -> Self {
+        ClearanceCritic::new(2.0)
+    }
+}
+
+impl Critic for ClearanceCritic {
+    fn name(&self) -> &'static str {
+        "clearance"
+    }
+
+    fn is_gate(&self) -> bool {
+        true
+    }
+
+    fn prepare(&mut self, ctx: &LocalContext<'_>) {
+        let cap = self.cap_eff(ctx);
+        let r = ctx.limits.radius_m;
+        let x0 = ctx.state.position();
+        let horizon = ctx.rollouts.horizon_s();
+        let reach = ctx.rollouts.v_mps.iter().fold(0.0f64, |a, &v| a.max(v)) * horizon;
+        self.near.clear();
+        let mut g0 = ctx.map.clearance_m(x0[0], x0[1]) - r;
+        for (j, o) in ctx.obstacles.iter().enumerate() {
+            let d = (o.x_m - x0[0]).hypot(o.y_m - x0[1]);
+            g0 = g0.min(d - r - o.radius_m);
+            let travel = if ctx.predict_obstacles {
+                o.speed_mps() * horizon
+            } else {
+                0.0
+            };
+            if d <= reach + travel + r + o.radius_m + cap {
+                self.near.push(j);
+            }
+        }
+        self.margin_m = g0.min(ctx.limits.safety_distance_m).max(1e-9);
+    }
+
+    fn score(&self, ctx: &LocalContext<'_>, out: &mut [Score]) {
+        let map = ctx.map;
+        let field = map.distance_field();
+        let res = map.resolution_m();
+        let inv_res = 1.0 / res;
+        let r = ctx.limits.radius_m;
+        let cap = self.cap_eff(ctx);
+        let cap_grid = (r + cap) * inv_res;
+        let margin = self.margin_m - 1e-9;
+        let ro = ctx.rollouts;
+        let dt = ro.dt_s();
+        let predict = ctx.predict_obstacles;
+        let horizon = ro.horizon_s();
+        let mut rel = self.rel.clone();
+        for (c, out_c) in out.iter_mut().enumerate() {
+            // obstacles whose (swept) disc can come within `cap` of this rollout's box
+            rel.clear();
+            let bb = ro.bbox_m[c];
+            for &j in &self.near {
+                let o = &ctx.obstacles[j];
+                let e = o.at(horizon, predict);
+                let pad = r + o.radius_m + cap;
+                let (lx, hx) = (o.x_m.min(e[0]) - pad, o.x_m.max(e[0]) + pad);
+                let (ly, hy) = (o.y_m.min(e[1]) - pad, o.y_m.max(e[1]) + pad);
+                if hx >= bb[0] && lx <= bb[2] && hy >= bb[1] && ly <= bb[3] {
+                    rel.push(j);
+                }
+            }
+            let xs = ro.xs(c);
+            let ys = ro.ys(c);
+            let mut best = cap;
+            let mut illegal = false;
+            for k in 1..xs.len() {
+                let (x, y) = (xs[k], ys[k]);
+                let mut g =
+                    field.clearance_capped(map, x * inv_res, y * inv_res, cap_grid) * res - r;
+                let t = k as f64 * dt;
+                for &j in &rel {
+                    let o = &ctx.obstacles[j];
+                    let p = o.at(t, predict);
+                    let rr = r + o.radius_m;
+                    let (dx, dy) = (x - p[0], y - p[1]);
+                    let d2 = dx * dx + dy * dy;
+                    let lim = g + rr;
+                    if d2 < lim * lim {
+                        g = g.min(d2.sqrt() - rr);
+                    }
+                }
+                if g < best {
+                    best = g;
+                    if best < margin {
+                        illegal = true;
+                        break;
+                    }
+                }
+            }
+            *out_c = if illegal {
+                Score::Illegal("collision")
+            } else {
+                Score::Value(best.min(self.cap_m))
+            };
+        }
+    }
+}

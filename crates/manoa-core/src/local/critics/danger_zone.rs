@@ -1,0 +1,212 @@
+//! Deviation-from-the-danger-zone term `devi_danger(v, ω)` (paper Eqs. 32–46). Higher is
+//! better. Our reading of the OCR-garbled equations (recorded in `docs/paper-notes-local.md`):
+//!
+//! * Braking distance now, Eq. 32: `brak0 = max(v0²/(2·a_v,max), 5·r_obstacle)`.
+//! * Every sensed moving obstacle `j` enters the means. If `|x0 − o_j| > brak0` it is safe:
+//!   `dist_j = |x0 − o_j|`, `angl_j = π/2` (Eqs. 33–34).
+//! * A moving obstacle within `brak0` (Eqs. 36–43): `θ2 = θ_obs,j − π`, `θ3` = bearing from
+//!   `x0` to `o_j`, `θ1` = the candidate's direction of travel over `Δt` (the chord of the
+//!   arc, `θ0 + ω·Δt/2`). The *danger cone* is the smaller arc between `θ1` and `θ2`, widened
+//!   on both sides by the obstacle's angular half-width `asin((r + r_j + r_obstacle)/|x0 − o_j|)`
+//!   (without it a head-on obstacle, `θ1 = θ2 = θ3`, would fall in an empty open interval).
+//!   If `θ3` lies in the cone the candidate is judged after `Δt`: `dist_j = |x_end − o_j,end|`
+//!   (Eq. 40, `o_j,end` predicted at constant velocity), and, if that is within the end
+//!   braking distance `max(v²/(2·a_v,max), 5·r_obstacle)` (Eq. 39), `angl_j` = the angular
+//!   distance between the bearing `θ7` from `x_end` to `o_j,end` and the bisector of the cone
+//!   between `θ5` (the heading at `x_end`) and `θ6 = θ2` (Eqs. 41–43, the bisector of the
+//!   smaller arc), else `π/2`. Outside the cone: `dist_j = |x0 − o_j|`, `angl_j = π/2`
+//!   (Eqs. 37–38).
+//! * A static obstacle within `brak0` (Eqs. 44–46): every blocked cell (the outside of the map
+//!   included) whose square lies within `brak0` of `x0`; the cone collapses (`θ2 = θ1`),
+//!   `dist_j` = the distance from `x0` to the square, `angl_j = 0` if `θ1` points at the
+//!   cell centre within its angular half-width `asin((r + res·√2/2)/|x0 − c_j|)`, else `π/2`.
+//!   A moving obstacle at rest (speed < 1e-9 m/s) is treated the same way.
+//! * `devi_danger = β1·mean_j dist_j + β2·mean_j angl_j` (Eq. 35, β1 = β2 = 0.5); 0 when no
+//!   obstacle enters the means. Angles are wrapped to `[−π, π)`. Units: a mix of metres and
+//!   radians, as in the paper (normalization makes the mix harmless).
+//!
+//! Moving obstacles are always predicted here (their headings are the point of the term).
+
+use super::{Critic, Score};
+use crate::local::context::{LocalContext, dist};
+use crate::local::robot::wrap_angle;
+use std::f64::consts::FRAC_PI_2;
+
+/// Eq. 32's factor on `r_obstacle` for the minimum braking distance (paper: 5).
+pub const MIN_BRAKING_FACTOR: f64 = 5.0;
+
+/// A static obstacle point within the braking distance (per cycle).
+#[derive(Debug, Clone, Copy)]
+struct StaticPoint {
+    dist_m: f64,
+    bearing_rad: f64,
+    half_width_rad: f64,
+}
+
+/// The danger-zone critic (see the module docs).
+#[derive(Debug, Clone)]
+pub struct DangerZoneCritic {
+    /// β1 of Eq. 35 (paper: 0.5).
+    pub beta_distance: f64,
+    /// β2 of Eq. 35 (paper: 0.5).
+    pub beta_angle: f64,
+    /// Whether static cells within the braking distance enter the means (Eqs. 44–46).
+    pub include_static: bool,
+    brak0_m: f64,
+    statics: Vec<StaticPoint>,
+}
+
+impl Default for DangerZoneCritic {
+    fn default() -> Self {
+        DangerZoneCritic {
+            beta_distance: 0.5,
+            beta_angle: 0.5,
+            include_static: true,
+            brak0_m: 0.0,
+            statics: Vec::new(),
+        }
+    }
+}
+
+/// Braking distance `max(v²/(2a), 5·r_obstacle)` (Eqs. 32, 39), m.
+pub fn braking_distance_m(v_mps: f64, max_accel_mps2: f64, r_obstacle_m: f64) -> f64 {
+    (v_mps * v_mps / (2.0 * max_accel_mps2)).max(MIN_BRAKING_FACTOR * r_obstacle_m)
+}
+
+/// Whether bearing `b` lies in the smaller arc between `a1` and `a2`, widened by `half`.
+///
+/// ```
+/// use manoa_core::local::critics::danger_zone::in_cone;
+/// assert!(in_cone(0.5, 0.0, 1.0, 0.0));
+/// assert!(!in_cone(-0.5, 0.0, 1.0, 0.0));
+/// assert!(in_cone(0.0, 0.0, 0.0, 0.1)); // head-on, degenerate cone
+/// ```
+pub fn in_cone(b: f64, a1: f64, a2: f64, half: f64) -> bool {
+    let span = wrap_angle(a2 - a1);
+    let x = wrap_angle(b - a1);
+    if span >= 0.0 {
+        x >= -half && x <= span + half
+    } else {
+        x >= span - half && x <= half
+    }
+}
+
+/// `angl_j` after `Δt` (Eqs. 41–43): the angular distance from the bearing `theta7` to the
+/// bisector of the smaller arc between `theta5` and `theta6`, in `[0, π]`.
+pub fn bisector_distance(theta5: f64, theta6: f64, theta7: f64) -> f64 {
+    let bis = theta5 + 0.5 * wrap_angle(theta6 - theta5);
+    wrap_angle(bis - theta7).abs()
+}
+
+impl Critic for DangerZoneCritic {
+    fn name(&self) -> &'static str {
+        "danger_zone"
+    }
+
+    fn prepare(&mut self, ctx: &LocalContext<'_>) {
+        let l = &ctx.limits;
+        self.brak0_m = braking_distance_m(ctx.state.v_mps, l.max_accel_mps2, l.safety_distance_m);
+        self.statics.clear();
+        if !self.include_static {
+            return;
+        }
+        let map = ctx.map;
+        let res = map.resolution_m();
+        let (x0, y0) = (ctx.state.x_m, ctx.state.y_m);
+        let b = self.brak0_m;
+        let i0 = ((x0 - b) / res).floor() as i64;
+        let i1 = ((x0 + b) / res).floor() as i64;
+        let j0 = ((y0 - b) / res).floor() as i64;
+        let j1 = ((y0 + b) / res).floor() as i64;
+        let half_diag = res * std::f64::consts::FRAC_1_SQRT_2;
+        for j in j0..=j1 {
+            for i in i0..=i1 {
+                if !map.is_blocked(i, j) {
+                    continue;
+                }
+                let (lx, ly) = (i as f64 * res, j as f64 * res);
+                let dx = (lx - x0).max(0.0).max(x0 - lx - res);
+                let dy = (ly - y0).max(0.0).max(y0 - ly - res);
+                let d = dx.hypot(dy);
+                if d > b {
+                    continue;
+                }
+                let (cx, cy) = (lx + 0.5 * res, ly + 0.5 * res);
+                let dc = (cx - x0).hypot(cy - y0);
+                self.statics.push(StaticPoint {
+                    dist_m: d,
+                    bearing_rad: (cy - y0).atan2(cx - x0),
+                    half_width_rad: ((l.radius_m + half_diag) / dc.max(1e-12)).min(1.0).asin(),
+                });
+            }
+        }
+    }
+
+    fn score(&self, ctx: &LocalContext<'_>, out: &mut [Score]) {
+        let n = ctx.obstacles.len() + self.statics.len();
+        if n == 0 {
+            out.fill(Score::Value(0.0));
+            return;
+        }
+        let l = &ctx.limits;
+        let x0 = ctx.state.position();
+        let th0 = ctx.state.theta_rad;
+        let ro = ctx.rollouts;
+        let horizon = ro.horizon_s();
+        for (c, o) in out.iter_mut().enumerate() {
+            let w = ro.omega_rps[c];
+            let theta1 = wrap_angle(th0 + 0.5 * w * horizon);
+            let theta5 = wrap_angle(ro.theta_end_rad[c]);
+            let xe = ro.end(c);
+            let brak_end = braking_distance_m(ro.v_mps[c], l.max_accel_mps2, l.safety_distance_m);
+            let (mut sd, mut sa) = (0.0, 0.0);
+            for ob in ctx.obstacles {
+                let p0 = [ob.x_m, ob.y_m];
+                let d0 = dist(x0, p0);
+                let (dj, aj) = if d0 > self.brak0_m {
+                    (d0, FRAC_PI_2)
+                } else {
+                    let theta3 = (p0[1] - x0[1]).atan2(p0[0] - x0[0]);
+                    let half = ((l.radius_m + ob.radius_m + l.safety_distance_m) / d0.max(1e-12))
+                        .min(1.0)
+                        .asin();
+                    if ob.speed_mps() < 1e-9 {
+                        let a = if wrap_angle(theta3 - theta1).abs() <= half {
+                            0.0
+                        } else {
+                            FRAC_PI_2
+                        };
+                        (d0, a)
+                    } else {
+                        let theta2 = wrap_angle(ob.heading_rad() - std::f64::consts::PI);
+                        if in_cone(theta3, theta1, theta2, half) {
+                            let pe = ob.at(horizon, true);
+                            let de = dist(xe, pe);
+                            let a = if de > brak_end {
+                                FRAC_PI_2
+                            } else {
+                                let theta7 = (pe[1] - xe[1]).atan2(pe[0] - xe[0]);
+                                bisector_distance(theta5, theta2, theta7)
+                            };
+                            (de, a)
+                        } else {
+                            (d0, FRAC_PI_2)
+                        }
+                    }
+                };
+                sd += dj;
+                sa += aj;
+            }
+            for s in &self.statics {
+                sd += s.dist_m;
+                sa += if wrap_angle(s.bearing_rad - theta1).abs() <= s.half_width_rad {
+                    0.0
+                } else {
+                    FRAC_PI_2
+                };
+            }
+            let nf = n as f64;
+            *o = Score::Value(self.beta_distance * sd / nf + self.beta_angle * sa / nf);
+        }
+    }
+}

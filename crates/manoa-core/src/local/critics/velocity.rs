@@ -1,0 +1,22 @@
+//! Velocity term `vel(v, ω)` (paper Eqs. 22, 47). Higher is better.
+//!
+//! The candidate's linear speed `v`, m/s. Stateless.
+
+use super::{Critic, Score};
+use crate::local::context::LocalContext;
+
+/// The velocity critic (see the module docs).
+#[derive(Debug, Clone, Default)]
+pub struct VelocityCritic;
+
+impl Critic for VelocityCritic {
+    fn name(&self) -> &'static str {
+        "velocity"
+    }
+
+    fn score(&self, ctx: &LocalContext<'_>, out: &mut [Score]) {
+        for (o, &v) in out.iter_mut().zip(&ctx.rollouts.v_mps) {
+            *o = Score::Value(v);
+        }
+    }
+}

@@ -1,0 +1,278 @@
+//! The evaluator: critics + weights, normalization of each column over the admissible
+//! candidates, weighted sum (Eqs. 22 and 47), argmax.
+//!
+//! **σ and normalization** (Eq. 22's σ is not defined by the paper): each critic's column is
+//! min–max scaled to `[0, 1]` over the admissible candidates ([`Normalization::MinMax`], the
+//! default); a column without spread (all equal, or a single admissible candidate) becomes
+//! all 0 — it carries no preference. σ is the identity on the weighted sum of normalized
+//! terms. Ties go to the lowest candidate index (the sampling order, `v` outer, `ω` inner),
+//! so decisions are deterministic.
+
+use super::context::LocalContext;
+use super::critics::{Critic, Score};
+use serde::{Deserialize, Serialize};
+
+/// How a critic's column is normalized over the admissible candidates.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize, Default)]
+#[serde(rename_all = "snake_case")]
+pub enum Normalization {
+    /// `(x − min)/(max − min)`; 0 for every candidate when `max = min`.
+    #[default]
+    MinMax,
+    /// `x / Σ x` (the common DWA implementation; meaningful for non-negative terms); 0 when
+    /// the sum is 0.
+    SumToOne,
+    /// Raw values (Nav2 DWB's plain weighted sum).
+    None,
+}
+
+/// One admissible candidate's row in an [`Evaluation`].
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct CandidateRow {
+    /// Linear speed, m/s.
+    pub v_mps: f64,
+    /// Yaw rate, rad/s.
+    pub omega_rps: f64,
+    /// Raw term of each critic (same order as [`Evaluation::critics`]).
+    pub raw: Vec<f64>,
+    /// Normalized term of each critic.
+    pub normalized: Vec<f64>,
+    /// Weighted sum `G(v, ω)`.
+    pub total: f64,
+}
+
+/// The per-cycle record (Nav2 DWB's `LocalPlanEvaluation`): why a command won.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Evaluation {
+    /// Critic names, in evaluation order.
+    pub critics: Vec<&'static str>,
+    /// Their weights.
+    pub weights: Vec<f64>,
+    /// Every admissible candidate.
+    pub rows: Vec<CandidateRow>,
+    /// Index of the winner in `rows`, if any candidate was admissible.
+    pub winner: Option<usize>,
+}
+
+/// The result of one control cycle.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Decision {
+    /// Commanded linear speed, m/s.
+    pub v_mps: f64,
+    /// Commanded yaw rate, rad/s.
+    pub omega_rps: f64,
+    /// Whether no candidate was admissible and the robot brakes at maximum deceleration.
+    pub braking: bool,
+    /// Number of sampled candidates.
+    pub candidates: usize,
+    /// Number of admissible candidates.
+    pub admissible: usize,
+    /// Rejections tallied by `(critic, reason)`: `(name, reason, count)`, sorted.
+    pub rejections: Vec<(&'static str, &'static str, usize)>,
+    /// The full table, when requested.
+    pub evaluation: Option<Evaluation>,
+}
+
+/// Critics with their weights (weight 0 disables a critic unless it is a gate).
+pub struct Evaluator {
+    critics: Vec<(Box<dyn Critic>, f64)>,
+    /// The normalization of every column.
+    pub normalization: Normalization,
+    table: Vec<Score>,
+    norm: Vec<f64>,
+    admissible: Vec<usize>,
+}
+
+impl std::fmt::Debug for Evaluator {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.debug_struct("Evaluator")
+            .field(
+                "critics",
+                &self
+                    .critics
+                    .iter()
+                    .map(|(c, w)| (c.name(), *w))
+                    .collect::<Vec<_>>(),
+            )
+            .field("normalization", &self.normalization)
+            .finish()
+    }
+}
+
+/// The winner of [`Evaluator::evaluate`]: candidate index (if any admissible) and record.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Outcome {
+    /// Index of the best admissible candidate.
+    pub best: Option<usize>,
+    /// Number of admissible candidates.
+    pub admissible: usize,
+    /// Rejection tally `(critic, reason, count)`.
+    pub rejections: Vec<(&'static str, &'static str, usize)>,
+    /// The table, when requested.
+    pub evaluation: Option<Evaluation>,
+}
+
+impl Evaluator {
+    /// An evaluator without critics.
+    pub fn new(normalization: Normalization) -> Self {
+        Evaluator {
+            critics: Vec::new(),
+            normalization,
+            table: Vec::new(),
+            norm: Vec::new(),
+            admissible: Vec::new(),
+        }
+    }
+
+    /// Adds a critic with its weight (builder style).
+    pub fn with(mut self, critic: Box<dyn Critic>, weight: f64) -> Self {
+        self.critics.push((critic, weight));
+        self
+    }
+
+    /// `(name, weight)` of every critic.
+    pub fn weights(&self) -> Vec<(&'static str, f64)> {
+        self.critics.iter().map(|(c, w)| (c.name(), *w)).collect()
+    }
+
+    /// Sets the weight of the critic called `name`; returns false if there is none.
+    pub fn set_weight(&mut self, name: &str, weight: f64) -> bool {
+        for (c, w) in &mut self.critics {
+            if c.name() == name {
+                *w = weight;
+                return true;
+            }
+        }
+        false
+    }
+
+    /// Mutable access to the critic called `name` (to change its parameters).
+    pub fn critic_mut(&mut self, name: &str) -> Option<&mut Box<dyn Critic>> {
+        self.critics
+            .iter_mut()
+            .find(|(c, _)| c.name() == name)
+            .map(|(c, _)| c)
+    }
+
+    /// Scores all candidates of `ctx`, drops illegal ones, normalizes, sums, picks the max.
+    pub fn evaluate(&mut self, ctx: &LocalContext<'_>, record: bool) -> Outcome {
+        let n = ctx.rollouts.len();
+        let active: Vec<usize> = (0..self.critics.len())
+            .filter(|&k| self.critics[k].1 != 0.0 || self.critics[k].0.is_gate())
+            .collect();
+        let m = active.len();
+        self.table.clear();
+        self.table.resize(m * n, Score::Value(0.0));
+        for (a, &k) in active.iter().enumerate() {
+            let critic = &mut self.critics[k].0;
+            critic.prepare(ctx);
+            critic.score(ctx, &mut self.table[a * n..(a + 1) * n]);
+        }
+        // admissibility and the rejection tally (first illegal critic per candidate)
+        self.admissible.clear();
+        let mut rejections: Vec<(&'static str, &'static str, usize)> = Vec::new();
+        for c in 0..n {
+            let mut bad = None;
+            for (a, &k) in active.iter().enumerate() {
+                if let Score::Illegal(reason) = self.table[a * n + c] {
+                    bad = Some((self.critics[k].0.name(), reason));
+                    break;
+                }
+            }
+            match bad {
+                None => self.admissible.push(c),
+                Some((name, reason)) => {
+                    match rejections
+                        .iter_mut()
+                        .find(|(n2, r2, _)| *n2 == name && *r2 == reason)
+                    {
+                        Some(e) => e.2 += 1,
+                        None => rejections.push((name, reason, 1)),
+                    }
+                }
+            }
+        }
+        rejections.sort();
+        let na = self.admissible.len();
+        // normalized columns over the admissible candidates
+        self.norm.clear();
+        self.norm.resize(m * na, 0.0);
+        for a in 0..m {
+            let col = &self.table[a * n..(a + 1) * n];
+            let vals = self
+                .admissible
+                .iter()
+                .map(|&c| col[c].value().unwrap_or(0.0));
+            let out = &mut self.norm[a * na..(a + 1) * na];
+            match self.normalization {
+                Normalization::MinMax => {
+                    let (lo, hi) = vals
+                        .clone()
+                        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
+                            (l.min(x), h.max(x))
+                        });
+                    let span = hi - lo;
+                    for (o, x) in out.iter_mut().zip(vals) {
+                        *o = if span > 1e-12 * (1.0 + hi.abs()) {
+                            (x - lo) / span
+                        } else {
+                            0.0
+                        };
+                    }
+                }
+                Normalization::SumToOne => {
+                    let s: f64 = vals.clone().sum();
+                    for (o, x) in out.iter_mut().zip(vals) {
+                        *o = if s.abs() > 1e-300 { x / s } else { 0.0 };
+                    }
+                }
+                Normalization::None => {
+                    for (o, x) in out.iter_mut().zip(vals) {
+                        *o = x;
+                    }
+                }
+            }
+        }
+        let weights: Vec<f64> = active.iter().map(|&k| self.critics[k].1).collect();
+        let mut best: Option<(usize, f64)> = None;
+        let mut totals = Vec::with_capacity(if record { na } else { 0 });
+        for r in 0..na {
+            let g: f64 = weights
+                .iter()
+                .enumerate()
+                .map(|(a, w)| w * self.norm[a * na + r])
+                .sum();
+            if record {
+                totals.push(g);
+            }
+            if best.is_none_or(|(_, b)| g > b) {
+                best = Some((r, g));
+            }
+        }
+        let evaluation = record.then(|| Evaluation {
+            critics: active.iter().map(|&k| self.critics[k].0.name()).collect(),
+            weights: weights.clone(),
+            rows: (0..na)
+                .map(|r| {
+                    let c = self.admissible[r];
+                    CandidateRow {
+                        v_mps: ctx.rollouts.v_mps[c],
+                        omega_rps: ctx.rollouts.omega_rps[c],
+                        raw: (0..m)
+                            .map(|a| self.table[a * n + c].value().unwrap_or(f64::NAN))
+                            .collect(),
+                        normalized: (0..m).map(|a| self.norm[a * na + r]).collect(),
+                        total: totals[r],
+                    }
+                })
+                .collect(),
+            winner: best.map(|(r, _)| r),
+        });
+        Outcome {
+            best: best.map(|(r, _)| self.admissible[r]),
+            admissible: na,
+            rejections,
+            evaluation,
+        }
+    }
+}

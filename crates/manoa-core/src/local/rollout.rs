@@ -1,0 +1,122 @@
+//! Rollouts: every candidate `(v, ω)` driven at constant command over the prediction time,
+//! stored in flat, reusable buffers (struct of arrays).
+//!
+//! Each rollout has `steps + 1` poses, the current pose first, spaced `dt_s` apart, on the
+//! **exact** unicycle arc (the chord form of [`RobotState::advanced`], with the heading's
+//! sine and cosine advanced by a rotation instead of recomputed per pose).
+
+use super::robot::{RobotState, sinc};
+
+/// All rollouts of one control cycle (struct of arrays). Buffers are reused between cycles.
+#[derive(Debug, Clone, Default)]
+pub struct Rollouts {
+    poses: usize,
+    dt_s: f64,
+    /// Linear speed of each candidate, m/s.
+    pub v_mps: Vec<f64>,
+    /// Yaw rate of each candidate, rad/s.
+    pub omega_rps: Vec<f64>,
+    /// x of every pose, m: candidate `c`'s pose `k` at `c · poses + k`.
+    pub x_m: Vec<f64>,
+    /// y of every pose, m (same layout as `x_m`).
+    pub y_m: Vec<f64>,
+    /// Heading at the rollout's end (unwrapped: `θ0 + ω·Δt`), rad.
+    pub theta_end_rad: Vec<f64>,
+    /// Axis-aligned bounding box `[x_min, y_min, x_max, y_max]` of each rollout's poses, m.
+    pub bbox_m: Vec<[f64; 4]>,
+}
+
+impl Rollouts {
+    /// Recomputes all rollouts from `state` for the candidates `cmds`, `steps` steps of `dt_s`.
+    ///
+    /// ```
+    /// use manoa_core::local::{Rollouts, RobotState};
+    /// let mut r = Rollouts::default();
+    /// r.generate(&RobotState::at_rest(0.0, 0.0, 0.0), &[(1.0, 0.0)], 30, 0.1);
+    /// assert_eq!(r.poses(), 31);
+    /// assert!((r.end(0)[0] - 3.0).abs() < 1e-12);
+    /// ```
+    pub fn generate(&mut self, state: &RobotState, cmds: &[(f64, f64)], steps: usize, dt_s: f64) {
+        let n = cmds.len();
+        let p = steps + 1;
+        self.poses = p;
+        self.dt_s = dt_s;
+        self.v_mps.clear();
+        self.omega_rps.clear();
+        self.theta_end_rad.clear();
+        self.bbox_m.clear();
+        self.x_m.resize(n * p, 0.0);
+        self.y_m.resize(n * p, 0.0);
+        let t_total = steps as f64 * dt_s;
+        for (c, &(v, w)) in cmds.iter().enumerate() {
+            self.v_mps.push(v);
+            self.omega_rps.push(w);
+            self.theta_end_rad.push(state.theta_rad + w * t_total);
+            let half = 0.5 * w * dt_s;
+            let chord = v * dt_s * sinc(half);
+            let (mut s, mut co) = (state.theta_rad + half).sin_cos();
+            let (sr, cr) = (w * dt_s).sin_cos();
+            let xs = &mut self.x_m[c * p..(c + 1) * p];
+            let ys = &mut self.y_m[c * p..(c + 1) * p];
+            let (mut x, mut y) = (state.x_m, state.y_m);
+            let mut bb = [x, y, x, y];
+            xs[0] = x;
+            ys[0] = y;
+            for k in 1..p {
+                x += chord * co;
+                y += chord * s;
+                xs[k] = x;
+                ys[k] = y;
+                bb[0] = bb[0].min(x);
+                bb[1] = bb[1].min(y);
+                bb[2] = bb[2].max(x);
+                bb[3] = bb[3].max(y);
+                let s2 = s * cr + co * sr;
+                co = co * cr - s * sr;
+                s = s2;
+            }
+            self.bbox_m.push(bb);
+        }
+    }
+
+    /// Number of candidates.
+    pub fn len(&self) -> usize {
+        self.v_mps.len()
+    }
+
+    /// Whether there are no candidates.
+    pub fn is_empty(&self) -> bool {
+        self.v_mps.is_empty()
+    }
+
+    /// Poses per rollout (`steps + 1`).
+    pub fn poses(&self) -> usize {
+        self.poses
+    }
+
+    /// Time between poses, s.
+    pub fn dt_s(&self) -> f64 {
+        self.dt_s
+    }
+
+    /// Duration of a rollout `Δt`, s.
+    pub fn horizon_s(&self) -> f64 {
+        (self.poses.saturating_sub(1)) as f64 * self.dt_s
+    }
+
+    /// Candidate `c`'s x coordinates (m), one per pose.
+    pub fn xs(&self, c: usize) -> &[f64] {
+        &self.x_m[c * self.poses..(c + 1) * self.poses]
+    }
+
+    /// Candidate `c`'s y coordinates (m), one per pose.
+    pub fn ys(&self, c: usize) -> &[f64] {
+        &self.y_m[c * self.poses..(c + 1) * self.poses]
+    }
+
+    /// End point `x_end` of candidate `c`, m.
+    pub fn end(&self, c: usize) -> [f64; 2] {
+        let i = (c + 1) * self.poses - 1;
+        [self.x_m[i], self.y_m[i]]
+    }
+}

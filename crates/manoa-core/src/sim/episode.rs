@@ -1,0 +1,218 @@
+//! Episodes: run a [`World`] at fixed dt until every robot has arrived or collided, or the
+//! time limit passes (never an unbounded loop), logging poses and computing the metrics.
+//!
+//! Metrics (one definition each, used everywhere):
+//! * `moving_time_s`: the time at which the robot arrived, collided or timed out.
+//! * `path_length_m`: the sum of the distances between consecutive logged positions while it
+//!   drove.
+//! * `smoothness`: total absolute heading change, in radians, per metre of driven path — the
+//!   heading measured between consecutive logged positions, steps shorter than 1e-9 m ignored
+//!   (0 for a path shorter than 1e-9 m).
+//! * `min_clearance_m`: the minimum over logged steps (initial state included) of the
+//!   distance from the robot disc's boundary to the nearest static obstacle, border, moving
+//!   obstacle disc or other robot disc.
+
+use super::trace::{Radii, Trace, TraceHeader, TraceMap, TraceStep};
+use super::world::{RunStatus, World};
+use crate::local::wrap_angle;
+use serde::Serialize;
+
+/// One robot's outcome.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct RobotOutcome {
+    /// `reached`, `collision` or `timeout`.
+    pub status: RunStatus,
+    /// See the module docs, s.
+    pub moving_time_s: f64,
+    /// See the module docs, m.
+    pub path_length_m: f64,
+    /// See the module docs, rad/m.
+    pub smoothness: f64,
+    /// See the module docs, m.
+    pub min_clearance_m: f64,
+}
+
+/// The outcome of an episode.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct EpisodeOutcome {
+    /// One outcome per robot, in robot order.
+    pub robots: Vec<RobotOutcome>,
+    /// Steps simulated.
+    pub steps: usize,
+    /// Final time, s.
+    pub time_s: f64,
+}
+
+/// Accumulates the smoothness and length metrics of one polyline.
+#[derive(Debug, Clone, Default)]
+pub struct PathMetrics {
+    last: Option<[f64; 2]>,
+    last_heading: Option<f64>,
+    /// Path length so far, m.
+    pub length_m: f64,
+    /// Total absolute heading change so far, rad.
+    pub turn_rad: f64,
+}
+
+impl PathMetrics {
+    /// Adds the next logged position.
+    pub fn push(&mut self, p: [f64; 2]) {
+        if let Some(q) = self.last {
+            let d = (p[0] - q[0]).hypot(p[1] - q[1]);
+            self.length_m += d;
+            if d >= 1e-9 {
+                let h = (p[1] - q[1]).atan2(p[0] - q[0]);
+                if let Some(h0) = self.last_heading {
+                    self.turn_rad += wrap_angle(h - h0).abs();
+                }
+                self.last_heading = Some(h);
+            }
+        }
+        self.last = Some(p);
+    }
+
+    /// Smoothness: turn per metre (0 for an empty path), rad/m.
+    pub fn smoothness(&self) -> f64 {
+        if self.length_m < 1e-9 {
+            0.0
+        } else {
+            self.turn_rad / self.length_m
+        }
+    }
+}
+
+/// Smoothness of a polyline (see the module docs), rad/m.
+///
+/// ```
+/// use manoa_core::sim::episode::smoothness;
+/// // a right angle over 2 m of path
+/// let s = smoothness(&[[0.0, 0.0], [1.0, 0.0], [1.0, 1.0]]);
+/// assert!((s - std::f64::consts::FRAC_PI_2 / 2.0).abs() < 1e-12);
+/// ```
+pub fn smoothness(points: &[[f64; 2]]) -> f64 {
+    let mut m = PathMetrics::default();
+    for &p in points {
+        m.push(p);
+    }
+    m.smoothness()
+}
+
+/// Context written into the trace header.
+#[derive(Debug, Clone, Default)]
+pub struct TraceInfo {
+    /// Planner label.
+    pub planner: String,
+    /// Seed of the episode.
+    pub seed: Option<u64>,
+}
+
+fn log_step(world: &World, active: &[bool]) -> TraceStep {
+    TraceStep {
+        t: world.t_s,
+        robots: world
+            .robots
+            .iter()
+            .map(|r| {
+                let s = r.state;
+                [s.x_m, s.y_m, s.theta_rad, s.v_mps, s.omega_rps]
+            })
+            .collect(),
+        obstacles: world.obstacles.iter().map(|o| [o.x_m, o.y_m]).collect(),
+        active: if active.iter().all(|&a| a) {
+            None
+        } else {
+            Some(active.to_vec())
+        },
+    }
+}
+
+/// Runs `world` to the end; returns the outcome and, if `trace` is given, the trace.
+pub fn run_episode(
+    world: &mut World,
+    trace: Option<&TraceInfo>,
+) -> (EpisodeOutcome, Option<Trace>) {
+    let n = world.robots.len();
+    let mut metrics = vec![PathMetrics::default(); n];
+    let mut min_clear = vec![f64::INFINITY; n];
+    let mut end_time = vec![0.0; n];
+    let mut steps_log = Vec::new();
+    // the initial state
+    for i in 0..n {
+        metrics[i].push(world.robots[i].state.position());
+        min_clear[i] = world.clearance_m(i);
+        if min_clear[i] <= 0.0 {
+            world.robots[i].status = RunStatus::Collision;
+        }
+    }
+    if trace.is_some() {
+        steps_log.push(log_step(world, &vec![true; n]));
+    }
+    let max_steps = world.params.max_steps();
+    while world.running() && world.steps < max_steps {
+        let active: Vec<bool> = world
+            .robots
+            .iter()
+            .map(|r| r.status == RunStatus::Running)
+            .collect();
+        world.step();
+        for i in 0..n {
+            if active[i] {
+                metrics[i].push(world.robots[i].state.position());
+                min_clear[i] = min_clear[i].min(world.clearance_m(i));
+                end_time[i] = world.t_s;
+            }
+        }
+        if trace.is_some() {
+            steps_log.push(log_step(world, &active));
+        }
+    }
+    for r in &mut world.robots {
+        if r.status == RunStatus::Running {
+            r.status = RunStatus::Timeout;
+        }
+    }
+    let outcome = EpisodeOutcome {
+        robots: (0..n)
+            .map(|i| RobotOutcome {
+                status: world.robots[i].status,
+                moving_time_s: end_time[i],
+                path_length_m: metrics[i].length_m,
+                smoothness: metrics[i].smoothness(),
+                min_clearance_m: min_clear[i],
+            })
+            .collect(),
+        steps: world.steps,
+        time_s: world.t_s,
+    };
+    let trace = trace.map(|info| Trace {
+        header: TraceHeader {
+            map: TraceMap::from_map(&world.map),
+            robot_radius_m: Radii::from_list(
+                &world
+                    .robots
+                    .iter()
+                    .map(|r| r.radius_m())
+                    .collect::<Vec<_>>(),
+            ),
+            obstacle_radius_m: Radii::from_list(
+                &world
+                    .obstacles
+                    .iter()
+                    .map(|o| o.radius_m)
+                    .collect::<Vec<_>>(),
+            ),
+            dt_s: world.params.dt_s,
+            planner: info.planner.clone(),
+            seed: info.seed,
+            goals: world.robots.iter().map(|r| r.guide.final_goal()).collect(),
+            goal_tolerance_m: Some(world.params.goal_tolerance_m),
+            guides: world
+                .robots
+                .iter()
+                .map(|r| r.guide.nodes().to_vec())
+                .collect(),
+        },
+        steps: steps_log,
+    });
+    (outcome, trace)
+}

@@ -1,0 +1,403 @@
+//! Scenario files (JSON; the Python layer converts YAML to JSON): serde types with unknown
+//! keys rejected, `validate()` with errors naming the key path, and the construction of a
+//! [`World`] from a scenario and an already-built [`GridMap`].
+
+use super::obstacles::{SpawnSpec, spawn_obstacles};
+use super::world::{RunStatus, SimParams, SimRobot, World};
+use crate::grid::GridMap;
+use crate::local::{
+    GuidePath, LocalPlanner, Normalization, PlannerKind, PlannerParams, RobotLimits, RobotState,
+    WindowParams,
+};
+use crate::{Error, Result, rng_from_seed};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+
+/// A generated map: `width × height` cells at `coverage`, from `seed`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GeneratedMap {
+    /// Width in cells.
+    pub width: usize,
+    /// Height in cells.
+    pub height: usize,
+    /// Obstacle coverage in `[0, 1)`.
+    pub coverage: f64,
+    /// Seed of the generator.
+    pub seed: u64,
+    /// Metres per cell (default 1).
+    #[serde(default = "one")]
+    pub resolution_m: f64,
+}
+
+fn one() -> f64 {
+    1.0
+}
+
+/// The `map` key: a file path, or a generated-map spec.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum MapSpec {
+    /// A map file (loaded by the caller).
+    File(String),
+    /// A generated map (built by the caller).
+    Generated(GeneratedMap),
+}
+
+/// One robot: start pose, goal, optional guide polyline and limits (missing limits take
+/// [`RobotLimits::default`]).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RobotSpec {
+    /// Start `[x, y, θ]` (m, m, rad).
+    pub start: [f64; 3],
+    /// Goal `[x, y]`, m.
+    pub goal: [f64; 2],
+    /// Guide polyline (default: the straight line start → goal).
+    #[serde(default)]
+    pub guide: Option<Vec<[f64; 2]>>,
+    /// m/s.
+    #[serde(default)]
+    pub max_speed_mps: Option<f64>,
+    /// rad/s.
+    #[serde(default)]
+    pub max_yaw_rate_rps: Option<f64>,
+    /// m/s².
+    #[serde(default)]
+    pub max_accel_mps2: Option<f64>,
+    /// rad/s².
+    #[serde(default)]
+    pub max_yaw_accel_rps2: Option<f64>,
+    /// m.
+    #[serde(default)]
+    pub radius_m: Option<f64>,
+    /// m (the paper's r_obstacle, 0.2).
+    #[serde(default)]
+    pub safety_distance_m: Option<f64>,
+}
+
+impl RobotSpec {
+    /// The robot's limits (defaults for missing keys).
+    pub fn limits(&self) -> RobotLimits {
+        let d = RobotLimits::default();
+        RobotLimits {
+            max_speed_mps: self.max_speed_mps.unwrap_or(d.max_speed_mps),
+            max_yaw_rate_rps: self.max_yaw_rate_rps.unwrap_or(d.max_yaw_rate_rps),
+            max_accel_mps2: self.max_accel_mps2.unwrap_or(d.max_accel_mps2),
+            max_yaw_accel_rps2: self.max_yaw_accel_rps2.unwrap_or(d.max_yaw_accel_rps2),
+            radius_m: self.radius_m.unwrap_or(d.radius_m),
+            safety_distance_m: self.safety_distance_m.unwrap_or(d.safety_distance_m),
+        }
+    }
+}
+
+/// Obstacle speed: one value or a `[lo, hi]` range (uniform), m/s.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum SpeedSpec {
+    /// One speed.
+    Fixed(f64),
+    /// A uniform range.
+    Range([f64; 2]),
+}
+
+impl SpeedSpec {
+    /// `[lo, hi]`.
+    pub fn range(self) -> [f64; 2] {
+        match self {
+            SpeedSpec::Fixed(v) => [v, v],
+            SpeedSpec::Range(r) => r,
+        }
+    }
+}
+
+/// The moving obstacles.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ObstacleSpec {
+    /// Number of obstacles.
+    pub count: usize,
+    /// Disc radius, m.
+    pub radius_m: f64,
+    /// Speed, m/s (a number or `[lo, hi]`).
+    pub speed_mps: SpeedSpec,
+    /// Seed of their placement, headings and speeds.
+    pub seed: u64,
+    /// Minimum distance of a spawn from every start and goal, m (default 2).
+    #[serde(default = "two")]
+    pub min_spawn_distance_m: f64,
+}
+
+fn two() -> f64 {
+    2.0
+}
+
+/// The `planner` block: the name and the parameters.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PlannerSpec {
+    /// "dwa" or "idwa".
+    pub name: String,
+    /// Weights by critic name.
+    #[serde(default)]
+    pub weights: BTreeMap<String, f64>,
+    /// Window sampling and prediction (its `dt_s` must equal `sim.dt_s`).
+    #[serde(default)]
+    pub window: WindowParams,
+    /// Cap of the clearance term, m.
+    #[serde(default)]
+    pub clearance_cap_m: Option<f64>,
+    /// Predict moving obstacles (default: false for DWA, true for IDWA).
+    #[serde(default)]
+    pub predict_obstacles: Option<bool>,
+    /// Column normalization.
+    #[serde(default)]
+    pub normalization: Normalization,
+    /// β1 of Eq. 35.
+    #[serde(default)]
+    pub beta_distance: Option<f64>,
+    /// β2 of Eq. 35.
+    #[serde(default)]
+    pub beta_angle: Option<f64>,
+}
+
+impl PlannerSpec {
+    /// The planner parameters.
+    pub fn params(&self) -> PlannerParams {
+        PlannerParams {
+            weights: self.weights.clone(),
+            window: self.window,
+            clearance_cap_m: self.clearance_cap_m,
+            predict_obstacles: self.predict_obstacles,
+            normalization: self.normalization,
+            beta_distance: self.beta_distance,
+            beta_angle: self.beta_angle,
+        }
+    }
+}
+
+/// A scenario.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Scenario {
+    /// The static map.
+    pub map: MapSpec,
+    /// The robots (at least one).
+    pub robots: Vec<RobotSpec>,
+    /// The moving obstacles.
+    pub obstacles: ObstacleSpec,
+    /// The local planner of every robot.
+    pub planner: PlannerSpec,
+    /// Simulation parameters.
+    #[serde(default)]
+    pub sim: SimParams,
+}
+
+impl Scenario {
+    /// Parses JSON (unknown keys are errors) and validates.
+    ///
+    /// ```
+    /// use manoa_core::sim::scenario::Scenario;
+    /// let s = Scenario::from_json(r#"{"map": "maps/a.map",
+    ///   "robots": [{"start": [1, 1, 0], "goal": [9, 9], "radius_m": -1}],
+    ///   "obstacles": {"count": 3, "radius_m": 0.3, "speed_mps": [0.2, 0.4], "seed": 1},
+    ///   "planner": {"name": "idwa"}}"#);
+    /// assert_eq!(s.unwrap_err().to_string(), "robots[0].radius_m = -1: must be ≥ 0");
+    /// ```
+    pub fn from_json(text: &str) -> Result<Scenario> {
+        let s: Scenario = serde_json::from_str(text)
+            .map_err(|e| Error::parse("scenario", Some(e.line()), e.to_string()))?;
+        s.validate()?;
+        Ok(s)
+    }
+
+    /// Checks ranges and cross-field rules; errors name the key path.
+    pub fn validate(&self) -> Result<()> {
+        if self.robots.is_empty() {
+            return Err(Error::param("robots", "[]", "needs at least one robot"));
+        }
+        for (i, r) in self.robots.iter().enumerate() {
+            let p = format!("robots[{i}].");
+            for (k, v) in r.start.iter().enumerate() {
+                if !v.is_finite() {
+                    return Err(Error::param(format!("{p}start[{k}]"), v, "must be finite"));
+                }
+            }
+            for (k, v) in r.goal.iter().enumerate() {
+                if !v.is_finite() {
+                    return Err(Error::param(format!("{p}goal[{k}]"), v, "must be finite"));
+                }
+            }
+            r.limits().validate(&p)?;
+        }
+        let o = &self.obstacles;
+        if !(o.radius_m.is_finite() && o.radius_m > 0.0) {
+            return Err(Error::param(
+                "obstacles.radius_m",
+                o.radius_m,
+                "must be > 0",
+            ));
+        }
+        let [lo, hi] = o.speed_mps.range();
+        if !(lo.is_finite() && hi.is_finite() && lo >= 0.0) {
+            return Err(Error::param(
+                "obstacles.speed_mps",
+                format!("{:?}", o.speed_mps.range()),
+                "must be finite and ≥ 0",
+            ));
+        }
+        if lo > hi {
+            return Err(Error::param(
+                "obstacles.speed_mps",
+                format!("[{lo}, {hi}]"),
+                "lower bound above upper bound",
+            ));
+        }
+        if !(o.min_spawn_distance_m.is_finite() && o.min_spawn_distance_m >= 0.0) {
+            return Err(Error::param(
+                "obstacles.min_spawn_distance_m",
+                o.min_spawn_distance_m,
+                "must be ≥ 0",
+            ));
+        }
+        if PlannerKind::parse(&self.planner.name).is_none() {
+            return Err(Error::param(
+                "planner.name",
+                &self.planner.name,
+                "must be \"dwa\" or \"idwa\"",
+            ));
+        }
+        self.sim.validate()?;
+        self.planner.window.validate("planner.window.")?;
+        if (self.planner.window.dt_s - self.sim.dt_s).abs() > 1e-12 {
+            return Err(Error::param(
+                "planner.window.dt_s",
+                self.planner.window.dt_s,
+                format!("must equal sim.dt_s ({})", self.sim.dt_s),
+            ));
+        }
+        // the planner's own checks (weights by critic name, β, cap)
+        let kind = PlannerKind::parse(&self.planner.name).expect("checked");
+        LocalPlanner::new(kind, self.robots[0].limits(), &self.planner.params())?;
+        if let MapSpec::Generated(g) = &self.map {
+            if g.width == 0 || g.height == 0 {
+                return Err(Error::param("map.width", g.width, "must be ≥ 1"));
+            }
+            if !(0.0..1.0).contains(&g.coverage) {
+                return Err(Error::param(
+                    "map.coverage",
+                    g.coverage,
+                    "must be in [0, 1)",
+                ));
+            }
+            if !(g.resolution_m.is_finite() && g.resolution_m > 0.0) {
+                return Err(Error::param(
+                    "map.resolution_m",
+                    g.resolution_m,
+                    "must be > 0",
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// Checks the robots against the built map: starts and goals inside the map, discs clear
+    /// of obstacles; errors name the key (`robots[0].start`).
+    pub fn validate_on_map(&self, map: &GridMap) -> Result<()> {
+        for (i, r) in self.robots.iter().enumerate() {
+            let rad = r.limits().radius_m;
+            for (key, x, y) in [
+                ("start", r.start[0], r.start[1]),
+                ("goal", r.goal[0], r.goal[1]),
+            ] {
+                let name = format!("robots[{i}].{key}");
+                if !map.contains_world(x, y) {
+                    return Err(Error::InvalidPoint {
+                        name,
+                        x,
+                        y,
+                        reason: "outside the map".into(),
+                    });
+                }
+                if map.clearance_m(x, y) <= rad {
+                    return Err(Error::InvalidPoint {
+                        name,
+                        x,
+                        y,
+                        reason: format!(
+                            "inside an obstacle (the robot disc of radius {rad} m touches a blocked cell or the border)"
+                        ),
+                    });
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Builds the world on `map` (already loaded or generated by the caller).
+    pub fn build_world(&self, map: &GridMap) -> Result<World> {
+        self.validate()?;
+        self.validate_on_map(map)?;
+        let kind = PlannerKind::parse(&self.planner.name).expect("validated");
+        let params = self.planner.params();
+        let mut keep = Vec::new();
+        let mut robots = Vec::new();
+        for (i, r) in self.robots.iter().enumerate() {
+            let start = [r.start[0], r.start[1]];
+            keep.push(start);
+            keep.push(r.goal);
+            let guide = match &r.guide {
+                None => GuidePath::straight(start, r.goal, self.sim.switch_tolerance_m),
+                Some(nodes) => {
+                    GuidePath::new(nodes.clone(), self.sim.switch_tolerance_m).map_err(|e| {
+                        Error::param(
+                            format!("robots[{i}].guide"),
+                            format!("{nodes:?}"),
+                            e.to_string(),
+                        )
+                    })?
+                }
+            };
+            robots.push(SimRobot {
+                state: RobotState::at_rest(r.start[0], r.start[1], r.start[2]),
+                guide,
+                planner: LocalPlanner::new(kind, r.limits(), &params)?,
+                status: RunStatus::Running,
+            });
+        }
+        let o = &self.obstacles;
+        let spec = SpawnSpec {
+            count: o.count,
+            radius_m: o.radius_m,
+            speed_mps: o.speed_mps.range(),
+            min_spawn_distance_m: o.min_spawn_distance_m,
+        };
+        let obstacles = spawn_obstacles(map, &spec, &keep, &mut rng_from_seed(o.seed))?;
+        Ok(World {
+            map: map.clone(),
+            robots,
+            obstacles,
+            params: self.sim,
+            t_s: 0.0,
+            steps: 0,
+        })
+    }
+}
+
+/// Builds and runs a scenario on `map`; with `trace`, also returns the JSON lines.
+pub fn run_scenario(
+    scenario: &Scenario,
+    map: &GridMap,
+    trace: bool,
+) -> Result<(super::episode::EpisodeOutcome, Option<Vec<String>>)> {
+    let mut world = scenario.build_world(map)?;
+    let info = super::episode::TraceInfo {
+        planner: PlannerKind::parse(&scenario.planner.name)
+            .expect("validated")
+            .label()
+            .to_string(),
+        seed: Some(scenario.obstacles.seed),
+    };
+    let (out, tr) = super::episode::run_episode(&mut world, trace.then_some(&info));
+    Ok((out, tr.map(|t| t.to_lines())))
+}

@@ -1,0 +1,137 @@
+//! Experiment 2 (paper Table 3, Figure 4): DWA versus IDWA among moving obstacles.
+//!
+//! The scene (chosen; the paper gives no dimensions): an open 22 m × 22 m map at 1 m per
+//! cell (Figure 4 looks like an open grid), one robot from `(1.5, 1.5)` heading `π/4` to the
+//! opposite corner `(20.5, 20.5)` (26.9 m apart, close to IDWA's mean path, 26.1 m), the
+//! default [`RobotLimits`] and [`SimParams`], and `n` moving obstacles spawned from the trial
+//! seed — the same seed gives the same obstacles for both planners. The obstacle radius and
+//! speed range are [`TABLE3_OBSTACLE_RADIUS_M`] and [`TABLE3_OBSTACLE_SPEED_MPS`], calibrated
+//! by `examples/table3_calibrate.rs` (see `docs/paper-notes-local.md`).
+
+use super::episode::{TraceInfo, run_episode};
+use super::obstacles::{SpawnSpec, spawn_obstacles};
+use super::world::{RunStatus, SimParams, SimRobot, World};
+use crate::grid::GridMap;
+use crate::local::{GuidePath, LocalPlanner, PlannerKind, PlannerParams, RobotLimits, RobotState};
+use crate::{Error, Result, derive_seed, rng_from_seed};
+use serde::Serialize;
+
+/// Map side, cells (1 m each).
+pub const TABLE3_MAP_SIDE: usize = 22;
+/// Start pose `[x, y, θ]`.
+pub const TABLE3_START: [f64; 3] = [1.5, 1.5, std::f64::consts::FRAC_PI_4];
+/// Goal `[x, y]`.
+pub const TABLE3_GOAL: [f64; 2] = [20.5, 20.5];
+/// Moving-obstacle radius, m (calibrated).
+pub const TABLE3_OBSTACLE_RADIUS_M: f64 = 0.4;
+/// Moving-obstacle speed range, m/s (calibrated).
+pub const TABLE3_OBSTACLE_SPEED_MPS: [f64; 2] = [0.2, 0.4];
+/// Minimum spawn distance from the start and the goal, m.
+pub const TABLE3_MIN_SPAWN_DISTANCE_M: f64 = 3.0;
+
+/// One row of Table 3's runs.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Table3Record {
+    /// "DWA" or "IDWA".
+    pub planner: String,
+    /// Number of moving obstacles.
+    pub obstacles: usize,
+    /// Trial index (0 unless set by the caller).
+    pub trial: usize,
+    /// The trial seed.
+    pub seed: u64,
+    /// "reached", "collision" or "timeout".
+    pub status: String,
+    /// Driven path length, m.
+    pub path_length_m: f64,
+    /// Moving time, s.
+    pub moving_time_s: f64,
+    /// Smoothness, rad/m.
+    pub smoothness: f64,
+    /// Minimum clearance, m.
+    pub min_clearance_m: f64,
+}
+
+/// Seed of training trial `k` (used to choose the IDWA weights).
+pub fn table3_training_seed(k: u64) -> u64 {
+    derive_seed(1000 + k, &["table3", "train"])
+}
+
+/// Seed of test trial `k` (used to report).
+pub fn table3_test_seed(k: u64) -> u64 {
+    derive_seed(k, &["table3", "test"])
+}
+
+/// Runs one trial with the planner's default parameters (see [`table3_trial_with`]).
+///
+/// ```
+/// use manoa_core::sim::table3::table3_trial;
+/// let (rec, trace) = table3_trial("IDWA", 5, 42, true).unwrap();
+/// assert_eq!(rec.planner, "IDWA");
+/// assert!(trace.unwrap().len() > 2);
+/// ```
+pub fn table3_trial(
+    planner: &str,
+    obstacles: usize,
+    seed: u64,
+    trace: bool,
+) -> Result<(Table3Record, Option<Vec<String>>)> {
+    table3_trial_with(planner, &PlannerParams::default(), obstacles, seed, trace)
+}
+
+/// Runs one trial of the Table 3 scene with `planner` ("DWA" or "IDWA", any case) and
+/// `params`; with `trace`, also returns the JSON lines.
+pub fn table3_trial_with(
+    planner: &str,
+    params: &PlannerParams,
+    obstacles: usize,
+    seed: u64,
+    trace: bool,
+) -> Result<(Table3Record, Option<Vec<String>>)> {
+    let kind = PlannerKind::parse(planner)
+        .ok_or_else(|| Error::param("planner", planner, "must be \"DWA\" or \"IDWA\""))?;
+    let map = GridMap::new(TABLE3_MAP_SIDE, TABLE3_MAP_SIDE, 1.0)?;
+    let sim = SimParams::default();
+    let limits = RobotLimits::default();
+    let start = [TABLE3_START[0], TABLE3_START[1]];
+    let spec = SpawnSpec {
+        count: obstacles,
+        radius_m: TABLE3_OBSTACLE_RADIUS_M,
+        speed_mps: TABLE3_OBSTACLE_SPEED_MPS,
+        min_spawn_distance_m: TABLE3_MIN_SPAWN_DISTANCE_M,
+    };
+    let obs = spawn_obstacles(&map, &spec, &[start, TABLE3_GOAL], &mut rng_from_seed(seed))?;
+    let mut world = World {
+        map,
+        robots: vec![SimRobot {
+            state: RobotState::at_rest(TABLE3_START[0], TABLE3_START[1], TABLE3_START[2]),
+            guide: GuidePath::straight(start, TABLE3_GOAL, sim.switch_tolerance_m),
+            planner: LocalPlanner::new(kind, limits, params)?,
+            status: RunStatus::Running,
+        }],
+        obstacles: obs,
+        params: sim,
+        t_s: 0.0,
+        steps: 0,
+    };
+    let info = TraceInfo {
+        planner: kind.label().to_string(),
+        seed: Some(seed),
+    };
+    let (out, tr) = run_episode(&mut world, trace.then_some(&info));
+    let r = &out.robots[0];
+    Ok((
+        Table3Record {
+            planner: kind.label().to_string(),
+            obstacles,
+            trial: 0,
+            seed,
+            status: r.status.as_str().to_string(),
+            path_length_m: r.path_length_m,
+            moving_time_s: r.moving_time_s,
+            smoothness: r.smoothness,
+            min_clearance_m: r.min_clearance_m,
+        },
+        tr.map(|t| t.to_lines()),
+    ))
+}
