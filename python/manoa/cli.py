@@ -205,7 +205,7 @@ def _add_demo(sub) -> None:
 def cmd_demo(args) -> int:
     from .demo import run_demo
 
-    folder = run_demo(Path(args.out), seed=args.seed)
+    folder = run_demo(Path(args.out), seed=args.seed).resolve()
     print(f"demo written to {folder} (open {folder / 'summary.md'})")
     return EXIT_OK
 
