@@ -222,6 +222,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_scen(sub)
     _add_experiment(sub)
     _add_demo(sub)
+    from .cli_optimize import add_optimize
+    add_optimize(sub)
     return parser
 
 

@@ -7,6 +7,7 @@ use pyo3::prelude::*;
 
 mod errors;
 mod map;
+mod optim;
 mod planning;
 mod scen;
 
@@ -28,5 +29,10 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(planning::plan, m)?)?;
     m.add_function(wrap_pyfunction!(planning::planner_names, m)?)?;
     m.add_function(wrap_pyfunction!(scen::random_query, m)?)?;
+    m.add_function(wrap_pyfunction!(optim::minimize, m)?)?;
+    m.add_function(wrap_pyfunction!(optim::test_function_value, m)?)?;
+    m.add_function(wrap_pyfunction!(optim::algorithm_names, m)?)?;
+    m.add_function(wrap_pyfunction!(optim::function_names, m)?)?;
+    m.add_class::<optim::PyTestFunction>()?;
     Ok(())
 }
