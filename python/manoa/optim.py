@@ -69,7 +69,7 @@ class OptimizeResult:
     Example
     -------
     >>> res = minimize("sphere", [(-100, 100)] * 2, fe_budget=500)
-    >>> res.history[-1, 0] == res.nfev
+    >>> bool(res.history[-1, 0] == res.nfev)
     True
     """
 
