@@ -89,9 +89,62 @@ fn bench(c: &mut Criterion) {
     }
 }
 
+/// The Python-side measurement setup: `random_map` with 40 % single cells, corner to corner.
+fn cell_maps(n: usize) -> Vec<GridMap> {
+    use manoa_core::grid::generate::{ObstacleStyle, RandomMapSpec, random_map};
+    (0..5)
+        .map(|s| {
+            random_map(&RandomMapSpec::corners(
+                n,
+                n,
+                0.4,
+                ObstacleStyle::Cells,
+                s + 1,
+            ))
+            .unwrap()
+        })
+        .collect()
+}
+
+/// Per-query times (5 maps per iteration) on 40 %-cell maps.
+fn bench_cells(c: &mut Criterion) {
+    for (name, n) in [("astar", 100usize), ("astar", 500), ("optimal", 100)] {
+        let maps = cell_maps(n);
+        let req = PlanRequest::new((0.5, 0.5), (n as f64 - 0.5, n as f64 - 0.5), 0.0);
+        let p = planner_by_name(name).unwrap();
+        let mut rng = rng_from_seed(0);
+        for m in &maps {
+            let r = p.plan(m, &req, &mut rng).unwrap();
+            // the minimum over repeats is robust to other load on the machine
+            let reps = if n >= 500 || name == "optimal" { 5 } else { 50 };
+            let best = (0..reps)
+                .map(|_| {
+                    let t = std::time::Instant::now();
+                    black_box(p.plan(m, &req, &mut rng).unwrap());
+                    t.elapsed().as_secs_f64()
+                })
+                .fold(f64::INFINITY, f64::min);
+            eprintln!(
+                "{name} {n}: len {:.6} exp {} eval {} min {:.3} ms",
+                r.length_m,
+                r.expansions,
+                r.evaluations,
+                best * 1e3
+            );
+        }
+        c.bench_function(&format!("{name}/cells{n}x{n}x5"), |b| {
+            b.iter(|| {
+                for m in &maps {
+                    black_box(p.plan(m, &req, &mut rng).unwrap());
+                }
+            })
+        });
+    }
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(10).warm_up_time(std::time::Duration::from_millis(300)).measurement_time(std::time::Duration::from_secs(1));
-    targets = bench
+    targets = bench, bench_cells
 }
 criterion_main!(benches);

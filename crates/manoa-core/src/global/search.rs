@@ -4,7 +4,7 @@
 use super::endpoints::Endpoints;
 use crate::geom::{self, Point};
 use crate::grid::GridMap;
-use std::cmp::Ordering;
+use std::cmp::{Ordering, Reverse};
 use std::collections::BinaryHeap;
 
 const SQRT2: f64 = std::f64::consts::SQRT_2;
@@ -55,8 +55,223 @@ pub(crate) struct Found {
 
 const NONE: u32 = u32::MAX;
 
+/// Per-node search state, valid only when `stamp` is the current generation's.
+#[derive(Debug, Clone, Copy, Default)]
+struct NodeState {
+    g: f64,
+    parent: u32,
+    /// `2·gen` = open (g, parent valid), `2·gen + 1` = closed, anything else = unseen.
+    stamp: u32,
+}
+
+/// Buffers reused between queries on one thread (no per-query allocation).
+#[derive(Debug, Default)]
+struct Scratch {
+    generation: u32,
+    nodes: Vec<NodeState>,
+    heap: Vec<Reverse<u128>>,
+}
+
+impl Scratch {
+    /// Starts a new query over `n` nodes; returns the generation's open stamp.
+    fn begin(&mut self, n: usize) -> u32 {
+        if self.nodes.len() < n {
+            self.nodes.resize(n, NodeState::default());
+        }
+        self.generation = self.generation.wrapping_add(1);
+        if self.generation == 0 || self.generation >= u32::MAX / 2 - 1 {
+            self.nodes.iter_mut().for_each(|s| s.stamp = 0);
+            self.generation = 1;
+        }
+        self.heap.clear();
+        2 * self.generation
+    }
+}
+
+thread_local! {
+    static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::new(Scratch::default());
+}
+
 /// Runs A* or Theta* from `ends.start` to `ends.goal`.
 pub(crate) fn grid_search(map: &GridMap, ends: &Endpoints, mode: Mode) -> Found {
+    if mode == Mode::AStar && ends.d == 0.0 {
+        return SCRATCH.with(|cell| match cell.try_borrow_mut() {
+            Ok(mut sc) => astar_fast(map, ends, &mut sc),
+            Err(_) => astar_fast(map, ends, &mut Scratch::default()),
+        });
+    }
+    grid_search_general(map, ends, mode)
+}
+
+/// A min-heap key: `f` first (non-negative `f64`s order like their bits), then the larger `g`
+/// (its top 32 bits), then the node.
+#[inline(always)]
+fn key(f: f64, g: f64, node: u32) -> Reverse<u128> {
+    let gk = !(g.to_bits() >> 32) & 0xFFFF_FFFF;
+    Reverse(((f.to_bits() as u128) << 64) | ((gk as u128) << 32) | node as u128)
+}
+
+/// 8-connected A* without clearance, on reused generation-stamped buffers indexed by the
+/// padded cell index (the blocked border ring makes every neighbour index valid). Same pops
+/// and relaxations as [`grid_search_general`] up to ties in `f` (so the same lengths).
+fn astar_fast(map: &GridMap, ends: &Endpoints, sc: &mut Scratch) -> Found {
+    let stride = map.stride();
+    let pad = map.padded();
+    let n = pad.len();
+    let (start, goal) = (n as u32, n as u32 + 1);
+    let open = sc.begin(n + 2);
+    let closed_st = open + 1;
+    let nodes = &mut sc.nodes[..n + 2];
+    let mut heap = BinaryHeap::from(std::mem::take(&mut sc.heap));
+    let mut goal_link: Vec<(usize, f64)> = ends
+        .goal_cells
+        .iter()
+        .map(|&((i, j), c)| (map.padded_index(i as i64, j as i64), c))
+        .collect();
+    goal_link.sort_by_key(|a| a.0);
+    let goal_cells: Vec<(f64, f64, f64)> = goal_link
+        .iter()
+        .map(|&(k, c)| ((k % stride) as f64 - 0.5, (k / stride) as f64 - 0.5, c))
+        .collect();
+    let single = (goal_cells.len() == 1).then(|| goal_cells[0]);
+    // octile distance to the goal through its linked cells (same float ops as the general path)
+    let h = |px: f64, py: f64| -> f64 {
+        let oct = |&(x, y, c): &(f64, f64, f64)| {
+            let (dx, dy) = ((x - px).abs(), (y - py).abs());
+            let (lo, hi) = if dx < dy { (dx, dy) } else { (dy, dx) };
+            hi - lo + SQRT2 * lo + c
+        };
+        match single {
+            Some(gc) => f64::INFINITY.min(oct(&gc)),
+            None => goal_cells.iter().map(oct).fold(f64::INFINITY, f64::min),
+        }
+    };
+    let point = |k: u32| -> Point {
+        if k == start {
+            ends.start
+        } else if k == goal {
+            ends.goal
+        } else {
+            let k = k as usize;
+            ((k % stride) as f64 - 0.5, (k / stride) as f64 - 0.5)
+        }
+    };
+    let mut expansions = 0u64;
+    nodes[start as usize] = NodeState {
+        g: 0.0,
+        parent: NONE,
+        stamp: open,
+    };
+    let hs = if goal_cells.is_empty() {
+        f64::INFINITY
+    } else {
+        h(ends.start.0, ends.start.1)
+    };
+    heap.push(key(hs, 0.0, start));
+    let s = stride as isize;
+    // orthogonal offsets E, N, W, S then diagonals NE, NW, SW, SE (the general order)
+    let orth = [1isize, s, -1, -s];
+    let mut result = None;
+    // Relaxes v with tentative cost `best` from u; `hv` computes h(v) lazily.
+    macro_rules! relax {
+        ($v:expr, $best:expr, $u:expr, $hv:expr) => {{
+            let v = $v as usize;
+            let st = nodes[v];
+            if st.stamp != closed_st {
+                let best = $best;
+                if st.stamp != open || best < st.g {
+                    nodes[v] = NodeState {
+                        g: best,
+                        parent: $u,
+                        stamp: open,
+                    };
+                    heap.push(key(best + $hv, best, v as u32));
+                }
+            }
+        }};
+    }
+    while let Some(Reverse(it)) = heap.pop() {
+        let u = it as u32;
+        let su = nodes[u as usize];
+        if su.stamp == closed_st {
+            continue; // a stale entry: the node's best entry (never larger f) came first
+        }
+        nodes[u as usize].stamp = closed_st;
+        expansions += 1;
+        if u == goal {
+            let mut pts = Vec::new();
+            let mut k = goal;
+            while k != NONE {
+                pts.push(point(k));
+                k = nodes[k as usize].parent;
+            }
+            pts.reverse();
+            result = Some(pts);
+            break;
+        }
+        let gu = su.g;
+        if u == start {
+            for &((i, j), c) in &ends.start_cells {
+                let v = map.padded_index(i as i64, j as i64);
+                let (px, py) = ((v % stride) as f64 - 0.5, (v / stride) as f64 - 0.5);
+                relax!(v, gu + c, u, h(px, py));
+            }
+            continue;
+        }
+        let k = u as usize;
+        let link = match goal_link.len() {
+            0 => None,
+            1 => (goal_link[0].0 == k).then_some(goal_link[0].1),
+            _ => goal_link
+                .binary_search_by_key(&k, |a| a.0)
+                .ok()
+                .map(|p| goal_link[p].1),
+        };
+        if let Some(c) = link {
+            relax!(goal, gu + c, u, 0.0);
+        }
+        let (ux, uy) = ((k % stride) as f64 - 0.5, (k / stride) as f64 - 0.5);
+        let mut free = [false; 4];
+        for (dir, &o) in orth.iter().enumerate() {
+            let v = (k as isize + o) as usize;
+            free[dir] = !pad[v];
+        }
+        const ODX: [f64; 4] = [1.0, 0.0, -1.0, 0.0];
+        const ODY: [f64; 4] = [0.0, 1.0, 0.0, -1.0];
+        for dir in 0..4 {
+            if free[dir] {
+                let v = (k as isize + orth[dir]) as usize;
+                relax!(v, gu + 1.0, u, h(ux + ODX[dir], uy + ODY[dir]));
+            }
+        }
+        // diagonal (ox, oy) needs both orthogonal neighbours (ox, 0) and (0, oy) free
+        const DIAG: [(usize, usize, f64, f64); 4] = [
+            (0, 1, 1.0, 1.0),
+            (2, 1, -1.0, 1.0),
+            (2, 3, -1.0, -1.0),
+            (0, 3, 1.0, -1.0),
+        ];
+        for &(a, b, dx, dy) in &DIAG {
+            if free[a] && free[b] {
+                let v = (k as isize + orth[a] + orth[b]) as usize;
+                if !pad[v] {
+                    relax!(v, gu + SQRT2, u, h(ux + dx, uy + dy));
+                }
+            }
+        }
+    }
+    let mut v = heap.into_vec();
+    v.clear();
+    sc.heap = v;
+    Found {
+        points: result,
+        expansions,
+        evaluations: 0,
+    }
+}
+
+/// Runs A* or Theta* from `ends.start` to `ends.goal` (fresh buffers, any clearance).
+fn grid_search_general(map: &GridMap, ends: &Endpoints, mode: Mode) -> Found {
     let stride = map.stride();
     let pad = map.padded();
     let n = pad.len();
