@@ -8,8 +8,9 @@ Arrays (``GridMap.to_array``/``from_array``) use the image layout: row 0 is the 
 from . import _native
 from ._native import GridMap
 from .exceptions import Error, MapError, ParameterError, PointError
+from . import optim
 from .planning import Plan, plan
 
 __version__ = _native.__version__
 
-__all__ = ["Error", "GridMap", "MapError", "ParameterError", "Plan", "PointError", "plan", "__version__"]
+__all__ = ["optim", "Error", "GridMap", "MapError", "ParameterError", "Plan", "PointError", "plan", "__version__"]

@@ -89,7 +89,10 @@ pub fn planner_names() -> Vec<String> {
 #[pyfunction]
 pub fn convex_corners(map: &PyGridMap) -> Vec<(f64, f64)> {
     let m = &map.inner;
-    manoa_core::global::convex_corners(m).iter().map(|c| m.to_world(c.at.0, c.at.1)).collect()
+    manoa_core::global::convex_corners(m)
+        .iter()
+        .map(|c| m.to_world(c.at.0, c.at.1))
+        .collect()
 }
 
 /// Whether the segment between two world points is valid under the no-squeezing rule and keeps
@@ -105,7 +108,11 @@ pub fn segment_valid(map: &PyGridMap, p: (f64, f64), q: (f64, f64), clearance: f
 /// All index pairs ``(a, b)``, ``a < b``, of ``points`` (world metres) joined by a valid segment:
 /// the full visibility graph (O(n²) segment tests; for benchmarks against graph libraries).
 #[pyfunction]
-pub fn visibility_edges(py: Python<'_>, map: &PyGridMap, points: Vec<(f64, f64)>) -> Vec<(usize, usize)> {
+pub fn visibility_edges(
+    py: Python<'_>,
+    map: &PyGridMap,
+    points: Vec<(f64, f64)>,
+) -> Vec<(usize, usize)> {
     let m = map.inner.clone();
     py.detach(|| {
         let g: Vec<(f64, f64)> = points.iter().map(|p| m.to_grid(p.0, p.1)).collect();
