@@ -5,7 +5,9 @@
 //! With `search`, also grid-searches IDWA's α4…α6 on the training seeds.
 
 use manoa_core::local::PlannerParams;
-use manoa_core::sim::table3::{table3_test_seed, table3_training_seed, table3_trial_with};
+use manoa_core::sim::table3::{
+    Table3Scene, table3_test_seed, table3_training_seed, table3_trial_with,
+};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 
@@ -18,10 +20,30 @@ struct Stats {
     smooth: f64,
 }
 
+fn env(name: &str) -> Option<f64> {
+    std::env::var(name).ok().and_then(|v| v.parse().ok())
+}
+
+fn scene() -> Table3Scene {
+    let d = Table3Scene::default();
+    Table3Scene {
+        obstacle_radius_m: env("SCENE_R").unwrap_or(d.obstacle_radius_m),
+        obstacle_speed_mps: [
+            env("SCENE_VLO").unwrap_or(d.obstacle_speed_mps[0]),
+            env("SCENE_VHI").unwrap_or(d.obstacle_speed_mps[1]),
+        ],
+    }
+}
+
 fn rate(planner: &str, params: &PlannerParams, n: usize, seeds: &[u64]) -> Stats {
+    let sc = scene();
     let recs: Vec<_> = seeds
         .par_iter()
-        .map(|&s| table3_trial_with(planner, params, n, s, false).unwrap().0)
+        .map(|&s| {
+            table3_trial_with(planner, params, &sc, n, s, false)
+                .unwrap()
+                .0
+        })
         .collect();
     let ok: Vec<_> = recs.iter().filter(|r| r.status == "reached").collect();
     let k = ok.len().max(1) as f64;
@@ -73,7 +95,26 @@ fn main() {
         }
         println!("best on training seeds: {} (sum {:.2})", best.1, best.0);
     }
-    let p = PlannerParams::default();
+    // environment overrides of the weights (W_<critic> for IDWA, D_<critic> for DWA)
+    let mut p = PlannerParams::default();
+    let mut pi = PlannerParams::default();
+    for name in [
+        "heading",
+        "clearance",
+        "velocity",
+        "path_following",
+        "goal_distance",
+        "danger_zone",
+    ] {
+        if let Some(w) = env(&format!("W_{name}")) {
+            pi.weights.insert(name.to_string(), w);
+        }
+        if let Some(w) = env(&format!("D_{name}")) {
+            p.weights.insert(name.to_string(), w);
+        }
+    }
+    let only = std::env::var("ONLY").ok();
+    println!("scene: {:?}", scene());
     println!(
         "| split | obstacles | planner | success | collisions | timeouts | length (m) | time (s) | smoothness (rad/m) |"
     );
@@ -81,7 +122,10 @@ fn main() {
     for (split, seeds) in [("train", &train), ("test", &test)] {
         for n in [20, 40, 60] {
             for planner in ["DWA", "IDWA"] {
-                let s = rate(planner, &p, n, seeds);
+                if only.as_deref().is_some_and(|o| o != planner) {
+                    continue;
+                }
+                let s = rate(planner, if planner == "DWA" { &p } else { &pi }, n, seeds);
                 println!(
                     "| {split} | {n} | {planner} | {:.2} | {} | {} | {:.2} | {:.1} | {:.3} |",
                     s.success, s.collisions, s.timeouts, s.length, s.time, s.smooth

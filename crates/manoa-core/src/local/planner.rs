@@ -64,12 +64,12 @@ pub const DWA_WEIGHTS: [(&str, f64); 3] = [("heading", 2.0), ("clearance", 0.2),
 /// Default IDWA weights α1…α6 (chosen on training seeds by `examples/table3_calibrate.rs`;
 /// see `docs/paper-notes-local.md`).
 pub const IDWA_WEIGHTS: [(&str, f64); 6] = [
-    ("heading", 2.0),
-    ("clearance", 0.2),
-    ("velocity", 0.2),
+    ("heading", 1.0),
+    ("clearance", 2.0),
+    ("velocity", 0.5),
     ("path_following", 1.0),
     ("goal_distance", 1.0),
-    ("danger_zone", 1.0),
+    ("danger_zone", 3.0),
 ];
 
 /// Planner parameters (the `planner` block of a scenario, minus the name).

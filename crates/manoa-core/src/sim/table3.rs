@@ -23,11 +23,29 @@ pub const TABLE3_START: [f64; 3] = [1.5, 1.5, std::f64::consts::FRAC_PI_4];
 /// Goal `[x, y]`.
 pub const TABLE3_GOAL: [f64; 2] = [20.5, 20.5];
 /// Moving-obstacle radius, m (calibrated).
-pub const TABLE3_OBSTACLE_RADIUS_M: f64 = 0.4;
+pub const TABLE3_OBSTACLE_RADIUS_M: f64 = 0.3;
 /// Moving-obstacle speed range, m/s (calibrated).
 pub const TABLE3_OBSTACLE_SPEED_MPS: [f64; 2] = [0.2, 0.4];
 /// Minimum spawn distance from the start and the goal, m.
 pub const TABLE3_MIN_SPAWN_DISTANCE_M: f64 = 3.0;
+
+/// The scene's tunable obstacle parameters (defaults: the calibrated constants).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+pub struct Table3Scene {
+    /// Moving-obstacle radius, m.
+    pub obstacle_radius_m: f64,
+    /// Moving-obstacle speed range, m/s.
+    pub obstacle_speed_mps: [f64; 2],
+}
+
+impl Default for Table3Scene {
+    fn default() -> Self {
+        Table3Scene {
+            obstacle_radius_m: TABLE3_OBSTACLE_RADIUS_M,
+            obstacle_speed_mps: TABLE3_OBSTACLE_SPEED_MPS,
+        }
+    }
+}
 
 /// One row of Table 3's runs.
 #[derive(Debug, Clone, PartialEq, Serialize)]
@@ -76,14 +94,22 @@ pub fn table3_trial(
     seed: u64,
     trace: bool,
 ) -> Result<(Table3Record, Option<Vec<String>>)> {
-    table3_trial_with(planner, &PlannerParams::default(), obstacles, seed, trace)
+    table3_trial_with(
+        planner,
+        &PlannerParams::default(),
+        &Table3Scene::default(),
+        obstacles,
+        seed,
+        trace,
+    )
 }
 
 /// Runs one trial of the Table 3 scene with `planner` ("DWA" or "IDWA", any case) and
-/// `params`; with `trace`, also returns the JSON lines.
+/// `params` in `scene`; with `trace`, also returns the JSON lines.
 pub fn table3_trial_with(
     planner: &str,
     params: &PlannerParams,
+    scene: &Table3Scene,
     obstacles: usize,
     seed: u64,
     trace: bool,
@@ -96,8 +122,8 @@ pub fn table3_trial_with(
     let start = [TABLE3_START[0], TABLE3_START[1]];
     let spec = SpawnSpec {
         count: obstacles,
-        radius_m: TABLE3_OBSTACLE_RADIUS_M,
-        speed_mps: TABLE3_OBSTACLE_SPEED_MPS,
+        radius_m: scene.obstacle_radius_m,
+        speed_mps: scene.obstacle_speed_mps,
         min_spawn_distance_m: TABLE3_MIN_SPAWN_DISTANCE_M,
     };
     let obs = spawn_obstacles(&map, &spec, &[start, TABLE3_GOAL], &mut rng_from_seed(seed))?;

@@ -7,9 +7,16 @@
 //! snapshot) or predicted at constant velocity at the pose's time (IDWA). The score is the
 //! rollout's minimum gap, capped at `cap_m` (metres).
 //!
-//! **Admissibility.** A rollout is [`Score::Illegal`]`("collision")` when some pose's gap is
-//! below the safety margin `safety_distance_m` (the disc of radius robot + safety meets an
-//! obstacle). When the robot is *already* inside that margin (gap `g0 < safety` at the
+//! **Admissibility** (Fox, Burgard & Thrun 1997's admissible velocities). A rollout *meets*
+//! an obstacle at the first pose whose gap is below the safety margin `safety_distance_m`
+//! (the disc of radius robot + safety meets the obstacle). It is
+//! [`Score::Illegal`]`("collision")` if that happens within the time the robot needs to brake
+//! to a stop, `v/a_v,max + dt`; a later contact leaves it admissible, scored by its gap at
+//! the contact pose (below the margin, usually negative), so it ranks last on clearance.
+//! By default (`full_horizon = true`, as PythonRobotics) any contact within `Δt` is illegal:
+//! Fox's rule with moving obstacles let both planners drive into predicted contacts.
+//!
+//! When the robot is *already* inside the margin (gap `g0 < safety` at the
 //! current pose, e.g. an obstacle came close), the margin shrinks to `g0`: a rollout is then
 //! admissible only if it gets no closer than now — otherwise every candidate would be illegal
 //! and the robot could only brake, even away from the obstacle. A gap ≤ 0 is always illegal.
@@ -25,6 +32,10 @@ pub struct ClearanceCritic {
     near: Vec<usize>,
     rel: Vec<usize>,
     margin_m: f64,
+    /// If true, any contact within the whole prediction time makes a rollout illegal
+    /// (PythonRobotics' rule); if false (default), only a contact the robot could not brake
+    /// before (Fox et al. 1997's admissible velocities).
+    pub full_horizon: bool,
 }
 
 impl ClearanceCritic {
@@ -35,6 +46,7 @@ impl ClearanceCritic {
             near: Vec::new(),
             rel: Vec::new(),
             margin_m: 0.0,
+            full_horizon: true,
         }
     }
 
@@ -113,6 +125,12 @@ impl Critic for ClearanceCritic {
             let ys = ro.ys(c);
             let mut best = cap;
             let mut illegal = false;
+            // Fox et al.'s admissibility: the robot must be able to stop before the contact
+            let commit_s = if self.full_horizon {
+                f64::INFINITY
+            } else {
+                ro.v_mps[c] / ctx.limits.max_accel_mps2 + dt
+            };
             for k in 1..xs.len() {
                 let (x, y) = (xs[k], ys[k]);
                 let mut g =
@@ -132,7 +150,7 @@ impl Critic for ClearanceCritic {
                 if g < best {
                     best = g;
                     if best < margin {
-                        illegal = true;
+                        illegal = t <= commit_s + 1e-9;
                         break;
                     }
                 }

@@ -1,0 +1,287 @@
+//! Each critic against hand-computed values; the evaluator; the presets.
+
+use manoa_core::GridMap;
+use manoa_core::local::critics::{
+    ClearanceCritic, Critic, DangerZoneCritic, GoalDistanceCritic, HeadingCritic,
+    PathFollowingCritic, Score, VelocityCritic,
+};
+use manoa_core::local::{
+    Evaluator, LocalContext, Normalization, Observation, ObstacleView, RobotLimits, RobotState,
+    Rollouts, WindowParams, dwa, idwa,
+};
+use std::f64::consts::{FRAC_PI_2, PI};
+
+struct Setup {
+    map: GridMap,
+    state: RobotState,
+    rollouts: Rollouts,
+    obstacles: Vec<ObstacleView>,
+    start: [f64; 2],
+    goal: [f64; 2],
+    predict: bool,
+}
+
+impl Setup {
+    fn new(state: RobotState, cmds: &[(f64, f64)]) -> Self {
+        let mut rollouts = Rollouts::default();
+        rollouts.generate(&state, cmds, 30, 0.1);
+        Setup {
+            map: GridMap::new(20, 20, 1.0).unwrap(),
+            state,
+            rollouts,
+            obstacles: Vec::new(),
+            start: [state.x_m, state.y_m],
+            goal: [10.0, 5.0],
+            predict: false,
+        }
+    }
+
+    fn ctx(&self) -> LocalContext<'_> {
+        LocalContext {
+            map: &self.map,
+            state: self.state,
+            limits: RobotLimits::default(),
+            interim_start_m: self.start,
+            interim_goal_m: self.goal,
+            obstacles: &self.obstacles,
+            predict_obstacles: self.predict,
+            rollouts: &self.rollouts,
+        }
+    }
+
+    fn score(&self, critic: &mut dyn Critic) -> Vec<Score> {
+        let ctx = self.ctx();
+        critic.prepare(&ctx);
+        let mut out = vec![Score::Value(f64::NAN); self.rollouts.len()];
+        critic.score(&ctx, &mut out);
+        out
+    }
+}
+
+fn val(s: Score) -> f64 {
+    s.value().expect("legal")
+}
+
+fn close(a: f64, b: f64) {
+    assert!((a - b).abs() < 1e-9, "{a} != {b}");
+}
+
+#[test]
+fn heading_hand_values() {
+    let s = Setup::new(RobotState::at_rest(5.0, 5.0, 0.0), &[(0.0, 0.0)]);
+    close(val(s.score(&mut HeadingCritic)[0]), PI);
+    let mut s2 = Setup::new(RobotState::at_rest(5.0, 5.0, 0.0), &[(0.0, 0.0)]);
+    s2.goal = [5.0, 10.0];
+    close(val(s2.score(&mut HeadingCritic)[0]), FRAC_PI_2);
+    s2.goal = [0.0, 5.0]; // behind
+    close(val(s2.score(&mut HeadingCritic)[0]), 0.0);
+}
+
+#[test]
+fn velocity_and_goal_distance_hand_values() {
+    let s = Setup::new(
+        RobotState::at_rest(5.0, 5.0, 0.0),
+        &[(0.5, 0.0), (0.0, 0.0)],
+    );
+    let v = s.score(&mut VelocityCritic);
+    close(val(v[0]), 0.5);
+    close(val(v[1]), 0.0);
+    // Eq. 31: 1.5·5 − |(6.5, 5) − (10, 5)| = 7.5 − 3.5
+    let g = s.score(&mut GoalDistanceCritic);
+    close(val(g[0]), 4.0);
+    close(val(g[1]), 2.5);
+}
+
+#[test]
+fn path_following_hand_values() {
+    let mut s = Setup::new(
+        RobotState::at_rest(5.0, 5.0, FRAC_PI_2),
+        &[(0.5, 0.0), (0.0, 0.0)],
+    );
+    s.goal = [11.0, 5.0];
+    let p = s.score(&mut PathFollowingCritic);
+    // end (5, 6.5): projection p = 0 ≤ 0 → P = start, dist_line0 = 1.5; 6/3 − 1.5
+    close(val(p[0]), 0.5);
+    // end = start: dist_line0 = 5·0.2 = 1
+    close(val(p[1]), 1.0);
+    // beyond the goal: P = goal
+    let mut s2 = Setup::new(RobotState::at_rest(10.5, 5.0, 0.0), &[(0.5, 0.0)]);
+    s2.start = [5.0, 5.0];
+    s2.goal = [11.0, 5.0];
+    close(val(s2.score(&mut PathFollowingCritic)[0]), 2.0 - 1.0);
+}
+
+#[test]
+fn clearance_hand_values_and_gate() {
+    let mut s = Setup::new(
+        RobotState::at_rest(5.0, 5.0, 0.0),
+        &[(0.5, 0.0), (1.0, 0.0)],
+    );
+    s.obstacles.push(ObstacleView {
+        x_m: 8.5,
+        y_m: 5.0,
+        vx_mps: 0.0,
+        vy_mps: 0.0,
+        radius_m: 0.5,
+    });
+    let mut c = ClearanceCritic::new(2.0);
+    let out = s.score(&mut c);
+    // end (6.5, 5): 2.0 − 0.3 − 0.5
+    close(val(out[0]), 1.2);
+    assert_eq!(out[1], Score::Illegal("collision"));
+    // a static wall: robot 1 m from the border, heading at it
+    let s2 = Setup::new(RobotState::at_rest(1.0, 5.0, PI), &[(0.0, 0.0), (0.5, 0.0)]);
+    let out2 = s2.score(&mut c);
+    close(val(out2[0]), 0.7);
+    assert_eq!(out2[1], Score::Illegal("collision"));
+}
+
+#[test]
+fn prediction_sees_what_the_snapshot_misses() {
+    let mut s = Setup::new(RobotState::at_rest(5.0, 5.0, 0.0), &[(0.5, 0.0)]);
+    s.obstacles.push(ObstacleView {
+        x_m: 9.0,
+        y_m: 5.0,
+        vx_mps: -0.6,
+        vy_mps: 0.0,
+        radius_m: 0.5,
+    });
+    let mut c = ClearanceCritic::new(2.0);
+    close(val(s.score(&mut c)[0]), 1.7); // snapshot: (9 − 6.5) − 0.8
+    s.predict = true;
+    assert_eq!(s.score(&mut c)[0], Score::Illegal("collision")); // it arrives at 7.2
+}
+
+#[test]
+fn danger_zone_prefers_the_evasive_candidate() {
+    let mut st = RobotState::at_rest(5.0, 5.0, 0.0);
+    st.v_mps = 0.1;
+    let mut s = Setup::new(st, &[(0.1, 0.0), (0.1, 0.5)]);
+    s.obstacles.push(ObstacleView {
+        x_m: 5.95,
+        y_m: 5.0,
+        vx_mps: -0.2,
+        vy_mps: 0.0,
+        radius_m: 0.2,
+    });
+    let out = s.score(&mut DangerZoneCritic::default());
+    // straight: both end on the x axis 0.05 m apart, the obstacle dead ahead on the
+    // bisector: dist 0.05, angl 0 → 0.5·0.05
+    close(val(out[0]), 0.025);
+    // evasive: hand-computed from Eqs. 40–43
+    let (xe, ye) = (
+        5.0 + 0.4 * 0.75f64.sin() * 0.75f64.cos(),
+        5.0 + 0.4 * 0.75f64.sin().powi(2),
+    );
+    let (ox, oy) = (5.95 - 0.6, 5.0);
+    let de = (xe - ox).hypot(ye - oy);
+    let theta7 = (oy - ye).atan2(ox - xe);
+    let angl = (0.75 - theta7).abs();
+    close(val(out[1]), 0.5 * de + 0.5 * angl);
+    assert!(val(out[1]) > val(out[0]));
+    // far obstacles are safe: dist = |x0 − o|, angl = π/2 for every candidate
+    s.obstacles[0].x_m = 9.0;
+    let far = s.score(&mut DangerZoneCritic::default());
+    close(val(far[0]), 0.5 * 4.0 + 0.5 * FRAC_PI_2);
+    close(val(far[1]), val(far[0]));
+}
+
+#[test]
+fn danger_zone_static_cells() {
+    let mut s = Setup::new(
+        RobotState::at_rest(5.2, 5.5, 0.0),
+        &[(0.0, 0.0), (0.0, 40f64.to_radians())],
+    );
+    s.map.set_blocked(6, 5, true);
+    let out = s.score(&mut DangerZoneCritic::default());
+    close(val(out[0]), 0.5 * 0.8); // pointing at the cell: angl 0
+    close(val(out[1]), 0.5 * 0.8 + 0.5 * FRAC_PI_2); // turned away (1.05 rad > 0.88 half-width)
+}
+
+#[test]
+fn evaluator_min_max_and_single_candidate() {
+    let s = Setup::new(
+        RobotState::at_rest(5.0, 5.0, 0.0),
+        &[(0.0, 0.0), (0.25, 0.0), (0.5, 0.0)],
+    );
+    let mut ev = Evaluator::new(Normalization::MinMax).with(Box::new(VelocityCritic), 1.0);
+    let out = ev.evaluate(&s.ctx(), true);
+    assert_eq!(out.best, Some(2));
+    let e = out.evaluation.unwrap();
+    assert_eq!(e.rows[1].normalized, vec![0.5]);
+    assert_eq!(e.rows[1].raw, vec![0.25]);
+    let s1 = Setup::new(RobotState::at_rest(5.0, 5.0, 0.0), &[(0.25, 0.0)]);
+    let o1 = ev.evaluate(&s1.ctx(), true);
+    assert_eq!(o1.best, Some(0));
+    assert_eq!(o1.evaluation.unwrap().rows[0].normalized, vec![0.0]);
+    // sum-to-one
+    let mut ev2 = Evaluator::new(Normalization::SumToOne).with(Box::new(VelocityCritic), 1.0);
+    let e2 = ev2.evaluate(&s.ctx(), true).evaluation.unwrap();
+    close(e2.rows[2].normalized[0], 0.5 / 0.75);
+}
+
+#[test]
+fn weight_zero_disables_but_gates_still_reject() {
+    let mut s = Setup::new(
+        RobotState::at_rest(5.0, 5.0, 0.0),
+        &[(0.5, 0.0), (1.0, 0.0)],
+    );
+    s.obstacles.push(ObstacleView {
+        x_m: 8.5,
+        y_m: 5.0,
+        vx_mps: 0.0,
+        vy_mps: 0.0,
+        radius_m: 0.5,
+    });
+    let mut ev = Evaluator::new(Normalization::MinMax)
+        .with(Box::new(ClearanceCritic::new(2.0)), 0.0)
+        .with(Box::new(VelocityCritic), 1.0)
+        .with(Box::new(HeadingCritic), 0.0);
+    let out = ev.evaluate(&s.ctx(), true);
+    assert_eq!(out.best, Some(0));
+    assert_eq!(out.rejections, vec![("clearance", "collision", 1)]);
+    assert_eq!(
+        out.evaluation.unwrap().critics,
+        vec!["clearance", "velocity"]
+    );
+}
+
+#[test]
+fn planner_brakes_when_nothing_is_admissible() {
+    let map = GridMap::new(20, 20, 1.0).unwrap();
+    let mut p = idwa(RobotLimits::default(), WindowParams::default());
+    assert_eq!(p.label(), "IDWA");
+    assert_eq!(
+        dwa(RobotLimits::default(), WindowParams::default()).label(),
+        "DWA"
+    );
+    let mut st = RobotState::at_rest(5.0, 5.0, 0.0);
+    st.v_mps = 0.3;
+    st.omega_rps = 0.1;
+    // a ring of obstacles closing in
+    let obstacles: Vec<ObstacleView> = (0..12)
+        .map(|k| {
+            let a = k as f64 * PI / 6.0;
+            ObstacleView {
+                x_m: 5.0 + 1.0 * a.cos(),
+                y_m: 5.0 + 1.0 * a.sin(),
+                vx_mps: -0.3 * a.cos(),
+                vy_mps: -0.3 * a.sin(),
+                radius_m: 0.3,
+            }
+        })
+        .collect();
+    let obs = Observation {
+        map: &map,
+        state: st,
+        interim_start_m: [5.0, 5.0],
+        interim_goal_m: [15.0, 5.0],
+        obstacles: &obstacles,
+    };
+    let d = p.command(&obs, true);
+    assert!(d.braking);
+    assert_eq!(d.admissible, 0);
+    close(d.v_mps, 0.25);
+    assert!(d.omega_rps.abs() < 0.1);
+    assert_eq!(d.rejections[0].0, "clearance");
+}
