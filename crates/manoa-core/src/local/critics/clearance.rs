@@ -2,8 +2,8 @@
 //! better.
 //!
 //! For each pose `k ≥ 1` of a rollout, the *gap* is the distance from the robot's disc
-//! (radius `radius_m`) to the nearest static obstacle (blocked square or map border, exact,
-//! via the map's distance field) or moving-obstacle disc — where the obstacle is now (DWA's
+//! (radius `radius_m`) to the nearest static obstacle (blocked square or map border, exact:
+//! the border analytically, the blocked squares near the rollout by point-to-square distance) or moving-obstacle disc — where the obstacle is now (DWA's
 //! snapshot) or predicted at constant velocity at the pose's time (IDWA). The score is the
 //! rollout's minimum gap, capped at `cap_m` (metres).
 //!
@@ -31,6 +31,9 @@ pub struct ClearanceCritic {
     pub cap_m: f64,
     near: Vec<usize>,
     rel: Vec<usize>,
+    /// Lower-left corners (m) of the blocked cells within reach this cycle.
+    squares: Vec<[f64; 2]>,
+    rel_sq: Vec<[f64; 2]>,
     margin_m: f64,
     /// If true, any contact within the whole prediction time makes a rollout illegal
     /// (PythonRobotics' rule); if false (default), only a contact the robot could not brake
@@ -45,6 +48,8 @@ impl ClearanceCritic {
             cap_m,
             near: Vec::new(),
             rel: Vec::new(),
+            squares: Vec::new(),
+            rel_sq: Vec::new(),
             margin_m: 0.0,
             full_horizon: true,
         }
@@ -91,22 +96,37 @@ impl Critic for ClearanceCritic {
             }
         }
         self.margin_m = g0.min(ctx.limits.safety_distance_m).max(1e-9);
+        // blocked cells (inside the map; the border is exact and analytic) within reach
+        self.squares.clear();
+        let res = ctx.map.resolution_m();
+        let pad = reach + r + cap;
+        let (w, h) = (ctx.map.width() as i64, ctx.map.height() as i64);
+        let i0 = (((x0[0] - pad) / res).floor() as i64).max(0);
+        let i1 = (((x0[0] + pad) / res).floor() as i64).min(w - 1);
+        let j0 = (((x0[1] - pad) / res).floor() as i64).max(0);
+        let j1 = (((x0[1] + pad) / res).floor() as i64).min(h - 1);
+        for j in j0..=j1 {
+            for i in i0..=i1 {
+                if ctx.map.is_blocked(i, j) {
+                    self.squares.push([i as f64 * res, j as f64 * res]);
+                }
+            }
+        }
     }
 
     fn score(&self, ctx: &LocalContext<'_>, out: &mut [Score]) {
         let map = ctx.map;
-        let field = map.distance_field();
         let res = map.resolution_m();
-        let inv_res = 1.0 / res;
+        let (wm, hm) = map.size_m();
         let r = ctx.limits.radius_m;
         let cap = self.cap_eff(ctx);
-        let cap_grid = (r + cap) * inv_res;
         let margin = self.margin_m - 1e-9;
         let ro = ctx.rollouts;
         let dt = ro.dt_s();
         let predict = ctx.predict_obstacles;
         let horizon = ro.horizon_s();
         let mut rel = self.rel.clone();
+        let mut rel_sq = self.rel_sq.clone();
         for (c, out_c) in out.iter_mut().enumerate() {
             // obstacles whose (swept) disc can come within `cap` of this rollout's box
             rel.clear();
@@ -121,6 +141,17 @@ impl Critic for ClearanceCritic {
                     rel.push(j);
                 }
             }
+            rel_sq.clear();
+            let pad = r + cap;
+            for sq in &self.squares {
+                if sq[0] + res + pad >= bb[0]
+                    && sq[0] - pad <= bb[2]
+                    && sq[1] + res + pad >= bb[1]
+                    && sq[1] - pad <= bb[3]
+                {
+                    rel_sq.push(*sq);
+                }
+            }
             let xs = ro.xs(c);
             let ys = ro.ys(c);
             let mut best = cap;
@@ -133,8 +164,15 @@ impl Critic for ClearanceCritic {
             };
             for k in 1..xs.len() {
                 let (x, y) = (xs[k], ys[k]);
-                let mut g =
-                    field.clearance_capped(map, x * inv_res, y * inv_res, cap_grid) * res - r;
+                // exact distance to the border and the nearby blocked squares
+                let border = x.min(y).min(wm - x).min(hm - y).max(0.0);
+                let mut d2 = border * border;
+                for sq in &rel_sq {
+                    let dx = (sq[0] - x).max(0.0).max(x - sq[0] - res);
+                    let dy = (sq[1] - y).max(0.0).max(y - sq[1] - res);
+                    d2 = d2.min(dx * dx + dy * dy);
+                }
+                let mut g = d2.sqrt().min(cap + r) - r;
                 let t = k as f64 * dt;
                 for &j in &rel {
                     let o = &ctx.obstacles[j];
