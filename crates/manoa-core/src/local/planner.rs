@@ -62,7 +62,7 @@ impl PlannerKind {
 pub const DWA_WEIGHTS: [(&str, f64); 3] = [("heading", 2.0), ("clearance", 0.2), ("velocity", 0.2)];
 
 /// Default IDWA weights α1…α6 (chosen on training seeds by `examples/table3_calibrate.rs`;
-/// see `docs/paper-notes-local.md`).
+/// see `docs/paper-notes.md`).
 pub const IDWA_WEIGHTS: [(&str, f64); 6] = [
     ("heading", 1.0),
     ("clearance", 2.0),

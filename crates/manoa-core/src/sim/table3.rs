@@ -6,7 +6,7 @@
 //! default [`RobotLimits`] and [`SimParams`], and `n` moving obstacles spawned from the trial
 //! seed — the same seed gives the same obstacles for both planners. The obstacle radius and
 //! speed range are [`TABLE3_OBSTACLE_RADIUS_M`] and [`TABLE3_OBSTACLE_SPEED_MPS`], calibrated
-//! by `examples/table3_calibrate.rs` (see `docs/paper-notes-local.md`).
+//! by `examples/table3_calibrate.rs` (see `docs/paper-notes.md`).
 
 use super::episode::{TraceInfo, run_episode};
 use super::obstacles::{SpawnSpec, spawn_obstacles};

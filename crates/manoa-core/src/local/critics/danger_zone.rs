@@ -1,5 +1,5 @@
 //! Deviation-from-the-danger-zone term `devi_danger(v, ω)` (paper Eqs. 32–46). Higher is
-//! better. Our reading of the OCR-garbled equations (recorded in `docs/paper-notes-local.md`):
+//! better. Our reading of the OCR-garbled equations (recorded in `docs/paper-notes.md`):
 //!
 //! * Braking distance now, Eq. 32: `brak0 = max(v0²/(2·a_v,max), 5·r_obstacle)`.
 //! * Every sensed moving obstacle `j` enters the means. If `|x0 − o_j| > brak0` it is safe:
