@@ -317,6 +317,37 @@ pub fn free_space_connected(map: &GridMap) -> bool {
     count == w * h - map.blocked_count()
 }
 
+/// A seeded random query: two distinct free cells at least `min_distance` cells apart (centre to
+/// centre), drawn uniformly among the free cells; `None` when 10 000 draws find no such pair.
+///
+/// ```
+/// use manoa_core::grid::generate::{random_query, ObstacleStyle, RandomMapSpec, random_map};
+/// let m = random_map(&RandomMapSpec::corners(20, 20, 0.3, ObstacleStyle::Cells, 1)).unwrap();
+/// let (s, g) = random_query(&m, 5, 10.0).unwrap();
+/// assert!(m.is_free(s.0 as i64, s.1 as i64) && m.is_free(g.0 as i64, g.1 as i64));
+/// assert_eq!(random_query(&m, 5, 10.0), Some((s, g)));
+/// ```
+pub fn random_query(map: &GridMap, seed: u64, min_distance: f64) -> Option<(Cell, Cell)> {
+    let (w, h) = (map.width(), map.height());
+    let free: Vec<Cell> = (0..h)
+        .flat_map(|j| (0..w).map(move |i| (i, j)))
+        .filter(|&(i, j)| map.is_free(i as i64, j as i64))
+        .collect();
+    if free.len() < 2 {
+        return None;
+    }
+    let mut rng: Rng = rng_from_seed(seed);
+    for _ in 0..10_000 {
+        let a = free[rng.random_range(0..free.len())];
+        let b = free[rng.random_range(0..free.len())];
+        let (dx, dy) = (a.0 as f64 - b.0 as f64, a.1 as f64 - b.1 as f64);
+        if a != b && (dx * dx + dy * dy).sqrt() >= min_distance {
+            return Some((a, b));
+        }
+    }
+    None
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -361,35 +392,4 @@ mod tests {
                 .starts_with("coverage = NaN")
         );
     }
-}
-
-/// A seeded random query: two distinct free cells at least `min_distance` cells apart (centre to
-/// centre), drawn uniformly among the free cells; `None` when 10 000 draws find no such pair.
-///
-/// ```
-/// use manoa_core::grid::generate::{random_query, ObstacleStyle, RandomMapSpec, random_map};
-/// let m = random_map(&RandomMapSpec::corners(20, 20, 0.3, ObstacleStyle::Cells, 1)).unwrap();
-/// let (s, g) = random_query(&m, 5, 10.0).unwrap();
-/// assert!(m.is_free(s.0 as i64, s.1 as i64) && m.is_free(g.0 as i64, g.1 as i64));
-/// assert_eq!(random_query(&m, 5, 10.0), Some((s, g)));
-/// ```
-pub fn random_query(map: &GridMap, seed: u64, min_distance: f64) -> Option<(Cell, Cell)> {
-    let (w, h) = (map.width(), map.height());
-    let free: Vec<Cell> = (0..h)
-        .flat_map(|j| (0..w).map(move |i| (i, j)))
-        .filter(|&(i, j)| map.is_free(i as i64, j as i64))
-        .collect();
-    if free.len() < 2 {
-        return None;
-    }
-    let mut rng: Rng = rng_from_seed(seed);
-    for _ in 0..10_000 {
-        let a = free[rng.random_range(0..free.len())];
-        let b = free[rng.random_range(0..free.len())];
-        let (dx, dy) = (a.0 as f64 - b.0 as f64, a.1 as f64 - b.1 as f64);
-        if a != b && (dx * dx + dy * dy).sqrt() >= min_distance {
-            return Some((a, b));
-        }
-    }
-    None
 }
