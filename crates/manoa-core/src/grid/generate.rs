@@ -108,7 +108,7 @@ fn ring_stays_connected(
 }
 
 /// Radius (cells) of the bounded search that accepts a cell whose ring test failed.
-const LOCAL_SEARCH_RADIUS: i64 = 8;
+const LOCAL_SEARCH_RADIUS: i64 = 5;
 
 /// Scratch space of [`neighbours_connected_nearby`] (generation-stamped, never cleared).
 struct LocalSearch {
