@@ -249,6 +249,12 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         where = e.filename if e.filename else ""
         print(f"manoa: error: {where}{': ' if where else ''}{e.strerror or e}", file=sys.stderr)
         code = EXIT_BAD_INPUT
+    except BaseException as e:  # noqa: B036 - a Rust panic arrives as PanicException, a BaseException
+        if type(e).__name__ != "PanicException":
+            raise
+        print(f"manoa: internal error (a bug, please report it): {str(e).splitlines()[0] if str(e) else e!r}",
+              file=sys.stderr)
+        code = 70
     return code
 
 
