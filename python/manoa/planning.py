@@ -116,7 +116,7 @@ def plan(map: MapLike, start: Sequence[float], goal: Sequence[float], planner: s
     >>> m = manoa.GridMap.from_ascii("....\\n.##.\\n....\\n")
     >>> p = manoa.plan(m, (0.5, 0.5), (3.5, 2.5), planner="astar")
     >>> p.status, round(p.length_m, 6)
-    ('ok', 3.828427)
+    ('ok', 5.0)
     >>> p.path[0].tolist(), p.path[-1].tolist()
     ([0.5, 0.5], [3.5, 2.5])
     """
