@@ -106,6 +106,21 @@ fn cell_maps(n: usize) -> Vec<GridMap> {
         .collect()
 }
 
+/// This thread's CPU time (Linux schedstat; wall time elsewhere), robust to a loaded machine.
+fn cpu_time_s() -> f64 {
+    std::fs::read_to_string("/proc/thread-self/schedstat")
+        .ok()
+        .and_then(|s| s.split_whitespace().next()?.parse::<f64>().ok())
+        .map(|ns| ns * 1e-9)
+        .unwrap_or_else(|| {
+            use std::sync::OnceLock;
+            static T0: OnceLock<std::time::Instant> = OnceLock::new();
+            T0.get_or_init(std::time::Instant::now)
+                .elapsed()
+                .as_secs_f64()
+        })
+}
+
 /// Per-query times (5 maps per iteration) on 40 %-cell maps.
 fn bench_cells(c: &mut Criterion) {
     for (name, n) in [("astar", 100usize), ("astar", 500), ("optimal", 100)] {
@@ -117,19 +132,20 @@ fn bench_cells(c: &mut Criterion) {
             let r = p.plan(m, &req, &mut rng).unwrap();
             // the minimum over repeats is robust to other load on the machine
             let reps = if n >= 500 || name == "optimal" { 5 } else { 50 };
-            let best = (0..reps)
-                .map(|_| {
-                    let t = std::time::Instant::now();
-                    black_box(p.plan(m, &req, &mut rng).unwrap());
-                    t.elapsed().as_secs_f64()
-                })
-                .fold(f64::INFINITY, f64::min);
+            let (mut best, mut cpu) = (f64::INFINITY, f64::INFINITY);
+            for _ in 0..reps {
+                let (t, c) = (std::time::Instant::now(), cpu_time_s());
+                black_box(p.plan(m, &req, &mut rng).unwrap());
+                cpu = cpu.min(cpu_time_s() - c);
+                best = best.min(t.elapsed().as_secs_f64());
+            }
             eprintln!(
-                "{name} {n}: len {:.6} exp {} eval {} min {:.3} ms",
+                "{name} {n}: len {:.6} exp {} eval {} min {:.3} ms (cpu {:.3} ms)",
                 r.length_m,
                 r.expansions,
                 r.evaluations,
-                best * 1e3
+                best * 1e3,
+                cpu * 1e3
             );
         }
         c.bench_function(&format!("{name}/cells{n}x{n}x5"), |b| {

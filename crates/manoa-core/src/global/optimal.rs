@@ -3,7 +3,8 @@
 
 use super::astar::finish;
 use super::search::Item;
-use super::shortcut::Shortcut;
+use super::search::astar_sector;
+use super::shortcut::{Shortcut, simplify_grid};
 use super::visibility::{Corner, convex_corners, tangent, taut};
 use super::{Endpoints, GlobalPlanner, Plan, PlanRequest, validate_request};
 use crate::Rng;
@@ -44,13 +45,28 @@ impl GlobalPlanner for Optimal {
     fn plan(&self, map: &GridMap, req: &PlanRequest, _rng: &mut Rng) -> Result<Plan, Error> {
         let t = std::time::Instant::now();
         let ends = validate_request(map, req)?;
-        let (upper, e0, v0) = Shortcut::solve(map, &ends);
-        let Some(upper) = upper else {
+        let (upper, mut e0, mut v0) = Shortcut::solve(map, &ends);
+        let Some(mut upper) = upper else {
             let mut p = Plan::no_path(e0, v0);
             p.wall_time_s = t.elapsed().as_secs_f64();
             return Ok(p);
         };
-        let ulen = len(&upper);
+        let mut ulen = len(&upper);
+        if ends.d == 0.0 {
+            // A* with sector-rule diagonals, string-pulled, is usually far tighter than the
+            // Moving AI A* + shortcut: a smaller bound prunes most candidates and edges below
+            let th = astar_sector(map, &ends);
+            e0 += th.expansions;
+            if let Some(mut p) = th.points {
+                p.dedup();
+                let p = simplify_grid(map, &p, 0.0);
+                let l = len(&p);
+                v0 += p.len() as u64;
+                if l < ulen && geom::polyline_valid(map, &p) {
+                    (upper, ulen) = (p, l);
+                }
+            }
+        }
         let (best, e1, v1) = self.search(map, &ends, ulen);
         let exact = ends.d == 0.0 && best.is_some();
         let pts = match best {
@@ -76,6 +92,78 @@ fn dist(a: Point, b: Point) -> f64 {
 }
 
 const NONE: u32 = u32::MAX;
+
+/// Side of a bucket of the candidate grid, grid units.
+const BUCKET: f64 = 4.0;
+
+/// The candidate nodes (all but the start) binned on a coarse grid, bucket rows bottom first
+/// (CSR layout), so a search step enumerates only the nodes near its ellipse.
+struct Buckets {
+    bw: usize,
+    bh: usize,
+    /// `start[b]..start[b + 1]` = the slice of `ids` in bucket `b`; `bw·bh + 1` entries.
+    start: Vec<u32>,
+    ids: Vec<u32>,
+}
+
+impl Buckets {
+    fn new(map: &GridMap, nodes: &[Corner]) -> Buckets {
+        let bw = (map.width() as f64 / BUCKET).floor() as usize + 1;
+        let bh = (map.height() as f64 / BUCKET).floor() as usize + 1;
+        let bucket = |p: Point| -> usize {
+            let bx = ((p.0 / BUCKET).floor().max(0.0) as usize).min(bw - 1);
+            let by = ((p.1 / BUCKET).floor().max(0.0) as usize).min(bh - 1);
+            by * bw + bx
+        };
+        let mut start = vec![0u32; bw * bh + 1];
+        for c in &nodes[1..] {
+            start[bucket(c.at) + 1] += 1;
+        }
+        for b in 0..bw * bh {
+            start[b + 1] += start[b];
+        }
+        let mut fill = start.clone();
+        let mut ids = vec![0u32; nodes.len() - 1];
+        for (k, c) in nodes.iter().enumerate().skip(1) {
+            let b = bucket(c.at);
+            ids[fill[b] as usize] = k as u32;
+            fill[b] += 1;
+        }
+        Buckets { bw, bh, start, ids }
+    }
+
+    /// Bucket ranges `(x0, y0, x1, y1)` (inclusive) covering every point `v` with
+    /// `|a v| + |v b| ≤ sum`, or `None` when there is none.
+    fn ellipse_buckets(
+        &self,
+        a: Point,
+        b: Point,
+        sum: f64,
+    ) -> Option<(usize, usize, usize, usize)> {
+        let half = 0.5 * sum;
+        let fd = 0.5 * dist(a, b);
+        // a margin for rounding (the caller applies the exact test to each candidate)
+        let m = 1e-6 * (1.0 + half);
+        if half + m < fd || half.is_nan() {
+            return None;
+        }
+        let c = (0.5 * (a.0 + b.0), 0.5 * (a.1 + b.1));
+        let minor2 = (half * half - fd * fd).max(0.0);
+        let (ux, uy) = if fd > 0.0 {
+            ((b.0 - a.0) / (2.0 * fd), (b.1 - a.1) / (2.0 * fd))
+        } else {
+            (1.0, 0.0)
+        };
+        // half extents of the ellipse's bounding box
+        let hx = (half * half * ux * ux + minor2 * uy * uy).sqrt() + m;
+        let hy = (half * half * uy * uy + minor2 * ux * ux).sqrt() + m;
+        let clamp =
+            |v: f64, hi: usize| -> usize { ((v / BUCKET).floor().max(0.0) as usize).min(hi - 1) };
+        let (x0, x1) = (clamp(c.0 - hx, self.bw), clamp(c.0 + hx, self.bw));
+        let (y0, y1) = (clamp(c.1 - hy, self.bh), clamp(c.1 + hy, self.bh));
+        Some((x0, y0, x1, y1))
+    }
+}
 
 impl Optimal {
     /// Visibility-graph A* bounded by `upper` (grid units); the polyline in grid units.
@@ -122,6 +210,7 @@ impl Optimal {
             });
         }
         let n = nodes.len();
+        let grid = Buckets::new(map, &nodes);
         let hv: Vec<f64> = nodes.iter().map(|c| dist(c.at, gpt)).collect();
         let mut g = vec![f64::INFINITY; n];
         let mut parent = vec![NONE; n];
@@ -154,37 +243,56 @@ impl Optimal {
             }
             let (pu, gu) = (nodes[u].at, g[u]);
             let from = (parent[u] != NONE).then(|| nodes[parent[u] as usize].at);
-            for v in 1..n {
-                if closed[v] || v == u {
-                    continue;
-                }
-                let pv = nodes[v].at;
-                let gv = gu + dist(pu, pv);
-                if gv >= g[v] || gv + hv[v] > bound {
-                    continue;
-                }
-                if self.prune {
-                    if u >= 2
-                        && let Some(f) = from
-                        && !taut(&nodes[u], f, pv)
-                    {
+            // candidates: the buckets meeting the bounding box of the ellipse
+            // |pu v| + |v goal| ≤ bound − g(u)
+            let Some((bx0, by0, bx1, by1)) = grid.ellipse_buckets(pu, gpt, bound - gu) else {
+                continue;
+            };
+            for by in by0..=by1 {
+                let row = by * grid.bw;
+                for &v in
+                    &grid.ids[grid.start[row + bx0] as usize..grid.start[row + bx1 + 1] as usize]
+                {
+                    let v = v as usize;
+                    if closed[v] || v == u {
                         continue;
                     }
-                    if v >= 2 && !tangent(&nodes[v], pu) {
+                    let pv = nodes[v].at;
+                    // cheap ellipse rejection on squared lengths (a relative margin keeps
+                    // it conservative: the exact test below decides the rest)
+                    let r = bound - gu - hv[v];
+                    let (ex, ey) = (pv.0 - pu.0, pv.1 - pu.1);
+                    let rr = r * (1.0 + 1e-9) + 1e-12;
+                    if r < -1e-12 || ex * ex + ey * ey > rr * rr {
                         continue;
                     }
+                    let gv = gu + dist(pu, pv);
+                    if gv >= g[v] || gv + hv[v] > bound {
+                        continue;
+                    }
+                    if self.prune {
+                        if u >= 2
+                            && let Some(f) = from
+                            && !taut(&nodes[u], f, pv)
+                        {
+                            continue;
+                        }
+                        if v >= 2 && !tangent(&nodes[v], pu) {
+                            continue;
+                        }
+                    }
+                    evaluations += 1;
+                    if !geom::segment_clear(map, pu, pv, d) {
+                        continue;
+                    }
+                    g[v] = gv;
+                    parent[v] = u as u32;
+                    heap.push(Item {
+                        f: gv + hv[v],
+                        g: gv,
+                        node: v as u32,
+                    });
                 }
-                evaluations += 1;
-                if !geom::segment_clear(map, pu, pv, d) {
-                    continue;
-                }
-                g[v] = gv;
-                parent[v] = u as u32;
-                heap.push(Item {
-                    f: gv + hv[v],
-                    g: gv,
-                    node: v as u32,
-                });
             }
         }
         (None, expansions, evaluations)
