@@ -10,7 +10,10 @@ from ._native import GridMap
 from .exceptions import Error, MapError, ParameterError, PointError
 from . import optim
 from .planning import Plan, plan
+from .scenario import Scenario, ScenarioError, load_scenario
+from .simulate import SimulationResult, simulate
 
 __version__ = _native.__version__
 
-__all__ = ["optim", "Error", "GridMap", "MapError", "ParameterError", "Plan", "PointError", "plan", "__version__"]
+__all__ = ["optim", "Error", "GridMap", "MapError", "ParameterError", "Plan", "PointError", "plan", "Scenario", "ScenarioError", "SimulationResult", "load_scenario", "simulate",
+           "__version__"]

@@ -172,6 +172,7 @@ def _add_experiment(sub) -> None:
     p.add_argument("--jobs", type=_pos_int, default=None, help="parallel trials (default: all cores)")
     p.add_argument("--fresh", action="store_true", help="discard an earlier run in the folder and start afresh")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.add_argument("--trace", action="store_true", help="also write each trial's trace (suites that support it)")
     p.set_defaults(func=cmd_experiment)
 
 
@@ -182,7 +183,8 @@ def cmd_experiment(args) -> int:
     if args.name not in SUITES:
         raise BadInput(f"experiment: unknown suite {args.name!r} (known: {', '.join(SUITES)})")
     summary = run_suite(SUITES[args.name], Path(args.out), runs=args.runs, seed=args.seed, jobs=args.jobs,
-                        fresh=args.fresh, progress=not args.no_progress)
+                        fresh=args.fresh, progress=not args.no_progress,
+                        options={"trace": True} if args.trace else None)
     if summary["interrupted"]:
         print(f"interrupted: {summary['completed']}/{summary['trials']} trials kept in {summary['folder']}/runs.csv; "
               f"run the same command again to finish", file=sys.stderr)
@@ -224,6 +226,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_demo(sub)
     from .cli_optimize import add_optimize
     add_optimize(sub)
+    from .cli_simulate import add_simulate
+    add_simulate(sub)
     return parser
 
 

@@ -10,6 +10,7 @@ mod map;
 mod optim;
 mod planning;
 mod scen;
+mod sim;
 
 /// Derives a trial seed from a master seed and names (see `manoa_optim::derive_seed`).
 #[pyfunction]
@@ -37,5 +38,12 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(optim::algorithm_names, m)?)?;
     m.add_function(wrap_pyfunction!(optim::function_names, m)?)?;
     m.add_class::<optim::PyTestFunction>()?;
+    m.add_function(wrap_pyfunction!(sim::scenario_check, m)?)?;
+    m.add_function(wrap_pyfunction!(sim::scenario_generated_map, m)?)?;
+    m.add_function(wrap_pyfunction!(sim::scenario_build_check, m)?)?;
+    m.add_function(wrap_pyfunction!(sim::simulate_scenario, m)?)?;
+    m.add_function(wrap_pyfunction!(sim::table3_trial, m)?)?;
+    m.add_function(wrap_pyfunction!(sim::verify_trace, m)?)?;
+    m.add_function(wrap_pyfunction!(sim::bench_dwa_step, m)?)?;
     Ok(())
 }

@@ -6,9 +6,11 @@ from typing import Dict
 
 from .runner import Suite, run_suite, trial_seed
 from . import planners as _planners
+from . import table3 as _table3
 
 SUITES: Dict[str, Suite] = {
     _planners.SUITE.name: _planners.SUITE,
+    _table3.SUITE.name: _table3.SUITE,
 }
 
 __all__ = ["SUITES", "Suite", "run_suite", "trial_seed"]

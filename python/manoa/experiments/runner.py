@@ -57,7 +57,7 @@ class Suite:
     config: Callable[[int], Dict[str, Any]]  # (runs) -> the resolved configuration, for the manifest
     report: Optional[Callable[[Path, List[Dict[str, str]]], List[Path]]] = None
     default_runs: int = 20
-    options: Dict[str, Any] = field(default_factory=dict)
+    options: Dict[str, Any] = field(default_factory=dict)  # option → default; passed to make_trials as keywords
 
 
 def trial_seed(master: int, suite: str, *names: Any) -> int:
@@ -141,8 +141,15 @@ def run_suite(
     fresh: bool = False,
     progress: bool = True,
     report: bool = True,
+    options: Optional[Dict[str, Any]] = None,
 ) -> Dict[str, Any]:
-    """Runs (or resumes) ``suite`` into ``out_dir/suite.name`` and returns a summary dict."""
+    """Runs (or resumes) ``suite`` into ``out_dir/suite.name`` and returns a summary dict.
+
+    ``options`` (e.g. ``{"trace": True}``) are passed as keywords to the suite's ``make_trials`` when the
+    suite declares them in ``Suite.options``; a suite without that option ignores it.
+    """
+    opts = dict(suite.options)
+    opts.update({k: v for k, v in (options or {}).items() if k in suite.options})
     runs = suite.default_runs if runs is None else int(runs)
     if runs < 1:
         raise ExperimentError(f"--runs = {runs}: must be ≥ 1")
@@ -162,6 +169,7 @@ def run_suite(
         "seed": int(seed),
         "runs": runs,
         "configuration": config,
+        "options": {k: v for k, v in opts.items() if k != "folder"},
         "python": platform.python_version(),
         "platform": platform.platform(),
     }
@@ -187,7 +195,9 @@ def run_suite(
     tmp.write_text(json.dumps(manifest, indent=2) + "\n", encoding="utf-8")
     os.replace(tmp, manifest_path)
 
-    trials = suite.make_trials(runs, int(seed))
+    if "folder" in suite.options:  # a suite that writes files beside runs.csv asks for its folder
+        opts["folder"] = folder
+    trials = suite.make_trials(runs, int(seed), **opts) if opts else suite.make_trials(runs, int(seed))
     done_rows = read_rows(runs_path, suite.columns)
     done = {_key_of(r, suite.key_columns) for r in done_rows}
     if not runs_path.exists() or (runs_path.stat().st_size and not runs_path.read_text(encoding="utf-8").endswith("\n")):

@@ -1,0 +1,181 @@
+"""Suite ``table3``: the paper's Experiment 2 (Table 3, Figure 4) — DWA against IDWA among moving obstacles.
+
+The scene is ``manoa_core::sim::table3`` (an open 22 m × 22 m map, one robot from (1.5, 1.5) to
+(20.5, 20.5), ``n`` ∈ {20, 40, 60} moving discs of radius 0.3 m at 0.2–0.4 m/s, reflecting off the
+border). The trial seed is derived from the master seed, the obstacle count and the trial index —
+not from the planner — so DWA and IDWA meet exactly the same obstacles in a trial.
+
+Outputs in ``DIR/table3``: ``runs.csv`` (one row per run), ``table.md`` / ``table.csv`` (Table 3's
+layout beside the paper's values), ``fig4-40.png`` / ``fig4-60.png`` (Figure 4: both planners'
+driven paths of trial 0, the obstacles' tracks faint) and, with ``--trace``,
+``traces/{planner}-{obstacles}-{trial}.jsonl`` (each written atomically) plus ``trace-check.md``, an
+independent check of every trace (:func:`manoa.simulate.check_trace`).
+
+Example::
+
+    manoa experiment table3 --runs 10 --seed 1 --out results --trace
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any, Dict, List, Optional
+
+from .. import _native
+from ..report import mean, write_table
+from ..simulate import check_trace, write_lines_atomic
+from .runner import Suite, Trial, numeric, trial_seed
+
+NAME = "table3"
+PLANNERS = ["DWA", "IDWA"]
+COUNTS = [20, 40, 60]
+COLUMNS = ["planner", "obstacles", "trial", "seed", "status", "path_length_m", "moving_time_s", "smoothness",
+           "min_clearance_m"]
+KEY = ["planner", "obstacles", "trial"]
+
+#: The paper's Table 3: (obstacles, planner) → (success rate, mean length m, moving time s, smoothness).
+PAPER = {
+    (20, "DWA"): (0.39, 30.996, 76.274, 0.656),
+    (20, "IDWA"): (0.80, 26.125, 65.791, 0.402),
+    (40, "DWA"): (0.15, 36.476, 260.123, 1.56),
+    (40, "IDWA"): (0.74, 28.952, 148.241, 0.720),
+}
+
+SMOOTHNESS = ("Smoothness (ours; the paper gives no definition): total absolute heading change, in radians, per "
+              "metre of driven path, the heading taken between consecutive logged positions (0.1 s apart).")
+
+
+def trace_name(planner: str, obstacles: int, trial: int) -> str:
+    """The trace file name of a run, spelled as in ``runs.csv`` (e.g. ``IDWA-20-3.jsonl``)."""
+    return f"{planner}-{obstacles}-{trial}.jsonl"
+
+
+def seed_of(master: int, obstacles: int, trial: int) -> int:
+    """The trial seed (shared by both planners)."""
+    return trial_seed(master, NAME, obstacles, trial)
+
+
+def run_one(planner: str, obstacles: int, seed: int, trace_path: Optional[Path] = None) -> Dict[str, Any]:
+    """Runs one trial; with ``trace_path``, writes its trace there atomically. Returns the row's values."""
+    rec_json, lines = _native.table3_trial(planner, obstacles, seed, trace_path is not None)
+    rec = json.loads(rec_json)
+    if trace_path is not None:
+        write_lines_atomic(trace_path, lines)
+    return {k: rec[k] for k in ("status", "path_length_m", "moving_time_s", "smoothness", "min_clearance_m")}
+
+
+def _make_trials(runs: int, master: int, trace: bool = False, folder: Optional[Path] = None) -> List[Trial]:
+    trials = []
+    tdir = Path(folder) / "traces" if (trace and folder is not None) else None
+    for n in COUNTS:
+        for t in range(runs):
+            seed = seed_of(master, n, t)
+            for planner in PLANNERS:
+                def run(tr: Trial, planner=planner, n=n) -> Dict[str, Any]:
+                    path = tdir / trace_name(planner, n, tr.key["trial"]) if tdir is not None else None
+                    return run_one(planner, n, tr.seed, path)
+
+                trials.append(Trial(key={"planner": planner, "obstacles": n, "trial": t}, seed=seed, run=run))
+    return trials
+
+
+def _config(runs: int) -> Dict[str, Any]:
+    return {"planners": PLANNERS, "obstacles": COUNTS, "scene": "manoa_core::sim::table3 (22 m open map, "
+            "(1.5, 1.5) → (20.5, 20.5), obstacles r 0.3 m at 0.2–0.4 m/s)", "seed_from": ["obstacles", "trial"]}
+
+
+def check_traces(folder: Path, rows: List[Dict[str, str]], tol_m: float = 1e-6) -> Dict[str, Any]:
+    """Checks every row that has a trace in ``folder/traces`` with :func:`manoa.simulate.check_trace`.
+
+    A row passes when the trace's verdict agrees with its status (``reached`` ⇔ collision-free and
+    within the goal tolerance at the end; ``collision`` ⇔ a collision found) and its length is the
+    reported ``path_length_m`` within ``tol_m``. Returns counts and the failures.
+    """
+    tdir = folder / "traces"
+    checked, failures, missing = 0, [], 0
+    for r in rows:
+        p = tdir / trace_name(r["planner"], int(r["obstacles"]), int(r["trial"]))
+        if not p.exists():
+            missing += 1
+            continue
+        v = check_trace(p)[0]
+        checked += 1
+        problems = []
+        if r["status"] == "reached" and not v["reached"]:
+            problems.append(f"reported reached, trace says collision at step {v['first_collision_step']} "
+                            f"or not at the goal")
+        if r["status"] == "collision" and v["first_collision_step"] is None:
+            problems.append("reported collision, no collision in the trace")
+        if r["status"] == "timeout" and (v["first_collision_step"] is not None or v["reached"]):
+            problems.append("reported timeout, trace disagrees")
+        if abs(v["path_length_m"] - float(r["path_length_m"])) > tol_m:
+            problems.append(f"length {float(r['path_length_m']):.9f} m reported, {v['path_length_m']:.9f} m in trace")
+        if problems:
+            failures.append({"run": p.name, "problems": problems})
+    return {"checked": checked, "missing": missing, "failures": failures,
+            "reached_checked": sum(1 for r in rows if r["status"] == "reached" and
+                                   (tdir / trace_name(r["planner"], int(r["obstacles"]), int(r["trial"]))).exists())}
+
+
+def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
+    header = ["obstacles", "algorithm", "runs", "obstacle avoidance success rate", "paper success rate",
+              "average length of feasible paths (m)", "paper length (m)", "average moving time (s)",
+              "paper moving time (s)", "path smoothness (rad/m)", "paper smoothness", "collisions", "timeouts"]
+    table = []
+    for n in COUNTS:
+        for planner in PLANNERS:
+            rs = [r for r in rows if r["planner"] == planner and int(r["obstacles"]) == n]
+            if not rs:
+                continue
+            ok = [r for r in rs if r["status"] == "reached"]
+            paper = PAPER.get((n, planner), (math.nan,) * 4)
+            table.append([n, planner, len(rs), len(ok) / len(rs), paper[0], mean(numeric(ok, "path_length_m")),
+                          paper[1], mean(numeric(ok, "moving_time_s")), paper[2], mean(numeric(ok, "smoothness")),
+                          paper[3], sum(r["status"] == "collision" for r in rs),
+                          sum(r["status"] == "timeout" for r in rs)])
+    notes = [SMOOTHNESS,
+             "Success: the robot's centre within 0.5 m of the goal within 300 s, no collision (its disc touching the "
+             "border or an obstacle's disc at any 0.1 s step). Length, moving time and smoothness: means over the "
+             "successful runs. Both planners meet the same obstacles in a trial (the seed comes from the obstacle "
+             "count and trial). Paper values: the paper's Table 3 (it gives no 60-obstacle row)."]
+    outputs: List[Path] = []
+    if (folder / "traces").is_dir():
+        chk = check_traces(folder, rows)
+        lines = [f"# Independent trace check\n", f"{chk['checked']} traces checked ({chk['missing']} rows without a "
+                 f"trace), {chk['reached_checked']} of them reported `reached`; {len(chk['failures'])} disagreements.\n"]
+        for f in chk["failures"]:
+            lines.append(f"- {f['run']}: {'; '.join(f['problems'])}")
+        p = folder / "trace-check.md"
+        p.write_text("\n".join(lines) + "\n", encoding="utf-8")
+        outputs.append(p)
+        notes.append(f"Trace check (`manoa.simulate.check_trace`, independent geometry): {chk['checked']} traces, "
+                     f"{len(chk['failures'])} disagreements with the reported status or length.")
+    outputs = write_table(folder, header, table, title="Table 3: DWA and IDWA among moving obstacles",
+                          notes="\n\n".join(notes), digits=3) + outputs
+    outputs += _figures(folder, rows)
+    return outputs
+
+
+def _figures(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
+    from ..plots.trajectories import plot_trajectories
+
+    out = []
+    for n in (40, 60):
+        rs = {r["planner"]: r for r in rows if int(r["obstacles"]) == n and int(r["trial"]) == 0}
+        if set(rs) != set(PLANNERS):
+            continue
+        traces, statuses = {}, {}
+        for planner in PLANNERS:
+            _, lines = _native.table3_trial(planner, n, int(rs[planner]["seed"]), True)
+            traces[planner] = [json.loads(x) for x in lines]
+            statuses[planner] = rs[planner]["status"]
+        out.append(plot_trajectories(traces, folder / f"fig4-{n}.png", statuses=statuses,
+                                     title=f"{n} moving obstacles, trial 0 (seed {rs['DWA']['seed']})"))
+    return out
+
+
+SUITE = Suite(name=NAME, description="DWA vs IDWA among 20/40/60 moving obstacles (paper Table 3, Figure 4)",
+              columns=COLUMNS, key_columns=KEY, make_trials=_make_trials, config=_config, report=_report,
+              default_runs=20, options={"trace": False, "folder": None})
