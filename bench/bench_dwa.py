@@ -98,8 +98,11 @@ def main(argv=None) -> int:
     p = bench_pmp(a.pmp_python, max(1, a.steps // 10))
     if "error" in p:
         print(f"python-motion-planning 2.1: {p['error']}")
+    elif "ns_per_pose" in p:
+        print(f"python-motion-planning 2.1 DWA: {p['ms_per_step']:.3f} ms per step, {p['ns_per_pose']:.1f} ns per pose")
     else:
-        print(f"python-motion-planning {p.get('version')}: {json.dumps(p)}")
+        print(f"python-motion-planning 2.1 imports (DWA classes: {', '.join(p.get('api', []))}), but its timed "
+              f"step is not wired yet (bench/_pmp21_dwa.py absent): no peer number in this run")
     print("targets: ≤ 10 ns per rollout pose (PythonRobotics: 3.1 µs per pose)")
     return 0
 
