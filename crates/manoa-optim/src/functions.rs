@@ -62,17 +62,25 @@ impl Base {
         let d = y.len() as f64;
         match self {
             Base::Sphere => y.iter().map(|v| v * v).sum(),
-            Base::Rastrigin => y
-                .iter()
-                .map(|v| v * v - 10.0 * (std::f64::consts::TAU * v).cos() + 10.0)
-                .sum(),
+            Base::Rastrigin => {
+                // four independent accumulators (vectorizes; fixed order, deterministic)
+                let mut acc = [0.0f64; 4];
+                let c = y.chunks_exact(4);
+                let tail: f64 = c
+                    .remainder()
+                    .iter()
+                    .map(|&v| v * v - 10.0 * cos_tau(v) + 10.0)
+                    .sum();
+                for q in c {
+                    for k in 0..4 {
+                        acc[k] += q[k] * q[k] - 10.0 * cos_tau(q[k]) + 10.0;
+                    }
+                }
+                (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+            }
             Base::Ackley => {
                 let s2 = y.iter().map(|v| v * v).sum::<f64>() / d;
-                let sc = y
-                    .iter()
-                    .map(|v| (std::f64::consts::TAU * v).cos())
-                    .sum::<f64>()
-                    / d;
+                let sc = y.iter().map(|&v| cos_tau(v)).sum::<f64>() / d;
                 let f = -20.0 * (-0.2 * s2.sqrt()).exp() - sc.exp() + 20.0 + std::f64::consts::E;
                 f.max(0.0)
             }
@@ -115,7 +123,8 @@ pub struct TestFunction {
     base: Base,
     bounds: Bounds,
     shift: Option<Vec<f64>>,
-    rotation: Option<Vec<f64>>,
+    /// The rotation `M`, stored transposed (column `j` of `M` at `j·D..(j+1)·D`).
+    rotation_t: Option<Vec<f64>>,
 }
 
 impl TestFunction {
@@ -146,9 +155,12 @@ impl TestFunction {
                 .map(|j| bounds.low()[j] + bounds.width(j) * (0.1 + 0.8 * r.uniform()))
                 .collect()
         });
-        let rotation = rotated.then(|| {
+        let rotation_t = rotated.then(|| {
             let mut r = rng_from_seed(derive_seed(seed, &["functions", base.name(), "rotation"]));
-            random_orthogonal(dim, &mut r)
+            let m = random_orthogonal(dim, &mut r);
+            (0..dim * dim)
+                .map(|k| m[(k % dim) * dim + k / dim])
+                .collect()
         });
         let name = format!(
             "{}{}{}",
@@ -161,7 +173,7 @@ impl TestFunction {
             base,
             bounds,
             shift,
-            rotation,
+            rotation_t,
         })
     }
 
@@ -196,10 +208,8 @@ impl TestFunction {
                 .for_each(|((y, x), o)| *y = x - o),
             None => y.copy_from_slice(x),
         }
-        if let Some(m) = &self.rotation {
-            for (i, t) in tmp.iter_mut().enumerate() {
-                *t = dot(&m[i * d..(i + 1) * d], y);
-            }
+        if let Some(mt) = &self.rotation_t {
+            rotate(mt, y, tmp);
             y.copy_from_slice(tmp);
         }
         self.base.value(y)
@@ -208,19 +218,75 @@ impl TestFunction {
 
 const STACK_DIM: usize = 64;
 
-/// Dot product with four independent accumulators (vectorizes; fixed summation order, so
-/// results are deterministic).
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let mut acc = [0.0f64; 4];
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let (ra, rb) = (ca.remainder(), cb.remainder());
-    for (x, y) in ca.zip(cb) {
-        for k in 0..4 {
-            acc[k] += x[k] * y[k];
+/// `out = M·y` from the transpose `mt` of `M` (column `j` of `M` at `j·D..(j+1)·D`): each
+/// output sums `M_ij·y_j` over `j` in order (deterministic), a block of `B` outputs at a
+/// time held in registers while the columns stream past.
+#[inline]
+fn rotate(mt: &[f64], y: &[f64], out: &mut [f64]) {
+    let d = y.len();
+    let mut i0 = 0;
+    i0 = rotate_block::<8>(mt, y, out, i0);
+    i0 = rotate_block::<4>(mt, y, out, i0);
+    i0 = rotate_block::<2>(mt, y, out, i0);
+    rotate_block::<1>(mt, y, out, i0);
+    debug_assert_eq!(d, out.len());
+}
+
+/// Outputs `i0..` in blocks of `B` while a whole block fits; returns the first row left.
+#[inline(always)]
+fn rotate_block<const B: usize>(mt: &[f64], y: &[f64], out: &mut [f64], mut i0: usize) -> usize {
+    let d = y.len();
+    while i0 + B <= d {
+        let mut acc = [0.0f64; B];
+        for (col, &yj) in mt.chunks_exact(d).zip(y) {
+            let c: &[f64; B] = col[i0..i0 + B].try_into().expect("block inside the column");
+            for k in 0..B {
+                acc[k] += c[k] * yj;
+            }
         }
+        out[i0..i0 + B].copy_from_slice(&acc);
+        i0 += B;
     }
-    let tail: f64 = ra.iter().zip(rb).map(|(x, y)| x * y).sum();
-    (acc[0] + acc[1]) + (acc[2] + acc[3]) + tail
+    i0
+}
+
+/// `cos(2π·v)`, vectorizable and branch-free: exact reduction `t = v − nearest integer` (so no
+/// error from forming `2π·v`), the quarter-wave symmetry `cos(2πt) = −cos(2π(½ − |t|))`, then
+/// the Taylor series of `cos` on `[0, π/2]` to degree 20 (truncation < 2e-17); within a few
+/// ulp of `(2π·v).cos()` for moderate `|v|`, and more accurate for large `|v|`.
+#[inline(always)]
+fn cos_tau(v: f64) -> f64 {
+    // (−1)^k (2π)^(2k) / (2k)!, k = 0..=10
+    const C: [f64; 11] = [
+        1.0,
+        -19.739_208_802_178_717,
+        64.939_394_022_668_3,
+        -85.456_817_206_693_73,
+        60.244_641_371_876_66,
+        -26.426_256_783_374_4,
+        7.903_536_371_318_469,
+        -1.714_390_711_088_672,
+        0.282_005_968_455_791_2,
+        -0.036_382_841_142_545_67,
+        0.003_779_834_200_680_039,
+    ];
+    // nearest integer by the 1.5·2^52 trick (`f64::round` is a libm call on baseline x86-64;
+    // ties may go either way, cos(±π) is the same); |v| ≥ 2^52 is an integer already
+    const MAGIC: f64 = 6_755_399_441_055_744.0;
+    let n = if v.abs() < 4.5e15 {
+        (v + MAGIC) - MAGIC
+    } else {
+        v
+    };
+    let t = (v - n).abs(); // [0, ½]
+    let flip = t > 0.25;
+    let u = if flip { 0.5 - t } else { t }; // [0, ¼], exact
+    let w = u * u;
+    let mut p = C[10];
+    for &c in C[..10].iter().rev() {
+        p = p * w + c;
+    }
+    if flip { -p } else { p }
 }
 
 impl Problem for TestFunction {
@@ -312,6 +378,23 @@ mod tests {
             assert!(f.evaluate(&x).cost > 0.0, "{name}");
             assert!(o.iter().all(|v| (-80.0..=80.0).contains(v)));
         }
+    }
+
+    #[test]
+    fn cos_tau_matches_the_library_cosine() {
+        let mut worst = 0.0f64;
+        for k in -200_000..=200_000 {
+            let v = k as f64 * 7.3e-4 + 1e-7;
+            worst = worst.max((cos_tau(v) - (std::f64::consts::TAU * v).cos()).abs());
+        }
+        // the library's error in forming 2π·v grows with |v| (here |v| ≤ 146)
+        assert!(worst < 1e-13, "{worst}");
+        for v in [0.0, 0.25, 0.5, 1.0, -0.75, 1e-300, 2.5, -3.5] {
+            assert!((cos_tau(v) - (std::f64::consts::TAU * v).cos()).abs() < 1e-15);
+        }
+        // beyond 2^52 every double is an integer
+        assert_eq!(cos_tau(1e17), 1.0);
+        assert_eq!(cos_tau(-1e300), 1.0);
     }
 
     #[test]

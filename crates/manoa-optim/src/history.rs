@@ -60,14 +60,35 @@ pub fn diversity(pop: &[Agent], bounds: &Bounds) -> f64 {
     }
     let n = pop.len() as f64;
     let dim = bounds.dim();
-    let mut total = 0.0;
-    let centroid: Vec<f64> = (0..dim)
-        .map(|j| pop.iter().map(|a| a.x[j]).sum::<f64>() / n)
-        .collect();
+    let mut stack = [0.0f64; 64];
+    let mut heap;
+    let centroid: &mut [f64] = if dim <= stack.len() {
+        &mut stack[..dim]
+    } else {
+        heap = vec![0.0; dim];
+        &mut heap
+    };
+    // per coordinate, the same summation order as Σ over agents in order
     for a in pop {
-        let d2: f64 = (0..dim)
-            .map(|j| ((a.x[j] - centroid[j]) / bounds.width(j)).powi(2))
-            .sum();
+        for (c, v) in centroid.iter_mut().zip(&a.x) {
+            *c += v;
+        }
+    }
+    for c in centroid.iter_mut() {
+        *c /= n;
+    }
+    let (low, high) = (bounds.low(), bounds.high());
+    let mut total = 0.0;
+    for a in pop {
+        let d2: f64 =
+            a.x.iter()
+                .zip(centroid.iter())
+                .zip(low.iter().zip(high))
+                .map(|((x, c), (l, h))| {
+                    let q = (x - c) / (h - l);
+                    q * q
+                })
+                .sum();
         total += d2.sqrt();
     }
     total / n

@@ -42,7 +42,7 @@ impl Levy {
         let (u, v) = rng.normal_pair();
         let u = u * self.sigma_u;
         let denom = if self.beta == 1.5 {
-            (v * v).cbrt() // |v|^(2/3), faster than powf
+            cbrt(v * v) // |v|^(2/3), faster than powf
         } else {
             v.abs().powf(1.0 / self.beta)
         };
@@ -55,6 +55,56 @@ impl Levy {
             *o = self.step(rng);
         }
     }
+}
+
+/// Cube root (FreeBSD/musl `cbrt`: a bit-level first guess, a polynomial to 23 bits, one
+/// Newton step; error < 0.667 ulp). `f64::cbrt` resolves to a correctly rounded but several
+/// times slower implementation here, and the Lévy step needs one per coordinate.
+///
+/// ```
+/// use manoa_optim::strategies::levy::cbrt;
+/// assert_eq!(cbrt(27.0), 3.0);
+/// assert_eq!(cbrt(-8.0), -2.0);
+/// assert_eq!(cbrt(0.0), 0.0);
+/// ```
+#[inline]
+pub fn cbrt(x: f64) -> f64 {
+    const B1: u32 = 715_094_163; // (1023 − 1023/3 − 0.033 062 356 51)·2^20
+    const B2: u32 = 696_219_795; // (1023 − 1023/3 − 54/3 − 0.033 062 356 51)·2^20
+    const P0: f64 = 1.875_951_824_271_77;
+    const P1: f64 = -1.884_979_795_433_771_7;
+    const P2: f64 = 1.621_429_720_105_354_5;
+    const P3: f64 = -0.758_397_934_778_766;
+    const P4: f64 = 0.145_996_192_886_612_45;
+    let mut ui = x.to_bits();
+    let mut hx = ((ui >> 32) as u32) & 0x7fff_ffff;
+    if hx >= 0x7ff0_0000 {
+        return x + x; // NaN, ±inf
+    }
+    if hx < 0x0010_0000 {
+        // zero or subnormal
+        ui = (x * f64::from_bits(0x4350_0000_0000_0000)).to_bits(); // x·2^54
+        hx = ((ui >> 32) as u32) & 0x7fff_ffff;
+        if hx == 0 {
+            return x;
+        }
+        hx = hx / 3 + B2;
+    } else {
+        hx = hx / 3 + B1;
+    }
+    ui &= 1 << 63;
+    ui |= u64::from(hx) << 32;
+    let mut t = f64::from_bits(ui);
+    // |t/cbrt(x)| − 1 < 1/32 here; the polynomial brings it below 2^−23
+    let r = (t * t) * (t / x);
+    t *= (P0 + r * (P1 + r * P2)) + ((r * r) * r) * (P3 + r * P4);
+    // round t away from zero to 23 bits, then one Newton step to 53 bits
+    t = f64::from_bits((t.to_bits().wrapping_add(0x8000_0000)) & 0xffff_ffff_c000_0000);
+    let s = t * t;
+    let r = x / s;
+    let w = t + t;
+    let r = (r - t) / (w + r);
+    t + t * r
 }
 
 /// Γ(x) for `x > 0` by the Lanczos approximation (g = 7, 9 terms; relative error ~1e-15).
@@ -93,6 +143,19 @@ mod tests {
         assert!((gamma(5.0) - 24.0).abs() < 1e-12);
         assert!((gamma(0.5) - std::f64::consts::PI.sqrt()).abs() < 1e-12);
         assert!((gamma(2.5) - 1.329_340_388_179_137).abs() < 1e-12);
+    }
+
+    #[test]
+    fn cbrt_is_within_one_ulp() {
+        let mut x = 1e-310;
+        while x < 1e300 {
+            let (c, want) = (cbrt(x), x.cbrt());
+            assert!((c - want).abs() <= want * 2.3e-16, "{x}: {c} vs {want}");
+            assert_eq!(cbrt(-x), -c);
+            x *= 1.37;
+        }
+        assert!(cbrt(f64::NAN).is_nan());
+        assert_eq!(cbrt(f64::INFINITY), f64::INFINITY);
     }
 
     #[test]
