@@ -3,7 +3,8 @@
 //!
 //! Each rollout has `steps + 1` poses, the current pose first, spaced `dt_s` apart, on the
 //! **exact** unicycle arc (the chord form of [`RobotState::advanced`], with the heading's
-//! sine and cosine advanced by a rotation instead of recomputed per pose).
+//! sine and cosine advanced by a rotation instead of recomputed per pose, once per distinct
+//! yaw rate and shared by every speed).
 
 use super::robot::{RobotState, sinc};
 
@@ -24,6 +25,11 @@ pub struct Rollouts {
     pub theta_end_rad: Vec<f64>,
     /// Axis-aligned bounding box `[x_min, y_min, x_max, y_max]` of each rollout's poses, m.
     pub bbox_m: Vec<[f64; 4]>,
+    /// Per distinct yaw rate (scratch): `ω`, and the prefix sums `Σ_{i<k} cos φ_i`,
+    /// `Σ_{i<k} sin φ_i` of the chord headings `φ_i = θ0 + ω·dt/2 + i·ω·dt`, `poses` each.
+    tab_w: Vec<f64>,
+    tab_c: Vec<f64>,
+    tab_s: Vec<f64>,
 }
 
 impl Rollouts {
@@ -48,34 +54,61 @@ impl Rollouts {
         self.x_m.resize(n * p, 0.0);
         self.y_m.resize(n * p, 0.0);
         let t_total = steps as f64 * dt_s;
+        // The headings along an arc depend on ω only, so every candidate sharing ω (the
+        // window is v outer, ω inner) reuses the same prefix sums of chord directions:
+        // pose k = x0 + chord(v, ω) · Σ_{i<k} (cos φ_i, sin φ_i).
+        self.tab_w.clear();
+        self.tab_c.clear();
+        self.tab_s.clear();
+        let mut hint = 0;
+        let (x0, y0) = (state.x_m, state.y_m);
         for (c, &(v, w)) in cmds.iter().enumerate() {
             self.v_mps.push(v);
             self.omega_rps.push(w);
             self.theta_end_rad.push(state.theta_rad + w * t_total);
-            let half = 0.5 * w * dt_s;
-            let chord = v * dt_s * sinc(half);
-            let (mut s, mut co) = (state.theta_rad + half).sin_cos();
-            let (sr, cr) = (w * dt_s).sin_cos();
+            let same = |k: usize| {
+                self.tab_w
+                    .get(k)
+                    .is_some_and(|t| t.to_bits() == w.to_bits())
+            };
+            let slot = if same(hint) {
+                hint
+            } else if same(0) {
+                0
+            } else {
+                let half = 0.5 * w * dt_s;
+                let (mut s, mut co) = (state.theta_rad + half).sin_cos();
+                let (sr, cr) = (w * dt_s).sin_cos();
+                let (mut ax, mut ay) = (0.0, 0.0);
+                self.tab_w.push(w);
+                self.tab_c.push(0.0);
+                self.tab_s.push(0.0);
+                for _ in 1..p {
+                    ax += co;
+                    ay += s;
+                    self.tab_c.push(ax);
+                    self.tab_s.push(ay);
+                    let s2 = s * cr + co * sr;
+                    co = co * cr - s * sr;
+                    s = s2;
+                }
+                self.tab_w.len() - 1
+            };
+            hint = slot + 1;
+            let chord = v * dt_s * sinc(0.5 * w * dt_s);
+            let cs = &self.tab_c[slot * p..(slot + 1) * p];
+            let ss = &self.tab_s[slot * p..(slot + 1) * p];
             let xs = &mut self.x_m[c * p..(c + 1) * p];
             let ys = &mut self.y_m[c * p..(c + 1) * p];
-            let (mut x, mut y) = (state.x_m, state.y_m);
-            let mut bb = [x, y, x, y];
-            xs[0] = x;
-            ys[0] = y;
-            for k in 1..p {
-                x += chord * co;
-                y += chord * s;
-                xs[k] = x;
-                ys[k] = y;
-                bb[0] = bb[0].min(x);
-                bb[1] = bb[1].min(y);
-                bb[2] = bb[2].max(x);
-                bb[3] = bb[3].max(y);
-                let s2 = s * cr + co * sr;
-                co = co * cr - s * sr;
-                s = s2;
+            for (x, &a) in xs.iter_mut().zip(cs) {
+                *x = x0 + chord * a;
             }
-            self.bbox_m.push(bb);
+            for (y, &a) in ys.iter_mut().zip(ss) {
+                *y = y0 + chord * a;
+            }
+            let (lx, hx) = min_max(xs);
+            let (ly, hy) = min_max(ys);
+            self.bbox_m.push([lx, ly, hx, hy]);
         }
     }
 
@@ -119,4 +152,25 @@ impl Rollouts {
         let i = (c + 1) * self.poses - 1;
         [self.x_m[i], self.y_m[i]]
     }
+}
+
+/// Minimum and maximum of a non-empty slice (four independent lanes).
+fn min_max(v: &[f64]) -> (f64, f64) {
+    let mut lo = [v[0]; 4];
+    let mut hi = [v[0]; 4];
+    let c = v.chunks_exact(4);
+    for &x in c.remainder() {
+        lo[0] = lo[0].min(x);
+        hi[0] = hi[0].max(x);
+    }
+    for q in c {
+        for k in 0..4 {
+            lo[k] = lo[k].min(q[k]);
+            hi[k] = hi[k].max(q[k]);
+        }
+    }
+    (
+        lo[0].min(lo[1]).min(lo[2].min(lo[3])),
+        hi[0].max(hi[1]).max(hi[2].max(hi[3])),
+    )
 }

@@ -30,11 +30,17 @@ pub struct ClearanceCritic {
     /// Cap of the score, m (chosen: 2.0).
     pub cap_m: f64,
     near: Vec<usize>,
-    rel: Vec<usize>,
     /// Lower-left corners (m) of the blocked cells within reach this cycle.
     squares: Vec<[f64; 2]>,
     rel_sq: Vec<[f64; 2]>,
     margin_m: f64,
+    /// Per near obstacle (this cycle): swept box padded by `r + r_j + cap`
+    /// `[x_lo, x_hi, y_lo, y_hi]` and `r + r_j`.
+    near_box: Vec<([f64; 4], f64)>,
+    /// Centres of the near obstacles at poses 1..poses (struct of arrays, `poses − 1` per
+    /// obstacle): predicted at each pose's time, or now (snapshot). Shared by all rollouts.
+    near_x: Vec<f64>,
+    near_y: Vec<f64>,
     /// If true, any contact within the whole prediction time makes a rollout illegal
     /// (PythonRobotics' rule); if false (default), only a contact the robot could not brake
     /// before (Fox et al. 1997's admissible velocities).
@@ -47,10 +53,12 @@ impl ClearanceCritic {
         ClearanceCritic {
             cap_m,
             near: Vec::new(),
-            rel: Vec::new(),
             squares: Vec::new(),
             rel_sq: Vec::new(),
             margin_m: 0.0,
+            near_box: Vec::new(),
+            near_x: Vec::new(),
+            near_y: Vec::new(),
             full_horizon: true,
         }
     }
@@ -96,6 +104,30 @@ impl Critic for ClearanceCritic {
             }
         }
         self.margin_m = g0.min(ctx.limits.safety_distance_m).max(1e-9);
+        let kk = ctx.rollouts.poses().saturating_sub(1);
+        let dt = ctx.rollouts.dt_s();
+        self.near_box.clear();
+        self.near_x.clear();
+        self.near_y.clear();
+        for &j in &self.near {
+            let o = &ctx.obstacles[j];
+            let e = o.at(horizon, ctx.predict_obstacles);
+            let pad = r + o.radius_m + cap;
+            self.near_box.push((
+                [
+                    o.x_m.min(e[0]) - pad,
+                    o.x_m.max(e[0]) + pad,
+                    o.y_m.min(e[1]) - pad,
+                    o.y_m.max(e[1]) + pad,
+                ],
+                r + o.radius_m,
+            ));
+            for k in 1..=kk {
+                let p = o.at(k as f64 * dt, ctx.predict_obstacles);
+                self.near_x.push(p[0]);
+                self.near_y.push(p[1]);
+            }
+        }
         // blocked cells (inside the map; the border is exact and analytic) within reach
         self.squares.clear();
         let res = ctx.map.resolution_m();
@@ -123,21 +155,18 @@ impl Critic for ClearanceCritic {
         let margin = self.margin_m - 1e-9;
         let ro = ctx.rollouts;
         let dt = ro.dt_s();
-        let predict = ctx.predict_obstacles;
-        let horizon = ro.horizon_s();
-        let mut rel = self.rel.clone();
+        let kk = ro.poses().saturating_sub(1);
+        let mut rel: Vec<usize> = Vec::with_capacity(self.near_box.len());
         let mut rel_sq = self.rel_sq.clone();
+        // per pose k ≥ 1 of the current rollout: the gap, and the nearest obstacle's d²
+        let mut gap = vec![0.0f64; kk];
+        let mut d2o = vec![0.0f64; kk];
         for (c, out_c) in out.iter_mut().enumerate() {
             // obstacles whose (swept) disc can come within `cap` of this rollout's box
-            rel.clear();
             let bb = ro.bbox_m[c];
-            for &j in &self.near {
-                let o = &ctx.obstacles[j];
-                let e = o.at(horizon, predict);
-                let pad = r + o.radius_m + cap;
-                let (lx, hx) = (o.x_m.min(e[0]) - pad, o.x_m.max(e[0]) + pad);
-                let (ly, hy) = (o.y_m.min(e[1]) - pad, o.y_m.max(e[1]) + pad);
-                if hx >= bb[0] && lx <= bb[2] && hy >= bb[1] && ly <= bb[3] {
+            rel.clear();
+            for (j, (b, _)) in self.near_box.iter().enumerate() {
+                if b[1] >= bb[0] && b[0] <= bb[2] && b[3] >= bb[1] && b[2] <= bb[3] {
                     rel.push(j);
                 }
             }
@@ -152,19 +181,10 @@ impl Critic for ClearanceCritic {
                     rel_sq.push(*sq);
                 }
             }
-            let xs = ro.xs(c);
-            let ys = ro.ys(c);
-            let mut best = cap;
-            let mut illegal = false;
-            // Fox et al.'s admissibility: the robot must be able to stop before the contact
-            let commit_s = if self.full_horizon {
-                f64::INFINITY
-            } else {
-                ro.v_mps[c] / ctx.limits.max_accel_mps2 + dt
-            };
-            for k in 1..xs.len() {
-                let (x, y) = (xs[k], ys[k]);
-                // exact distance to the border and the nearby blocked squares
+            let xs = &ro.xs(c)[1..];
+            let ys = &ro.ys(c)[1..];
+            // static gap: exact distance to the border and the nearby blocked squares
+            for ((g, &x), &y) in gap.iter_mut().zip(xs).zip(ys) {
                 let border = x.min(y).min(wm - x).min(hm - y).max(0.0);
                 let mut d2 = border * border;
                 for sq in &rel_sq {
@@ -172,23 +192,54 @@ impl Critic for ClearanceCritic {
                     let dy = (sq[1] - y).max(0.0).max(y - sq[1] - res);
                     d2 = d2.min(dx * dx + dy * dy);
                 }
-                let mut g = d2.sqrt().min(cap + r) - r;
-                let t = k as f64 * dt;
-                for &j in &rel {
-                    let o = &ctx.obstacles[j];
-                    let p = o.at(t, predict);
-                    let rr = r + o.radius_m;
-                    let (dx, dy) = (x - p[0], y - p[1]);
-                    let d2 = dx * dx + dy * dy;
-                    let lim = g + rr;
-                    if d2 < lim * lim {
-                        g = g.min(d2.sqrt() - rr);
+                *g = d2.sqrt().min(cap + r) - r;
+            }
+            // moving obstacles: squared distances first, one square root per pose when the
+            // relevant discs share a radius (min of √ = √ of min), else one per pair
+            if let Some(&j0) = rel.first() {
+                let rr0 = self.near_box[j0].1;
+                if rel.iter().all(|&j| self.near_box[j].1 == rr0) {
+                    d2o.fill(f64::INFINITY);
+                    for &j in &rel {
+                        let ox = &self.near_x[j * kk..(j + 1) * kk];
+                        let oy = &self.near_y[j * kk..(j + 1) * kk];
+                        for ((((d, &x), &y), &px), &py) in
+                            d2o.iter_mut().zip(xs).zip(ys).zip(ox).zip(oy)
+                        {
+                            let (dx, dy) = (x - px, y - py);
+                            *d = d.min(dx * dx + dy * dy);
+                        }
+                    }
+                    for (g, &d) in gap.iter_mut().zip(&d2o) {
+                        *g = g.min(d.sqrt() - rr0);
+                    }
+                } else {
+                    for &j in &rel {
+                        let rr = self.near_box[j].1;
+                        let ox = &self.near_x[j * kk..(j + 1) * kk];
+                        let oy = &self.near_y[j * kk..(j + 1) * kk];
+                        for ((((g, &x), &y), &px), &py) in
+                            gap.iter_mut().zip(xs).zip(ys).zip(ox).zip(oy)
+                        {
+                            let (dx, dy) = (x - px, y - py);
+                            *g = g.min((dx * dx + dy * dy).sqrt() - rr);
+                        }
                     }
                 }
+            }
+            // the first contact ends the scan (Fox et al.: can the robot stop before it?)
+            let commit_s = if self.full_horizon {
+                f64::INFINITY
+            } else {
+                ro.v_mps[c] / ctx.limits.max_accel_mps2 + dt
+            };
+            let mut best = cap;
+            let mut illegal = false;
+            for (k, &g) in gap.iter().enumerate() {
                 if g < best {
                     best = g;
                     if best < margin {
-                        illegal = t <= commit_s + 1e-9;
+                        illegal = (k + 1) as f64 * dt <= commit_s + 1e-9;
                         break;
                     }
                 }

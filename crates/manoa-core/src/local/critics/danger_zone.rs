@@ -43,6 +43,23 @@ struct StaticPoint {
     half_width_rad: f64,
 }
 
+/// A moving obstacle's per-cycle terms (they do not depend on the candidate).
+#[derive(Debug, Clone, Copy)]
+enum MovingPoint {
+    /// Beyond `brak0`: `dist_j = |x0 − o_j|`, `angl_j = π/2`.
+    Far { d0: f64 },
+    /// Within `brak0` and at rest: judged like a static point.
+    AtRest { d0: f64, theta3: f64, half: f64 },
+    /// Within `brak0` and moving: the cone test and, inside it, the end-point terms.
+    Moving {
+        d0: f64,
+        theta3: f64,
+        half: f64,
+        theta2: f64,
+        pe: [f64; 2],
+    },
+}
+
 /// The danger-zone critic (see the module docs).
 #[derive(Debug, Clone)]
 pub struct DangerZoneCritic {
@@ -54,6 +71,7 @@ pub struct DangerZoneCritic {
     pub include_static: bool,
     brak0_m: f64,
     statics: Vec<StaticPoint>,
+    moving: Vec<MovingPoint>,
 }
 
 impl Default for DangerZoneCritic {
@@ -64,6 +82,7 @@ impl Default for DangerZoneCritic {
             include_static: true,
             brak0_m: 0.0,
             statics: Vec::new(),
+            moving: Vec::new(),
         }
     }
 }
@@ -107,6 +126,32 @@ impl Critic for DangerZoneCritic {
         let l = &ctx.limits;
         self.brak0_m = braking_distance_m(ctx.state.v_mps, l.max_accel_mps2, l.safety_distance_m);
         self.statics.clear();
+        self.moving.clear();
+        let x0 = ctx.state.position();
+        let horizon = ctx.rollouts.horizon_s();
+        for ob in ctx.obstacles {
+            let p0 = [ob.x_m, ob.y_m];
+            let d0 = dist(x0, p0);
+            self.moving.push(if d0 > self.brak0_m {
+                MovingPoint::Far { d0 }
+            } else {
+                let theta3 = (p0[1] - x0[1]).atan2(p0[0] - x0[0]);
+                let half = ((l.radius_m + ob.radius_m + l.safety_distance_m) / d0.max(1e-12))
+                    .min(1.0)
+                    .asin();
+                if ob.speed_mps() < 1e-9 {
+                    MovingPoint::AtRest { d0, theta3, half }
+                } else {
+                    MovingPoint::Moving {
+                        d0,
+                        theta3,
+                        half,
+                        theta2: wrap_angle(ob.heading_rad() - std::f64::consts::PI),
+                        pe: ob.at(horizon, true),
+                    }
+                }
+            });
+        }
         if !self.include_static {
             return;
         }
@@ -149,7 +194,6 @@ impl Critic for DangerZoneCritic {
             return;
         }
         let l = &ctx.limits;
-        let x0 = ctx.state.position();
         let th0 = ctx.state.theta_rad;
         let ro = ctx.rollouts;
         let horizon = ro.horizon_s();
@@ -160,27 +204,25 @@ impl Critic for DangerZoneCritic {
             let xe = ro.end(c);
             let brak_end = braking_distance_m(ro.v_mps[c], l.max_accel_mps2, l.safety_distance_m);
             let (mut sd, mut sa) = (0.0, 0.0);
-            for ob in ctx.obstacles {
-                let p0 = [ob.x_m, ob.y_m];
-                let d0 = dist(x0, p0);
-                let (dj, aj) = if d0 > self.brak0_m {
-                    (d0, FRAC_PI_2)
-                } else {
-                    let theta3 = (p0[1] - x0[1]).atan2(p0[0] - x0[0]);
-                    let half = ((l.radius_m + ob.radius_m + l.safety_distance_m) / d0.max(1e-12))
-                        .min(1.0)
-                        .asin();
-                    if ob.speed_mps() < 1e-9 {
+            for m in &self.moving {
+                let (dj, aj) = match *m {
+                    MovingPoint::Far { d0 } => (d0, FRAC_PI_2),
+                    MovingPoint::AtRest { d0, theta3, half } => {
                         let a = if wrap_angle(theta3 - theta1).abs() <= half {
                             0.0
                         } else {
                             FRAC_PI_2
                         };
                         (d0, a)
-                    } else {
-                        let theta2 = wrap_angle(ob.heading_rad() - std::f64::consts::PI);
+                    }
+                    MovingPoint::Moving {
+                        d0,
+                        theta3,
+                        half,
+                        theta2,
+                        pe,
+                    } => {
                         if in_cone(theta3, theta1, theta2, half) {
-                            let pe = ob.at(horizon, true);
                             let de = dist(xe, pe);
                             let a = if de > brak_end {
                                 FRAC_PI_2
