@@ -154,19 +154,20 @@ impl Rollouts {
     }
 }
 
-/// Minimum and maximum of a non-empty slice (four independent lanes).
+/// Minimum and maximum of a non-empty slice of finite values (four independent lanes,
+/// plain comparisons: `minpd`/`maxpd`).
 fn min_max(v: &[f64]) -> (f64, f64) {
     let mut lo = [v[0]; 4];
     let mut hi = [v[0]; 4];
     let c = v.chunks_exact(4);
     for &x in c.remainder() {
-        lo[0] = lo[0].min(x);
-        hi[0] = hi[0].max(x);
+        lo[0] = if x < lo[0] { x } else { lo[0] };
+        hi[0] = if x > hi[0] { x } else { hi[0] };
     }
     for q in c {
         for k in 0..4 {
-            lo[k] = lo[k].min(q[k]);
-            hi[k] = hi[k].max(q[k]);
+            lo[k] = if q[k] < lo[k] { q[k] } else { lo[k] };
+            hi[k] = if q[k] > hi[k] { q[k] } else { hi[k] };
         }
     }
     (

@@ -184,15 +184,24 @@ impl Critic for ClearanceCritic {
             let xs = &ro.xs(c)[1..];
             let ys = &ro.ys(c)[1..];
             // static gap: exact distance to the border and the nearby blocked squares
-            for ((g, &x), &y) in gap.iter_mut().zip(xs).zip(ys) {
-                let border = x.min(y).min(wm - x).min(hm - y).max(0.0);
-                let mut d2 = border * border;
-                for sq in &rel_sq {
-                    let dx = (sq[0] - x).max(0.0).max(x - sq[0] - res);
-                    let dy = (sq[1] - y).max(0.0).max(y - sq[1] - res);
-                    d2 = d2.min(dx * dx + dy * dy);
+            // (`lt_min` is `f64::min` for the finite values here, without the NaN checks)
+            if rel_sq.is_empty() {
+                // √(b²) = b exactly: the border alone needs no square root
+                for ((g, &x), &y) in gap.iter_mut().zip(xs).zip(ys) {
+                    let border = lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
+                    *g = lt_min(border, cap + r) - r;
                 }
-                *g = d2.sqrt().min(cap + r) - r;
+            } else {
+                for ((g, &x), &y) in gap.iter_mut().zip(xs).zip(ys) {
+                    let border = lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
+                    let mut d2 = border * border;
+                    for sq in &rel_sq {
+                        let dx = (sq[0] - x).max(0.0).max(x - sq[0] - res);
+                        let dy = (sq[1] - y).max(0.0).max(y - sq[1] - res);
+                        d2 = d2.min(dx * dx + dy * dy);
+                    }
+                    *g = lt_min(d2.sqrt(), cap + r) - r;
+                }
             }
             // moving obstacles: squared distances first, one square root per pose when the
             // relevant discs share a radius (min of √ = √ of min), else one per pair
@@ -207,11 +216,11 @@ impl Critic for ClearanceCritic {
                             d2o.iter_mut().zip(xs).zip(ys).zip(ox).zip(oy)
                         {
                             let (dx, dy) = (x - px, y - py);
-                            *d = d.min(dx * dx + dy * dy);
+                            *d = lt_min(*d, dx * dx + dy * dy);
                         }
                     }
                     for (g, &d) in gap.iter_mut().zip(&d2o) {
-                        *g = g.min(d.sqrt() - rr0);
+                        *g = lt_min(*g, d.sqrt() - rr0);
                     }
                 } else {
                     for &j in &rel {
@@ -222,7 +231,7 @@ impl Critic for ClearanceCritic {
                             gap.iter_mut().zip(xs).zip(ys).zip(ox).zip(oy)
                         {
                             let (dx, dy) = (x - px, y - py);
-                            *g = g.min((dx * dx + dy * dy).sqrt() - rr);
+                            *g = lt_min(*g, (dx * dx + dy * dy).sqrt() - rr);
                         }
                     }
                 }
@@ -251,4 +260,16 @@ impl Critic for ClearanceCritic {
             };
         }
     }
+}
+
+/// `a.min(b)` for non-NaN operands, as one `minsd`/`minpd`.
+#[inline(always)]
+fn lt_min(a: f64, b: f64) -> f64 {
+    if a < b { a } else { b }
+}
+
+/// `a.max(b)` for non-NaN operands, as one `maxsd`/`maxpd`.
+#[inline(always)]
+fn lt_max(a: f64, b: f64) -> f64 {
+    if a > b { a } else { b }
 }
