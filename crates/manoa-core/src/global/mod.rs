@@ -26,6 +26,7 @@
 
 mod astar;
 mod endpoints;
+pub mod meta;
 mod optimal;
 pub mod registry;
 mod search;
@@ -35,6 +36,7 @@ mod visibility;
 
 pub use astar::AStar;
 pub use endpoints::{Endpoints, validate_request};
+pub use meta::{MetaConfig, MetaheuristicPlanner};
 pub use optimal::Optimal;
 pub use registry::{
     OptionSpec, OptionValue, PlannerEntry, PlannerOptions, PlannerRegistry, planner_by_name,
@@ -99,6 +101,9 @@ pub struct Plan {
     /// Whether `length_m` is the proven optimum of the any-angle problem (only the `optimal`
     /// planner with clearance 0 sets this).
     pub exact: bool,
+    /// Convergence history of metaheuristic planners: `(FEs used, best fitness)` after each
+    /// pass of the optimizer; empty for graph searches.
+    pub convergence: Vec<(u64, f64)>,
 }
 
 impl Plan {
@@ -112,6 +117,7 @@ impl Plan {
             evaluations,
             wall_time_s: 0.0,
             exact: false,
+            convergence: Vec::new(),
         }
     }
 
@@ -125,6 +131,7 @@ impl Plan {
             evaluations,
             wall_time_s: 0.0,
             exact: false,
+            convergence: Vec::new(),
         }
     }
 }

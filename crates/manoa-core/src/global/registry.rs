@@ -235,9 +235,10 @@ const OPTIMAL_OPTIONS: &[OptionSpec] = &[OptionSpec {
     help: "taut/tangent pruning of the visibility graph (exact either way; off is slower)",
 }];
 
-/// The built-in planners: `astar`, `theta`, `shortcut`, `optimal`.
+/// The built-in planners: `astar`, `theta`, `shortcut`, `optimal`, and the metaheuristic
+/// planners `manoa`, `noa`, `hho`, `woabat`, `fho`, `so` ([`super::meta::presets::entries`]).
 pub fn builtin_entries() -> Vec<PlannerEntry> {
-    vec![
+    let mut v = vec![
         PlannerEntry {
             name: "astar",
             description: "8-connected A*, octile costs, no corner cutting (Moving AI rule)",
@@ -266,7 +267,9 @@ pub fn builtin_entries() -> Vec<PlannerEntry> {
                 }))
             },
         },
-    ]
+    ];
+    v.extend(super::meta::presets::entries());
+    v
 }
 
 /// The built-in planner `name` with default options.

@@ -1,0 +1,200 @@
+//! The paper's configurations (and ours) as values of [`MetaConfig`], and the registry
+//! entries of the six metaheuristic planners.
+
+use super::planner::{DEFAULT_FE_BUDGET, DEFAULT_POPULATION, MetaConfig, MetaheuristicPlanner};
+use crate::error::Result;
+use crate::global::registry::{
+    BoxedPlanner, OptionSpec, OptionValue, PlannerEntry, PlannerOptions,
+};
+
+/// MANOA: NOA + grid-insertion initialization + simplified path nodes + chaotic inertia
+/// weight, plus our corner refinement (`refine`).
+pub fn manoa() -> MetaConfig {
+    MetaConfig {
+        grid_init: true,
+        simplify: true,
+        inertia: true,
+        refine: true,
+        seed_astar: true,
+        ..MetaConfig::plain("manoa", "noa")
+    }
+}
+
+/// MANOA exactly as the paper describes it (no refinement, no A* individual).
+pub fn manoa_paper() -> MetaConfig {
+    MetaConfig {
+        refine: false,
+        seed_astar: false,
+        ..manoa()
+    }
+}
+
+/// Plain NOA on the path problem (uniform initialization, no simplification, weight 1).
+pub fn noa() -> MetaConfig {
+    MetaConfig::plain("noa", "noa")
+}
+
+/// A comparison optimizer (`hho`, `woabat`, `fho`, `so`) on the same problem as [`noa`].
+pub fn comparison(name: &str) -> MetaConfig {
+    MetaConfig::plain(name, name)
+}
+
+const fn num(
+    name: &'static str,
+    default: f64,
+    min: f64,
+    max: f64,
+    help: &'static str,
+) -> OptionSpec {
+    OptionSpec {
+        name,
+        default: OptionValue::F64(default),
+        min,
+        max,
+        integer: true,
+        help,
+    }
+}
+
+const fn switch(name: &'static str, default: bool, help: &'static str) -> OptionSpec {
+    OptionSpec {
+        name,
+        default: OptionValue::Bool(default),
+        min: 0.0,
+        max: 0.0,
+        integer: false,
+        help,
+    }
+}
+
+const POP: OptionSpec = num(
+    "population",
+    DEFAULT_POPULATION as f64,
+    4.0,
+    1000.0,
+    "population size",
+);
+const FE: OptionSpec = num(
+    "fe_budget",
+    DEFAULT_FE_BUDGET as f64,
+    10.0,
+    10_000_000.0,
+    "fitness-evaluation budget (initial population included)",
+);
+
+const MANOA_OPTIONS: &[OptionSpec] = &[
+    POP,
+    FE,
+    switch(
+        "grid_init",
+        true,
+        "grid-insertion initialization (Table 1); false = uniform",
+    ),
+    switch("simplify", true, "simplified path nodes"),
+    switch("inertia", true, "chaotic inertia weight (Eqs. 23-25)"),
+    switch("refine", true, "corner refinement (ours, beyond the paper)"),
+    switch(
+        "seed_astar",
+        true,
+        "one initial individual from A* (ours, beyond the paper)",
+    ),
+];
+const NOA_OPTIONS: &[OptionSpec] = &[
+    POP,
+    FE,
+    switch(
+        "grid_init",
+        false,
+        "grid-insertion initialization (Table 1); false = uniform",
+    ),
+    switch("simplify", false, "simplified path nodes"),
+    switch("inertia", false, "chaotic inertia weight (Eqs. 23-25)"),
+    switch(
+        "refine",
+        false,
+        "corner refinement (ours, beyond the paper)",
+    ),
+    switch(
+        "seed_astar",
+        false,
+        "one initial individual from A* (ours, beyond the paper)",
+    ),
+];
+const OTHER_OPTIONS: &[OptionSpec] = &[
+    POP,
+    FE,
+    switch(
+        "grid_init",
+        false,
+        "grid-insertion initialization (Table 1); false = uniform",
+    ),
+    switch("simplify", false, "simplified path nodes"),
+    switch(
+        "refine",
+        false,
+        "corner refinement (ours, beyond the paper)",
+    ),
+    switch(
+        "seed_astar",
+        false,
+        "one initial individual from A* (ours, beyond the paper)",
+    ),
+];
+
+/// `base` with the options applied (already validated against the entry's specs).
+pub fn configure(mut base: MetaConfig, o: &PlannerOptions) -> MetaConfig {
+    base.population = o.f64_or("population", base.population as f64) as usize;
+    base.fe_budget = o.f64_or("fe_budget", base.fe_budget as f64) as u64;
+    base.grid_init = o.bool_or("grid_init", base.grid_init);
+    base.simplify = o.bool_or("simplify", base.simplify);
+    base.inertia = o.bool_or("inertia", base.inertia);
+    base.refine = o.bool_or("refine", base.refine);
+    base.seed_astar = o.bool_or("seed_astar", base.seed_astar);
+    base
+}
+
+fn boxed(c: MetaConfig) -> Result<BoxedPlanner> {
+    Ok(Box::new(MetaheuristicPlanner::new(c)))
+}
+
+/// The registry entries `manoa`, `noa`, `hho`, `woabat`, `fho`, `so`.
+pub fn entries() -> Vec<PlannerEntry> {
+    vec![
+        PlannerEntry {
+            name: "manoa",
+            description: "MANOA: NOA + grid insertion + simplified nodes + inertia weight (+ corner refinement)",
+            options: MANOA_OPTIONS,
+            factory: |o| boxed(configure(manoa(), o)),
+        },
+        PlannerEntry {
+            name: "noa",
+            description: "NOA on the paper's path encoding (uniform init, no simplification)",
+            options: NOA_OPTIONS,
+            factory: |o| boxed(configure(noa(), o)),
+        },
+        PlannerEntry {
+            name: "hho",
+            description: "Harris hawks optimization on the same path problem as noa",
+            options: OTHER_OPTIONS,
+            factory: |o| boxed(configure(comparison("hho"), o)),
+        },
+        PlannerEntry {
+            name: "woabat",
+            description: "WOA-BAT hybrid on the same path problem as noa",
+            options: OTHER_OPTIONS,
+            factory: |o| boxed(configure(comparison("woabat"), o)),
+        },
+        PlannerEntry {
+            name: "fho",
+            description: "Fire hawk optimizer on the same path problem as noa",
+            options: OTHER_OPTIONS,
+            factory: |o| boxed(configure(comparison("fho"), o)),
+        },
+        PlannerEntry {
+            name: "so",
+            description: "Snake optimizer on the same path problem as noa",
+            options: OTHER_OPTIONS,
+            factory: |o| boxed(configure(comparison("so"), o)),
+        },
+    ]
+}
