@@ -72,6 +72,14 @@ pub fn plan<'py>(
     d.set_item("evaluations", plan.evaluations)?;
     d.set_item("expansions", plan.expansions)?;
     d.set_item("exact", plan.exact)?;
+    if !plan.convergence.is_empty() {
+        let conv: Vec<(f64, f64)> = plan
+            .convergence
+            .iter()
+            .map(|&(fes, cost)| (fes as f64, cost))
+            .collect();
+        d.set_item("convergence", conv)?;
+    }
     Ok(d)
 }
 

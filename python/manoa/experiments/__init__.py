@@ -6,9 +6,12 @@ from typing import Dict
 
 from .runner import Suite, run_suite, trial_seed
 from . import planners as _planners
+from . import table2 as _table2
 
 SUITES: Dict[str, Suite] = {
     _planners.SUITE.name: _planners.SUITE,
+    _table2.SUITE.name: _table2.SUITE,
+    _table2.SUITE_MOVINGAI.name: _table2.SUITE_MOVINGAI,
 }
 
 __all__ = ["SUITES", "Suite", "run_suite", "trial_seed"]
