@@ -66,11 +66,13 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--pmp", default=None, help="python of a venv with python-motion-planning==1.1.1")
+    ap.add_argument("--pmp-sizes", type=int, nargs="*", default=[30],
+                    help="map sizes for PSO/ACO (default 30: their 30x30 PSO alone took 229 s here)")
     a = ap.parse_args()
     for n in (30, 100):
         ms, r = bench(n, a.repeat)
         print(f"manoa {n}x{n} (35% blocks, corners, default budget): median {ms:.1f} ms, median length/optimum {r:.4f}")
-    for n in (30, 100):
+    for n in a.pmp_sizes:
         for algo in ("pso", "aco"):
             res = pmp(a.pmp, n, algo) if a.pmp else "not run (no --pmp interpreter given; pip install python-motion-planning==1.1.1 in a separate venv)"
             print(f"python-motion-planning 1.1.1 {algo.upper()} {n}x{n}: {res}")
