@@ -6,10 +6,13 @@ from typing import Dict
 
 from .runner import Suite, run_suite, trial_seed
 from . import planners as _planners
+from . import table2 as _table2
 from . import table3 as _table3
 
 SUITES: Dict[str, Suite] = {
     _planners.SUITE.name: _planners.SUITE,
+    _table2.SUITE.name: _table2.SUITE,
+    _table2.SUITE_MOVINGAI.name: _table2.SUITE_MOVINGAI,
     _table3.SUITE.name: _table3.SUITE,
 }
 
