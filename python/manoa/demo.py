@@ -19,6 +19,30 @@ def _planners():
     return names + extra
 
 
+def _local_demo(out: Path, seed: int, results: dict) -> str:
+    """DWA against IDWA among 40 moving obstacles (the scene of Experiment 2), same seed for both."""
+    from .plots.animation import animate_trace
+    from .plots.trajectories import plot_trajectories
+    from .simulate import read_trace
+
+    trial_seed = int(_native.derive_seed(seed, ["demo", "table3", "40"]))
+    traces, rows = {}, []
+    for planner in ["DWA", "IDWA"]:
+        record, lines = _native.table3_trial(planner, 40, trial_seed, True)
+        rec = json.loads(record)
+        traces[planner] = read_trace(lines)
+        rows.append([planner, rec["status"], rec["path_length_m"], rec["moving_time_s"], rec["smoothness"],
+                     rec["min_clearance_m"]])
+        results[f"local-{planner}"] = rec
+    fig = plot_trajectories(traces, out / "local-40-obstacles.png", title="DWA vs IDWA, 40 moving obstacles",
+                            statuses={r[0]: r[1] for r in rows})
+    gif = animate_trace(traces["IDWA"], out / "idwa-40-obstacles.gif", title="IDWA, 40 moving obstacles")
+    return (f"## Local planning among 40 moving obstacles\n\nThe scene of Experiment 2 (seed {trial_seed}); "
+            f"figure `{Path(fig).name}`, animation `{Path(gif).name}`.\n\n"
+            + markdown_table(["planner", "status", "driven length (m)", "moving time (s)", "smoothness (rad/m)",
+                              "min clearance (m)"], rows, digits=3))
+
+
 def run_demo(out: Path, seed: int = 0) -> Path:
     """Writes the demo into ``out`` and returns the folder."""
     out = Path(out)
@@ -42,6 +66,7 @@ def run_demo(out: Path, seed: int = 0) -> Path:
         sections.append(markdown_table(["planner", "status", "length (m)", "length/optimum", "nodes", "turns", "ms"],
                                        rows, digits=3))
         results[name] = {p: pl.to_dict() for p, pl in plans.items()}
+    sections.append(_local_demo(out, seed, results))
     sections.append(f"\nTotal demo time {time.perf_counter() - t0:.2f} s. Lengths obey the no-squeezing rule; "
                     "`optimal` is the exact any-angle shortest path.\n")
     (out / "summary.md").write_text("\n".join(sections), encoding="utf-8")
