@@ -32,6 +32,7 @@ pub mod registry;
 mod search;
 mod shortcut;
 mod theta;
+mod theta_vertex;
 mod visibility;
 
 pub use astar::AStar;

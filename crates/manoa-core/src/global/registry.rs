@@ -226,6 +226,15 @@ impl PlannerRegistry {
     }
 }
 
+const THETA_OPTIONS: &[OptionSpec] = &[OptionSpec {
+    name: "centres",
+    default: OptionValue::Bool(false),
+    min: 0.0,
+    max: 0.0,
+    integer: false,
+    help: "search over cell centres instead of grid vertices (always so with a clearance)",
+}];
+
 const OPTIMAL_OPTIONS: &[OptionSpec] = &[OptionSpec {
     name: "prune",
     default: OptionValue::Bool(true),
@@ -247,9 +256,13 @@ pub fn builtin_entries() -> Vec<PlannerEntry> {
         },
         PlannerEntry {
             name: "theta",
-            description: "Theta* over cell centres with the exact line of sight",
-            options: &[],
-            factory: |_| Ok(Box::new(ThetaStar)),
+            description: "Theta* over grid vertices (or cell centres) with the exact line of sight",
+            options: THETA_OPTIONS,
+            factory: |o| {
+                Ok(Box::new(ThetaStar {
+                    centres: o.bool_or("centres", false),
+                }))
+            },
         },
         PlannerEntry {
             name: "shortcut",
