@@ -1,10 +1,11 @@
 //! The exact any-angle shortest path: A* over the visibility graph of the convex obstacle
-//! corners, with an upper bound from A* + shortcut, ellipse, taut and tangent pruning.
+//! corners, with an upper bound from A* + shortcut and vertex Theta*, ellipse, taut and tangent
+//! pruning.
 
 use super::astar::finish;
 use super::search::Item;
-use super::search::astar_sector;
-use super::shortcut::{Shortcut, simplify_grid};
+use super::shortcut::Shortcut;
+use super::theta_vertex::theta_vertices;
 use super::visibility::{Corner, convex_corners, tangent, taut};
 use super::{Endpoints, GlobalPlanner, Plan, PlanRequest, validate_request};
 use crate::Rng;
@@ -17,7 +18,7 @@ use std::collections::BinaryHeap;
 /// only at convex obstacle corners, so A* (Euclidean heuristic) over the visibility graph of
 /// those corners plus start and goal, with edges checked by the exact segment test, is exact.
 ///
-/// Pruning (none loses optimality): an upper bound *U* = the A* + shortcut length; only corners
+/// Pruning (none loses optimality): an upper bound *U* = the shorter of A* + shortcut and vertex Theta*; only corners
 /// `v` with `|s v| + |v g| ≤ U` are candidates and any `g + h > U` is dropped; a path may bend
 /// at a corner only if it arrived along a line tangent to the corner's blocked cell and leaves
 /// wrapping round it (taut paths); line of sight is tested last, after the cheap rejections.
@@ -53,15 +54,14 @@ impl GlobalPlanner for Optimal {
         };
         let mut ulen = len(&upper);
         if ends.d == 0.0 {
-            // A* with sector-rule diagonals, string-pulled, is usually far tighter than the
-            // Moving AI A* + shortcut: a smaller bound prunes most candidates and edges below
-            let th = astar_sector(map, &ends);
+            // Theta* over grid vertices is typically within 0.3 % of the optimum: a bound that
+            // tight confines the search to a thin ellipse around the answer.
+            let th = theta_vertices(map, &ends);
             e0 += th.expansions;
+            v0 += th.evaluations;
             if let Some(mut p) = th.points {
                 p.dedup();
-                let p = simplify_grid(map, &p, 0.0);
                 let l = len(&p);
-                v0 += p.len() as u64;
                 if l < ulen && geom::polyline_valid(map, &p) {
                     (upper, ulen) = (p, l);
                 }

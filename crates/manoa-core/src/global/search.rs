@@ -96,22 +96,11 @@ thread_local! {
 pub(crate) fn grid_search(map: &GridMap, ends: &Endpoints, mode: Mode) -> Found {
     if mode == Mode::AStar && ends.d == 0.0 {
         return SCRATCH.with(|cell| match cell.try_borrow_mut() {
-            Ok(mut sc) => astar_fast(map, ends, &mut sc, false),
-            Err(_) => astar_fast(map, ends, &mut Scratch::default(), false),
+            Ok(mut sc) => astar_fast(map, ends, &mut sc),
+            Err(_) => astar_fast(map, ends, &mut Scratch::default()),
         });
     }
     grid_search_general(map, ends, mode)
-}
-
-/// A* (clearance 0) whose diagonal steps need only one of the two orthogonal neighbours free:
-/// still valid steps under the no-squeezing rule (the sector rule at the shared vertex), so a
-/// cheap and much tighter upper bound for the exact any-angle planner than the Moving AI
-/// graph.
-pub(crate) fn astar_sector(map: &GridMap, ends: &Endpoints) -> Found {
-    SCRATCH.with(|cell| match cell.try_borrow_mut() {
-        Ok(mut sc) => astar_fast(map, ends, &mut sc, true),
-        Err(_) => astar_fast(map, ends, &mut Scratch::default(), true),
-    })
 }
 
 /// A min-heap key: `f` first (non-negative `f64`s order like their bits), then the larger `g`
@@ -122,10 +111,10 @@ fn key(f: f64, g: f64, node: u32) -> Reverse<u128> {
     Reverse(((f.to_bits() as u128) << 64) | ((gk as u128) << 32) | node as u128)
 }
 
-/// 8-connected A* without clearance (`sector`: see [`astar_sector`]), on reused generation-stamped buffers indexed by the
+/// 8-connected A* without clearance, on reused generation-stamped buffers indexed by the
 /// padded cell index (the blocked border ring makes every neighbour index valid). Same pops
 /// and relaxations as [`grid_search_general`] up to ties in `f` (so the same lengths).
-fn astar_fast(map: &GridMap, ends: &Endpoints, sc: &mut Scratch, sector: bool) -> Found {
+fn astar_fast(map: &GridMap, ends: &Endpoints, sc: &mut Scratch) -> Found {
     let stride = map.stride();
     let pad = map.padded();
     let n = pad.len();
@@ -263,7 +252,7 @@ fn astar_fast(map: &GridMap, ends: &Endpoints, sc: &mut Scratch, sector: bool) -
             (0, 3, 1.0, -1.0),
         ];
         for &(a, b, dx, dy) in &DIAG {
-            if (free[a] && free[b]) || (sector && (free[a] || free[b])) {
+            if free[a] && free[b] {
                 let v = (k as isize + orth[a] + orth[b]) as usize;
                 if !pad[v] {
                     relax!(v, gu + SQRT2, u, h(ux + dx, uy + dy));
