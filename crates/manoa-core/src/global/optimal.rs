@@ -132,6 +132,39 @@ impl Buckets {
         Buckets { bw, bh, start, ids }
     }
 
+    /// The bucket columns `(x0, x1)` (inclusive) of bucket row `by` that can hold a point `v`
+    /// with `|a v| + |v b| ≤ sum`. The ellipse lies inside the capsule of radius equal to its
+    /// semi-minor axis around the focal segment `a b` (a vertex of the major axis is `a − c ≤ b`
+    /// from it), so the columns are those of that capsule within the row's band.
+    fn row_range(&self, a: Point, b: Point, sum: f64, by: usize) -> Option<(usize, usize)> {
+        let half = 0.5 * sum;
+        let fd = 0.5 * dist(a, b);
+        let r = (half * half - fd * fd).max(0.0).sqrt() + 1e-6 * (1.0 + half);
+        let (y0, y1) = (by as f64 * BUCKET - r, (by + 1) as f64 * BUCKET + r);
+        let dy = b.1 - a.1;
+        let (t0, t1) = if dy == 0.0 {
+            if a.1 < y0 || a.1 > y1 {
+                return None;
+            }
+            (0.0, 1.0)
+        } else {
+            let (u, v) = ((y0 - a.1) / dy, (y1 - a.1) / dy);
+            let (lo, hi) = if u < v { (u, v) } else { (v, u) };
+            let (lo, hi) = (lo.max(0.0), hi.min(1.0));
+            if lo > hi {
+                return None;
+            }
+            (lo, hi)
+        };
+        let (xa, xb) = (a.0 + t0 * (b.0 - a.0), a.0 + t1 * (b.0 - a.0));
+        let (x0, x1) = (xa.min(xb) - r, xa.max(xb) + r);
+        let clamp = |v: f64| -> usize { ((v / BUCKET).floor().max(0.0) as usize).min(self.bw - 1) };
+        if x1 < 0.0 {
+            return None;
+        }
+        Some((clamp(x0), clamp(x1)))
+    }
+
     /// Bucket ranges `(x0, y0, x1, y1)` (inclusive) covering every point `v` with
     /// `|a v| + |v b| ≤ sum`, or `None` when there is none.
     fn ellipse_buckets(
@@ -245,10 +278,13 @@ impl Optimal {
             let from = (parent[u] != NONE).then(|| nodes[parent[u] as usize].at);
             // candidates: the buckets meeting the bounding box of the ellipse
             // |pu v| + |v goal| ≤ bound − g(u)
-            let Some((bx0, by0, bx1, by1)) = grid.ellipse_buckets(pu, gpt, bound - gu) else {
+            let Some((_, by0, _, by1)) = grid.ellipse_buckets(pu, gpt, bound - gu) else {
                 continue;
             };
             for by in by0..=by1 {
+                let Some((bx0, bx1)) = grid.row_range(pu, gpt, bound - gu, by) else {
+                    continue;
+                };
                 let row = by * grid.bw;
                 for &v in
                     &grid.ids[grid.start[row + bx0] as usize..grid.start[row + bx1 + 1] as usize]
@@ -281,6 +317,9 @@ impl Optimal {
                             continue;
                         }
                     }
+                    if crosses_blocked_interior(map, pu, pv) {
+                        continue;
+                    }
                     evaluations += 1;
                     if !geom::segment_clear(map, pu, pv, d) {
                         continue;
@@ -297,4 +336,15 @@ impl Optimal {
         }
         (None, expansions, evaluations)
     }
+}
+
+/// A cheap, exact rejection: whether a few sample points of the segment (½, ¼, ¾) lie strictly
+/// inside a blocked cell, which makes the segment invalid for any clearance. `false` decides
+/// nothing: the exact test must still run.
+#[inline]
+fn crosses_blocked_interior(map: &GridMap, p: Point, q: Point) -> bool {
+    [0.5, 0.25, 0.75].iter().any(|&t| {
+        let (x, y) = (p.0 + t * (q.0 - p.0), p.1 + t * (q.1 - p.1));
+        x.fract() != 0.0 && y.fract() != 0.0 && map.is_blocked(x.floor() as i64, y.floor() as i64)
+    })
 }
