@@ -12,7 +12,9 @@ m/s toward (20, 20), 20 disc obstacles of radius 0.5 m (seeded). Two windows:
 Reported: CPU time per control step and per rollout pose (``time.process_time`` around the native
 call, which runs on one thread with the GIL released). python-motion-planning 2.1 runs in its own
 virtual environment (``--pmp-python``; never a manoa dependency), as a subprocess in the same run,
-on the same obstacles, with its own DWA at its matched window where its API allows.
+on the same obstacles, with its own DWA at the matched window and at its own defaults
+(``bench/_pmp21_dwa.py``: its model differs — static obstacles rasterised on a 0.1 m grid, clearance from
+that grid's ESDF, heading scored against a lookahead pose; the per-pose ratio is the comparable number).
 Targets: PythonRobotics spends 3.1 µs per pose; the target is ≤ 10 ns per pose.
 """
 
@@ -86,20 +88,30 @@ def bench_pmp(python: str, steps: int):
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--steps", type=int, default=20, help="control steps per timing (matched window)")
-    ap.add_argument("--pmp-python", default="/tmp/pmp21/bin/python")
+    ap.add_argument("--pmp-python", "--pmp21", dest="pmp_python", default="/tmp/pmp21/bin/python",
+                    help="python of a venv with python-motion-planning 2.1 (skipped when missing)")
     a = ap.parse_args(argv)
     print("one control step, 20 disc obstacles (CPU time, median of 5)")
     print(f"{'planner':>8} {'window':>8} {'rollouts':>9} {'poses':>6} {'ms/step':>9} {'ns/pose':>8}")
+    ours = {}
     for matched in (True, False):
         for planner in ("DWA", "IDWA"):
             r = bench_manoa(planner, matched, a.steps if matched else 50 * a.steps)
+            ours[(planner, matched)] = r
             print(f"{planner:>8} {'matched' if matched else 'default':>8} {r['rollouts']:>9} {r['poses']:>6} "
                   f"{r['ms_per_step']:>9.3f} {r['ns_per_pose']:>8.2f}")
     p = bench_pmp(a.pmp_python, max(1, a.steps // 10))
     if "error" in p:
-        print(f"python-motion-planning 2.1: {p['error']}")
+        print(f"python-motion-planning 2.1 skipped: {p['error']}")
     elif "ns_per_pose" in p:
-        print(f"python-motion-planning 2.1 DWA: {p['ms_per_step']:.3f} ms per step, {p['ns_per_pose']:.1f} ns per pose")
+        print(f"python-motion-planning {p.get('version', '2.1')} DWA (its own model: static discs rasterised on a "
+              f"0.1 m grid, ESDF clearance; see bench/_pmp21_dwa.py), CPU time:")
+        for key, label, mine in (("matched", "matched", ours[("DWA", True)]), ("defaults", "pmp-dflt", ours[("DWA", False)])):
+            r = p.get(key, p)
+            print(f"{'pmp2.1':>8} {label:>8} {r['rollouts']:>9} {r['poses']:>6.0f} {r['ms_per_step']:>9.3f} "
+                  f"{r['ns_per_pose']:>8.0f}   = {r['ns_per_pose'] / 1e3:.1f} µs per pose, "
+                  f"{r['ns_per_pose'] / mine['ns_per_pose']:,.0f}× manoa DWA {'matched' if key == 'matched' else 'default'} per pose"
+                  + (f", {r['ms_per_step'] / mine['ms_per_step']:,.0f}× per step" if key == "matched" else ""))
     else:
         print(f"python-motion-planning 2.1 imports (DWA classes: {', '.join(p.get('api', []))}), but its timed "
               f"step is not wired yet (bench/_pmp21_dwa.py absent): no peer number in this run")

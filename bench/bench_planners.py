@@ -9,8 +9,8 @@ than the `pathfinding` package; the exact optimum on 100×100 in ≤ 20 ms.
 
 python-motion-planning 2.1's A* and Theta* run on the same maps and queries in a subprocess under their
 own interpreter (``--pmp21``, its venv; never a manoa dependency) through ``bench/_pmp21_planners.py``,
-which times only ``planner.plan()``. Up to ``--pmp21-max-size`` (default 100: its A* is pure Python,
-~0.35 s per query at 100×100, so 500×500 would take minutes). Printed: pmp A* / manoa astar, and the
+which times only ``planner.plan()``. Up to ``--pmp21-max-size`` (default 100: its search loop is Python
+over numba kernels, 0.06–0.35 s per A* query at 100×100, so 500×500 would take minutes). Printed: pmp A* / manoa astar, and the
 path length / exact optimum of pmp Theta*, manoa ``theta`` and manoa ``astar`` (median over queries).
 """
 
@@ -156,7 +156,7 @@ def main():
                             print(f"{n:>5} {name} found no path on query {q}")
         elif pmp_ok:
             print(f"{n:>5} python-motion-planning 2.1 skipped at this size (> --pmp21-max-size {args.pmp21_max_size}; "
-                  f"its pure-Python A* takes ~0.35 s per query at 100×100)")
+                  f"25× the cells of 100×100: seconds per query for its Python A* and Theta*, minutes for the run)")
         base = {"pathfinding A*": "manoa astar", "networkx vis-graph A*": "manoa optimal",
                 "pmp2.1 A*": "manoa astar", "pmp2.1 Theta*": "manoa theta"}
         for name, ts in res.items():
