@@ -137,7 +137,8 @@ class _Spec:
         return {"size": grid.width, "planner": p.planner, "status": p.status,
                 "length_m": p.length_m if p.ok else "", "optimal_m": opt,
                 "ratio": p.length_m / opt if p.ok and opt > 0 else "", "nodes": p.nodes, "turns": p.turns,
-                "fitness": float(conv[-1, 1]) if len(conv) else "", "fes": p.evaluations, "wall_ms": p.wall_ms,
+                "fitness": float(conv[-1, 1]) if len(conv) else "",
+                "fes": "" if config in BASELINES else p.evaluations, "wall_ms": p.wall_ms,
                 "path": json.dumps(np.round(p.path, 6).tolist()),
                 "convergence": json.dumps([[int(a), round(float(b), 6)] for a, b in conv])}
 
