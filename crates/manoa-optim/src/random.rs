@@ -35,21 +35,34 @@ pub trait Random {
     fn uniform_in(&mut self, low: f64, high: f64) -> f64 {
         low + self.uniform() * (high - low)
     }
+
+    /// The concrete [`Rng`] behind this source, if it is one (`None` by default).
+    ///
+    /// Hot loops dispatch on it once per vector and run a copy monomorphized for [`Rng`]
+    /// (draws inlined, no virtual call per number); any other source, a [`Scripted`]
+    /// stream for instance, runs the same generic code through `dyn Random`. Both copies
+    /// make the same draws in the same order.
+    fn as_rng(&mut self) -> Option<&mut Rng> {
+        None
+    }
 }
 
 impl Random for Rng {
+    #[inline]
     fn uniform(&mut self) -> f64 {
         self.random::<f64>()
     }
 
     /// Box–Muller from two uniforms (the sine partner is discarded, so no state is kept
     /// outside the generator).
+    #[inline]
     fn normal(&mut self) -> f64 {
         let u1 = 1.0 - self.random::<f64>(); // (0, 1]
         let u2 = self.random::<f64>();
         (-2.0 * u1.ln()).sqrt() * (std::f64::consts::TAU * u2).cos()
     }
 
+    #[inline]
     fn normal_pair(&mut self) -> (f64, f64) {
         let u1 = 1.0 - self.random::<f64>();
         let u2 = self.random::<f64>();
@@ -58,9 +71,14 @@ impl Random for Rng {
         (r * c, r * s)
     }
 
+    #[inline]
     fn index(&mut self, n: usize) -> usize {
         assert!(n >= 1, "index(n) needs n >= 1");
         self.random_range(0..n)
+    }
+
+    fn as_rng(&mut self) -> Option<&mut Rng> {
+        Some(self)
     }
 }
 

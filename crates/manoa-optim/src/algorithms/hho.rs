@@ -212,10 +212,7 @@ impl Optimizer for Hho {
                 self.y[j] = xr - e * (jump * xr - base).abs();
             }
             // Eq. 8 / 13: Z = Y + S ⊙ LF(D), drawn before Y is repaired.
-            for j in 0..d {
-                let s = ctx.rng.uniform();
-                self.z[j] = self.y[j] + s * levy.step(ctx.rng);
-            }
+            levy.add_weighted(&self.y, &mut self.z, ctx.rng);
             let ey = ctx.evaluate(&mut self.y)?;
             if ey.better_than(&self.pop[i].eval) {
                 // Eq. 10 / 11, first case.

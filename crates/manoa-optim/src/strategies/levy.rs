@@ -38,7 +38,8 @@ impl Levy {
     }
 
     /// One scaled step; draws two normals (u first, then v).
-    pub fn step(&self, rng: &mut dyn Random) -> f64 {
+    #[inline]
+    pub fn step<R: Random + ?Sized>(&self, rng: &mut R) -> f64 {
         let (u, v) = rng.normal_pair();
         let u = u * self.sigma_u;
         let denom = if self.beta == 1.5 {
@@ -51,8 +52,24 @@ impl Levy {
 
     /// Fills `out` with scaled steps.
     pub fn fill(&self, out: &mut [f64], rng: &mut dyn Random) {
-        for o in out {
-            *o = self.step(rng);
+        match rng.as_rng() {
+            Some(r) => out.iter_mut().for_each(|o| *o = self.step(r)),
+            None => out.iter_mut().for_each(|o| *o = self.step(rng)),
+        }
+    }
+
+    /// `z[j] = y[j] + S_j·step_j` with `S_j ~ U(0, 1)` (HHO's Eqs. 8 and 13); per coordinate
+    /// it draws the uniform first, then the step's two normals.
+    pub fn add_weighted(&self, y: &[f64], z: &mut [f64], rng: &mut dyn Random) {
+        fn run<R: Random + ?Sized>(l: &Levy, y: &[f64], z: &mut [f64], rng: &mut R) {
+            for (z, y) in z.iter_mut().zip(y) {
+                let s = rng.uniform();
+                *z = y + s * l.step(rng);
+            }
+        }
+        match rng.as_rng() {
+            Some(r) => run(self, y, z, r),
+            None => run(self, y, z, rng),
         }
     }
 }
