@@ -4,10 +4,12 @@
 //! `cargo run --release -p manoa-core --example table3_calibrate [runs] [search]`
 //! With `search`, also grid-searches IDWA's α4…α6 on the training seeds.
 
-use manoa_core::local::PlannerParams;
+use manoa_core::local::{LocalPlanner, Observation, PlannerKind, PlannerParams, RobotLimits};
+use manoa_core::sim::obstacles::sense;
 use manoa_core::sim::table3::{
-    Table3Scene, table3_test_seed, table3_training_seed, table3_trial_with,
+    Table3Scene, table3_test_seed, table3_training_seed, table3_trial_with, table3_world,
 };
+use manoa_core::sim::{RunStatus, World};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 
@@ -67,10 +69,185 @@ fn weights(w: &[(&str, f64)]) -> PlannerParams {
     }
 }
 
+/// One collision's circumstances (see `diagnose`).
+#[derive(Debug, Clone)]
+struct Crash {
+    seed: u64,
+    t: f64,
+    v: f64,
+    /// Bearing of the hitting obstacle relative to the robot's heading, degrees.
+    rel_bearing_deg: f64,
+    /// Angle between the obstacle's velocity and the direction obstacle → robot, degrees
+    /// (0: it drove straight at the robot).
+    approach_deg: f64,
+    /// Steps of the last 30 in which no candidate was admissible (braking).
+    braking_steps: usize,
+    /// Whether the obstacle's velocity changed (a reflection) in the last 3 s.
+    bounced: bool,
+    /// Whether the hit was by a moving obstacle (else the border).
+    by_obstacle: bool,
+    /// Minimum admissible count over the last 30 steps.
+    min_admissible: usize,
+}
+
+/// Steps one trial, recording the shadow planner's decisions; returns the crash, if any.
+fn diagnose(planner: &str, params: &PlannerParams, n: usize, seed: u64) -> Option<Crash> {
+    let mut w: World = table3_world(planner, params, &scene(), n, seed).unwrap();
+    let kind = PlannerKind::parse(planner).unwrap();
+    let mut shadow = LocalPlanner::new(kind, RobotLimits::default(), params).unwrap();
+    let mut hist: Vec<(bool, usize)> = Vec::new();
+    let mut vel_hist: Vec<Vec<[f64; 2]>> = Vec::new();
+    let max_steps = w.params.max_steps();
+    while w.running() && w.steps < max_steps {
+        let mut g = w.robots[0].guide.clone();
+        let p = w.robots[0].state.position();
+        g.update(p);
+        let mut seen = Vec::new();
+        sense(&w.obstacles, p, w.params.sensing_range_m, &mut seen);
+        let (s_i, g_i) = g.segment();
+        let d = shadow.command(
+            &Observation {
+                map: &w.map,
+                state: w.robots[0].state,
+                interim_start_m: s_i,
+                interim_goal_m: g_i,
+                obstacles: &seen,
+            },
+            false,
+        );
+        hist.push((d.braking, d.admissible));
+        if std::env::var("DIAG_SEED")
+            .ok()
+            .and_then(|v| v.parse::<u64>().ok())
+            == Some(seed)
+        {
+            let st = w.robots[0].state;
+            let near: Vec<String> = seen
+                .iter()
+                .filter(|o| (o.x_m - p[0]).hypot(o.y_m - p[1]) < 2.0)
+                .map(|o| {
+                    format!(
+                        "({:.2},{:.2} v {:.2},{:.2} d {:.2})",
+                        o.x_m,
+                        o.y_m,
+                        o.vx_mps,
+                        o.vy_mps,
+                        (o.x_m - p[0]).hypot(o.y_m - p[1]) - 0.6
+                    )
+                })
+                .collect();
+            println!(
+                "t {:5.1} x {:.2},{:.2} th {:6.1} v {:.2} w {:5.2} -> v {:.2} w {:5.2} brake {} adm {} rej {:?} near {}",
+                w.t_s,
+                st.x_m,
+                st.y_m,
+                st.theta_rad.to_degrees(),
+                st.v_mps,
+                st.omega_rps,
+                d.v_mps,
+                d.omega_rps,
+                d.braking,
+                d.admissible,
+                d.rejections,
+                near.join(" ")
+            );
+        }
+        vel_hist.push(w.obstacles.iter().map(|o| [o.vx_mps, o.vy_mps]).collect());
+        w.step();
+    }
+    if w.robots[0].status != RunStatus::Collision {
+        return None;
+    }
+    let s = w.robots[0].state;
+    let p = s.position();
+    let r = w.robots[0].radius_m();
+    let (j, gap) = w
+        .obstacles
+        .iter()
+        .enumerate()
+        .map(|(j, o)| (j, (o.x_m - p[0]).hypot(o.y_m - p[1]) - r - o.radius_m))
+        .fold(
+            (usize::MAX, f64::INFINITY),
+            |a, b| if b.1 < a.1 { b } else { a },
+        );
+    let by_obstacle = gap <= 1e-9;
+    let o = if by_obstacle {
+        Some(w.obstacles[j])
+    } else {
+        None
+    };
+    let (rel, app, bounced) = match o {
+        Some(o) => {
+            let b = (o.y_m - p[1]).atan2(o.x_m - p[0]);
+            let rel = manoa_core::local::wrap_angle(b - s.theta_rad).to_degrees();
+            let to_robot = (p[1] - o.y_m).atan2(p[0] - o.x_m);
+            let app =
+                manoa_core::local::wrap_angle(o.vy_mps.atan2(o.vx_mps) - to_robot).to_degrees();
+            let k0 = vel_hist.len().saturating_sub(30);
+            let bounced = vel_hist[k0..]
+                .iter()
+                .any(|v| (v[j][0] - o.vx_mps).abs() + (v[j][1] - o.vy_mps).abs() > 1e-9);
+            (rel, app, bounced)
+        }
+        None => (f64::NAN, f64::NAN, false),
+    };
+    let k0 = hist.len().saturating_sub(30);
+    Some(Crash {
+        seed,
+        t: w.t_s,
+        v: s.v_mps,
+        rel_bearing_deg: rel,
+        approach_deg: app,
+        braking_steps: hist[k0..].iter().filter(|h| h.0).count(),
+        bounced,
+        by_obstacle,
+        min_admissible: hist[k0..].iter().map(|h| h.1).min().unwrap_or(0),
+    })
+}
+
+fn diag_report(planner: &str, params: &PlannerParams, n: usize, seeds: &[u64]) {
+    let crashes: Vec<Crash> = seeds
+        .par_iter()
+        .filter_map(|&s| diagnose(planner, params, n, s))
+        .collect();
+    println!(
+        "## {planner} @ {n}: {} collisions in {} runs",
+        crashes.len(),
+        seeds.len()
+    );
+    for c in &crashes {
+        println!(
+            "seed {:>20} t {:6.1} v {:.2} by_obs {} rel_bearing {:7.1}° approach {:7.1}° braking {:2}/30 min_adm {:3} bounced {}",
+            c.seed,
+            c.t,
+            c.v,
+            c.by_obstacle,
+            c.rel_bearing_deg,
+            c.approach_deg,
+            c.braking_steps,
+            c.min_admissible,
+            c.bounced
+        );
+    }
+    let k = crashes.len().max(1) as f64;
+    let f = |p: &dyn Fn(&Crash) -> bool| crashes.iter().filter(|c| p(c)).count() as f64 / k;
+    println!(
+        "summary: stopped(v<0.05) {:.2}, braking in last 3 s {:.2}, front(|b|<60°) {:.2}, side {:.2}, behind(|b|>120°) {:.2}, bounced in last 3 s {:.2}, border {:.2}",
+        f(&|c| c.v < 0.05),
+        f(&|c| c.braking_steps > 0),
+        f(&|c| c.rel_bearing_deg.abs() < 60.0),
+        f(&|c| (60.0..=120.0).contains(&c.rel_bearing_deg.abs())),
+        f(&|c| c.rel_bearing_deg.abs() > 120.0),
+        f(&|c| c.bounced),
+        f(&|c| !c.by_obstacle),
+    );
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().collect();
     let runs: u64 = args.get(1).and_then(|a| a.parse().ok()).unwrap_or(20);
     let search = args.iter().any(|a| a == "search");
+    let diag = args.iter().any(|a| a == "diag");
     let train: Vec<u64> = (0..runs).map(table3_training_seed).collect();
     let test: Vec<u64> = (0..runs).map(table3_test_seed).collect();
     if search {
@@ -112,6 +289,17 @@ fn main() {
         if let Some(w) = env(&format!("D_{name}")) {
             p.weights.insert(name.to_string(), w);
         }
+    }
+    if diag {
+        for n in [20, 40] {
+            for planner in ["IDWA", "DWA"] {
+                diag_report(planner, if planner == "DWA" { &p } else { &pi }, n, &train);
+            }
+        }
+        return;
+    }
+    if let Some(t) = env("W_PREDICT") {
+        pi.window.predict_time_s = t;
     }
     let only = std::env::var("ONLY").ok();
     println!("scene: {:?}", scene());

@@ -146,6 +146,19 @@ impl Evaluator {
         false
     }
 
+    /// Replaces the critic of the same name (keeping its place) with `critic` and `weight`,
+    /// or appends it.
+    pub fn replace(&mut self, critic: Box<dyn Critic>, weight: f64) {
+        match self
+            .critics
+            .iter()
+            .position(|(c, _)| c.name() == critic.name())
+        {
+            Some(k) => self.critics[k] = (critic, weight),
+            None => self.critics.push((critic, weight)),
+        }
+    }
+
     /// Mutable access to the critic called `name` (to change its parameters).
     pub fn critic_mut(&mut self, name: &str) -> Option<&mut Box<dyn Critic>> {
         self.critics

@@ -106,6 +106,7 @@ pub struct LocalPlanner {
     pub evaluator: Evaluator,
     cmds: Vec<(f64, f64)>,
     rollouts: Rollouts,
+    clearance_cap_m: f64,
 }
 
 impl LocalPlanner {
@@ -173,8 +174,10 @@ impl LocalPlanner {
                     .map_or(0.0, |x| x.1)
             })
         };
+        let mut clearance = ClearanceCritic::new(cap);
+        clearance.tiered = kind == PlannerKind::Idwa;
         let mut ev = Evaluator::new(params.normalization)
-            .with(Box::new(ClearanceCritic::new(cap)), weight("clearance"))
+            .with(Box::new(clearance), weight("clearance"))
             .with(Box::new(HeadingCritic), weight("heading"))
             .with(Box::new(VelocityCritic), weight("velocity"));
         if kind == PlannerKind::Idwa {
@@ -193,7 +196,23 @@ impl LocalPlanner {
             evaluator: ev,
             cmds: Vec::new(),
             rollouts: Rollouts::default(),
+            clearance_cap_m: cap,
         })
+    }
+
+    /// Switches the clearance gate's time-to-contact tiers (see [`ClearanceCritic::tiered`];
+    /// default: on for IDWA, off for classic DWA) and sets the tier's width, s.
+    pub fn set_contact_tiers(&mut self, on: bool, tolerance_s: f64) {
+        let mut c = ClearanceCritic::new(self.clearance_cap_m);
+        c.tiered = on;
+        c.tier_tolerance_s = tolerance_s.max(0.0);
+        let w = self
+            .evaluator
+            .weights()
+            .iter()
+            .find(|(n, _)| *n == "clearance")
+            .map_or(0.0, |x| x.1);
+        self.evaluator.replace(Box::new(c), w);
     }
 
     /// The planner family.

@@ -104,16 +104,15 @@ pub fn table3_trial(
     )
 }
 
-/// Runs one trial of the Table 3 scene with `planner` ("DWA" or "IDWA", any case) and
-/// `params` in `scene`; with `trace`, also returns the JSON lines.
-pub fn table3_trial_with(
+/// The world of one Table 3 trial (before its first step), for callers that step it
+/// themselves (diagnostics); [`table3_trial_with`] runs it.
+pub fn table3_world(
     planner: &str,
     params: &PlannerParams,
     scene: &Table3Scene,
     obstacles: usize,
     seed: u64,
-    trace: bool,
-) -> Result<(Table3Record, Option<Vec<String>>)> {
+) -> Result<World> {
     let kind = PlannerKind::parse(planner)
         .ok_or_else(|| Error::param("planner", planner, "must be \"DWA\" or \"IDWA\""))?;
     let map = GridMap::new(TABLE3_MAP_SIDE, TABLE3_MAP_SIDE, 1.0)?;
@@ -127,7 +126,7 @@ pub fn table3_trial_with(
         min_spawn_distance_m: TABLE3_MIN_SPAWN_DISTANCE_M,
     };
     let obs = spawn_obstacles(&map, &spec, &[start, TABLE3_GOAL], &mut rng_from_seed(seed))?;
-    let mut world = World {
+    Ok(World {
         map,
         robots: vec![SimRobot {
             state: RobotState::at_rest(TABLE3_START[0], TABLE3_START[1], TABLE3_START[2]),
@@ -139,7 +138,22 @@ pub fn table3_trial_with(
         params: sim,
         t_s: 0.0,
         steps: 0,
-    };
+    })
+}
+
+/// Runs one trial of the Table 3 scene with `planner` ("DWA" or "IDWA", any case) and
+/// `params` in `scene`; with `trace`, also returns the JSON lines.
+pub fn table3_trial_with(
+    planner: &str,
+    params: &PlannerParams,
+    scene: &Table3Scene,
+    obstacles: usize,
+    seed: u64,
+    trace: bool,
+) -> Result<(Table3Record, Option<Vec<String>>)> {
+    let kind = PlannerKind::parse(planner)
+        .ok_or_else(|| Error::param("planner", planner, "must be \"DWA\" or \"IDWA\""))?;
+    let mut world = table3_world(planner, params, scene, obstacles, seed)?;
     let info = TraceInfo {
         planner: kind.label().to_string(),
         seed: Some(seed),

@@ -45,6 +45,14 @@ pub struct ClearanceCritic {
     /// (PythonRobotics' rule); if false (default), only a contact the robot could not brake
     /// before (Fox et al. 1997's admissible velocities).
     pub full_horizon: bool,
+    /// Time-to-contact tiers (IDWA; off for classic DWA): if no rollout is contact-free over
+    /// the whole horizon, the rollouts whose first contact comes latest (within
+    /// `tier_tolerance_s` of the latest) stay admissible, scored by their minimum gap over
+    /// the whole horizon; only if even the latest contact comes within the current braking
+    /// time `v0/a_v,max + dt` is every rollout illegal (maximum braking).
+    pub tiered: bool,
+    /// Width of the admissible tier, s (default 0: only the latest first contact).
+    pub tier_tolerance_s: f64,
 }
 
 impl ClearanceCritic {
@@ -60,6 +68,8 @@ impl ClearanceCritic {
             near_x: Vec::new(),
             near_y: Vec::new(),
             full_horizon: true,
+            tiered: false,
+            tier_tolerance_s: 0.0,
         }
     }
 
@@ -161,6 +171,9 @@ impl Critic for ClearanceCritic {
         // per pose k ≥ 1 of the current rollout: the gap, and the nearest obstacle's d²
         let mut gap = vec![0.0f64; kk];
         let mut d2o = vec![0.0f64; kk];
+        // per rollout (tiered only): first contact time (∞ if none) and minimum gap
+        let mut tiers: Vec<(f64, f64, f64)> =
+            Vec::with_capacity(if self.tiered { out.len() } else { 0 });
         for (c, out_c) in out.iter_mut().enumerate() {
             // obstacles whose (swept) disc can come within `cap` of this rollout's box
             let bb = ro.bbox_m[c];
@@ -244,14 +257,24 @@ impl Critic for ClearanceCritic {
             };
             let mut best = cap;
             let mut illegal = false;
+            let mut contact = f64::INFINITY;
             for (k, &g) in gap.iter().enumerate() {
                 if g < best {
                     best = g;
                     if best < margin {
-                        illegal = (k + 1) as f64 * dt <= commit_s + 1e-9;
+                        contact = (k + 1) as f64 * dt;
+                        illegal = contact <= commit_s + 1e-9;
                         break;
                     }
                 }
+            }
+            if self.tiered {
+                let deep = gap.iter().fold(cap, |a, &g| lt_min(a, g));
+                let hit = gap
+                    .iter()
+                    .position(|&g| g <= HIT_GAP_M)
+                    .map_or(f64::INFINITY, |k| (k + 1) as f64 * dt);
+                tiers.push((contact, hit, deep));
             }
             *out_c = if illegal {
                 Score::Illegal("collision")
@@ -259,8 +282,30 @@ impl Critic for ClearanceCritic {
                 Score::Value(best.min(self.cap_m))
             };
         }
+        if self.tiered && !tiers.is_empty() && tiers.iter().all(|t| t.0.is_finite()) {
+            // no rollout keeps the margin: keep those that never touch (gap > HIT_GAP_M),
+            // else those whose first touch comes latest, unless even that comes within the
+            // braking time (then every rollout is illegal: maximum braking)
+            let latest = tiers.iter().fold(0.0f64, |a, t| a.max(t.1));
+            let brake_s = ctx.state.v_mps.max(0.0) / ctx.limits.max_accel_mps2 + dt;
+            for (o, &(_, t, deep)) in out.iter_mut().zip(&tiers) {
+                let keep = if latest.is_infinite() {
+                    t.is_infinite()
+                } else {
+                    latest > brake_s + 1e-9 && t >= latest - self.tier_tolerance_s - 1e-9
+                };
+                *o = if keep {
+                    Score::Value(deep.min(self.cap_m))
+                } else {
+                    Score::Illegal("collision")
+                };
+            }
+        }
     }
 }
+
+/// A gap at or below this is a touch for the time-to-contact tiers, m.
+const HIT_GAP_M: f64 = 0.02;
 
 /// `a.min(b)` for non-NaN operands, as one `minsd`/`minpd`.
 #[inline(always)]
