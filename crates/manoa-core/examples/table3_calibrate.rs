@@ -4,12 +4,12 @@
 //! `cargo run --release -p manoa-core --example table3_calibrate [runs] [search]`
 //! With `search`, also grid-searches IDWA's α4…α6 on the training seeds.
 
-use manoa_core::local::{LocalPlanner, Observation, PlannerKind, PlannerParams, RobotLimits};
-use manoa_core::sim::obstacles::sense;
-use manoa_core::sim::table3::{
-    Table3Scene, table3_test_seed, table3_training_seed, table3_trial_with, table3_world,
+use manoa_core::local::{
+    GateOptions, LocalPlanner, Observation, PlannerKind, PlannerParams, RobotLimits,
 };
-use manoa_core::sim::{RunStatus, World};
+use manoa_core::sim::obstacles::sense;
+use manoa_core::sim::table3::{Table3Scene, table3_test_seed, table3_training_seed, table3_world};
+use manoa_core::sim::{RunStatus, World, run_episode};
 use rayon::prelude::*;
 use std::collections::BTreeMap;
 
@@ -37,22 +37,58 @@ fn scene() -> Table3Scene {
     }
 }
 
+/// The gate options of `planner`, with environment overrides (`G_TIERED`, `G_TOL`, `G_EXT`,
+/// `G_REFLECT` for IDWA; `DG_…` for DWA).
+fn gate(planner: &str) -> GateOptions {
+    let kind = PlannerKind::parse(planner).unwrap();
+    let pre = if kind == PlannerKind::Dwa {
+        "DG_"
+    } else {
+        "G_"
+    };
+    let mut g = GateOptions::for_kind(kind);
+    if let Some(v) = env(&format!("{pre}TIERED")) {
+        g.tiered = v != 0.0;
+    }
+    if let Some(v) = env(&format!("{pre}TOL")) {
+        g.tier_tolerance_s = v;
+    }
+    if let Some(v) = env(&format!("{pre}EXT")) {
+        g.extension_s = v;
+    }
+    if let Some(v) = env(&format!("{pre}REFLECT")) {
+        g.reflect = v != 0.0;
+    }
+    g
+}
+
 fn rate(planner: &str, params: &PlannerParams, n: usize, seeds: &[u64]) -> Stats {
     let sc = scene();
+    let gate = gate(planner);
     let recs: Vec<_> = seeds
         .par_iter()
         .map(|&s| {
-            table3_trial_with(planner, params, &sc, n, s, false)
-                .unwrap()
-                .0
+            let mut w = table3_world(planner, params, &sc, n, s).unwrap();
+            w.robots[0].planner.set_gate(gate);
+            let (out, _) = run_episode(&mut w, None);
+            out.robots[0].clone()
         })
         .collect();
-    let ok: Vec<_> = recs.iter().filter(|r| r.status == "reached").collect();
+    let ok: Vec<_> = recs
+        .iter()
+        .filter(|r| r.status == RunStatus::Reached)
+        .collect();
     let k = ok.len().max(1) as f64;
     Stats {
         success: ok.len() as f64 / recs.len() as f64,
-        collisions: recs.iter().filter(|r| r.status == "collision").count(),
-        timeouts: recs.iter().filter(|r| r.status == "timeout").count(),
+        collisions: recs
+            .iter()
+            .filter(|r| r.status == RunStatus::Collision)
+            .count(),
+        timeouts: recs
+            .iter()
+            .filter(|r| r.status == RunStatus::Timeout)
+            .count(),
         length: ok.iter().map(|r| r.path_length_m).sum::<f64>() / k,
         time: ok.iter().map(|r| r.moving_time_s).sum::<f64>() / k,
         smooth: ok.iter().map(|r| r.smoothness).sum::<f64>() / k,
@@ -95,6 +131,8 @@ fn diagnose(planner: &str, params: &PlannerParams, n: usize, seed: u64) -> Optio
     let mut w: World = table3_world(planner, params, &scene(), n, seed).unwrap();
     let kind = PlannerKind::parse(planner).unwrap();
     let mut shadow = LocalPlanner::new(kind, RobotLimits::default(), params).unwrap();
+    shadow.set_gate(gate(planner));
+    w.robots[0].planner.set_gate(gate(planner));
     let mut hist: Vec<(bool, usize)> = Vec::new();
     let mut vel_hist: Vec<Vec<[f64; 2]>> = Vec::new();
     let max_steps = w.params.max_steps();

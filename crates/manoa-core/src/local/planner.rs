@@ -72,6 +72,53 @@ pub const IDWA_WEIGHTS: [(&str, f64); 6] = [
     ("danger_zone", 3.0),
 ];
 
+/// Options of the clearance gate that differ between the families (see
+/// [`ClearanceCritic`]): classic DWA removes every rollout that meets an obstacle within `Δt`
+/// (seen where it is now) and brakes when none is left; IDWA predicts the obstacles (with their
+/// reflections), checks them 2 s past the rollout's end and, when no rollout is contact-free,
+/// keeps the latest-contact tier.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct GateOptions {
+    /// [`ClearanceCritic::tiered`].
+    pub tiered: bool,
+    /// [`ClearanceCritic::tier_tolerance_s`], s.
+    pub tier_tolerance_s: f64,
+    /// [`ClearanceCritic::extension_s`], s.
+    pub extension_s: f64,
+    /// [`ClearanceCritic::reflect`].
+    pub reflect: bool,
+}
+
+impl GateOptions {
+    /// The family's defaults.
+    pub fn for_kind(kind: PlannerKind) -> Self {
+        match kind {
+            PlannerKind::Dwa => GateOptions {
+                tiered: false,
+                tier_tolerance_s: 0.0,
+                extension_s: 0.0,
+                reflect: false,
+            },
+            PlannerKind::Idwa => GateOptions {
+                tiered: true,
+                tier_tolerance_s: 0.0,
+                extension_s: 2.0,
+                reflect: true,
+            },
+        }
+    }
+
+    /// The clearance critic with these options and score cap `cap_m`.
+    pub fn critic(&self, cap_m: f64) -> ClearanceCritic {
+        let mut c = ClearanceCritic::new(cap_m);
+        c.tiered = self.tiered;
+        c.tier_tolerance_s = self.tier_tolerance_s.max(0.0);
+        c.extension_s = self.extension_s.max(0.0);
+        c.reflect = self.reflect;
+        c
+    }
+}
+
 /// Planner parameters (the `planner` block of a scenario, minus the name).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields, default)]
@@ -174,8 +221,7 @@ impl LocalPlanner {
                     .map_or(0.0, |x| x.1)
             })
         };
-        let mut clearance = ClearanceCritic::new(cap);
-        clearance.tiered = kind == PlannerKind::Idwa;
+        let clearance = GateOptions::for_kind(kind).critic(cap);
         let mut ev = Evaluator::new(params.normalization)
             .with(Box::new(clearance), weight("clearance"))
             .with(Box::new(HeadingCritic), weight("heading"))
@@ -200,19 +246,16 @@ impl LocalPlanner {
         })
     }
 
-    /// Switches the clearance gate's time-to-contact tiers (see [`ClearanceCritic::tiered`];
-    /// default: on for IDWA, off for classic DWA) and sets the tier's width, s.
-    pub fn set_contact_tiers(&mut self, on: bool, tolerance_s: f64) {
-        let mut c = ClearanceCritic::new(self.clearance_cap_m);
-        c.tiered = on;
-        c.tier_tolerance_s = tolerance_s.max(0.0);
+    /// Replaces the clearance gate's options (see [`GateOptions`]).
+    pub fn set_gate(&mut self, gate: GateOptions) {
         let w = self
             .evaluator
             .weights()
             .iter()
             .find(|(n, _)| *n == "clearance")
             .map_or(0.0, |x| x.1);
-        self.evaluator.replace(Box::new(c), w);
+        self.evaluator
+            .replace(Box::new(gate.critic(self.clearance_cap_m)), w);
     }
 
     /// The planner family.

@@ -23,6 +23,8 @@
 
 use super::{Critic, Score};
 use crate::local::context::LocalContext;
+use crate::local::robot::RobotState;
+use crate::sim::obstacles::MovingObstacle;
 
 /// The clearance critic (see the module docs).
 #[derive(Debug, Clone)]
@@ -53,6 +55,15 @@ pub struct ClearanceCritic {
     pub tiered: bool,
     /// Width of the admissible tier, s (default 0: only the latest first contact).
     pub tier_tolerance_s: f64,
+    /// Moving obstacles are also checked this long past the rollout's end, the robot
+    /// continuing its arc at the candidate's command (IDWA: 2 s; DWA: 0). A slow or
+    /// stopped end state is not safe just because an approaching obstacle arrives after
+    /// `Δt`. Static obstacles are checked over `Δt` only.
+    pub extension_s: f64,
+    /// Predict moving obstacles with their reflections off the border and blocked cells
+    /// (the simulator's rule, [`crate::sim::obstacles::MovingObstacle::step`], exact when
+    /// the rollout step equals the simulation step) instead of a straight line.
+    pub reflect: bool,
 }
 
 impl ClearanceCritic {
@@ -70,7 +81,14 @@ impl ClearanceCritic {
             full_horizon: true,
             tiered: false,
             tier_tolerance_s: 0.0,
+            extension_s: 0.0,
+            reflect: false,
         }
+    }
+
+    /// Poses checked past the rollout's end (moving obstacles only).
+    fn extra_poses(&self, dt: f64) -> usize {
+        (self.extension_s / dt).round().max(0.0) as usize
     }
 
     fn cap_eff(&self, ctx: &LocalContext<'_>) -> f64 {
@@ -97,7 +115,9 @@ impl Critic for ClearanceCritic {
         let cap = self.cap_eff(ctx);
         let r = ctx.limits.radius_m;
         let x0 = ctx.state.position();
-        let horizon = ctx.rollouts.horizon_s();
+        let dt = ctx.rollouts.dt_s();
+        let ke = self.extra_poses(dt);
+        let horizon = ctx.rollouts.horizon_s() + ke as f64 * dt;
         let reach = ctx.rollouts.v_mps.iter().fold(0.0f64, |a, &v| a.max(v)) * horizon;
         self.near.clear();
         let mut g0 = ctx.map.clearance_m(x0[0], x0[1]) - r;
@@ -114,29 +134,47 @@ impl Critic for ClearanceCritic {
             }
         }
         self.margin_m = g0.min(ctx.limits.safety_distance_m).max(1e-9);
-        let kk = ctx.rollouts.poses().saturating_sub(1);
-        let dt = ctx.rollouts.dt_s();
+        let kk = ctx.rollouts.poses().saturating_sub(1) + ke;
         self.near_box.clear();
         self.near_x.clear();
         self.near_y.clear();
         for &j in &self.near {
             let o = &ctx.obstacles[j];
-            let e = o.at(horizon, ctx.predict_obstacles);
-            let pad = r + o.radius_m + cap;
+            let start = self.near_x.len();
+            // a disc farther from every static obstacle than it can travel cannot reflect:
+            // then the straight line is the simulator's motion
+            let bounces = ctx.predict_obstacles
+                && self.reflect
+                && ctx.map.clearance_m(o.x_m, o.y_m) - o.radius_m
+                    <= o.speed_mps() * kk as f64 * dt + 1e-9;
+            if bounces {
+                let mut m = MovingObstacle {
+                    x_m: o.x_m,
+                    y_m: o.y_m,
+                    vx_mps: o.vx_mps,
+                    vy_mps: o.vy_mps,
+                    radius_m: o.radius_m,
+                };
+                for _ in 1..=kk {
+                    m.step(ctx.map, dt);
+                    self.near_x.push(m.x_m);
+                    self.near_y.push(m.y_m);
+                }
+            } else {
+                for k in 1..=kk {
+                    let p = o.at(k as f64 * dt, ctx.predict_obstacles);
+                    self.near_x.push(p[0]);
+                    self.near_y.push(p[1]);
+                }
+            }
+            let (mut b, pad) = ([o.x_m, o.x_m, o.y_m, o.y_m], r + o.radius_m + cap);
+            for (&x, &y) in self.near_x[start..].iter().zip(&self.near_y[start..]) {
+                b = [b[0].min(x), b[1].max(x), b[2].min(y), b[3].max(y)];
+            }
             self.near_box.push((
-                [
-                    o.x_m.min(e[0]) - pad,
-                    o.x_m.max(e[0]) + pad,
-                    o.y_m.min(e[1]) - pad,
-                    o.y_m.max(e[1]) + pad,
-                ],
+                [b[0] - pad, b[1] + pad, b[2] - pad, b[3] + pad],
                 r + o.radius_m,
             ));
-            for k in 1..=kk {
-                let p = o.at(k as f64 * dt, ctx.predict_obstacles);
-                self.near_x.push(p[0]);
-                self.near_y.push(p[1]);
-            }
         }
         // blocked cells (inside the map; the border is exact and analytic) within reach
         self.squares.clear();
@@ -165,7 +203,11 @@ impl Critic for ClearanceCritic {
         let margin = self.margin_m - 1e-9;
         let ro = ctx.rollouts;
         let dt = ro.dt_s();
-        let kk = ro.poses().saturating_sub(1);
+        let k0 = ro.poses().saturating_sub(1);
+        let ke = self.extra_poses(dt);
+        let kk = k0 + ke;
+        let mut px = vec![0.0f64; kk];
+        let mut py = vec![0.0f64; kk];
         let mut rel: Vec<usize> = Vec::with_capacity(self.near_box.len());
         let mut rel_sq = self.rel_sq.clone();
         // per pose k ≥ 1 of the current rollout: the gap, and the nearest obstacle's d²
@@ -176,7 +218,30 @@ impl Critic for ClearanceCritic {
             Vec::with_capacity(if self.tiered { out.len() } else { 0 });
         for (c, out_c) in out.iter_mut().enumerate() {
             // obstacles whose (swept) disc can come within `cap` of this rollout's box
-            let bb = ro.bbox_m[c];
+            px[..k0].copy_from_slice(&ro.xs(c)[1..]);
+            py[..k0].copy_from_slice(&ro.ys(c)[1..]);
+            let mut bb = ro.bbox_m[c];
+            if ke > 0 {
+                let e = ro.end(c);
+                let mut st = RobotState {
+                    x_m: e[0],
+                    y_m: e[1],
+                    theta_rad: ro.theta_end_rad[c],
+                    v_mps: ro.v_mps[c],
+                    omega_rps: ro.omega_rps[c],
+                };
+                for k in k0..kk {
+                    st = st.advanced(st.v_mps, st.omega_rps, dt);
+                    px[k] = st.x_m;
+                    py[k] = st.y_m;
+                    bb = [
+                        bb[0].min(st.x_m),
+                        bb[1].min(st.y_m),
+                        bb[2].max(st.x_m),
+                        bb[3].max(st.y_m),
+                    ];
+                }
+            }
             rel.clear();
             for (j, (b, _)) in self.near_box.iter().enumerate() {
                 if b[1] >= bb[0] && b[0] <= bb[2] && b[3] >= bb[1] && b[2] <= bb[3] {
@@ -194,8 +259,8 @@ impl Critic for ClearanceCritic {
                     rel_sq.push(*sq);
                 }
             }
-            let xs = &ro.xs(c)[1..];
-            let ys = &ro.ys(c)[1..];
+            let (xs, ys) = (&px[..k0], &py[..k0]);
+            gap[k0..].fill(cap);
             // static gap: exact distance to the border and the nearby blocked squares
             // (`lt_min` is `f64::min` for the finite values here, without the NaN checks)
             if rel_sq.is_empty() {
@@ -226,7 +291,7 @@ impl Critic for ClearanceCritic {
                         let ox = &self.near_x[j * kk..(j + 1) * kk];
                         let oy = &self.near_y[j * kk..(j + 1) * kk];
                         for ((((d, &x), &y), &px), &py) in
-                            d2o.iter_mut().zip(xs).zip(ys).zip(ox).zip(oy)
+                            d2o.iter_mut().zip(&px).zip(&py).zip(ox).zip(oy)
                         {
                             let (dx, dy) = (x - px, y - py);
                             *d = lt_min(*d, dx * dx + dy * dy);
@@ -241,7 +306,7 @@ impl Critic for ClearanceCritic {
                         let ox = &self.near_x[j * kk..(j + 1) * kk];
                         let oy = &self.near_y[j * kk..(j + 1) * kk];
                         for ((((g, &x), &y), &px), &py) in
-                            gap.iter_mut().zip(xs).zip(ys).zip(ox).zip(oy)
+                            gap.iter_mut().zip(&px).zip(&py).zip(ox).zip(oy)
                         {
                             let (dx, dy) = (x - px, y - py);
                             *g = lt_min(*g, (dx * dx + dy * dy).sqrt() - rr);
