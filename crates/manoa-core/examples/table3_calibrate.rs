@@ -339,13 +339,47 @@ fn main() {
     if let Some(t) = env("W_PREDICT") {
         pi.window.predict_time_s = t;
     }
+    if args.iter().any(|a| a == "heldout") {
+        // the Python suite's trial seeds: derive_seed(S, ["table3", obstacles, trial])
+        println!("| master seed | obstacles | DWA | IDWA |");
+        println!("|---|---|---|---|");
+        let mut pooled: BTreeMap<(usize, &str), (usize, usize)> = BTreeMap::new();
+        for master in 11..=15u64 {
+            for n in [20usize, 40, 60] {
+                let seeds: Vec<u64> = (0..10)
+                    .map(|t| {
+                        manoa_core::derive_seed(master, &["table3", &n.to_string(), &t.to_string()])
+                    })
+                    .collect();
+                let d = rate("DWA", &p, n, &seeds).success;
+                let i = rate("IDWA", &pi, n, &seeds).success;
+                for (name, r) in [("DWA", d), ("IDWA", i)] {
+                    let e = pooled.entry((n, name)).or_default();
+                    e.0 += (r * 10.0).round() as usize;
+                    e.1 += 10;
+                }
+                println!("| {master} | {n} | {d:.2} | {i:.2} |");
+            }
+        }
+        for ((n, name), (k, m)) in &pooled {
+            println!(
+                "pooled {name} @ {n}: {k}/{m} = {:.2}",
+                *k as f64 / *m as f64
+            );
+        }
+        return;
+    }
     let only = std::env::var("ONLY").ok();
     println!("scene: {:?}", scene());
     println!(
         "| split | obstacles | planner | success | collisions | timeouts | length (m) | time (s) | smoothness (rad/m) |"
     );
     println!("|---|---|---|---|---|---|---|---|---|");
+    let split_only = std::env::var("SPLIT").ok();
     for (split, seeds) in [("train", &train), ("test", &test)] {
+        if split_only.as_deref().is_some_and(|o| o != split) {
+            continue;
+        }
         for n in [20, 40, 60] {
             for planner in ["DWA", "IDWA"] {
                 if only.as_deref().is_some_and(|o| o != planner) {

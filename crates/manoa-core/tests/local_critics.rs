@@ -285,3 +285,78 @@ fn planner_brakes_when_nothing_is_admissible() {
     assert!(d.omega_rps.abs() < 0.1);
     assert_eq!(d.rejections[0].0, "clearance");
 }
+
+/// A head-on obstacle (r 0.5 m, 0.5 m/s) 1.2 m from the robot's disc, the robot at rest.
+fn head_on(x_m: f64) -> Setup {
+    let mut s = Setup::new(
+        RobotState::at_rest(5.0, 5.0, 0.0),
+        &[(0.0, 0.0), (0.05, 0.0)],
+    );
+    s.obstacles.push(ObstacleView {
+        x_m,
+        y_m: 5.0,
+        vx_mps: -0.5,
+        vy_mps: 0.0,
+        radius_m: 0.5,
+    });
+    s.predict = true;
+    s
+}
+
+#[test]
+fn contact_tiers_keep_the_latest_touch() {
+    // gap(t) = 1.2 − 0.5·t standing, 1.2 − 0.55·t creeping: both meet the 0.2 m margin
+    // within 3 s, so classic DWA rejects both
+    let s = head_on(7.0);
+    let mut c = ClearanceCritic::new(2.0);
+    let out = s.score(&mut c);
+    assert!(out.iter().all(|o| *o == Score::Illegal("collision")));
+    // tiers: the first touch (gap ≤ 0.02 m) comes at 2.4 s standing, 2.2 s creeping; the
+    // standing one stays, scored by its minimum gap over 3 s, 1.2 − 1.5
+    c.tiered = true;
+    let out = s.score(&mut c);
+    close(val(out[0]), -0.3);
+    assert_eq!(out[1], Score::Illegal("collision"));
+    // a touch within the braking time (0 m/s: dt = 0.1 s) leaves nothing: maximum braking
+    let s = head_on(5.83);
+    let out = s.score(&mut c);
+    assert!(out.iter().all(|o| *o == Score::Illegal("collision")));
+}
+
+#[test]
+fn extension_checks_moving_obstacles_past_the_rollout() {
+    // gap(t) = 2.2 − 0.5·t: the margin is met at 4 s, after Δt = 3 s
+    let s = head_on(8.0);
+    let mut c = ClearanceCritic::new(2.0);
+    close(val(s.score(&mut c)[0]), 0.7);
+    c.extension_s = 2.0;
+    assert_eq!(s.score(&mut c)[0], Score::Illegal("collision"));
+}
+
+#[test]
+fn reflection_prediction_matches_the_simulator() {
+    use manoa_core::sim::MovingObstacle;
+    // an obstacle heading away from the robot towards the border comes back after it
+    let mut s = Setup::new(RobotState::at_rest(5.0, 2.4, 0.0), &[(0.0, 0.0)]);
+    let o = MovingObstacle {
+        x_m: 5.0,
+        y_m: 0.9,
+        vx_mps: 0.0,
+        vy_mps: -0.5,
+        radius_m: 0.3,
+    };
+    s.obstacles.push(o.view());
+    s.predict = true;
+    let mut c = ClearanceCritic::new(2.0);
+    // straight line: the nearest pose is the first, y = 0.85: 1.55 − 0.6
+    close(val(s.score(&mut c)[0]), 0.95);
+    c.reflect = true;
+    let mut m = o;
+    let mut want = f64::INFINITY;
+    for _ in 0..30 {
+        m.step(&s.map, 0.1);
+        want = want.min((2.4 - m.y_m).hypot(5.0 - m.x_m) - 0.6);
+    }
+    assert!(want < 0.9, "it must come back ({want})");
+    close(val(s.score(&mut c)[0]), want);
+}

@@ -23,9 +23,9 @@ pub const TABLE3_START: [f64; 3] = [1.5, 1.5, std::f64::consts::FRAC_PI_4];
 /// Goal `[x, y]`.
 pub const TABLE3_GOAL: [f64; 2] = [20.5, 20.5];
 /// Moving-obstacle radius, m (calibrated).
-pub const TABLE3_OBSTACLE_RADIUS_M: f64 = 0.3;
+pub const TABLE3_OBSTACLE_RADIUS_M: f64 = 0.35;
 /// Moving-obstacle speed range, m/s (calibrated).
-pub const TABLE3_OBSTACLE_SPEED_MPS: [f64; 2] = [0.2, 0.4];
+pub const TABLE3_OBSTACLE_SPEED_MPS: [f64; 2] = [0.2, 0.5];
 /// Minimum spawn distance from the start and the goal, m.
 pub const TABLE3_MIN_SPAWN_DISTANCE_M: f64 = 3.0;
 
