@@ -1,7 +1,7 @@
 """Suite ``table3``: the paper's Experiment 2 (Table 3, Figure 4) — DWA against IDWA among moving obstacles.
 
 The scene is ``manoa_core::sim::table3`` (an open 22 m × 22 m map, one robot from (1.5, 1.5) to
-(20.5, 20.5), ``n`` ∈ {20, 40, 60} moving discs of radius 0.3 m at 0.2–0.4 m/s, reflecting off the
+(20.5, 20.5), ``n`` ∈ {20, 40, 60} moving discs of radius 0.35 m at 0.2–0.5 m/s, reflecting off the
 border). The trial seed is derived from the master seed, the obstacle count and the trial index —
 not from the planner — so DWA and IDWA meet exactly the same obstacles in a trial.
 
@@ -83,7 +83,7 @@ def _make_trials(runs: int, master: int, trace: bool = False, folder: Optional[P
 
 def _config(runs: int) -> Dict[str, Any]:
     return {"planners": PLANNERS, "obstacles": COUNTS, "scene": "manoa_core::sim::table3 (22 m open map, "
-            "(1.5, 1.5) → (20.5, 20.5), obstacles r 0.3 m at 0.2–0.4 m/s)", "seed_from": ["obstacles", "trial"]}
+            "(1.5, 1.5) → (20.5, 20.5), obstacles r 0.35 m at 0.2–0.5 m/s)", "seed_from": ["obstacles", "trial"]}
 
 
 def check_traces(folder: Path, rows: List[Dict[str, str]], tol_m: float = 1e-6) -> Dict[str, Any]:
