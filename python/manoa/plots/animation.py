@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import os
 import shutil
-import tempfile
 from pathlib import Path
 from typing import Any, Dict, Iterable, List, Optional, Sequence, Union
 
 import numpy as np
 
 from . import pyplot
+from .._atomic import atomic_path
 
 __all__ = ["animate_trace", "check_animation_target"]
 
@@ -104,19 +104,10 @@ def animate_trace(trace: Union[Sequence[str], Sequence[Dict[str, Any]], str, os.
     frames = _frames(len(steps), max_frames)
     anim = FuncAnimation(fig, draw, frames=frames, blit=False)
     out = Path(out)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{out.stem}.", suffix=out.suffix, dir=out.parent)
-    os.close(fd)
     try:
-        writer = PillowWriter(fps=fps) if writer_name == "pillow" else FFMpegWriter(fps=fps)
-        anim.save(tmp, writer=writer, dpi=80)
-        os.replace(tmp, out)
-    except BaseException:
-        try:
-            os.unlink(tmp)
-        except OSError:
-            pass
-        raise
+        with atomic_path(out, suffix=out.suffix) as tmp:
+            writer = PillowWriter(fps=fps) if writer_name == "pillow" else FFMpegWriter(fps=fps)
+            anim.save(tmp, writer=writer, dpi=80)
     finally:
         plt.close(fig)
     return out

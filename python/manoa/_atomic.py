@@ -1,0 +1,29 @@
+"""Atomic file output: write to a temporary name beside the target, then rename.
+
+A failed or interrupted write leaves nothing at the target (and removes the temporary file), so no
+half-written file can pass for a result.
+"""
+
+from __future__ import annotations
+
+import contextlib
+import os
+import tempfile
+from pathlib import Path
+from typing import Iterator, Union
+
+
+@contextlib.contextmanager
+def atomic_path(target: Union[str, "os.PathLike[str]"], suffix: str = ".tmp") -> Iterator[str]:
+    """Yields a temporary path beside ``target``; renames it onto ``target`` when the block succeeds."""
+    out = Path(target)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(prefix=f".{out.name}.", suffix=suffix, dir=out.parent)
+    os.close(fd)
+    try:
+        yield tmp
+        os.replace(tmp, out)
+    except BaseException:
+        with contextlib.suppress(OSError):
+            os.unlink(tmp)
+        raise
