@@ -5,13 +5,9 @@
 //! `cargo bench -p manoa-core --bench local`
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use manoa_core::local::{
-    LocalPlanner, Observation, ObstacleView, PlannerKind, PlannerParams, RobotLimits, RobotState,
-    WindowParams,
-};
-use manoa_core::{GridMap, rng_from_seed};
+use manoa_core::local::{ObstacleView, PlannerKind, StepBench};
+use manoa_core::rng_from_seed;
 use rand::RngExt;
-use std::hint::black_box;
 use std::time::Instant;
 
 fn obstacles() -> Vec<ObstacleView> {
@@ -27,72 +23,37 @@ fn obstacles() -> Vec<ObstacleView> {
         .collect()
 }
 
-fn planner(kind: PlannerKind, matched: bool) -> LocalPlanner {
-    let mut limits = RobotLimits {
-        radius_m: 0.5,
-        ..RobotLimits::default()
-    };
-    let mut window = WindowParams::default();
-    if matched {
-        limits.max_speed_mps = 1.0;
-        limits.max_accel_mps2 = 100.0; // the whole [0, 1] × ±40°/s range in one window
-        limits.max_yaw_accel_rps2 = 100.0;
-        window.yaw_rate_resolution_rps = 1f64.to_radians();
-    }
-    LocalPlanner::new(
-        kind,
-        limits,
-        &PlannerParams {
-            window,
-            ..Default::default()
-        },
-    )
-    .unwrap()
-}
-
 fn bench(c: &mut Criterion) {
-    let map = GridMap::new(22, 22, 1.0).unwrap();
-    let obs = obstacles();
-    let mut state = RobotState::at_rest(1.5, 1.5, std::f64::consts::FRAC_PI_4);
-    state.v_mps = 0.4;
-    let o = Observation {
-        map: &map,
-        state,
-        interim_start_m: [1.5, 1.5],
-        interim_goal_m: [20.0, 20.0],
-        obstacles: &obs,
-    };
     for (kind, matched) in [
         (PlannerKind::Dwa, true),
         (PlannerKind::Idwa, true),
         (PlannerKind::Dwa, false),
         (PlannerKind::Idwa, false),
     ] {
-        let mut p = planner(kind, matched);
+        let mut sb = StepBench::new(kind, matched, obstacles()).unwrap();
         let name = format!(
             "{} step, {} window",
             kind.label(),
             if matched { "matched" } else { "default" }
         );
-        p.command(&o, false);
-        let poses = (p.rollouts().len() * p.rollouts().poses()) as f64;
+        sb.step();
+        let (rollouts, per_rollout) = sb.poses();
+        let poses = (rollouts * per_rollout) as f64;
         // a direct measurement for the ns-per-pose line
         let reps = if matched { 20 } else { 2000 };
         let t0 = Instant::now();
         for _ in 0..reps {
-            black_box(p.command(black_box(&o), false));
+            sb.step();
         }
         let per_step = t0.elapsed().as_secs_f64() / reps as f64;
         println!(
             "{name}: {} rollouts × {} poses, {:.3} ms per step, {:.2} ns per rollout pose",
-            p.rollouts().len(),
-            p.rollouts().poses(),
+            rollouts,
+            per_rollout,
             per_step * 1e3,
             per_step * 1e9 / poses
         );
-        c.bench_function(&name, |b| {
-            b.iter(|| black_box(p.command(black_box(&o), false)))
-        });
+        c.bench_function(&name, |b| b.iter(|| sb.step()));
     }
 }
 

@@ -10,16 +10,7 @@ use std::time::Instant;
 use manoa_optim::{Termination, UniformInit, derive_seed, functions, minimize, registry};
 
 fn main() {
-    let algorithms = [
-        "so",
-        "noa",
-        "noa-seed",
-        "manoa-weight",
-        "hho",
-        "woabat",
-        "fho",
-        "random",
-    ];
+    let algorithms = registry::ALGORITHMS;
     let reference: BTreeMap<&str, (&str, &str)> = BTreeMap::from([
         ("so", ("6.0e6", "183")),
         ("noa", ("7.8e6", "294")),

@@ -5,10 +5,7 @@
 use std::time::Instant;
 
 use manoa_core::GridMap;
-use manoa_core::local::{
-    LocalPlanner, Observation, ObstacleView, PlannerKind, PlannerParams, RobotLimits, RobotState,
-    WindowParams,
-};
+use manoa_core::local::{ObstacleView, PlannerKind, StepBench};
 use manoa_core::sim::scenario::run_scenario;
 use manoa_core::sim::{Scenario, Trace, table3_trial as core_table3_trial, verify};
 use pyo3::prelude::*;
@@ -143,22 +140,6 @@ pub fn bench_dwa_step(
             "planner = {planner:?}: expected \"DWA\" or \"IDWA\""
         ))
     })?;
-    let mut limits = RobotLimits {
-        radius_m: 0.5,
-        ..RobotLimits::default()
-    };
-    let window = WindowParams::default();
-    if matched {
-        limits.max_speed_mps = 1.0;
-        limits.max_accel_mps2 = 100.0; // the whole [0, 1] × ±40°/s range in one window
-        limits.max_yaw_accel_rps2 = 100.0;
-    }
-    let params = PlannerParams {
-        window,
-        ..Default::default()
-    };
-    let mut p = LocalPlanner::new(kind, limits, &params).map_err(to_pyerr)?;
-    let map = GridMap::new(22, 22, 1.0).map_err(to_pyerr)?;
     let obs: Vec<ObstacleView> = obstacles
         .iter()
         .map(|&(x_m, y_m, vx_mps, vy_mps, radius_m)| ObstacleView {
@@ -169,23 +150,16 @@ pub fn bench_dwa_step(
             radius_m,
         })
         .collect();
+    let mut sb = StepBench::new(kind, matched, obs).map_err(to_pyerr)?;
     let steps = steps.max(1);
     Ok(py.detach(|| {
-        let mut state = RobotState::at_rest(1.5, 1.5, std::f64::consts::FRAC_PI_4);
-        state.v_mps = 0.4;
-        let o = Observation {
-            map: &map,
-            state,
-            interim_start_m: [1.5, 1.5],
-            interim_goal_m: [20.0, 20.0],
-            obstacles: &obs,
-        };
-        std::hint::black_box(p.command(&o, false));
+        sb.step();
         let t0 = Instant::now();
         for _ in 0..steps {
-            std::hint::black_box(p.command(std::hint::black_box(&o), false));
+            sb.step();
         }
         let per = t0.elapsed().as_secs_f64() / steps as f64;
-        (p.rollouts().len(), p.rollouts().poses(), per)
+        let (rollouts, poses) = sb.poses();
+        (rollouts, poses, per)
     }))
 }

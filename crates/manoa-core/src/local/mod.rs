@@ -13,6 +13,7 @@ pub mod guide;
 pub mod planner;
 pub mod robot;
 pub mod rollout;
+pub mod step_bench;
 pub mod window;
 
 pub use context::{LocalContext, Observation, ObstacleView};
@@ -21,4 +22,5 @@ pub use guide::GuidePath;
 pub use planner::{GateOptions, LocalPlanner, PlannerKind, PlannerParams, dwa, idwa};
 pub use robot::{RobotLimits, RobotState, wrap_angle};
 pub use rollout::Rollouts;
+pub use step_bench::StepBench;
 pub use window::{DynamicWindow, WindowParams};

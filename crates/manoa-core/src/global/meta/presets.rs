@@ -82,63 +82,57 @@ const FE: OptionSpec = num(
     "fitness-evaluation budget (initial population included)",
 );
 
+/// The strategy switches, each written once; `d` is the planner's default.
+const fn grid_init(d: bool) -> OptionSpec {
+    switch(
+        "grid_init",
+        d,
+        "grid-insertion initialization (Table 1); false = uniform",
+    )
+}
+const fn simplify(d: bool) -> OptionSpec {
+    switch("simplify", d, "simplified path nodes")
+}
+const fn inertia(d: bool) -> OptionSpec {
+    switch("inertia", d, "chaotic inertia weight (Eqs. 23-25)")
+}
+const fn refine(d: bool) -> OptionSpec {
+    switch("refine", d, "corner refinement (ours, beyond the paper)")
+}
+const fn seed_astar(d: bool) -> OptionSpec {
+    switch(
+        "seed_astar",
+        d,
+        "one initial individual from A* (ours, beyond the paper)",
+    )
+}
+
 const MANOA_OPTIONS: &[OptionSpec] = &[
     POP,
     FE,
-    switch(
-        "grid_init",
-        true,
-        "grid-insertion initialization (Table 1); false = uniform",
-    ),
-    switch("simplify", true, "simplified path nodes"),
-    switch("inertia", true, "chaotic inertia weight (Eqs. 23-25)"),
-    switch("refine", true, "corner refinement (ours, beyond the paper)"),
-    switch(
-        "seed_astar",
-        true,
-        "one initial individual from A* (ours, beyond the paper)",
-    ),
+    grid_init(true),
+    simplify(true),
+    inertia(true),
+    refine(true),
+    seed_astar(true),
 ];
 const NOA_OPTIONS: &[OptionSpec] = &[
     POP,
     FE,
-    switch(
-        "grid_init",
-        false,
-        "grid-insertion initialization (Table 1); false = uniform",
-    ),
-    switch("simplify", false, "simplified path nodes"),
-    switch("inertia", false, "chaotic inertia weight (Eqs. 23-25)"),
-    switch(
-        "refine",
-        false,
-        "corner refinement (ours, beyond the paper)",
-    ),
-    switch(
-        "seed_astar",
-        false,
-        "one initial individual from A* (ours, beyond the paper)",
-    ),
+    grid_init(false),
+    simplify(false),
+    inertia(false),
+    refine(false),
+    seed_astar(false),
 ];
+/// The comparison optimizers have no inertia weight to switch.
 const OTHER_OPTIONS: &[OptionSpec] = &[
     POP,
     FE,
-    switch(
-        "grid_init",
-        false,
-        "grid-insertion initialization (Table 1); false = uniform",
-    ),
-    switch("simplify", false, "simplified path nodes"),
-    switch(
-        "refine",
-        false,
-        "corner refinement (ours, beyond the paper)",
-    ),
-    switch(
-        "seed_astar",
-        false,
-        "one initial individual from A* (ours, beyond the paper)",
-    ),
+    grid_init(false),
+    simplify(false),
+    refine(false),
+    seed_astar(false),
 ];
 
 /// `base` with the options applied (already validated against the entry's specs).
