@@ -19,6 +19,7 @@ use crate::error::OptimError;
 use crate::problem::{Bounds, Evaluation, Problem};
 use crate::random::Random;
 use crate::rng::{derive_seed, rng_from_seed};
+use crate::scratch::Scratch;
 
 /// The base (unshifted, unrotated) functions.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -123,7 +124,8 @@ pub struct TestFunction {
     base: Base,
     bounds: Bounds,
     shift: Option<Vec<f64>>,
-    /// The rotation `M`, stored transposed (column `j` of `M` at `j·D..(j+1)·D`).
+    /// The rotation `M`, stored transposed with a padded stride: column `j` of `M` at
+    /// `j·S..j·S + D`, `S` = [`padded`]`(D)`, rows `D..S` zero.
     rotation_t: Option<Vec<f64>>,
 }
 
@@ -158,9 +160,14 @@ impl TestFunction {
         let rotation_t = rotated.then(|| {
             let mut r = rng_from_seed(derive_seed(seed, &["functions", base.name(), "rotation"]));
             let m = random_orthogonal(dim, &mut r);
-            (0..dim * dim)
-                .map(|k| m[(k % dim) * dim + k / dim])
-                .collect()
+            let stride = padded(dim);
+            let mut mt = vec![0.0; dim * stride];
+            for i in 0..dim {
+                for j in 0..dim {
+                    mt[j * stride + i] = m[i * dim + j];
+                }
+            }
+            mt
         });
         let name = format!(
             "{}{}{}",
@@ -190,16 +197,12 @@ impl TestFunction {
     }
 
     fn value(&self, x: &[f64]) -> f64 {
+        if self.shift.is_none() && self.rotation_t.is_none() {
+            return self.base.value(x);
+        }
         let d = x.len();
-        let mut stack = [0.0f64; 2 * STACK_DIM];
-        let mut heap;
-        let (y, tmp) = if d <= STACK_DIM {
-            stack.split_at_mut(STACK_DIM)
-        } else {
-            heap = vec![0.0; 2 * d];
-            heap.split_at_mut(d)
-        };
-        let (y, tmp) = (&mut y[..d], &mut tmp[..d]);
+        let mut y_buf = Scratch::zeroed(d);
+        let y = y_buf.as_mut();
         match &self.shift {
             Some(o) => y
                 .iter_mut()
@@ -208,37 +211,42 @@ impl TestFunction {
                 .for_each(|((y, x), o)| *y = x - o),
             None => y.copy_from_slice(x),
         }
-        if let Some(mt) = &self.rotation_t {
-            rotate(mt, y, tmp);
-            y.copy_from_slice(tmp);
+        match &self.rotation_t {
+            Some(mt) => {
+                let mut r_buf = Scratch::zeroed(padded(d));
+                let r = r_buf.as_mut();
+                rotate(mt, y, r);
+                self.base.value(&r[..d])
+            }
+            None => self.base.value(y),
         }
-        self.base.value(y)
     }
 }
 
-const STACK_DIM: usize = 64;
+/// The padded stride of the stored rotation: `D` rounded up to a multiple of 8, so that
+/// every output block is a whole block of 8 or 16 rows (the padding rows are zero).
+fn padded(d: usize) -> usize {
+    d.next_multiple_of(8)
+}
 
-/// `out = M·y` from the transpose `mt` of `M` (column `j` of `M` at `j·D..(j+1)·D`): each
-/// output sums `M_ij·y_j` over `j` in order (deterministic), a block of `B` outputs at a
-/// time held in registers while the columns stream past.
+/// `out = M·y` (`out.len()` = the padded stride `S`) from the padded transpose `mt`. Each
+/// output sums `M_ij·y_j` over `j` in order from 0 (deterministic, the same bits whatever the
+/// blocking); outputs are formed 16 rows at a time — eight independent two-lane chains, enough
+/// to hide the addition latency — then 8.
 #[inline]
 fn rotate(mt: &[f64], y: &[f64], out: &mut [f64]) {
-    let d = y.len();
-    let mut i0 = 0;
-    i0 = rotate_block::<8>(mt, y, out, i0);
-    i0 = rotate_block::<4>(mt, y, out, i0);
-    i0 = rotate_block::<2>(mt, y, out, i0);
-    rotate_block::<1>(mt, y, out, i0);
-    debug_assert_eq!(d, out.len());
+    let i0 = rotate_block::<16>(mt, y, out, 0);
+    let i0 = rotate_block::<8>(mt, y, out, i0);
+    debug_assert_eq!(i0, out.len());
 }
 
 /// Outputs `i0..` in blocks of `B` while a whole block fits; returns the first row left.
 #[inline(always)]
 fn rotate_block<const B: usize>(mt: &[f64], y: &[f64], out: &mut [f64], mut i0: usize) -> usize {
-    let d = y.len();
-    while i0 + B <= d {
+    let stride = out.len();
+    while i0 + B <= stride {
         let mut acc = [0.0f64; B];
-        for (col, &yj) in mt.chunks_exact(d).zip(y) {
+        for (col, &yj) in mt.chunks_exact(stride).zip(y) {
             let c: &[f64; B] = col[i0..i0 + B].try_into().expect("block inside the column");
             for k in 0..B {
                 acc[k] += c[k] * yj;
@@ -406,6 +414,30 @@ mod tests {
                 let want = if i == k { 1.0 } else { 0.0 };
                 assert!((dot - want).abs() < 1e-12);
             }
+        }
+    }
+
+    #[test]
+    fn blocked_rotation_equals_the_sequential_sum_bit_for_bit() {
+        for d in [1, 2, 7, 8, 13, 16, 30, 33, 70] {
+            let m = random_orthogonal(d, &mut rng_from_seed(d as u64));
+            let mut mt = vec![0.0; d * padded(d)];
+            for i in 0..d {
+                for j in 0..d {
+                    mt[j * padded(d) + i] = m[i * d + j];
+                }
+            }
+            let y: Vec<f64> = (0..d).map(|j| (j as f64 * 0.37).sin() * 50.0).collect();
+            let mut out = vec![f64::NAN; padded(d)];
+            rotate(&mt, &y, &mut out);
+            for i in 0..d {
+                let mut want = 0.0;
+                for j in 0..d {
+                    want += m[i * d + j] * y[j];
+                }
+                assert_eq!(out[i].to_bits(), want.to_bits(), "d = {d}, row {i}");
+            }
+            assert!(out[d..].iter().all(|&v| v == 0.0));
         }
     }
 

@@ -1,6 +1,7 @@
 //! Convergence history of a run and the population diversity measure.
 
 use crate::problem::{Agent, Bounds};
+use crate::scratch::Scratch;
 
 /// One improvement of the best-so-far point.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -60,15 +61,8 @@ pub fn diversity(pop: &[Agent], bounds: &Bounds) -> f64 {
     }
     let n = pop.len() as f64;
     let dim = bounds.dim();
-    let mut stack = [0.0f64; 64];
-    let mut heap;
-    let centroid: &mut [f64] = if dim <= stack.len() {
-        &mut stack[..dim]
-    } else {
-        heap = vec![0.0; dim];
-        &mut heap
-    };
-    // per coordinate, the same summation order as Σ over agents in order
+    let mut centroid_buf = Scratch::zeroed(dim);
+    let centroid = centroid_buf.as_mut();
     for a in pop {
         for (c, v) in centroid.iter_mut().zip(&a.x) {
             *c += v;
@@ -77,15 +71,20 @@ pub fn diversity(pop: &[Agent], bounds: &Bounds) -> f64 {
     for c in centroid.iter_mut() {
         *c /= n;
     }
-    let (low, high) = (bounds.low(), bounds.high());
+    // One reciprocal width per dimension instead of a division per coordinate.
+    let mut inv_buf = Scratch::zeroed(dim);
+    let inv = inv_buf.as_mut();
+    for (j, w) in inv.iter_mut().enumerate() {
+        *w = 1.0 / bounds.width(j);
+    }
     let mut total = 0.0;
     for a in pop {
         let d2: f64 =
             a.x.iter()
                 .zip(centroid.iter())
-                .zip(low.iter().zip(high))
-                .map(|((x, c), (l, h))| {
-                    let q = (x - c) / (h - l);
+                .zip(inv.iter())
+                .map(|((x, c), w)| {
+                    let q = (x - c) * w;
                     q * q
                 })
                 .sum();

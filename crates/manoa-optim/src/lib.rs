@@ -26,6 +26,7 @@ pub mod problem;
 pub mod random;
 pub mod registry;
 pub mod rng;
+mod scratch;
 pub mod strategies;
 pub mod termination;
 

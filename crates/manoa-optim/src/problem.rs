@@ -90,7 +90,7 @@ impl Bounds {
     /// ```
     pub fn clamp(&self, x: &mut [f64]) {
         for ((v, &l), &h) in x.iter_mut().zip(&self.low).zip(&self.high) {
-            *v = if v.is_nan() { l } else { v.clamp(l, h) };
+            *v = v.max(l).min(h); // NaN → l (`max` returns the non-NaN operand); branch-free
         }
     }
 

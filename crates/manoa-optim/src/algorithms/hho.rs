@@ -19,6 +19,8 @@
 //! - Hawks moved by Eqs. 1, 4, 6 are evaluated after the whole pass, as `HHO.m` does at the
 //!   top of its next iteration; the rabbit (best) is updated at the end of the pass only, as
 //!   in the code, while `X_m` and `X_rand` see in-place moves of earlier hawks.
+//! - `Z` is drawn only when `Y` is not kept, as `HHO.m` builds `X2` only in its `else`
+//!   branch; it is built on `Y` before `Y`'s repair.
 //! - `Y` and `Z` are repaired (clipped) before evaluation; `HHO.m` evaluates them out of
 //!   bounds and clips only at the next iteration.
 //! - The Lévy step has no 0.01 factor by default (`levy_scale = 1`), as in `HHO.m`; the paper's
@@ -211,14 +213,16 @@ impl Optimizer for Hho {
                 };
                 self.y[j] = xr - e * (jump * xr - base).abs();
             }
-            // Eq. 8 / 13: Z = Y + S ⊙ LF(D), drawn before Y is repaired.
-            levy.add_weighted(&self.y, &mut self.z, ctx.rng);
+            // Y before its repair: Z of Eq. 8 / 13 is built on it, as `HHO.m` builds X2.
+            self.old.copy_from_slice(&self.y);
             let ey = ctx.evaluate(&mut self.y)?;
             if ey.better_than(&self.pop[i].eval) {
                 // Eq. 10 / 11, first case.
                 self.move_to_y(i);
                 self.pop[i].eval = ey;
             } else {
+                // Eq. 8 / 13: Z = Y + S ⊙ LF(D), drawn only when Y was not kept.
+                levy.add_weighted(&self.old, &mut self.z, ctx.rng);
                 let ez = ctx.evaluate(&mut self.z)?;
                 if ez.better_than(&self.pop[i].eval) {
                     // Eq. 10 / 11, second case.
