@@ -225,3 +225,25 @@ def test_cli_optimize_bad_input(cli, args):
     p = cli("optimize", *args)
     assert p.returncode == 2
     assert p.stderr.count("\n") == 1 and "error" in p.stderr
+
+
+def test_hho_at_an_equal_budget_is_no_worse_than_the_reference_code():
+    """The check of the spec's rule "compare at equal FE budgets" for HHO: manoa's HHO against the
+    line-by-line port of ``HHO.m`` (``bench/hho_m_port.py``, every objective call counted), both stopped at
+    the same budget, on held-out shifted-rotated functions: median over 10 seeds within 2× (in fact better:
+    manoa re-uses a hawk's known fitness where ``HHO.m`` evaluates it again)."""
+    import statistics
+    import sys
+    from pathlib import Path
+
+    sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "bench"))
+    from hho_m_port import hho
+
+    lb, ub = np.full(D, -100.0), np.full(D, 100.0)
+    for name in ["shifted_rotated_bent_cigar", "shifted_rotated_rastrigin"]:
+        f = test_function(name, D, seed=12345)
+        ours = statistics.median(minimize(f, BOUNDS, algorithm="hho", fe_budget=BUDGET, seed=s).fun
+                                 for s in range(10))
+        port = statistics.median(hho(f, lb, ub, iterations=BUDGET // 30, max_fe=BUDGET, seed=s)[0]
+                                 for s in range(10))
+        assert ours <= 2.0 * port, (name, ours, port)
