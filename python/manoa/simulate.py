@@ -4,8 +4,9 @@ The episode runs in Rust with the GIL released (fixed dt, every robot and obstac
 snapshot, ends on arrival, collision or the time limit). Metrics, one definition each:
 
 * ``status``: ``reached`` (centre within the goal tolerance, no collision), ``collision`` (the robot's
-  disc touched a blocked cell's square, the border, an obstacle's disc or another robot's disc) or
-  ``timeout``;
+  disc touched a blocked cell's square, the border, an obstacle's disc or another robot's disc),
+  ``timeout``, or ``no_path`` (the scenario's ``global_planner`` found no path to the goal: the robot
+  stays at its start);
 * ``moving_time_s``: the time the robot arrived, collided or timed out;
 * ``path_length_m``: the sum of the distances between the robot's logged positions;
 * ``smoothness``: total absolute heading change (rad) per metre of driven path;

@@ -7,6 +7,7 @@ use std::time::Instant;
 use manoa_core::GridMap;
 use manoa_core::local::{ObstacleView, PlannerKind, StepBench};
 use manoa_core::sim::scenario::run_scenario;
+use manoa_core::sim::table4::{TABLE4_STACKS, table4_trial as core_table4_trial};
 use manoa_core::sim::{Scenario, Trace, table3_trial as core_table3_trial, verify};
 use pyo3::prelude::*;
 
@@ -107,6 +108,35 @@ pub fn table3_trial(
         serde_json::to_string(&rec).expect("record serializes"),
         lines,
     ))
+}
+
+/// Runs one Experiment 3 trial (``manoa_core::sim::table4``): ``stack`` (e.g. ``"MANOA-IDWA"``)
+/// with ``obstacles`` moving obstacles in ``setting`` (``"near"`` or ``"far"``) from ``seed``.
+/// Returns ``(record JSON, trace lines or None)``; NaN values are JSON ``null``.
+#[pyfunction]
+#[pyo3(signature = (stack, obstacles, setting, seed, trace = false))]
+pub fn table4_trial(
+    py: Python<'_>,
+    stack: &str,
+    obstacles: usize,
+    setting: &str,
+    seed: u64,
+    trace: bool,
+) -> PyResult<(String, Option<Vec<String>>)> {
+    let (stack, setting) = (stack.to_string(), setting.to_string());
+    let (rec, lines) = py
+        .detach(|| core_table4_trial(&stack, obstacles, &setting, seed, trace))
+        .map_err(to_pyerr)?;
+    Ok((
+        serde_json::to_string(&rec).expect("record serializes"),
+        lines,
+    ))
+}
+
+/// Experiment 3's stacks as ``(label, global planner, local planner)``, the paper's six first.
+#[pyfunction]
+pub fn table4_stacks() -> Vec<(&'static str, &'static str, &'static str)> {
+    TABLE4_STACKS.to_vec()
 }
 
 /// The Rust verifier's verdict on a trace (JSON lines), as JSON: per robot the first

@@ -8,12 +8,14 @@ from .runner import Suite, run_suite, trial_seed
 from . import planners as _planners
 from . import table2 as _table2
 from . import table3 as _table3
+from . import table4 as _table4
 
 SUITES: Dict[str, Suite] = {
     _planners.SUITE.name: _planners.SUITE,
     _table2.SUITE.name: _table2.SUITE,
     _table2.SUITE_MOVINGAI.name: _table2.SUITE_MOVINGAI,
     _table3.SUITE.name: _table3.SUITE,
+    _table4.SUITE.name: _table4.SUITE,
 }
 
 __all__ = ["SUITES", "Suite", "run_suite", "trial_seed"]

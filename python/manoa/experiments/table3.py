@@ -21,7 +21,7 @@ from __future__ import annotations
 import json
 import math
 from pathlib import Path
-from typing import Any, Dict, List, Optional
+from typing import Any, Callable, Dict, List, Optional
 
 from .. import _native
 from ..report import mean, write_table
@@ -86,8 +86,14 @@ def _config(runs: int) -> Dict[str, Any]:
             "(1.5, 1.5) → (20.5, 20.5), obstacles r 0.35 m at 0.2–0.5 m/s)", "seed_from": ["obstacles", "trial"]}
 
 
-def check_traces(folder: Path, rows: List[Dict[str, str]], tol_m: float = 1e-6) -> Dict[str, Any]:
-    """Checks every row that has a trace in ``folder/traces`` with :func:`manoa.simulate.check_trace`.
+def _row_trace_name(r: Dict[str, str]) -> str:
+    return trace_name(r["planner"], int(r["obstacles"]), int(r["trial"]))
+
+
+def check_traces(folder: Path, rows: List[Dict[str, str]], tol_m: float = 1e-6,
+                 name_of: Callable[[Dict[str, str]], str] = _row_trace_name) -> Dict[str, Any]:
+    """Checks every row that has a trace in ``folder/traces`` (file name ``name_of(row)``) with
+    :func:`manoa.simulate.check_trace`.
 
     A row passes when the trace's verdict agrees with its status (``reached`` ⇔ collision-free and
     within the goal tolerance at the end; ``collision`` ⇔ a collision found) and its length is the
@@ -96,7 +102,7 @@ def check_traces(folder: Path, rows: List[Dict[str, str]], tol_m: float = 1e-6) 
     tdir = folder / "traces"
     checked, failures, missing = 0, [], 0
     for r in rows:
-        p = tdir / trace_name(r["planner"], int(r["obstacles"]), int(r["trial"]))
+        p = tdir / name_of(r)
         if not p.exists():
             missing += 1
             continue
@@ -115,8 +121,21 @@ def check_traces(folder: Path, rows: List[Dict[str, str]], tol_m: float = 1e-6) 
         if problems:
             failures.append({"run": p.name, "problems": problems})
     return {"checked": checked, "missing": missing, "failures": failures,
-            "reached_checked": sum(1 for r in rows if r["status"] == "reached" and
-                                   (tdir / trace_name(r["planner"], int(r["obstacles"]), int(r["trial"]))).exists())}
+            "reached_checked": sum(1 for r in rows if r["status"] == "reached" and (tdir / name_of(r)).exists())}
+
+
+def write_trace_check(folder: Path, rows: List[Dict[str, str]],
+                      name_of: Callable[[Dict[str, str]], str] = _row_trace_name):
+    """Runs :func:`check_traces` and writes ``trace-check.md``; returns its path and a one-line note."""
+    chk = check_traces(folder, rows, name_of=name_of)
+    lines = [f"# Independent trace check\n", f"{chk['checked']} traces checked ({chk['missing']} rows without a "
+             f"trace), {chk['reached_checked']} of them reported `reached`; {len(chk['failures'])} disagreements.\n"]
+    for f in chk["failures"]:
+        lines.append(f"- {f['run']}: {'; '.join(f['problems'])}")
+    p = folder / "trace-check.md"
+    p.write_text("\n".join(lines) + "\n", encoding="utf-8")
+    return p, (f"Trace check (`manoa.simulate.check_trace`, independent geometry): {chk['checked']} traces, "
+               f"{len(chk['failures'])} disagreements with the reported status or length.")
 
 
 def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
@@ -142,16 +161,9 @@ def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
              "count and trial). Paper values: the paper's Table 3 (it gives no 60-obstacle row)."]
     outputs: List[Path] = []
     if (folder / "traces").is_dir():
-        chk = check_traces(folder, rows)
-        lines = [f"# Independent trace check\n", f"{chk['checked']} traces checked ({chk['missing']} rows without a "
-                 f"trace), {chk['reached_checked']} of them reported `reached`; {len(chk['failures'])} disagreements.\n"]
-        for f in chk["failures"]:
-            lines.append(f"- {f['run']}: {'; '.join(f['problems'])}")
-        p = folder / "trace-check.md"
-        p.write_text("\n".join(lines) + "\n", encoding="utf-8")
+        p, note = write_trace_check(folder, rows)
         outputs.append(p)
-        notes.append(f"Trace check (`manoa.simulate.check_trace`, independent geometry): {chk['checked']} traces, "
-                     f"{len(chk['failures'])} disagreements with the reported status or length.")
+        notes.append(note)
     outputs = write_table(folder, header, table, title="Table 3: DWA and IDWA among moving obstacles",
                           notes="\n\n".join(notes), digits=3) + outputs
     outputs += _figures(folder, rows)

@@ -25,12 +25,14 @@ def draw_trace_map(ax, header: Dict[str, Any]) -> None:
 
 
 def plot_trajectories(traces: Dict[str, Sequence[Dict[str, Any]]], out: Union[str, Path], title: str = "",
-                      obstacle_tracks: bool = True, statuses: Optional[Dict[str, str]] = None) -> Path:
+                      obstacle_tracks: bool = True, statuses: Optional[Dict[str, str]] = None,
+                      guides: bool = False) -> Path:
     """Saves a figure of several runs on one map: ``{label: parsed trace (header first)}``.
 
     The first trace's map and moving obstacles are drawn (the runs of one trial share them: the
     obstacles do not react to robots); each run's robot paths are lines in their own colour, with
-    a cross where a run ended in a collision.
+    a cross where a run ended in a collision. With ``guides``, each run's guide polylines (its global
+    path's key nodes, from the trace header) are drawn dashed in the run's colour.
 
     Examples
     --------
@@ -52,10 +54,15 @@ def plot_trajectories(traces: Dict[str, Sequence[Dict[str, Any]]], out: Union[st
             for j in range(tracks.shape[1]):
                 ax.plot(tracks[:, j, 0], tracks[:, j, 1], color="tab:gray", alpha=0.25, linewidth=0.7)
             ax.scatter(tracks[0, :, 0], tracks[0, :, 1], s=8, color="tab:gray", alpha=0.5, label="obstacles (start)")
-    colours = ["tab:red", "tab:blue", "tab:green", "tab:orange", "tab:purple"]
+    colours = ["tab:red", "tab:blue", "tab:green", "tab:orange", "tab:purple", "tab:brown", "tab:pink",
+               "tab:olive", "tab:cyan", "tab:gray"]
     for k, label in enumerate(labels):
         tr = traces[label]
         steps = tr[1:]
+        if guides:
+            for g in tr[0].get("guides") or []:
+                g = np.asarray(g, dtype=float).reshape(-1, 2)
+                ax.plot(g[:, 0], g[:, 1], "--", color=colours[k % len(colours)], linewidth=1.0, alpha=0.8)
         pos = np.array([[r[:2] for r in s["robots"]] for s in steps], dtype=float)
         for i in range(pos.shape[1]):
             act = np.array([(s.get("active") or [True] * pos.shape[1])[i] for s in steps], dtype=bool)

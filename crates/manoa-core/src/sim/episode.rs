@@ -137,15 +137,21 @@ pub fn run_episode(
     let mut end_time = vec![0.0; n];
     let mut steps_log = Vec::new();
     // the initial state
+    // robots without a global path (status `NoPath`) never drive: inactive from the start
+    let drives: Vec<bool> = world
+        .robots
+        .iter()
+        .map(|r| r.status == RunStatus::Running)
+        .collect();
     for i in 0..n {
         metrics[i].push(world.robots[i].state.position());
         min_clear[i] = world.clearance_m(i);
-        if min_clear[i] <= 0.0 {
+        if drives[i] && min_clear[i] <= 0.0 {
             world.robots[i].status = RunStatus::Collision;
         }
     }
     if trace.is_some() {
-        steps_log.push(log_step(world, &vec![true; n]));
+        steps_log.push(log_step(world, &drives));
     }
     let max_steps = world.params.max_steps();
     while world.running() && world.steps < max_steps {
@@ -209,7 +215,13 @@ pub fn run_episode(
             guides: world
                 .robots
                 .iter()
-                .map(|r| r.guide.nodes().to_vec())
+                .map(|r| {
+                    if r.status == RunStatus::NoPath {
+                        Vec::new() // no global path: no guide to show
+                    } else {
+                        r.guide.nodes().to_vec()
+                    }
+                })
                 .collect(),
         },
         steps: steps_log,

@@ -6,9 +6,11 @@
 //! the time limit.
 
 pub mod episode;
+pub mod fusion;
 pub mod obstacles;
 pub mod scenario;
 pub mod table3;
+pub mod table4;
 pub mod trace;
 pub mod verify;
 pub mod world;

@@ -2,15 +2,17 @@
 //! keys rejected, `validate()` with errors naming the key path, and the construction of a
 //! [`World`] from a scenario and an already-built [`GridMap`].
 
+use super::fusion::plan_route;
 use super::obstacles::{SpawnSpec, spawn_obstacles};
 use super::world::{RunStatus, SimParams, SimRobot, World};
+use crate::global::{OptionValue, PlannerOptions, planner_with_options};
 use crate::grid::GridMap;
 use crate::grid::generate::{ObstacleStyle, RandomMapSpec, random_map};
 use crate::local::{
     GuidePath, LocalPlanner, Normalization, PlannerKind, PlannerParams, RobotLimits, RobotState,
     WindowParams,
 };
-use crate::{Error, Result, rng_from_seed};
+use crate::{Error, Result, derive_seed, rng_from_seed};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -177,6 +179,55 @@ impl PlannerSpec {
     }
 }
 
+/// A planner option value in a scenario: a number or a switch.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum OptionSpec {
+    /// A switch.
+    Bool(bool),
+    /// A number.
+    Number(f64),
+}
+
+/// The `global_planner` block: the fusion of a global planner with the local one (paper
+/// Figure 2). Every robot without its own `guide` follows the key nodes of this planner's path
+/// from its start to its goal; a robot whose goal it cannot reach gets the status `no_path`
+/// and stays at its start.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct GlobalPlannerSpec {
+    /// A registry name: "manoa", "noa", "hho", "woabat", "fho", "so", "astar", "theta",
+    /// "shortcut", "optimal".
+    pub name: String,
+    /// Seed of a stochastic planner (robot `i` plans with a seed derived from it and `i`).
+    #[serde(default)]
+    pub seed: u64,
+    /// Clearance the path keeps from the static obstacles, m (default: the robot's radius plus
+    /// its safety distance).
+    #[serde(default)]
+    pub clearance_m: Option<f64>,
+    /// Planner options by name (e.g. `population`, `fe_budget`, `refine`).
+    #[serde(default)]
+    pub options: BTreeMap<String, OptionSpec>,
+}
+
+impl GlobalPlannerSpec {
+    /// The options in the registry's form.
+    pub fn planner_options(&self) -> PlannerOptions {
+        let mut o = PlannerOptions::default();
+        for (k, v) in &self.options {
+            o.set(
+                k,
+                match *v {
+                    OptionSpec::Bool(b) => OptionValue::Bool(b),
+                    OptionSpec::Number(x) => OptionValue::F64(x),
+                },
+            );
+        }
+        o
+    }
+}
+
 /// A scenario.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -192,6 +243,10 @@ pub struct Scenario {
     /// Simulation parameters.
     #[serde(default)]
     pub sim: SimParams,
+    /// The global planner whose paths guide the robots without a `guide` (default: none, the
+    /// straight line start → goal).
+    #[serde(default)]
+    pub global_planner: Option<GlobalPlannerSpec>,
 }
 
 impl Scenario {
@@ -280,6 +335,33 @@ impl Scenario {
         // the planner's own checks (weights by critic name, β, cap)
         let kind = PlannerKind::parse(&self.planner.name).expect("checked");
         LocalPlanner::new(kind, self.robots[0].limits(), &self.planner.params())?;
+        if let Some(g) = &self.global_planner {
+            if let Some(c) = g.clearance_m
+                && !(c.is_finite() && c >= 0.0)
+            {
+                return Err(Error::param(
+                    "global_planner.clearance_m",
+                    c,
+                    "must be finite and ≥ 0",
+                ));
+            }
+            planner_with_options(&g.name, &g.planner_options()).map_err(|e| match e {
+                Error::InvalidParameter {
+                    name,
+                    value,
+                    reason,
+                } => Error::InvalidParameter {
+                    name: if name == "planner" {
+                        "global_planner.name".to_string()
+                    } else {
+                        format!("global_planner.options.{name}")
+                    },
+                    value,
+                    reason,
+                },
+                other => other,
+            })?;
+        }
         if let MapSpec::Generated(g) = &self.map {
             if g.width == 0 || g.height == 0 {
                 return Err(Error::param("map.width", g.width, "must be ≥ 1"));
@@ -405,23 +487,52 @@ impl Scenario {
             let start = [r.start[0], r.start[1]];
             keep.push(start);
             keep.push(r.goal);
-            let guide = match &r.guide {
-                None => GuidePath::straight(start, r.goal, self.sim.switch_tolerance_m),
-                Some(nodes) => {
-                    GuidePath::new(nodes.clone(), self.sim.switch_tolerance_m).map_err(|e| {
+            let mut status = RunStatus::Running;
+            let guide = match (&r.guide, &self.global_planner) {
+                (None, None) => GuidePath::straight(start, r.goal, self.sim.switch_tolerance_m),
+                (None, Some(g)) => {
+                    let l = r.limits();
+                    let clearance = g.clearance_m.unwrap_or(l.radius_m + l.safety_distance_m);
+                    let route = plan_route(
+                        map,
+                        start,
+                        r.goal,
+                        &g.name,
+                        &g.planner_options(),
+                        clearance,
+                        derive_seed(g.seed, &["robot", &i.to_string()]),
+                    )
+                    .map_err(|e| match e {
+                        Error::InvalidPoint { name, x, y, reason } => Error::InvalidPoint {
+                            name: format!("robots[{i}].{name} (global_planner)"),
+                            x,
+                            y,
+                            reason,
+                        },
+                        other => other,
+                    })?;
+                    match route.guide(self.sim.switch_tolerance_m) {
+                        Some(guide) => guide,
+                        None => {
+                            status = RunStatus::NoPath;
+                            GuidePath::straight(start, r.goal, self.sim.switch_tolerance_m)
+                        }
+                    }
+                }
+                (Some(nodes), _) => GuidePath::new(nodes.clone(), self.sim.switch_tolerance_m)
+                    .map_err(|e| {
                         Error::param(
                             format!("robots[{i}].guide"),
                             format!("{nodes:?}"),
                             e.to_string(),
                         )
-                    })?
-                }
+                    })?,
             };
             robots.push(SimRobot {
                 state: RobotState::at_rest(r.start[0], r.start[1], r.start[2]),
                 guide,
                 planner: LocalPlanner::new(kind, r.limits(), &params)?,
-                status: RunStatus::Running,
+                status,
             });
         }
         let o = &self.obstacles;

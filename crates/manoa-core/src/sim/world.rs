@@ -88,16 +88,21 @@ pub enum RunStatus {
     Collision,
     /// The time limit passed first.
     Timeout,
+    /// The scenario's global planner found no path for it: it stays at its start (an outcome,
+    /// not an error).
+    #[serde(rename = "no_path")]
+    NoPath,
 }
 
 impl RunStatus {
-    /// `"reached"`, `"collision"`, `"timeout"` (or `"running"`).
+    /// `"reached"`, `"collision"`, `"timeout"`, `"no_path"` (or `"running"`).
     pub fn as_str(self) -> &'static str {
         match self {
             RunStatus::Running => "running",
             RunStatus::Reached => "reached",
             RunStatus::Collision => "collision",
             RunStatus::Timeout => "timeout",
+            RunStatus::NoPath => "no_path",
         }
     }
 }

@@ -1,0 +1,312 @@
+//! Experiment 3 (paper Table 4, Figure 5): the fusion stacks among moving obstacles.
+//!
+//! A stack is a global planner whose key nodes guide a local planner ([`super::fusion`]): the
+//! paper's MANOA-IDWA against NOA-DWA, HHO-DWA, WOABAT-DWA, FHO-DWA and SO-DWA (each optimizer's
+//! own path followed by plain DWA), plus our baselines: Theta*-IDWA (a near-optimal any-angle
+//! path), NOA-IDWA and MANOA-DWA (which separate the global planner's share from the local one's).
+//!
+//! The scene (chosen; the paper gives no dimensions): a 22 m × 22 m map of 11 × 11 cells of 2 m
+//! with seeded blocks (at most 2 × 2 cells, [`TABLE4_MAP_COVERAGE`] of the cells, generator seed
+//! [`TABLE4_MAP_SEED`]; the same map in every trial, as the paper's Figure 5 shows one map), the
+//! cells around the starts and goals kept free, and two start/goal settings — `near`, (1, 1) to
+//! (15, 15), and `far`, (1, 1) to (21, 21) ("a greater distance between them"). Cells of 2 m
+//! make every passage at least 2 m wide: on 1 m cells a 0.3 m robot that keeps the paper's
+//! 0.2 m safety distance fits a one-cell corridor with nothing to spare, and the local planners
+//! stall there (a survey: IDWA 20–50 % success, mostly timeouts).
+//! The moving obstacles are Experiment 2's (discs of [`TABLE3_OBSTACLE_RADIUS_M`] at
+//! [`TABLE3_OBSTACLE_SPEED_MPS`], reflecting off the border and the blocks), spawned from the trial
+//! seed, so every stack of a trial meets the same obstacles. Global paths keep
+//! [`TABLE4_GLOBAL_CLEARANCE_M`] from the blocks; the global planner's seed is derived from the
+//! trial seed. The robot starts at rest, heading along its guide's first segment.
+
+use super::episode::{TraceInfo, run_episode};
+use super::fusion::{GlobalRoute, plan_route};
+use super::obstacles::{SpawnSpec, spawn_obstacles};
+use super::table3::{
+    TABLE3_MIN_SPAWN_DISTANCE_M, TABLE3_OBSTACLE_RADIUS_M, TABLE3_OBSTACLE_SPEED_MPS,
+};
+use super::world::{RunStatus, SimParams, SimRobot, World};
+use crate::global::{PlanStatus, PlannerOptions};
+use crate::grid::GridMap;
+use crate::grid::generate::{ObstacleStyle, RandomMapSpec, random_map};
+use crate::local::{LocalPlanner, PlannerKind, PlannerParams, RobotLimits, RobotState};
+use crate::{Error, Result, derive_seed, rng_from_seed};
+use serde::Serialize;
+
+/// Map side, cells.
+pub const TABLE4_MAP_SIDE: usize = 11;
+/// Cell side, m.
+pub const TABLE4_RESOLUTION_M: f64 = 2.0;
+/// Fraction of blocked cells (chosen).
+pub const TABLE4_MAP_COVERAGE: f64 = 0.3;
+/// Largest block side, cells.
+pub const TABLE4_MAP_MAX_BLOCK: usize = 2;
+/// Seed of the map generator (chosen; one map for the whole experiment).
+pub const TABLE4_MAP_SEED: u64 = 4;
+/// Clearance the global paths keep from the blocks, m: the robot's radius (0.3 m) plus its
+/// safety distance (0.2 m).
+pub const TABLE4_GLOBAL_CLEARANCE_M: f64 = 0.5;
+
+/// The stacks: (label, global planner, local planner). The first six are the paper's.
+pub const TABLE4_STACKS: [(&str, &str, &str); 9] = [
+    ("MANOA-IDWA", "manoa", "IDWA"),
+    ("NOA-DWA", "noa", "DWA"),
+    ("HHO-DWA", "hho", "DWA"),
+    ("WOABAT-DWA", "woabat", "DWA"),
+    ("FHO-DWA", "fho", "DWA"),
+    ("SO-DWA", "so", "DWA"),
+    ("Theta*-IDWA", "theta", "IDWA"),
+    ("NOA-IDWA", "noa", "IDWA"),
+    ("MANOA-DWA", "manoa", "DWA"),
+];
+
+/// A start/goal setting of the scene.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Table4Setting {
+    /// (1, 1) → (15, 15), 19.8 m apart.
+    Near,
+    /// (1, 1) → (21, 21), 28.3 m apart.
+    Far,
+}
+
+impl Table4Setting {
+    /// Parses "near" or "far".
+    pub fn parse(s: &str) -> Result<Self> {
+        match s {
+            "near" => Ok(Table4Setting::Near),
+            "far" => Ok(Table4Setting::Far),
+            other => Err(Error::param(
+                "setting",
+                other,
+                "must be \"near\" or \"far\"",
+            )),
+        }
+    }
+
+    /// "near" or "far".
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Table4Setting::Near => "near",
+            Table4Setting::Far => "far",
+        }
+    }
+
+    /// Start and goal, m.
+    pub fn endpoints(self) -> ([f64; 2], [f64; 2]) {
+        match self {
+            Table4Setting::Near => ([1.0, 1.0], [15.0, 15.0]),
+            Table4Setting::Far => ([1.0, 1.0], [21.0, 21.0]),
+        }
+    }
+}
+
+/// The experiment's static map (the same for every trial).
+pub fn table4_map() -> Result<GridMap> {
+    let mut keep = Vec::new();
+    for c in [(0usize, 0usize), (7, 7), (10, 10)] {
+        for dj in 0..3 {
+            for di in 0..3 {
+                let (i, j) = (c.0 + di, c.1 + dj);
+                if i >= 1 && j >= 1 && i <= TABLE4_MAP_SIDE && j <= TABLE4_MAP_SIDE {
+                    keep.push((i - 1, j - 1));
+                }
+            }
+        }
+    }
+    random_map(&RandomMapSpec {
+        width: TABLE4_MAP_SIDE,
+        height: TABLE4_MAP_SIDE,
+        coverage: TABLE4_MAP_COVERAGE,
+        style: ObstacleStyle::Blocks {
+            max_side: TABLE4_MAP_MAX_BLOCK,
+        },
+        keep_free: keep,
+        resolution_m: TABLE4_RESOLUTION_M,
+        seed: TABLE4_MAP_SEED,
+    })
+}
+
+/// One row of Table 4's runs.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct Table4Record {
+    /// The stack's label, e.g. "MANOA-IDWA".
+    pub stack: String,
+    /// Number of moving obstacles.
+    pub obstacles: usize,
+    /// "near" or "far".
+    pub setting: String,
+    /// Trial index (0 unless set by the caller).
+    pub trial: usize,
+    /// The trial seed.
+    pub seed: u64,
+    /// "reached", "collision", "timeout", or "no_path" (the global planner found none).
+    pub status: String,
+    /// Length of the global path, m (NaN without one).
+    pub global_length_m: f64,
+    /// Driven path length, m.
+    pub path_length_m: f64,
+    /// Path length growth rate against the global path, `(driven − global) / global`.
+    pub growth_rate: f64,
+    /// Moving time, s.
+    pub moving_time_s: f64,
+    /// Smoothness of the driven path, rad/m.
+    pub smoothness: f64,
+    /// Minimum clearance, m.
+    pub min_clearance_m: f64,
+    /// The global planner's wall time, ms.
+    pub global_ms: f64,
+}
+
+fn stack(label: &str) -> Result<(&'static str, &'static str, PlannerKind)> {
+    let (l, g, k) = TABLE4_STACKS.iter().find(|s| s.0 == label).ok_or_else(|| {
+        let names: Vec<&str> = TABLE4_STACKS.iter().map(|s| s.0).collect();
+        Error::param(
+            "stack",
+            label,
+            format!("must be one of {}", names.join(", ")),
+        )
+    })?;
+    let kind = PlannerKind::parse(k).expect("the stack table names DWA or IDWA");
+    Ok((l, g, kind))
+}
+
+/// The global route of a trial for `stack`'s global planner (deterministic in `seed`).
+pub fn table4_route(stack_label: &str, setting: Table4Setting, seed: u64) -> Result<GlobalRoute> {
+    let (_, global, _) = stack(stack_label)?;
+    let (start, goal) = setting.endpoints();
+    plan_route(
+        &table4_map()?,
+        start,
+        goal,
+        global,
+        &PlannerOptions::default(),
+        TABLE4_GLOBAL_CLEARANCE_M,
+        derive_seed(seed, &["table4", "global"]),
+    )
+}
+
+/// Runs one trial: `stack` (a label of [`TABLE4_STACKS`]) with `obstacles` moving obstacles in
+/// `setting` ("near" or "far") from `seed`; with `trace`, also returns the JSON lines. A global
+/// planner that finds no path gives a record with status "no_path" (and no trace).
+///
+/// ```
+/// use manoa_core::sim::table4::table4_trial;
+/// let (rec, trace) = table4_trial("Theta*-IDWA", 5, "near", 42, true).unwrap();
+/// assert_eq!((rec.stack.as_str(), rec.setting.as_str()), ("Theta*-IDWA", "near"));
+/// assert!(rec.global_length_m > 19.0 && trace.unwrap().len() > 2);
+/// assert!(table4_trial("A*-DWA", 5, "near", 42, false).is_err());
+/// ```
+pub fn table4_trial(
+    stack_label: &str,
+    obstacles: usize,
+    setting: &str,
+    seed: u64,
+    trace: bool,
+) -> Result<(Table4Record, Option<Vec<String>>)> {
+    let (label, _, kind) = stack(stack_label)?;
+    let setting = Table4Setting::parse(setting)?;
+    let map = table4_map()?;
+    let route = table4_route(label, setting, seed)?;
+    let mut rec = Table4Record {
+        stack: label.to_string(),
+        obstacles,
+        setting: setting.as_str().to_string(),
+        trial: 0,
+        seed,
+        status: "no_path".to_string(),
+        global_length_m: route.length_m,
+        path_length_m: f64::NAN,
+        growth_rate: f64::NAN,
+        moving_time_s: f64::NAN,
+        smoothness: f64::NAN,
+        min_clearance_m: f64::NAN,
+        global_ms: route.wall_time_s * 1e3,
+    };
+    let sim = SimParams::default();
+    let guide = match route.guide(sim.switch_tolerance_m) {
+        Some(g) if route.status == PlanStatus::Ok => g,
+        _ => return Ok((rec, None)),
+    };
+    let (start, goal) = setting.endpoints();
+    let spec = SpawnSpec {
+        count: obstacles,
+        radius_m: TABLE3_OBSTACLE_RADIUS_M,
+        speed_mps: TABLE3_OBSTACLE_SPEED_MPS,
+        min_spawn_distance_m: TABLE3_MIN_SPAWN_DISTANCE_M,
+    };
+    let mut rng = rng_from_seed(derive_seed(seed, &["table4", "obstacles"]));
+    let obs = spawn_obstacles(&map, &spec, &[start, goal], &mut rng)?;
+    let first = guide.nodes()[1];
+    let heading = (first[1] - start[1]).atan2(first[0] - start[0]);
+    let mut world = World {
+        map,
+        robots: vec![SimRobot {
+            state: RobotState::at_rest(start[0], start[1], heading),
+            guide,
+            planner: LocalPlanner::new(kind, RobotLimits::default(), &PlannerParams::default())?,
+            status: RunStatus::Running,
+        }],
+        obstacles: obs,
+        params: sim,
+        t_s: 0.0,
+        steps: 0,
+    };
+    let info = TraceInfo {
+        planner: label.to_string(),
+        seed: Some(seed),
+    };
+    let (out, tr) = run_episode(&mut world, trace.then_some(&info));
+    let r = &out.robots[0];
+    rec.status = r.status.as_str().to_string();
+    rec.path_length_m = r.path_length_m;
+    rec.growth_rate = (r.path_length_m - route.length_m) / route.length_m;
+    rec.moving_time_s = r.moving_time_s;
+    rec.smoothness = r.smoothness;
+    rec.min_clearance_m = r.min_clearance_m;
+    Ok((rec, tr.map(|t| t.to_lines())))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_map_is_fixed_and_every_setting_is_solvable() {
+        let a = table4_map().unwrap();
+        assert_eq!(a, table4_map().unwrap());
+        let blocked = a.blocked_count() as f64 / (TABLE4_MAP_SIDE * TABLE4_MAP_SIDE) as f64;
+        assert!((blocked - TABLE4_MAP_COVERAGE).abs() < 0.05, "{blocked}");
+        for s in [Table4Setting::Near, Table4Setting::Far] {
+            let r = table4_route("Theta*-IDWA", s, 0).unwrap();
+            assert_eq!(r.status, PlanStatus::Ok);
+            let (start, goal) = s.endpoints();
+            assert_eq!((r.nodes[0], *r.nodes.last().unwrap()), (start, goal));
+        }
+    }
+
+    #[test]
+    fn stacks_of_a_trial_meet_the_same_obstacles() {
+        let a = table4_trial("MANOA-IDWA", 10, "far", 7, true)
+            .unwrap()
+            .1
+            .unwrap();
+        let b = table4_trial("NOA-DWA", 10, "far", 7, true)
+            .unwrap()
+            .1
+            .unwrap();
+        let first_obstacles = |lines: &[String]| {
+            let v: serde_json::Value = serde_json::from_str(&lines[1]).unwrap();
+            v["obstacles"].clone()
+        };
+        assert_eq!(first_obstacles(&a), first_obstacles(&b));
+    }
+
+    #[test]
+    fn a_trial_is_deterministic_in_its_seed() {
+        let a = table4_trial("HHO-DWA", 20, "near", 3, false).unwrap().0;
+        let b = table4_trial("HHO-DWA", 20, "near", 3, false).unwrap().0;
+        assert_eq!(a.status, b.status);
+        assert_eq!(a.path_length_m.to_bits(), b.path_length_m.to_bits());
+        assert_eq!(a.global_length_m.to_bits(), b.global_length_m.to_bits());
+    }
+}
