@@ -78,3 +78,15 @@ def test_bad_input(cli, tmp_path, small_map, argv, needle):
     assert len(lines) == 1, r.stderr
     assert needle in lines[0], lines[0]
     assert "Traceback" not in r.stderr and "panicked" not in r.stderr
+
+
+def test_experiment_paper_runs_the_three_experiments(cli, tmp_path):
+    r = cli("experiment", "paper", "--runs", "1", "--seed", "2", "--out", tmp_path, "--no-progress")
+    assert r.returncode == 0, r.stderr
+    for suite in ("table2", "table3", "table4"):
+        assert (tmp_path / suite / "runs.csv").exists() and (tmp_path / suite / "table.md").exists()
+    text = (tmp_path / "paper.md").read_text()
+    assert "Experiment 1" in text and "Experiment 3" in text and "| MANOA-IDWA |" in text
+    assert "Experiment 4" in text and "Not built yet" in text
+    again = cli("experiment", "paper", "--runs", "1", "--seed", "2", "--out", tmp_path, "--no-progress")
+    assert again.returncode == 0 and "0 run now" in again.stdout  # resumed: nothing left to run

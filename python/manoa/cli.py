@@ -164,8 +164,9 @@ def _add_experiment(sub) -> None:
 
     p = sub.add_parser("experiment", help="run an experiment suite",
                        description="Run (or resume) an experiment suite: " + ", ".join(
-                           f"{n} ({s.description})" for n, s in SUITES.items()))
-    p.add_argument("name", help="suite: " + " | ".join(SUITES))
+                           f"{n} ({s.description})" for n, s in SUITES.items()) + f"; {PAPER} runs "
+                       + ", ".join(PAPER_SUITES) + " in turn and writes paper.md")
+    p.add_argument("name", help="suite: " + " | ".join([*SUITES, PAPER]))
     p.add_argument("--runs", type=_pos_int, default=None, help="trials per configuration (default: the suite's)")
     p.add_argument("--seed", type=_nonneg_int, default=0, help="master seed (default 0)")
     p.add_argument("--out", default="results", help="output folder (default ./results)")
@@ -180,20 +181,46 @@ def cmd_experiment(args) -> int:
     from .experiments import SUITES
     from .experiments.runner import run_suite
 
-    if args.name not in SUITES:
-        raise BadInput(f"experiment: unknown suite {args.name!r} (known: {', '.join(SUITES)})")
-    summary = run_suite(SUITES[args.name], Path(args.out), runs=args.runs, seed=args.seed, jobs=args.jobs,
-                        fresh=args.fresh, progress=not args.no_progress,
-                        options={"trace": True} if args.trace else None)
-    if summary["interrupted"]:
-        print(f"interrupted: {summary['completed']}/{summary['trials']} trials kept in {summary['folder']}/runs.csv; "
-              f"run the same command again to finish", file=sys.stderr)
-        return EXIT_INTERRUPTED
-    print(f"{summary['suite']}: {summary['completed']}/{summary['trials']} trials "
-          f"({summary['ran_now']} run now, {summary['wall_s']} s) in {summary['folder']}")
-    for o in summary["outputs"]:
-        print(f"  {o}")
+    if args.name != PAPER and args.name not in SUITES:
+        raise BadInput(f"experiment: unknown suite {args.name!r} (known: {', '.join(SUITES)}, {PAPER})")
+    names = PAPER_SUITES if args.name == PAPER else [args.name]
+    for name in names:
+        summary = run_suite(SUITES[name], Path(args.out), runs=args.runs, seed=args.seed, jobs=args.jobs,
+                            fresh=args.fresh, progress=not args.no_progress,
+                            options={"trace": True} if args.trace else None)
+        if summary["interrupted"]:
+            print(f"interrupted: {summary['completed']}/{summary['trials']} trials kept in {summary['folder']}/runs.csv; "
+                  f"run the same command again to finish", file=sys.stderr)
+            return EXIT_INTERRUPTED
+        print(f"{summary['suite']}: {summary['completed']}/{summary['trials']} trials "
+              f"({summary['ran_now']} run now, {summary['wall_s']} s) in {summary['folder']}")
+        for o in summary["outputs"]:
+            print(f"  {o}")
+    if args.name == PAPER:
+        print(f"  {_write_paper_summary(Path(args.out))}")
     return EXIT_OK
+
+
+#: ``manoa experiment paper``: the paper's experiment sets, in order.
+PAPER = "paper"
+PAPER_SUITES = ["table2", "table3", "table4"]
+_PAPER_TITLES = {"table2": "Experiment 1 — global planning (Table 2, Figure 3)",
+                 "table3": "Experiment 2 — local planning among moving obstacles (Table 3, Figure 4)",
+                 "table4": "Experiment 3 — the fusion (Table 4, Figure 5)"}
+
+
+def _write_paper_summary(out: Path) -> Path:
+    """``OUT/paper.md``: each experiment's table, in the paper's order."""
+    parts = ["# The paper's experiments, reproduced by `manoa experiment paper`\n"]
+    for name in PAPER_SUITES:
+        table = out / name / "table.md"
+        body = table.read_text(encoding="utf-8").split("\n", 1)[-1] if table.exists() else "(not run)\n"
+        parts.append(f"## {_PAPER_TITLES[name]}\n\nFolder `{name}/` (runs, figures, manifest).\n{body}")
+    parts.append("## Experiment 4 — several robots by priority (Figure 6)\n\nNot built yet: robots treat each "
+                 "other as moving obstacles, without priorities or departure strategies.\n")
+    p = out / "paper.md"
+    p.write_text("\n".join(parts), encoding="utf-8")
+    return p
 
 
 def _add_demo(sub) -> None:
