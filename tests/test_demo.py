@@ -5,3 +5,5 @@ def test_demo_writes_figures_and_summary(cli, tmp_path):
     assert str(out) in r.stdout
     assert (out / "summary.md").read_text().startswith("# manoa")
     assert len(list(out.glob("*.png"))) >= 2
+    assert (out / "fusion-20-obstacles.png").exists()
+    assert "The fusion" in (out / "summary.md").read_text()

@@ -43,6 +43,32 @@ def _local_demo(out: Path, seed: int, results: dict) -> str:
                               "min clearance (m)"], rows, digits=3))
 
 
+def _fusion_demo(out: Path, seed: int, results: dict) -> str:
+    """The fusion (Experiment 3's scene, far setting, 20 moving obstacles): MANOA-IDWA against NOA-DWA."""
+    from .plots.trajectories import plot_trajectories
+    from .simulate import read_trace
+
+    trial_seed = int(_native.derive_seed(seed, ["demo", "table4", "20", "far"]))
+    traces, rows = {}, []
+    for stack in ["MANOA-IDWA", "NOA-DWA"]:
+        record, lines = _native.table4_trial(stack, 20, "far", trial_seed, True)
+        rec = json.loads(record)
+        if lines:
+            traces[stack] = read_trace(lines)
+        growth = rec["growth_rate"] if rec["status"] == "reached" else None  # a partial drive has no growth
+        rows.append([stack, rec["status"], rec["global_length_m"], rec["path_length_m"], growth,
+                     rec["moving_time_s"], rec["global_ms"]])
+        results[f"fusion-{stack}"] = rec
+    rows = [[float("nan") if v is None else v for v in r] for r in rows]
+    fig = plot_trajectories(traces, out / "fusion-20-obstacles.png", guides=True, statuses={r[0]: r[1] for r in rows},
+                            title="The fusion: global path (dashed) followed among 20 moving obstacles")
+    return (f"## The fusion: MANOA-IDWA and NOA-DWA\n\nThe scene of Experiment 3 (far setting, seed {trial_seed}): "
+            f"each global planner plans on the static map, the local planner follows its key nodes. Figure "
+            f"`{Path(fig).name}`.\n\n"
+            + markdown_table(["stack", "status", "global length (m)", "driven length (m)", "growth rate",
+                              "moving time (s)", "global planning (ms)"], rows, digits=3))
+
+
 def run_demo(out: Path, seed: int = 0) -> Path:
     """Writes the demo into ``out`` and returns the folder."""
     out = Path(out)
@@ -67,6 +93,7 @@ def run_demo(out: Path, seed: int = 0) -> Path:
                                        rows, digits=3))
         results[name] = {p: pl.to_dict() for p, pl in plans.items()}
     sections.append(_local_demo(out, seed, results))
+    sections.append(_fusion_demo(out, seed, results))
     sections.append(f"\nTotal demo time {time.perf_counter() - t0:.2f} s. Lengths obey the no-squeezing rule; "
                     "`optimal` is the exact any-angle shortest path.\n")
     (out / "summary.md").write_text("\n".join(sections), encoding="utf-8")
