@@ -122,6 +122,9 @@ def assert_trace_consistent(lines, robots):
     (lambda t: t.replace("{name: idwa}", "{name: idwa, weights: {foo: 1}}"), 7, "planner.weights.foo = 1"),
     (lambda t: t.replace("{name: idwa}", "{name: astar}"), 7, "planner.name"),
     (lambda t: t.replace("planner: {name: idwa}\n", ""), 1, "planner: missing key"),
+    (lambda t: t.replace("{name: idwa}", "{name: idwa, gate: {extension_s: -1}}"), 7,
+     "planner.gate.extension_s = -1: must be finite and ≥ 0"),
+    (lambda t: t.replace("{name: idwa}", "{name: idwa, gate: {reflekt: true}}"), 7, "planner.gate.reflekt: unknown key"),
 ])
 def test_scenario_errors_name_file_line_and_key(tmp_path, edit, line, expected):
     p = write(tmp_path, edit(BASE))
@@ -283,3 +286,15 @@ def test_gif_and_mp4(tmp_path, cli):
         assert r.returncode == 2 and "ffmpeg" in r.stderr
     r = cli("simulate", p, "--gif", tmp_path / "run.avi")
     assert r.returncode == 2 and "unsupported" in r.stderr
+
+
+def test_gate_options_from_yaml_change_the_planner(tmp_path):
+    """IDWA's clearance gate can be set from the scenario; IDWA with DWA's gate is another planner."""
+    crowded = BASE.replace("count: 3", "count: 12").replace("seed: 4}", "seed: 8}")
+    default = manoa.simulate(load_scenario(write(tmp_path, crowded, "a.yaml")), trace=True)
+    off = crowded.replace("{name: idwa}", "{name: idwa, gate: {tiered: false, extension_s: 0, reflect: false}}")
+    plain = manoa.simulate(load_scenario(write(tmp_path, off, "b.yaml")), trace=True)
+    same = crowded.replace("{name: idwa}", "{name: idwa, gate: {tiered: true, extension_s: 2.0, reflect: true}}")
+    explicit = manoa.simulate(load_scenario(write(tmp_path, same, "c.yaml")), trace=True)
+    assert explicit.trace_lines == default.trace_lines  # the defaults spelled out: the same run
+    assert plain.trace_lines != default.trace_lines

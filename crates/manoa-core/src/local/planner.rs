@@ -119,6 +119,49 @@ impl GateOptions {
     }
 }
 
+/// Overrides of the clearance gate's [`GateOptions`] (missing ones keep the family's default).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
+#[serde(deny_unknown_fields, default)]
+pub struct GateParams {
+    /// [`GateOptions::tiered`]: when no rollout is contact-free, keep the latest-contact tier.
+    pub tiered: Option<bool>,
+    /// [`GateOptions::tier_tolerance_s`], s (≥ 0).
+    pub tier_tolerance_s: Option<f64>,
+    /// [`GateOptions::extension_s`]: obstacles checked this long past the rollout's end, s (≥ 0).
+    pub extension_s: Option<f64>,
+    /// [`GateOptions::reflect`]: predict obstacles with their reflections off the map.
+    pub reflect: Option<bool>,
+}
+
+impl GateParams {
+    /// The family's defaults with these overrides; errors name `planner.gate.<key>`.
+    pub fn resolve(&self, kind: PlannerKind) -> crate::Result<GateOptions> {
+        let mut g = GateOptions::for_kind(kind);
+        for (key, v, slot) in [
+            (
+                "planner.gate.tier_tolerance_s",
+                self.tier_tolerance_s,
+                &mut g.tier_tolerance_s,
+            ),
+            (
+                "planner.gate.extension_s",
+                self.extension_s,
+                &mut g.extension_s,
+            ),
+        ] {
+            if let Some(v) = v {
+                if !(v.is_finite() && v >= 0.0) {
+                    return Err(crate::Error::param(key, v, "must be finite and ≥ 0"));
+                }
+                *slot = v;
+            }
+        }
+        g.tiered = self.tiered.unwrap_or(g.tiered);
+        g.reflect = self.reflect.unwrap_or(g.reflect);
+        Ok(g)
+    }
+}
+
 /// Planner parameters (the `planner` block of a scenario, minus the name).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields, default)]
@@ -137,6 +180,8 @@ pub struct PlannerParams {
     pub beta_distance: Option<f64>,
     /// β2 of Eq. 35 (default 0.5).
     pub beta_angle: Option<f64>,
+    /// Overrides of the clearance gate (default: the family's [`GateOptions`]).
+    pub gate: GateParams,
 }
 
 /// A DWA-family local planner with reusable buffers.
@@ -221,7 +266,7 @@ impl LocalPlanner {
                     .map_or(0.0, |x| x.1)
             })
         };
-        let clearance = GateOptions::for_kind(kind).critic(cap);
+        let clearance = params.gate.resolve(kind)?.critic(cap);
         let mut ev = Evaluator::new(params.normalization)
             .with(Box::new(clearance), weight("clearance"))
             .with(Box::new(HeadingCritic), weight("heading"))

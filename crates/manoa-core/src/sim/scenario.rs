@@ -9,8 +9,8 @@ use crate::global::{OptionValue, PlannerOptions, planner_with_options};
 use crate::grid::GridMap;
 use crate::grid::generate::{ObstacleStyle, RandomMapSpec, random_map};
 use crate::local::{
-    GuidePath, LocalPlanner, Normalization, PlannerKind, PlannerParams, RobotLimits, RobotState,
-    WindowParams,
+    GateParams, GuidePath, LocalPlanner, Normalization, PlannerKind, PlannerParams, RobotLimits,
+    RobotState, WindowParams,
 };
 use crate::{Error, Result, derive_seed, rng_from_seed};
 use serde::{Deserialize, Serialize};
@@ -162,6 +162,9 @@ pub struct PlannerSpec {
     /// β2 of Eq. 35.
     #[serde(default)]
     pub beta_angle: Option<f64>,
+    /// Overrides of the clearance gate: `tiered`, `tier_tolerance_s`, `extension_s`, `reflect`.
+    #[serde(default)]
+    pub gate: GateParams,
 }
 
 impl PlannerSpec {
@@ -175,6 +178,7 @@ impl PlannerSpec {
             normalization: self.normalization,
             beta_distance: self.beta_distance,
             beta_angle: self.beta_angle,
+            gate: self.gate,
         }
     }
 }
