@@ -13,6 +13,16 @@ from pathlib import Path
 from typing import Iterator, Union
 
 
+def _umask() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return mask
+
+
+#: Read once at import (``os.umask`` can only be read by setting it).
+_UMASK = _umask()
+
+
 @contextlib.contextmanager
 def atomic_path(target: Union[str, "os.PathLike[str]"], suffix: str = ".tmp") -> Iterator[str]:
     """Yields a temporary path beside ``target``; renames it onto ``target`` when the block succeeds."""
@@ -22,6 +32,7 @@ def atomic_path(target: Union[str, "os.PathLike[str]"], suffix: str = ".tmp") ->
     os.close(fd)
     try:
         yield tmp
+        os.chmod(tmp, 0o666 & ~_UMASK)  # mkstemp makes 0600; a result file gets the usual permissions
         os.replace(tmp, out)
     except BaseException:
         with contextlib.suppress(OSError):

@@ -223,6 +223,34 @@ def _write_paper_summary(out: Path) -> Path:
     return p
 
 
+def _add_replay(sub) -> None:
+    p = sub.add_parser("replay", help="write a self-contained HTML replay of a trace",
+                       description="Write an HTML page that replays a trace (JSON lines from `manoa simulate "
+                                   "--trace` or `manoa experiment ... --trace`): map, obstacles, robots, trails, "
+                                   "guides, play/pause, slider, speed. No network needed to view it.")
+    p.add_argument("trace", help="a trace file (.jsonl)")
+    p.add_argument("--out", default=None, help="output .html (default: the trace's name with .html)")
+    p.add_argument("--title", default=None, help="page title")
+    p.set_defaults(func=cmd_replay)
+
+
+def cmd_replay(args) -> int:
+    from .replay import write_replay
+
+    src = Path(args.trace)
+    if not src.is_file():
+        raise BadInput(f"{src}: no such trace file")
+    out = Path(args.out) if args.out else src.with_suffix(".html")
+    try:
+        p = write_replay(src, out, title=args.title)
+    except Error as e:
+        raise BadInput(f"{src}: {e}") from None
+    except (ValueError, KeyError, IndexError, TypeError) as e:  # malformed JSON the Rust reader let through
+        raise BadInput(f"{src}: not a manoa trace ({type(e).__name__}: {e})") from None
+    print(f"wrote {p}")
+    return EXIT_OK
+
+
 def _add_demo(sub) -> None:
     p = sub.add_parser("demo", help="run the best manoa can do so far and write figures and a summary",
                        description="Run manoa's showcase: figures and a summary into a folder.")
@@ -251,6 +279,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_scen(sub)
     _add_experiment(sub)
     _add_demo(sub)
+    _add_replay(sub)
     from .cli_optimize import add_optimize
     add_optimize(sub)
     from .cli_simulate import add_simulate

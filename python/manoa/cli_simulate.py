@@ -21,6 +21,7 @@ def add_simulate(sub) -> None:
     p.add_argument("--seed", type=_nonneg_int, default=None, help="obstacle seed (default: the scenario's)")
     p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
     p.add_argument("--trace", metavar="FILE.jsonl", default=None, help="write the trace (JSON lines)")
+    p.add_argument("--html", metavar="FILE.html", default=None, help="write a self-contained HTML replay")
     p.add_argument("--gif", metavar="FILE.gif", default=None,
                    help="write an animation (.gif; .mp4 where ffmpeg exists)")
     p.set_defaults(func=cmd_simulate)
@@ -39,10 +40,15 @@ def cmd_simulate(args) -> int:
         except ValueError as e:
             raise BadInput(f"--gif {args.gif}: {e}") from None
     scenario = load_scenario(args.scenario)
-    res = simulate(scenario, seed=args.seed, trace=bool(args.trace or args.gif))
+    res = simulate(scenario, seed=args.seed, trace=bool(args.trace or args.gif or args.html))
     outputs = []
     if args.trace:
         outputs.append(str(res.write_trace(args.trace)))
+    if args.html:
+        from .replay import write_replay
+
+        outputs.append(str(write_replay(res.trace_lines, args.html, title=f"{Path(args.scenario).name} "
+                                                                          f"({res.planner}, seed {res.seed})")))
     if args.gif:
         from .plots.animation import animate_trace
 
