@@ -80,13 +80,13 @@ def test_bad_input(cli, tmp_path, small_map, argv, needle):
     assert "Traceback" not in r.stderr and "panicked" not in r.stderr
 
 
-def test_experiment_paper_runs_the_three_experiments(cli, tmp_path):
+def test_experiment_paper_runs_the_four_experiments(cli, tmp_path):
     r = cli("experiment", "paper", "--runs", "1", "--seed", "2", "--out", tmp_path, "--no-progress")
     assert r.returncode == 0, r.stderr
-    for suite in ("table2", "table3", "table4"):
+    for suite in ("table2", "table3", "table4", "fig6"):
         assert (tmp_path / suite / "runs.csv").exists() and (tmp_path / suite / "table.md").exists()
     text = (tmp_path / "paper.md").read_text()
     assert "Experiment 1" in text and "Experiment 3" in text and "| MANOA-IDWA |" in text
-    assert "Experiment 4" in text and "Not built yet" in text
+    assert "Experiment 4" in text and "MANOA-IDWA-uncoordinated" in text
     again = cli("experiment", "paper", "--runs", "1", "--seed", "2", "--out", tmp_path, "--no-progress")
     assert again.returncode == 0 and "0 run now" in again.stdout  # resumed: nothing left to run

@@ -203,10 +203,11 @@ def cmd_experiment(args) -> int:
 
 #: ``manoa experiment paper``: the paper's experiment sets, in order.
 PAPER = "paper"
-PAPER_SUITES = ["table2", "table3", "table4"]
+PAPER_SUITES = ["table2", "table3", "table4", "fig6"]
 _PAPER_TITLES = {"table2": "Experiment 1 — global planning (Table 2, Figure 3)",
                  "table3": "Experiment 2 — local planning among moving obstacles (Table 3, Figure 4)",
-                 "table4": "Experiment 3 — the fusion (Table 4, Figure 5)"}
+                 "table4": "Experiment 3 — the fusion (Table 4, Figure 5)",
+                 "fig6": "Experiment 4 — several robots by priority (Figure 6)"}
 
 
 def _write_paper_summary(out: Path) -> Path:
@@ -216,8 +217,6 @@ def _write_paper_summary(out: Path) -> Path:
         table = out / name / "table.md"
         body = table.read_text(encoding="utf-8").split("\n", 1)[-1] if table.exists() else "(not run)\n"
         parts.append(f"## {_PAPER_TITLES[name]}\n\nFolder `{name}/` (runs, figures, manifest).\n{body}")
-    parts.append("## Experiment 4 — several robots by priority (Figure 6)\n\nNot built yet: robots treat each "
-                 "other as moving obstacles, without priorities or departure strategies.\n")
     p = out / "paper.md"
     p.write_text("\n".join(parts), encoding="utf-8")
     return p

@@ -10,7 +10,9 @@ snapshot, ends on arrival, collision or the time limit). Metrics, one definition
 * ``moving_time_s``: the time the robot arrived, collided or timed out;
 * ``path_length_m``: the sum of the distances between the robot's logged positions;
 * ``smoothness``: total absolute heading change (rad) per metre of driven path;
-* ``min_clearance_m``: the smallest gap between the robot's disc and anything else over the run.
+* ``min_clearance_m``: the smallest gap between the robot's disc and anything else over the run;
+* ``yields`` / ``wait_time_s``: under the scenario's ``coordination``, the robot's holds (secondary
+  departures) and the time it spent holding.
 """
 
 from __future__ import annotations
@@ -38,6 +40,8 @@ class RobotResult:
     path_length_m: float
     smoothness: float
     min_clearance_m: float
+    yields: int = 0
+    wait_time_s: float = 0.0
 
     @property
     def reached(self) -> bool:
@@ -47,7 +51,8 @@ class RobotResult:
     def to_dict(self) -> Dict[str, Any]:
         """The JSON form."""
         return {"status": self.status, "moving_time_s": self.moving_time_s, "path_length_m": self.path_length_m,
-                "smoothness": self.smoothness, "min_clearance_m": self.min_clearance_m}
+                "smoothness": self.smoothness, "min_clearance_m": self.min_clearance_m, "yields": self.yields,
+                "wait_time_s": self.wait_time_s}
 
 
 @dataclass
@@ -155,7 +160,8 @@ def simulate(scenario: Union[Scenario, str, os.PathLike], seed: Optional[int] = 
     out = json.loads(out_json)
     robots = [RobotResult(status=r["status"], moving_time_s=float(r["moving_time_s"]),
                           path_length_m=float(r["path_length_m"]), smoothness=float(r["smoothness"]),
-                          min_clearance_m=float(r["min_clearance_m"])) for r in out["robots"]]
+                          min_clearance_m=float(r["min_clearance_m"]), yields=int(r.get("yields", 0)),
+                          wait_time_s=float(r.get("wait_time_s", 0.0))) for r in out["robots"]]
     return SimulationResult(robots=robots, seed=scenario.seed, planner=scenario.planner.upper(),
                             steps=int(out["steps"]), time_s=float(out["time_s"]), scenario=scenario,
                             trace_lines=lines)

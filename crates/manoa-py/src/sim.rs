@@ -6,6 +6,7 @@ use std::time::Instant;
 
 use manoa_core::GridMap;
 use manoa_core::local::{ObstacleView, PlannerKind, StepBench};
+use manoa_core::sim::fig6::{FIG6_STACKS, fig6_trial as core_fig6_trial};
 use manoa_core::sim::scenario::run_scenario;
 use manoa_core::sim::table4::{TABLE4_STACKS, table4_trial as core_table4_trial};
 use manoa_core::sim::{Scenario, Trace, table3_trial as core_table3_trial, verify};
@@ -137,6 +138,34 @@ pub fn table4_trial(
 #[pyfunction]
 pub fn table4_stacks() -> Vec<(&'static str, &'static str, &'static str)> {
     TABLE4_STACKS.to_vec()
+}
+
+/// Runs one Experiment 4 trial (``manoa_core::sim::fig6``): ``stack`` (e.g. ``"MANOA-IDWA"``) with
+/// ``robots`` robots (4 or 8) among 20 moving obstacles from ``seed``. Returns ``(record JSON, trace
+/// lines or None)``; NaN values are JSON ``null``.
+#[pyfunction]
+#[pyo3(signature = (stack, robots, seed, trace = false))]
+pub fn fig6_trial(
+    py: Python<'_>,
+    stack: &str,
+    robots: usize,
+    seed: u64,
+    trace: bool,
+) -> PyResult<(String, Option<Vec<String>>)> {
+    let stack = stack.to_string();
+    let (rec, lines) = py
+        .detach(|| core_fig6_trial(&stack, robots, seed, trace))
+        .map_err(to_pyerr)?;
+    Ok((
+        serde_json::to_string(&rec).expect("record serializes"),
+        lines,
+    ))
+}
+
+/// Experiment 4's stacks as ``(label, global planner, local planner, coordinated)``.
+#[pyfunction]
+pub fn fig6_stacks() -> Vec<(&'static str, &'static str, &'static str, bool)> {
+    FIG6_STACKS.to_vec()
 }
 
 /// The Rust verifier's verdict on a trace (JSON lines), as JSON: per robot the first

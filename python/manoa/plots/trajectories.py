@@ -26,13 +26,14 @@ def draw_trace_map(ax, header: Dict[str, Any]) -> None:
 
 def plot_trajectories(traces: Dict[str, Sequence[Dict[str, Any]]], out: Union[str, Path], title: str = "",
                       obstacle_tracks: bool = True, statuses: Optional[Dict[str, str]] = None,
-                      guides: bool = False) -> Path:
+                      guides: bool = False, per_robot: bool = False) -> Path:
     """Saves a figure of several runs on one map: ``{label: parsed trace (header first)}``.
 
     The first trace's map and moving obstacles are drawn (the runs of one trial share them: the
     obstacles do not react to robots); each run's robot paths are lines in their own colour, with
     a cross where a run ended in a collision. With ``guides``, each run's guide polylines (its global
-    path's key nodes, from the trace header) are drawn dashed in the run's colour.
+    path's key nodes, from the trace header) are drawn dashed in the run's colour. With ``per_robot``,
+    each robot of a run gets its own colour (for one run of several robots).
 
     Examples
     --------
@@ -59,20 +60,21 @@ def plot_trajectories(traces: Dict[str, Sequence[Dict[str, Any]]], out: Union[st
     for k, label in enumerate(labels):
         tr = traces[label]
         steps = tr[1:]
+        colour = (lambda i: colours[(k + i) % len(colours)]) if per_robot else (lambda i: colours[k % len(colours)])
         if guides:
-            for g in tr[0].get("guides") or []:
+            for i, g in enumerate(tr[0].get("guides") or []):
                 g = np.asarray(g, dtype=float).reshape(-1, 2)
-                ax.plot(g[:, 0], g[:, 1], "--", color=colours[k % len(colours)], linewidth=1.0, alpha=0.8)
+                ax.plot(g[:, 0], g[:, 1], "--", color=colour(i), linewidth=1.0, alpha=0.8)
         pos = np.array([[r[:2] for r in s["robots"]] for s in steps], dtype=float)
         for i in range(pos.shape[1]):
             act = np.array([(s.get("active") or [True] * pos.shape[1])[i] for s in steps], dtype=bool)
             p = pos[act, i, :]
             lab = f"{label} ({(statuses or {}).get(label)})" if statuses and label in statuses else label
-            ax.plot(p[:, 0], p[:, 1], color=colours[k % len(colours)], linewidth=1.8,
-                    label=lab if i == 0 else None)
+            ax.plot(p[:, 0], p[:, 1], color=colour(i), linewidth=1.8,
+                    label=(f"{label} robot {i}" if per_robot else lab) if (per_robot or i == 0) else None)
             status = (statuses or {}).get(label)
             if status == "collision" and len(p):
-                ax.plot(p[-1, 0], p[-1, 1], "x", color=colours[k % len(colours)], markersize=9, mew=2)
+                ax.plot(p[-1, 0], p[-1, 1], "x", color=colour(i), markersize=9, mew=2)
     for g in head.get("goals") or []:
         ax.plot(g[0], g[1], "*", color="gold", markersize=14, markeredgecolor="k")
     if steps:

@@ -210,7 +210,8 @@ impl Evaluator {
         // normalized columns over the admissible candidates
         self.norm.clear();
         self.norm.resize(m * na, 0.0);
-        for a in 0..m {
+        for (a, &k) in active.iter().enumerate() {
+            let floor = self.critics[k].0.min_span();
             let col = &self.table[a * n..(a + 1) * n];
             let vals = self
                 .admissible
@@ -224,7 +225,7 @@ impl Evaluator {
                         .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), x| {
                             (l.min(x), h.max(x))
                         });
-                    let span = hi - lo;
+                    let span = (hi - lo).max(floor);
                     for (o, x) in out.iter_mut().zip(vals) {
                         *o = if span > 1e-12 * (1.0 + hi.abs()) {
                             (x - lo) / span

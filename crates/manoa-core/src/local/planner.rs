@@ -87,6 +87,8 @@ pub struct GateOptions {
     pub extension_s: f64,
     /// [`ClearanceCritic::reflect`].
     pub reflect: bool,
+    /// [`ClearanceCritic::span_floor_m`] as a fraction of the clearance cap (IDWA 1, DWA 0).
+    pub span_floor: f64,
 }
 
 impl GateOptions {
@@ -98,12 +100,14 @@ impl GateOptions {
                 tier_tolerance_s: 0.0,
                 extension_s: 0.0,
                 reflect: false,
+                span_floor: 0.0,
             },
             PlannerKind::Idwa => GateOptions {
                 tiered: true,
                 tier_tolerance_s: 0.0,
                 extension_s: 2.0,
                 reflect: true,
+                span_floor: 1.0,
             },
         }
     }
@@ -115,6 +119,7 @@ impl GateOptions {
         c.tier_tolerance_s = self.tier_tolerance_s.max(0.0);
         c.extension_s = self.extension_s.max(0.0);
         c.reflect = self.reflect;
+        c.span_floor_m = self.span_floor.max(0.0) * cap_m;
         c
     }
 }
@@ -131,6 +136,9 @@ pub struct GateParams {
     pub extension_s: Option<f64>,
     /// [`GateOptions::reflect`]: predict obstacles with their reflections off the map.
     pub reflect: Option<bool>,
+    /// [`GateOptions::span_floor`]: the clearance column's smallest normalization span, as a
+    /// fraction of the clearance cap (≥ 0).
+    pub span_floor: Option<f64>,
 }
 
 impl GateParams {
@@ -147,6 +155,11 @@ impl GateParams {
                 "planner.gate.extension_s",
                 self.extension_s,
                 &mut g.extension_s,
+            ),
+            (
+                "planner.gate.span_floor",
+                self.span_floor,
+                &mut g.span_floor,
             ),
         ] {
             if let Some(v) = v {

@@ -30,6 +30,10 @@ pub struct RobotOutcome {
     pub smoothness: f64,
     /// See the module docs, m.
     pub min_clearance_m: f64,
+    /// Secondary departures (holds) under priority coordination (0 without it).
+    pub yields: u32,
+    /// Time spent holding under priority coordination, s.
+    pub wait_time_s: f64,
 }
 
 /// The outcome of an episode.
@@ -123,6 +127,11 @@ fn log_step(world: &World, active: &[bool]) -> TraceStep {
         } else {
             Some(active.to_vec())
         },
+        holding: world
+            .coordination
+            .as_ref()
+            .filter(|c| c.holding.iter().any(|&h| h))
+            .map(|c| c.holding.clone()),
     }
 }
 
@@ -185,6 +194,11 @@ pub fn run_episode(
                 path_length_m: metrics[i].length_m,
                 smoothness: metrics[i].smoothness(),
                 min_clearance_m: min_clear[i],
+                yields: world.coordination.as_ref().map_or(0, |c| c.yields[i]),
+                wait_time_s: world
+                    .coordination
+                    .as_ref()
+                    .map_or(0.0, |c| c.wait_time_s[i]),
             })
             .collect(),
         steps: world.steps,

@@ -5,7 +5,9 @@
 //! not depend on robot order. Episodes end when every robot has arrived or collided, or at
 //! the time limit.
 
+pub mod coordination;
 pub mod episode;
+pub mod fig6;
 pub mod fusion;
 pub mod obstacles;
 pub mod scenario;

@@ -2,6 +2,7 @@
 //! keys rejected, `validate()` with errors naming the key path, and the construction of a
 //! [`World`] from a scenario and an already-built [`GridMap`].
 
+use super::coordination::{Coordination, CoordinationParams};
 use super::fusion::plan_route;
 use super::obstacles::{SpawnSpec, spawn_obstacles};
 use super::world::{RunStatus, SimParams, SimRobot, World};
@@ -251,6 +252,10 @@ pub struct Scenario {
     /// straight line start → goal).
     #[serde(default)]
     pub global_planner: Option<GlobalPlannerSpec>,
+    /// Priority coordination of the robots (default: none; `{}` takes the defaults of
+    /// [`CoordinationParams`]): priorities by guide length, secondary and priority departures.
+    #[serde(default)]
+    pub coordination: Option<CoordinationParams>,
 }
 
 impl Scenario {
@@ -339,6 +344,9 @@ impl Scenario {
         // the planner's own checks (weights by critic name, β, cap)
         let kind = PlannerKind::parse(&self.planner.name).expect("checked");
         LocalPlanner::new(kind, self.robots[0].limits(), &self.planner.params())?;
+        if let Some(c) = &self.coordination {
+            c.validate()?;
+        }
         if let Some(g) = &self.global_planner {
             if let Some(c) = g.clearance_m
                 && !(c.is_finite() && c >= 0.0)
@@ -547,6 +555,10 @@ impl Scenario {
             min_spawn_distance_m: o.min_spawn_distance_m,
         };
         let obstacles = spawn_obstacles(map, &spec, &keep, &mut rng_from_seed(o.seed))?;
+        let coordination = self.coordination.map(|c| {
+            let lengths: Vec<f64> = robots.iter().map(|r| guide_length_m(&r.guide)).collect();
+            Coordination::new(c, &lengths)
+        });
         Ok(World {
             map: map.clone(),
             robots,
@@ -554,6 +566,7 @@ impl Scenario {
             params: self.sim,
             t_s: 0.0,
             steps: 0,
+            coordination,
         })
     }
 }
@@ -574,4 +587,12 @@ pub fn run_scenario(
     };
     let (out, tr) = super::episode::run_episode(&mut world, trace.then_some(&info));
     Ok((out, tr.map(|t| t.to_lines())))
+}
+
+/// The length of a guide polyline, m.
+pub fn guide_length_m(g: &GuidePath) -> f64 {
+    g.nodes()
+        .windows(2)
+        .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
+        .sum()
 }

@@ -138,6 +138,7 @@ pub fn table3_world(
         params: sim,
         t_s: 0.0,
         steps: 0,
+        coordination: None,
     })
 }
 

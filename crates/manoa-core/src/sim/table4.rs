@@ -113,6 +113,12 @@ pub fn table4_map() -> Result<GridMap> {
             }
         }
     }
+    scene_map(keep, TABLE4_MAP_SEED)
+}
+
+/// A map of the fusion scenes' kind (side, cell size, coverage, block size of Experiment 3) from
+/// `seed`, with the cells `keep` free (also used by Experiment 4).
+pub fn scene_map(keep: Vec<(usize, usize)>, seed: u64) -> Result<GridMap> {
     random_map(&RandomMapSpec {
         width: TABLE4_MAP_SIDE,
         height: TABLE4_MAP_SIDE,
@@ -122,7 +128,7 @@ pub fn table4_map() -> Result<GridMap> {
         },
         keep_free: keep,
         resolution_m: TABLE4_RESOLUTION_M,
-        seed: TABLE4_MAP_SEED,
+        seed,
     })
 }
 
@@ -250,6 +256,7 @@ pub fn table4_trial(
         params: sim,
         t_s: 0.0,
         steps: 0,
+        coordination: None,
     };
     let info = TraceInfo {
         planner: label.to_string(),

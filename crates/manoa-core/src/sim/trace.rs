@@ -102,6 +102,10 @@ pub struct TraceStep {
     /// the others, and neither its path length nor its collisions are counted any more.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub active: Option<Vec<bool>>,
+    /// Under priority coordination, which robots hold for a higher-priority one at this step
+    /// (absent: none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub holding: Option<Vec<bool>>,
 }
 
 /// A whole trace in memory.

@@ -1,6 +1,7 @@
 //! The simulated world: the static map, the robots with their planners and guides, the
 //! moving obstacles, and one fixed-dt step from a single snapshot.
 
+use super::coordination::{Coordination, SharedState};
 use super::obstacles::{MovingObstacle, sense};
 use crate::grid::GridMap;
 use crate::local::context::{Observation, ObstacleView, dist};
@@ -142,6 +143,9 @@ pub struct World {
     pub t_s: f64,
     /// Steps done.
     pub steps: usize,
+    /// Priority coordination of the robots (`None`: every robot only sees the others as moving
+    /// obstacles).
+    pub coordination: Option<Coordination>,
 }
 
 impl World {
@@ -182,13 +186,25 @@ impl World {
             .iter()
             .map(|r| (r.state, r.radius_m()))
             .collect();
+        for robot in self.robots.iter_mut() {
+            if robot.status == RunStatus::Running {
+                robot.guide.update(robot.state.position());
+            }
+        }
+        if let Some(c) = &mut self.coordination {
+            let shared: Vec<Option<SharedState>> = self
+                .robots
+                .iter()
+                .map(|r| (r.status == RunStatus::Running).then(|| shared_state(r)))
+                .collect();
+            c.decide(&shared, dt);
+        }
         for (i, robot) in self.robots.iter_mut().enumerate() {
             if robot.status != RunStatus::Running {
                 cmds.push((0.0, 0.0));
                 continue;
             }
             let p = robot.state.position();
-            robot.guide.update(p);
             seen.clear();
             sense(&self.obstacles, p, range, &mut seen);
             for (j, (s, r)) in snapshot.iter().enumerate() {
@@ -211,7 +227,14 @@ impl World {
                 obstacles: &seen,
             };
             let d = robot.planner.command(&obs, false);
-            cmds.push((d.v_mps, d.omega_rps));
+            let holding = self.coordination.as_ref().is_some_and(|c| c.holding[i]);
+            if holding {
+                // secondary departure at the hold point: maximum braking, the planner's yaw rate
+                let dv = robot.planner.limits.max_accel_mps2 * dt;
+                cmds.push(((robot.state.v_mps - dv).max(0.0), d.omega_rps));
+            } else {
+                cmds.push((d.v_mps, d.omega_rps));
+            }
         }
         for (robot, &(v, w)) in self.robots.iter_mut().zip(&cmds) {
             if robot.status == RunStatus::Running {
@@ -244,5 +267,20 @@ impl World {
         for (r, s) in self.robots.iter_mut().zip(judged) {
             r.status = s;
         }
+    }
+}
+
+/// What robot `r` shares with the others (see [`super::coordination`]).
+fn shared_state(r: &SimRobot) -> SharedState {
+    let p = r.state.position();
+    let mut path = vec![p];
+    path.extend_from_slice(&r.guide.nodes()[r.guide.index() + 1..]);
+    SharedState {
+        position: p,
+        speed_mps: r.state.v_mps,
+        path,
+        max_speed_mps: r.planner.limits.max_speed_mps,
+        max_accel_mps2: r.planner.limits.max_accel_mps2,
+        radius_m: r.radius_m(),
     }
 }

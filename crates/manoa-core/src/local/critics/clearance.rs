@@ -64,6 +64,10 @@ pub struct ClearanceCritic {
     /// (the simulator's rule, [`crate::sim::obstacles::MovingObstacle::step`], exact when
     /// the rollout step equals the simulation step) instead of a straight line.
     pub reflect: bool,
+    /// Floor of the column's span under min–max normalization, m (IDWA: the cap; DWA: 0). With
+    /// every candidate far from obstacles, a few centimetres of clearance otherwise weigh as much
+    /// as the whole range: a robot at rest facing a wall 2 m ahead preferred not to move.
+    pub span_floor_m: f64,
 }
 
 impl ClearanceCritic {
@@ -83,6 +87,7 @@ impl ClearanceCritic {
             tier_tolerance_s: 0.0,
             extension_s: 0.0,
             reflect: false,
+            span_floor_m: 0.0,
         }
     }
 
@@ -109,6 +114,10 @@ impl Critic for ClearanceCritic {
 
     fn is_gate(&self) -> bool {
         true
+    }
+
+    fn min_span(&self) -> f64 {
+        self.span_floor_m
     }
 
     fn prepare(&mut self, ctx: &LocalContext<'_>) {

@@ -58,4 +58,10 @@ pub trait Critic: Send + Sync {
     fn is_gate(&self) -> bool {
         false
     }
+    /// The smallest span of this critic's column that min–max normalization divides by
+    /// (default 0: the plain `(x − min)/(max − min)`). A floor keeps differences that are small
+    /// on the critic's own scale from being stretched to the full `[0, 1]`.
+    fn min_span(&self) -> f64 {
+        0.0
+    }
 }

@@ -1,0 +1,388 @@
+//! Priority coordination of several robots (the paper's section "Multi-robot path planning";
+//! our reading of its two departure strategies, `spec/multi-robot.md`).
+//!
+//! **Priorities** by the length of each robot's global path (its guide): the shorter, the higher
+//! (rank 0 is the highest; ties by robot index), fixed for the run.
+//!
+//! **Sharing.** A robot learns the position and the remaining guide of every running robot
+//! within `comm_range_m` of it.
+//!
+//! **Conflict zone** between a lower-priority robot `L` and a higher-priority robot `H`: the part
+//! of `L`'s remaining guide (within `horizon_s` at `L`'s maximum speed) closer than
+//! `r_L + r_H + margin_m` to `H`'s remaining guide (within `horizon_s` at `H`'s maximum speed),
+//! and symmetrically on `H`'s side. Entry and exit times are arc lengths divided by maximum speeds
+//! (the earliest each robot can get there). Only the first zone along `L`'s path counts.
+//!
+//! **Priority departure** (`L` goes first): `t_out(L) + τ < t_in(H)` — `L` can clear the zone,
+//! with the margin `tau_s`, before `H` can reach it.
+//! **Secondary departure** (`L` yields): otherwise, when `L` is within its stopping distance
+//! plus `hold_buffer_m` of the zone's entry, it brakes at its maximum deceleration (the local
+//! planner still chooses the yaw rate) and holds there; it departs again once `H` has cleared the
+//! zone (the zone disappears from the recomputation). A robot already inside a zone never yields
+//! (it must leave it), and a strict priority order cannot form a waiting cycle.
+
+use crate::local::context::dist;
+use serde::{Deserialize, Serialize};
+
+/// Coordination parameters (chosen; the paper gives none).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields, default)]
+pub struct CoordinationParams {
+    /// Robots share their state within this range, m (5.0: the sensing range).
+    pub comm_range_m: f64,
+    /// Extra gap between the two discs that defines the conflict zone, m (0.3).
+    pub margin_m: f64,
+    /// How far ahead the paths are compared, s (10).
+    pub horizon_s: f64,
+    /// Time margin of a priority departure, s (1.0).
+    pub tau_s: f64,
+    /// Distance kept before the zone's entry beyond the stopping distance, m (0.5).
+    pub hold_buffer_m: f64,
+}
+
+impl Default for CoordinationParams {
+    fn default() -> Self {
+        CoordinationParams {
+            comm_range_m: 5.0,
+            margin_m: 0.3,
+            horizon_s: 10.0,
+            tau_s: 1.0,
+            hold_buffer_m: 0.5,
+        }
+    }
+}
+
+impl CoordinationParams {
+    /// Checks every field (finite, ≥ 0; `horizon_s` > 0); errors name `coordination.<key>`.
+    pub fn validate(&self) -> crate::Result<()> {
+        for (k, v) in [
+            ("comm_range_m", self.comm_range_m),
+            ("margin_m", self.margin_m),
+            ("horizon_s", self.horizon_s),
+            ("tau_s", self.tau_s),
+            ("hold_buffer_m", self.hold_buffer_m),
+        ] {
+            if !(v.is_finite() && v >= 0.0) || (k == "horizon_s" && v <= 0.0) {
+                return Err(crate::Error::param(
+                    format!("coordination.{k}"),
+                    v,
+                    if k == "horizon_s" {
+                        "must be > 0"
+                    } else {
+                        "must be finite and ≥ 0"
+                    },
+                ));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// What one robot shares: where it is, its remaining guide, its limits.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SharedState {
+    /// Position, m.
+    pub position: [f64; 2],
+    /// Speed, m/s.
+    pub speed_mps: f64,
+    /// The remaining guide: the current position, then the guide's nodes still ahead.
+    pub path: Vec<[f64; 2]>,
+    /// Maximum speed, m/s.
+    pub max_speed_mps: f64,
+    /// Maximum linear deceleration, m/s².
+    pub max_accel_mps2: f64,
+    /// Disc radius, m.
+    pub radius_m: f64,
+}
+
+/// Entry and exit times of a conflict zone (s from now; `f64::INFINITY` for an exit beyond the
+/// horizon), and the distance along the low robot's path to its entry, m.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Conflict {
+    /// `L` enters, s.
+    pub t_in_low: f64,
+    /// `L` leaves, s.
+    pub t_out_low: f64,
+    /// `H` enters, s.
+    pub t_in_high: f64,
+    /// `H` leaves, s.
+    pub t_out_high: f64,
+    /// Arc length from `L` to the zone's entry, m.
+    pub s_in_low_m: f64,
+}
+
+/// What the lower-priority robot does about one higher-priority robot.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Departure {
+    /// No conflict zone within the horizon (or `L` is already in it).
+    Free,
+    /// Priority departure: `L` goes first.
+    GoFirst,
+    /// Secondary departure, not yet near the zone: `L` drives on.
+    Approach,
+    /// Secondary departure at the hold point: `L` brakes and waits.
+    Hold,
+}
+
+/// Step of the arc-length sampling of the paths, m.
+const DS_M: f64 = 0.1;
+
+/// The points of `path` every `DS_M` of arc length up to `max_len_m` (the first point first).
+fn sample(path: &[[f64; 2]], max_len_m: f64) -> Vec<[f64; 2]> {
+    let mut out = vec![path[0]];
+    let mut s = 0.0;
+    let mut next = DS_M;
+    for w in path.windows(2) {
+        let l = dist(w[0], w[1]);
+        while next <= s + l && next <= max_len_m {
+            let f = (next - s) / l;
+            out.push([
+                w[0][0] + f * (w[1][0] - w[0][0]),
+                w[0][1] + f * (w[1][1] - w[0][1]),
+            ]);
+            next += DS_M;
+        }
+        s += l;
+        if s >= max_len_m {
+            break;
+        }
+    }
+    out
+}
+
+/// Distance from `p` to the polyline `poly` (a point if it has one vertex), m.
+pub fn dist_to_polyline(p: [f64; 2], poly: &[[f64; 2]]) -> f64 {
+    if poly.len() == 1 {
+        return dist(p, poly[0]);
+    }
+    poly.windows(2)
+        .map(|w| {
+            let (a, b) = (w[0], w[1]);
+            let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
+            let l2 = dx * dx + dy * dy;
+            let t = if l2 > 0.0 {
+                (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2).clamp(0.0, 1.0)
+            } else {
+                0.0
+            };
+            dist(p, [a[0] + t * dx, a[1] + t * dy])
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The first run of samples of `a` within `gap` of the polyline `b`: (first index, index after
+/// the run or `None` if it lasts to the end).
+fn first_zone(a: &[[f64; 2]], b: &[[f64; 2]], gap: f64) -> Option<(usize, Option<usize>)> {
+    let first = a.iter().position(|&p| dist_to_polyline(p, b) < gap)?;
+    let end = a[first..]
+        .iter()
+        .position(|&p| dist_to_polyline(p, b) >= gap)
+        .map(|k| first + k);
+    Some((first, end))
+}
+
+/// The conflict zone of `low` with `high` within the horizon, if any.
+pub fn conflict(low: &SharedState, high: &SharedState, p: &CoordinationParams) -> Option<Conflict> {
+    let gap = low.radius_m + high.radius_m + p.margin_m;
+    let vl = low.max_speed_mps.max(1e-9);
+    let vh = high.max_speed_mps.max(1e-9);
+    let a = sample(&low.path, vl * p.horizon_s);
+    let b = sample(&high.path, vh * p.horizon_s);
+    let (li, lo) = first_zone(&a, &b, gap)?;
+    let (hi, ho) = first_zone(&b, &a, gap)?;
+    let t = |k: usize, v: f64| k as f64 * DS_M / v;
+    Some(Conflict {
+        t_in_low: t(li, vl),
+        t_out_low: lo.map_or(f64::INFINITY, |k| t(k, vl)),
+        t_in_high: t(hi, vh),
+        t_out_high: ho.map_or(f64::INFINITY, |k| t(k, vh)),
+        s_in_low_m: li as f64 * DS_M,
+    })
+}
+
+/// The departure of `low` about `high` (see the module docs).
+pub fn departure(low: &SharedState, high: &SharedState, p: &CoordinationParams) -> Departure {
+    let Some(c) = conflict(low, high, p) else {
+        return Departure::Free;
+    };
+    if c.s_in_low_m <= 0.0 {
+        return Departure::Free; // already inside: get out, do not stop there
+    }
+    if c.t_out_low + p.tau_s < c.t_in_high {
+        return Departure::GoFirst;
+    }
+    let stop_m = low.speed_mps * low.speed_mps / (2.0 * low.max_accel_mps2.max(1e-9));
+    if c.s_in_low_m <= stop_m + p.hold_buffer_m {
+        Departure::Hold
+    } else {
+        Departure::Approach
+    }
+}
+
+/// Priority ranks from path lengths: the shortest path gets rank 0; ties by index.
+///
+/// ```
+/// use manoa_core::sim::coordination::ranks_by_length;
+/// assert_eq!(ranks_by_length(&[5.0, 2.0, 5.0, 1.0]), vec![2, 1, 3, 0]);
+/// ```
+pub fn ranks_by_length(lengths: &[f64]) -> Vec<usize> {
+    let mut order: Vec<usize> = (0..lengths.len()).collect();
+    order.sort_by(|&i, &j| lengths[i].total_cmp(&lengths[j]).then(i.cmp(&j)));
+    let mut rank = vec![0; lengths.len()];
+    for (r, &i) in order.iter().enumerate() {
+        rank[i] = r;
+    }
+    rank
+}
+
+/// The coordination state of a run: ranks, who holds now, and the counters.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Coordination {
+    /// Parameters.
+    pub params: CoordinationParams,
+    /// Priority rank per robot (0 highest).
+    pub rank: Vec<usize>,
+    /// Whether each robot holds (secondary departure at its hold point) in the current step.
+    pub holding: Vec<bool>,
+    /// Number of holds per robot (a hold that lasts several steps counts once).
+    pub yields: Vec<u32>,
+    /// Time spent holding per robot, s.
+    pub wait_time_s: Vec<f64>,
+    /// Priority departures taken per robot (counted per step and robot pair).
+    pub go_first: Vec<u32>,
+}
+
+impl Coordination {
+    /// A coordination of robots whose global paths have these lengths.
+    pub fn new(params: CoordinationParams, path_lengths_m: &[f64]) -> Self {
+        let n = path_lengths_m.len();
+        Coordination {
+            params,
+            rank: ranks_by_length(path_lengths_m),
+            holding: vec![false; n],
+            yields: vec![0; n],
+            wait_time_s: vec![0.0; n],
+            go_first: vec![0; n],
+        }
+    }
+
+    /// Decides who holds this step from the shared states (`None` for a robot that is not
+    /// running); updates the counters (`dt_s` of waiting per holding robot).
+    pub fn decide(&mut self, shared: &[Option<SharedState>], dt_s: f64) {
+        let n = shared.len();
+        let mut hold = vec![false; n];
+        for (l, sl) in shared.iter().enumerate() {
+            let Some(sl) = sl else { continue };
+            for (h, sh) in shared.iter().enumerate() {
+                let Some(sh) = sh else { continue };
+                if h == l
+                    || self.rank[h] >= self.rank[l]
+                    || dist(sl.position, sh.position) > self.params.comm_range_m
+                {
+                    continue;
+                }
+                match departure(sl, sh, &self.params) {
+                    Departure::Hold => hold[l] = true,
+                    Departure::GoFirst => self.go_first[l] += 1,
+                    Departure::Free | Departure::Approach => {}
+                }
+            }
+        }
+        for (i, &h) in hold.iter().enumerate() {
+            if h {
+                if !self.holding[i] {
+                    self.yields[i] += 1;
+                }
+                self.wait_time_s[i] += dt_s;
+            }
+        }
+        self.holding = hold;
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn robot(path: Vec<[f64; 2]>, v: f64) -> SharedState {
+        SharedState {
+            position: path[0],
+            speed_mps: v,
+            path,
+            max_speed_mps: 0.5,
+            max_accel_mps2: 0.5,
+            radius_m: 0.3,
+        }
+    }
+
+    fn long() -> CoordinationParams {
+        CoordinationParams {
+            horizon_s: 30.0,
+            ..Default::default()
+        }
+    }
+
+    #[test]
+    fn crossing_paths_give_a_zone_with_entry_and_exit_times() {
+        let low = robot(vec![[0.0, 5.0], [10.0, 5.0]], 0.5);
+        let high = robot(vec![[5.0, 0.0], [5.0, 10.0]], 0.5);
+        let c = conflict(&low, &high, &long()).unwrap();
+        // zone half-width 0.3 + 0.3 + 0.3 = 0.9 m around x = 5 on L's path, y = 5 on H's
+        assert!((c.s_in_low_m - 4.2).abs() < 0.11, "{c:?}");
+        assert!((c.t_in_low - 8.2).abs() < 0.3 && (c.t_in_high - 8.2).abs() < 0.3);
+        assert!((c.t_out_low - 11.8).abs() < 0.3, "{c:?}"); // 5.9 m at 0.5 m/s
+        // beyond the default 10 s horizon the exit is unknown: infinite
+        let short = conflict(&low, &high, &CoordinationParams::default()).unwrap();
+        assert!(short.t_out_low.is_infinite());
+        // equal arrival: L cannot go first; far from the zone it approaches, near it holds
+        assert_eq!(
+            departure(&low, &high, &CoordinationParams::default()),
+            Departure::Approach
+        );
+        // near the zone with H far: L clears it first; with H close too: L holds
+        let near = robot(vec![[3.5, 5.0], [10.0, 5.0]], 0.5);
+        assert_eq!(departure(&near, &high, &long()), Departure::GoFirst);
+        let high_near = robot(vec![[5.0, 3.0], [5.0, 10.0]], 0.5);
+        assert_eq!(departure(&near, &high_near, &long()), Departure::Hold);
+    }
+
+    #[test]
+    fn a_robot_that_can_clear_the_zone_first_goes_first() {
+        let low = robot(vec![[4.0, 5.0], [10.0, 5.0]], 0.5); // 1.1 m from the zone
+        let high = robot(vec![[5.0, -6.0], [5.0, 10.0]], 0.5); // 10.1 m from it
+        assert_eq!(departure(&low, &high, &long()), Departure::GoFirst);
+    }
+
+    #[test]
+    fn parallel_far_paths_and_a_robot_inside_the_zone_are_free() {
+        let low = robot(vec![[0.0, 0.0], [10.0, 0.0]], 0.5);
+        let high = robot(vec![[0.0, 3.0], [10.0, 3.0]], 0.5);
+        assert_eq!(
+            departure(&low, &high, &CoordinationParams::default()),
+            Departure::Free
+        );
+        let inside = robot(vec![[5.0, 5.0], [10.0, 5.0]], 0.5);
+        let cross = robot(vec![[5.0, 0.0], [5.0, 10.0]], 0.5);
+        assert_eq!(
+            departure(&inside, &cross, &CoordinationParams::default()),
+            Departure::Free
+        );
+    }
+
+    #[test]
+    fn holds_are_counted_once_and_the_waiting_time_accumulates() {
+        let mut c = Coordination::new(CoordinationParams::default(), &[10.0, 5.0]);
+        assert_eq!(c.rank, vec![1, 0]); // robot 1 (shorter path) first
+        let low = robot(vec![[3.5, 5.0], [10.0, 5.0]], 0.5);
+        let high = robot(vec![[5.0, 3.0], [5.0, 10.0]], 0.5);
+        let shared = vec![Some(low), Some(high)];
+        for _ in 0..3 {
+            c.decide(&shared, 0.1);
+        }
+        assert_eq!(c.holding, vec![true, false]);
+        assert_eq!(c.yields, vec![1, 0]);
+        assert!((c.wait_time_s[0] - 0.3).abs() < 1e-12);
+        c.decide(&[shared[0].clone(), None], 0.1); // the other has arrived
+        assert_eq!(c.holding, vec![false, false]);
+    }
+}

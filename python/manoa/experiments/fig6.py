@@ -1,0 +1,135 @@
+"""Suite ``fig6``: the paper's Experiment 4 (Figure 6) — several robots by priority among moving obstacles.
+
+NOA-DWA against MANOA-IDWA with priority coordination (priorities by global path length; secondary and
+priority departures, ``manoa_core::sim::coordination``), and our baseline MANOA-IDWA-uncoordinated (the
+robots only see each other as moving obstacles). The scene is ``manoa_core::sim::fig6``: a 22 m × 22 m map
+of 2 m cells with 30 % blocks; 4 robots swapping along the diagonals, 8 adding the two axes; 20 moving
+discs of Experiments 2–3. The trial seed comes from the master seed, the robot count and the trial index,
+so every stack of a trial meets the same obstacles.
+
+Outputs in ``DIR/fig6``: ``runs.csv`` (one row per run), ``table.md`` / ``table.csv`` (per robot count and
+stack: run success — every robot reached — robot success rate beside the paper's ≈ 0.75, collisions,
+growth against the global paths, deviation from them, holds and waiting time), ``fig6-4.png`` /
+``fig6-8.png`` (Figure 6: MANOA-IDWA's robots in trial 0, their global paths dashed) and, with ``--trace``,
+``traces/{stack}-{robots}-{trial}.jsonl``.
+
+Example::
+
+    manoa experiment fig6 --runs 10 --seed 1 --out results
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from pathlib import Path
+from typing import Any, Dict, List, Optional
+
+from .. import _native
+from ..report import mean, write_table
+from ..simulate import write_lines_atomic
+from .runner import Suite, Trial, numeric, trial_seed
+
+NAME = "fig6"
+STACKS = [s[0] for s in _native.fig6_stacks()]
+COUNTS = [4, 8]
+COLUMNS = ["stack", "robots", "trial", "seed", "status", "reached", "collisions", "timeouts", "no_path",
+           "robot_success_rate", "growth_rate", "mean_deviation_m", "max_deviation_m", "makespan_s", "yields",
+           "wait_time_s"]
+KEY = ["stack", "robots", "trial"]
+VALUES = COLUMNS[4:]
+PAPER_ROBOT_SUCCESS = {"MANOA-IDWA": 0.75}
+
+
+def trace_name(stack: str, robots: int, trial: int) -> str:
+    """The trace file name of a run, e.g. ``MANOA-IDWA-8-3.jsonl``."""
+    return f"{stack}-{robots}-{trial}.jsonl"
+
+
+def seed_of(master: int, robots: int, trial: int) -> int:
+    """The trial seed (shared by every stack)."""
+    return trial_seed(master, NAME, robots, trial)
+
+
+def run_one(stack: str, robots: int, seed: int, trace_path: Optional[Path] = None) -> Dict[str, Any]:
+    """Runs one trial; with ``trace_path``, writes its trace there atomically. Returns the row's values."""
+    rec_json, lines = _native.fig6_trial(stack, robots, seed, trace_path is not None)
+    rec = json.loads(rec_json)
+    if trace_path is not None and lines is not None:
+        write_lines_atomic(trace_path, lines)
+    return {k: (math.nan if rec[k] is None else rec[k]) for k in VALUES}
+
+
+def _make_trials(runs: int, master: int, trace: bool = False, folder: Optional[Path] = None) -> List[Trial]:
+    trials = []
+    tdir = Path(folder) / "traces" if (trace and folder is not None) else None
+    for n in COUNTS:
+        for t in range(runs):
+            seed = seed_of(master, n, t)
+            for stack in STACKS:
+                def run(tr: Trial, stack=stack, n=n) -> Dict[str, Any]:
+                    path = tdir / trace_name(stack, n, tr.key["trial"]) if tdir is not None else None
+                    return run_one(stack, n, tr.seed, path)
+
+                trials.append(Trial(key={"stack": stack, "robots": n, "trial": t}, seed=seed, run=run))
+    return trials
+
+
+def _config(runs: int) -> Dict[str, Any]:
+    return {"stacks": [list(s) for s in _native.fig6_stacks()], "robots": COUNTS,
+            "scene": "manoa_core::sim::fig6 (22 m map of 2 m cells, 30 % blocks, robots swapping along the "
+                     "diagonals (4) and the axes (8), 20 obstacles r 0.35 m at 0.2–0.5 m/s)",
+            "seed_from": ["robots", "trial"]}
+
+
+NOTES = ("Run success: every robot reached its goal. Robot success rate: the mean over runs of the fraction of "
+         "robots that reached (the paper's ≈ 75 % for MANOA-IDWA is read as this). A robot fails by a collision "
+         "(its disc touching a block, the border, an obstacle or another robot), a timeout (300 s) or no global "
+         "path. Growth (driven − global) / global and the deviation (mean distance of a robot's logged positions "
+         "from its global path) are over the robots that reached; makespan is the last arrival of a run in which "
+         "every robot reached. Holds: secondary departures (a lower-priority robot braking before a conflict "
+         "zone until the higher-priority one has passed); waiting: the time spent holding; both summed over a "
+         "run's robots.")
+
+
+def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
+    header = ["robots", "algorithm", "runs", "run success", "robot success rate", "paper robot success",
+              "collisions per run", "timeouts per run", "growth rate", "mean deviation (m)", "max deviation (m)",
+              "makespan (s)", "holds per run", "waiting per run (s)"]
+    table = []
+    for n in COUNTS:
+        for stack in STACKS:
+            rs = [r for r in rows if r["stack"] == stack and int(r["robots"]) == n]
+            if not rs:
+                continue
+            table.append([n, stack, len(rs), sum(r["status"] == "reached" for r in rs) / len(rs),
+                          mean(numeric(rs, "robot_success_rate")), PAPER_ROBOT_SUCCESS.get(stack, math.nan),
+                          mean(numeric(rs, "collisions")), mean(numeric(rs, "timeouts")),
+                          mean(numeric(rs, "growth_rate")), mean(numeric(rs, "mean_deviation_m")),
+                          max(numeric(rs, "max_deviation_m"), default=math.nan), mean(numeric(rs, "makespan_s")),
+                          mean(numeric(rs, "yields")), mean(numeric(rs, "wait_time_s"))])
+    outputs = write_table(folder, header, table, title="Experiment 4: several robots by priority among 20 moving "
+                          "obstacles (paper Figure 6)", notes=NOTES, digits=3)
+    return outputs + _figures(folder, rows)
+
+
+def _figures(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
+    from ..plots.trajectories import plot_trajectories
+
+    out = []
+    for n in COUNTS:
+        rs = [r for r in rows if r["stack"] == STACKS[0] and int(r["robots"]) == n and int(r["trial"]) == 0]
+        if not rs:
+            continue
+        _, lines = _native.fig6_trial(STACKS[0], n, int(rs[0]["seed"]), True)
+        trace = [json.loads(x) for x in lines]
+        out.append(plot_trajectories({STACKS[0]: trace}, folder / f"fig6-{n}.png", guides=True, per_robot=True,
+                                     title=f"{STACKS[0]}, {n} robots, trial 0: {rs[0]['reached']}/{n} reached "
+                                           f"(seed {rs[0]['seed']})"))
+    return out
+
+
+SUITE = Suite(name=NAME, description="several robots by priority: MANOA-IDWA (coordinated) vs NOA-DWA, 4 or 8 "
+              "robots among 20 moving obstacles (paper Figure 6)", columns=COLUMNS, key_columns=KEY,
+              make_trials=_make_trials, config=_config, report=_report, default_runs=20,
+              options={"trace": False, "folder": None})
