@@ -27,8 +27,7 @@ from typing import Any, Dict, List, Optional
 
 from .. import _native
 from ..report import mean, write_table
-from ..simulate import write_lines_atomic
-from .runner import Suite, Trial, numeric, trial_seed
+from .runner import Suite, Trial, native_trial, numeric, trial_seed
 
 NAME = "fig6"
 STACKS = [s[0] for s in _native.fig6_stacks()]
@@ -53,11 +52,7 @@ def seed_of(master: int, robots: int, trial: int) -> int:
 
 def run_one(stack: str, robots: int, seed: int, trace_path: Optional[Path] = None) -> Dict[str, Any]:
     """Runs one trial; with ``trace_path``, writes its trace there atomically. Returns the row's values."""
-    rec_json, lines = _native.fig6_trial(stack, robots, seed, trace_path is not None)
-    rec = json.loads(rec_json)
-    if trace_path is not None and lines is not None:
-        write_lines_atomic(trace_path, lines)
-    return {k: (math.nan if rec[k] is None else rec[k]) for k in VALUES}
+    return native_trial(_native.fig6_trial, VALUES, stack, robots, seed, trace_path=trace_path)
 
 
 def _make_trials(runs: int, master: int, trace: bool = False, folder: Optional[Path] = None) -> List[Trial]:

@@ -15,6 +15,7 @@ from __future__ import annotations
 import csv
 import io
 import json
+import math
 import os
 import platform
 import subprocess
@@ -274,3 +275,16 @@ def numeric(rows: Iterable[Dict[str, str]], column: str) -> List[float]:
         if v == v and v not in (float("inf"), float("-inf")):
             out.append(v)
     return out
+
+
+def native_trial(fn: Callable[..., Any], values: Sequence[str], *args: Any,
+                 trace_path: Optional[Path] = None) -> Dict[str, Any]:
+    """Runs a native trial ``fn(*args, trace) -> (record JSON, trace lines or None)``; with ``trace_path``,
+    writes the trace there atomically. Returns the record's ``values`` (JSON ``null`` as NaN)."""
+    from ..simulate import write_lines_atomic
+
+    rec_json, lines = fn(*args, trace_path is not None)
+    rec = json.loads(rec_json)
+    if trace_path is not None and lines is not None:
+        write_lines_atomic(trace_path, lines)
+    return {k: (math.nan if rec[k] is None else rec[k]) for k in values}

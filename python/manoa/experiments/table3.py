@@ -25,8 +25,8 @@ from typing import Any, Callable, Dict, List, Optional
 
 from .. import _native
 from ..report import mean, write_table
-from ..simulate import check_trace, write_lines_atomic
-from .runner import Suite, Trial, numeric, trial_seed
+from ..simulate import check_trace
+from .runner import Suite, Trial, native_trial, numeric, trial_seed
 
 NAME = "table3"
 PLANNERS = ["DWA", "IDWA"]
@@ -59,11 +59,8 @@ def seed_of(master: int, obstacles: int, trial: int) -> int:
 
 def run_one(planner: str, obstacles: int, seed: int, trace_path: Optional[Path] = None) -> Dict[str, Any]:
     """Runs one trial; with ``trace_path``, writes its trace there atomically. Returns the row's values."""
-    rec_json, lines = _native.table3_trial(planner, obstacles, seed, trace_path is not None)
-    rec = json.loads(rec_json)
-    if trace_path is not None:
-        write_lines_atomic(trace_path, lines)
-    return {k: rec[k] for k in ("status", "path_length_m", "moving_time_s", "smoothness", "min_clearance_m")}
+    return native_trial(_native.table3_trial, ("status", "path_length_m", "moving_time_s", "smoothness",
+                                               "min_clearance_m"), planner, obstacles, seed, trace_path=trace_path)
 
 
 def _make_trials(runs: int, master: int, trace: bool = False, folder: Optional[Path] = None) -> List[Trial]:

@@ -28,8 +28,7 @@ from typing import Any, Dict, List, Optional
 
 from .. import _native
 from ..report import mean, write_table
-from ..simulate import write_lines_atomic
-from .runner import Suite, Trial, numeric, trial_seed
+from .runner import Suite, Trial, native_trial, numeric, trial_seed
 
 NAME = "table4"
 STACKS = [s[0] for s in _native.table4_stacks()]
@@ -59,11 +58,7 @@ def seed_of(master: int, obstacles: int, setting: str, trial: int) -> int:
 def run_one(stack: str, obstacles: int, setting: str, seed: int, trace_path: Optional[Path] = None) -> Dict[str, Any]:
     """Runs one trial; with ``trace_path``, writes its trace there atomically. Returns the row's values
     (NaN where a value does not exist, e.g. every driven metric of a ``no_path`` run)."""
-    rec_json, lines = _native.table4_trial(stack, obstacles, setting, seed, trace_path is not None)
-    rec = json.loads(rec_json)
-    if trace_path is not None and lines is not None:
-        write_lines_atomic(trace_path, lines)
-    return {k: (math.nan if rec[k] is None else rec[k]) for k in VALUES}
+    return native_trial(_native.table4_trial, VALUES, stack, obstacles, setting, seed, trace_path=trace_path)
 
 
 def _make_trials(runs: int, master: int, trace: bool = False, folder: Optional[Path] = None) -> List[Trial]:
