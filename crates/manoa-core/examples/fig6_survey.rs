@@ -20,6 +20,7 @@ fn main() {
         let x: Vec<f64> = v.split(',').map(|t| t.parse().unwrap()).collect();
         (cp.horizon_s, cp.margin_m, cp.tau_s, cp.hold_buffer_m) = (x[0], x[1], x[2], x[3]);
     }
+    cp.keep_out = std::env::var("KEEP_OUT").is_ok_and(|v| v == "1");
     let only = std::env::var("STACKS").ok();
     println!(
         "{:<26} {:>6} {:>7} {:>7} {:>6} {:>6} {:>7} {:>8} {:>7}",

@@ -15,10 +15,12 @@
 //!
 //! **Priority departure** (`L` goes first): `t_out(L) + τ < t_in(H)` — `L` can clear the zone,
 //! with the margin `tau_s`, before `H` can reach it.
-//! **Secondary departure** (`L` yields): otherwise, when `L` is within its stopping distance
-//! plus `hold_buffer_m` of the zone's entry, it brakes at its maximum deceleration (the local
-//! planner still chooses the yaw rate) and holds there; it departs again once `H` has cleared the
-//! zone (the zone disappears from the recomputation). A robot already inside a zone never yields
+//! **Secondary departure** (`L` yields): otherwise `H`'s part of the zone becomes a row of still
+//! discs in `L`'s obstacle view (`keep_out`, the default), so `L`'s local planner stops before
+//! the zone and keeps dodging moving obstacles; or (`keep_out = false`), within its stopping
+//! distance plus `hold_buffer_m` of the zone's entry, `L` brakes at its maximum deceleration
+//! (the local planner only steers). A hold is counted while `L` is within that distance. `L`
+//! departs again once `H` has cleared the zone (the zone disappears from the recomputation). A robot already inside a zone never yields
 //! (it must leave it), and a strict priority order cannot form a waiting cycle.
 
 use crate::local::context::dist;
@@ -38,6 +40,12 @@ pub struct CoordinationParams {
     pub tau_s: f64,
     /// Distance kept before the zone's entry beyond the stopping distance, m (0.5).
     pub hold_buffer_m: f64,
+    /// How a secondary departure holds (default `true`, chosen on training seeds): `true` — the
+    /// higher-priority robot's part of the zone becomes a row of still discs (its radius) that the
+    /// lower-priority robot's local planner keeps out of, so it stops before the zone by itself
+    /// and can still dodge moving obstacles; `false` — maximum braking at the hold point (the
+    /// local planner only steers).
+    pub keep_out: bool,
 }
 
 impl Default for CoordinationParams {
@@ -48,6 +56,7 @@ impl Default for CoordinationParams {
             horizon_s: 10.0,
             tau_s: 1.0,
             hold_buffer_m: 0.5,
+            keep_out: true,
         }
     }
 }
@@ -97,7 +106,7 @@ pub struct SharedState {
 
 /// Entry and exit times of a conflict zone (s from now; `f64::INFINITY` for an exit beyond the
 /// horizon), and the distance along the low robot's path to its entry, m.
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct Conflict {
     /// `L` enters, s.
     pub t_in_low: f64,
@@ -109,6 +118,8 @@ pub struct Conflict {
     pub t_out_high: f64,
     /// Arc length from `L` to the zone's entry, m.
     pub s_in_low_m: f64,
+    /// Points of `H`'s path inside the zone, every 0.3 m.
+    pub zone_high: Vec<[f64; 2]>,
 }
 
 /// What the lower-priority robot does about one higher-priority robot.
@@ -197,26 +208,41 @@ pub fn conflict(low: &SharedState, high: &SharedState, p: &CoordinationParams) -
         t_in_high: t(hi, vh),
         t_out_high: ho.map_or(f64::INFINITY, |k| t(k, vh)),
         s_in_low_m: li as f64 * DS_M,
+        zone_high: b[hi..ho.unwrap_or(b.len())]
+            .iter()
+            .step_by(3)
+            .copied()
+            .collect(),
     })
 }
 
 /// The departure of `low` about `high` (see the module docs).
 pub fn departure(low: &SharedState, high: &SharedState, p: &CoordinationParams) -> Departure {
+    departure_and_zone(low, high, p).0
+}
+
+/// [`departure`] and, for a secondary departure, the zone's points on `H`'s path.
+pub fn departure_and_zone(
+    low: &SharedState,
+    high: &SharedState,
+    p: &CoordinationParams,
+) -> (Departure, Vec<[f64; 2]>) {
     let Some(c) = conflict(low, high, p) else {
-        return Departure::Free;
+        return (Departure::Free, Vec::new());
     };
     if c.s_in_low_m <= 0.0 {
-        return Departure::Free; // already inside: get out, do not stop there
+        return (Departure::Free, Vec::new()); // already inside: get out, do not stop there
     }
     if c.t_out_low + p.tau_s < c.t_in_high {
-        return Departure::GoFirst;
+        return (Departure::GoFirst, Vec::new());
     }
     let stop_m = low.speed_mps * low.speed_mps / (2.0 * low.max_accel_mps2.max(1e-9));
-    if c.s_in_low_m <= stop_m + p.hold_buffer_m {
+    let d = if c.s_in_low_m <= stop_m + p.hold_buffer_m {
         Departure::Hold
     } else {
         Departure::Approach
-    }
+    };
+    (d, c.zone_high)
 }
 
 /// Priority ranks from path lengths: the shortest path gets rank 0; ties by index.
@@ -250,6 +276,8 @@ pub struct Coordination {
     pub wait_time_s: Vec<f64>,
     /// Priority departures taken per robot (counted per step and robot pair).
     pub go_first: Vec<u32>,
+    /// With `keep_out`, the still discs `(centre, radius)` each robot keeps out of this step.
+    pub keep_out: Vec<Vec<([f64; 2], f64)>>,
 }
 
 impl Coordination {
@@ -263,6 +291,7 @@ impl Coordination {
             yields: vec![0; n],
             wait_time_s: vec![0.0; n],
             go_first: vec![0; n],
+            keep_out: vec![Vec::new(); n],
         }
     }
 
@@ -271,6 +300,7 @@ impl Coordination {
     pub fn decide(&mut self, shared: &[Option<SharedState>], dt_s: f64) {
         let n = shared.len();
         let mut hold = vec![false; n];
+        self.keep_out.iter_mut().for_each(Vec::clear);
         for (l, sl) in shared.iter().enumerate() {
             let Some(sl) = sl else { continue };
             for (h, sh) in shared.iter().enumerate() {
@@ -281,10 +311,14 @@ impl Coordination {
                 {
                     continue;
                 }
-                match departure(sl, sh, &self.params) {
+                let (d, zone) = departure_and_zone(sl, sh, &self.params);
+                match d {
                     Departure::Hold => hold[l] = true,
                     Departure::GoFirst => self.go_first[l] += 1,
                     Departure::Free | Departure::Approach => {}
+                }
+                if self.params.keep_out && matches!(d, Departure::Hold | Departure::Approach) {
+                    self.keep_out[l].extend(zone.into_iter().map(|c| (c, sh.radius_m)));
                 }
             }
         }

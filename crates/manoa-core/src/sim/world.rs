@@ -218,6 +218,17 @@ impl World {
                     });
                 }
             }
+            if let Some(c) = &self.coordination {
+                for &(centre, r) in &c.keep_out[i] {
+                    seen.push(ObstacleView {
+                        x_m: centre[0],
+                        y_m: centre[1],
+                        vx_mps: 0.0,
+                        vy_mps: 0.0,
+                        radius_m: r,
+                    });
+                }
+            }
             let (s_i, g_i) = robot.guide.segment();
             let obs = Observation {
                 map: &self.map,
@@ -227,7 +238,10 @@ impl World {
                 obstacles: &seen,
             };
             let d = robot.planner.command(&obs, false);
-            let holding = self.coordination.as_ref().is_some_and(|c| c.holding[i]);
+            let holding = self
+                .coordination
+                .as_ref()
+                .is_some_and(|c| c.holding[i] && !c.params.keep_out);
             if holding {
                 // secondary departure at the hold point: maximum braking, the planner's yaw rate
                 let dv = robot.planner.limits.max_accel_mps2 * dt;
