@@ -21,7 +21,7 @@ use super::table3::{
 use super::table4::{TABLE4_GLOBAL_CLEARANCE_M, TABLE4_MAP_SIDE, TABLE4_RESOLUTION_M, scene_map};
 use super::trace::Trace;
 use super::world::{RunStatus, SimParams, SimRobot, World};
-use crate::global::{PlanStatus, PlannerOptions};
+use crate::global::PlannerOptions;
 use crate::grid::GridMap;
 use crate::local::{GuidePath, LocalPlanner, PlannerKind, PlannerParams, RobotLimits, RobotState};
 use crate::{Error, Result, derive_seed, rng_from_seed};
@@ -182,7 +182,7 @@ pub fn fig6_trial_with(
             derive_seed(seed, &["fig6", "global", &i.to_string()]),
         )?;
         let (guide, status) = match route.guide(sim.switch_tolerance_m) {
-            Some(g) if route.status == PlanStatus::Ok => (g, RunStatus::Running),
+            Some(g) => (g, RunStatus::Running),
             _ => (
                 GuidePath::straight(start, goal, sim.switch_tolerance_m),
                 RunStatus::NoPath,
@@ -299,6 +299,7 @@ pub fn fig6_trial_with(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::global::PlanStatus;
 
     #[test]
     fn the_map_keeps_every_endpoint_free_and_is_solvable() {

@@ -26,7 +26,7 @@ use super::table3::{
     TABLE3_MIN_SPAWN_DISTANCE_M, TABLE3_OBSTACLE_RADIUS_M, TABLE3_OBSTACLE_SPEED_MPS,
 };
 use super::world::{RunStatus, SimParams, SimRobot, World};
-use crate::global::{PlanStatus, PlannerOptions};
+use crate::global::PlannerOptions;
 use crate::grid::GridMap;
 use crate::grid::generate::{ObstacleStyle, RandomMapSpec, random_map};
 use crate::local::{LocalPlanner, PlannerKind, PlannerParams, RobotLimits, RobotState};
@@ -230,7 +230,7 @@ pub fn table4_trial(
     };
     let sim = SimParams::default();
     let guide = match route.guide(sim.switch_tolerance_m) {
-        Some(g) if route.status == PlanStatus::Ok => g,
+        Some(g) => g,
         _ => return Ok((rec, None)),
     };
     let (start, goal) = setting.endpoints();
@@ -276,6 +276,7 @@ pub fn table4_trial(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::global::PlanStatus;
 
     #[test]
     fn the_map_is_fixed_and_every_setting_is_solvable() {
