@@ -18,6 +18,7 @@
 
 mod clearance;
 mod polyline;
+pub mod round;
 mod sector;
 mod segment;
 

@@ -7,6 +7,7 @@
 //! comparisons. No epsilons anywhere.
 
 use super::Point;
+use super::round;
 use crate::grid::GridMap;
 
 /// Whether `p` lies in the map and in the union of the closed free cells.
@@ -37,7 +38,7 @@ pub fn point_in_free_space(map: &GridMap, p: Point) -> bool {
 /// Cells whose closed extent contains coordinate `c` along one axis.
 #[inline]
 fn cell_range_1d(c: f64) -> (i64, i64) {
-    let f = c.floor();
+    let f = round::floor(c);
     if f == c {
         (c as i64 - 1, c as i64)
     } else {
@@ -55,7 +56,7 @@ pub(crate) fn in_bounds(map: &GridMap, p: Point) -> bool {
 #[inline]
 pub fn is_half_grid(p: Point) -> bool {
     let (a, b) = (2.0 * p.0, 2.0 * p.1);
-    a == a.round() && b == b.round() && a.abs() < 1e15 && b.abs() < 1e15
+    round::is_integral(a) && round::is_integral(b) && a.abs() < 1e15 && b.abs() < 1e15
 }
 
 /// Whether the segment `p → q` (grid units) is valid under the no-squeezing rule.
@@ -160,16 +161,16 @@ fn walk(map: &GridMap, p: Point, q: Point, orient: impl Fn(i64, i64) -> i64) -> 
     // The cell entered just after p and the cell left just before q.
     let first = |c: f64, sgn: i64| -> i64 {
         if sgn > 0 {
-            c.floor() as i64
+            round::floor(c) as i64
         } else {
-            c.ceil() as i64 - 1
+            round::ceil(c) as i64 - 1
         }
     };
     let last = |c: f64, sgn: i64| -> i64 {
         if sgn > 0 {
-            c.ceil() as i64 - 1
+            round::ceil(c) as i64 - 1
         } else {
-            c.floor() as i64
+            round::floor(c) as i64
         }
     };
     let (mut i, mut j) = (first(p.0, sx), first(p.1, sy));
@@ -219,8 +220,8 @@ fn walk(map: &GridMap, p: Point, q: Point, orient: impl Fn(i64, i64) -> i64) -> 
 /// step is `step`, at constant cross coordinate `c`; `side` is the padded step across.
 #[inline]
 fn axis_run(map: &GridMap, pad: &[bool], a: f64, b: f64, c: f64, step: usize, side: usize) -> bool {
-    let k0 = a.floor() as i64;
-    let k1 = b.ceil() as i64 - 1;
+    let k0 = round::floor(a) as i64;
+    let k1 = round::ceil(b) as i64 - 1;
     let along_x = step == 1;
     let idx = |t: i64, u: i64| -> usize {
         if along_x {
@@ -229,9 +230,9 @@ fn axis_run(map: &GridMap, pad: &[bool], a: f64, b: f64, c: f64, step: usize, si
             map.padded_index(u, t)
         }
     };
-    if c.floor() != c {
+    if round::floor(c) != c {
         // Inside a row (column) of cells: every cell met must be free.
-        let u = c.floor() as i64;
+        let u = round::floor(c) as i64;
         let mut k = idx(k0, u);
         for _ in k0..=k1 {
             if blocked_at(pad, k) {

@@ -10,7 +10,7 @@ use super::visibility::{Corner, convex_corners, tangent, taut};
 use super::{Endpoints, GlobalPlanner, Plan, PlanRequest, validate_request};
 use crate::Rng;
 use crate::error::Error;
-use crate::geom::{self, Point};
+use crate::geom::{self, Point, round};
 use crate::grid::GridMap;
 use std::collections::BinaryHeap;
 
@@ -81,14 +81,16 @@ impl GlobalPlanner for Optimal {
 }
 
 fn len(p: &[Point]) -> f64 {
-    p.windows(2)
-        .map(|w| (w[1].0 - w[0].0).hypot(w[1].1 - w[0].1))
-        .sum()
+    p.windows(2).map(|w| dist(w[0], w[1])).sum()
 }
 
+/// Euclidean distance as `√(dx² + dy²)`: within an ulp of `hypot` for map coordinates (no
+/// overflow or underflow at these magnitudes) and several times cheaper than libm's `hypot`,
+/// which was a third of the search's time.
 #[inline]
 fn dist(a: Point, b: Point) -> f64 {
-    (b.0 - a.0).hypot(b.1 - a.1)
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    (dx * dx + dy * dy).sqrt()
 }
 
 const NONE: u32 = u32::MAX;
@@ -111,8 +113,8 @@ impl Buckets {
         let bw = (map.width() as f64 / BUCKET).floor() as usize + 1;
         let bh = (map.height() as f64 / BUCKET).floor() as usize + 1;
         let bucket = |p: Point| -> usize {
-            let bx = ((p.0 / BUCKET).floor().max(0.0) as usize).min(bw - 1);
-            let by = ((p.1 / BUCKET).floor().max(0.0) as usize).min(bh - 1);
+            let bx = ((p.0 / BUCKET).max(0.0) as usize).min(bw - 1); // ⌊·⌋ of a value ≥ 0
+            let by = ((p.1 / BUCKET).max(0.0) as usize).min(bh - 1);
             by * bw + bx
         };
         let mut start = vec![0u32; bw * bh + 1];
@@ -158,7 +160,7 @@ impl Buckets {
         };
         let (xa, xb) = (a.0 + t0 * (b.0 - a.0), a.0 + t1 * (b.0 - a.0));
         let (x0, x1) = (xa.min(xb) - r, xa.max(xb) + r);
-        let clamp = |v: f64| -> usize { ((v / BUCKET).floor().max(0.0) as usize).min(self.bw - 1) };
+        let clamp = |v: f64| -> usize { ((v / BUCKET).max(0.0) as usize).min(self.bw - 1) };
         if x1 < 0.0 {
             return None;
         }
@@ -190,8 +192,7 @@ impl Buckets {
         // half extents of the ellipse's bounding box
         let hx = (half * half * ux * ux + minor2 * uy * uy).sqrt() + m;
         let hy = (half * half * uy * uy + minor2 * ux * ux).sqrt() + m;
-        let clamp =
-            |v: f64, hi: usize| -> usize { ((v / BUCKET).floor().max(0.0) as usize).min(hi - 1) };
+        let clamp = |v: f64, hi: usize| -> usize { ((v / BUCKET).max(0.0) as usize).min(hi - 1) };
         let (x0, x1) = (clamp(c.0 - hx, self.bw), clamp(c.0 + hx, self.bw));
         let (y0, y1) = (clamp(c.1 - hy, self.bh), clamp(c.1 + hy, self.bh));
         Some((x0, y0, x1, y1))
@@ -345,6 +346,8 @@ impl Optimal {
 fn crosses_blocked_interior(map: &GridMap, p: Point, q: Point) -> bool {
     [0.5, 0.25, 0.75].iter().any(|&t| {
         let (x, y) = (p.0 + t * (q.0 - p.0), p.1 + t * (q.1 - p.1));
-        x.fract() != 0.0 && y.fract() != 0.0 && map.is_blocked(x.floor() as i64, y.floor() as i64)
+        !round::is_integral(x)
+            && !round::is_integral(y)
+            && map.is_blocked(round::floor(x) as i64, round::floor(y) as i64)
     })
 }
