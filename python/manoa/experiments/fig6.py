@@ -27,7 +27,7 @@ from typing import Any, Dict, List, Optional
 
 from .. import _native
 from ..report import mean, write_table
-from .runner import Suite, Trial, native_trial, numeric, trial_seed
+from .runner import Suite, Trial, native_trial, numeric, shared_seed_trials, trial_seed
 
 NAME = "fig6"
 STACKS = [s[0] for s in _native.fig6_stacks()]
@@ -56,18 +56,8 @@ def run_one(stack: str, robots: int, seed: int, trace_path: Optional[Path] = Non
 
 
 def _make_trials(runs: int, master: int, trace: bool = False, folder: Optional[Path] = None) -> List[Trial]:
-    trials = []
     tdir = Path(folder) / "traces" if (trace and folder is not None) else None
-    for n in COUNTS:
-        for t in range(runs):
-            seed = seed_of(master, n, t)
-            for stack in STACKS:
-                def run(tr: Trial, stack=stack, n=n) -> Dict[str, Any]:
-                    path = tdir / trace_name(stack, n, tr.key["trial"]) if tdir is not None else None
-                    return run_one(stack, n, tr.seed, path)
-
-                trials.append(Trial(key={"stack": stack, "robots": n, "trial": t}, seed=seed, run=run))
-    return trials
+    return shared_seed_trials(NAME, runs, master, {"robots": COUNTS}, "stack", STACKS, run_one, trace_name, tdir)
 
 
 def _config(runs: int) -> Dict[str, Any]:

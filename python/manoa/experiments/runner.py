@@ -14,6 +14,7 @@ from __future__ import annotations
 
 import csv
 import io
+import itertools
 import json
 import math
 import os
@@ -288,3 +289,27 @@ def native_trial(fn: Callable[..., Any], values: Sequence[str], *args: Any,
     if trace_path is not None and lines is not None:
         write_lines_atomic(trace_path, lines)
     return {k: (math.nan if rec[k] is None else rec[k]) for k in values}
+
+
+def shared_seed_trials(suite: str, runs: int, master: int, scene: Dict[str, Sequence[Any]], arm_key: str,
+                       arms: Sequence[str], run_one: Callable[..., Dict[str, Any]],
+                       trace_name: Callable[..., str], trace_dir: Optional[Path]) -> List[Trial]:
+    """Trials over every combination of the ``scene`` values (in key order) × trial index × arm.
+
+    The seed comes from the scene values and the trial index (``trial_seed(master, suite, *values,
+    trial)``), not from the arm, so every arm (planner, stack) of a trial meets the same world. A trial
+    runs ``run_one(arm, *values, seed, trace_path)``, with ``trace_path = trace_dir / trace_name(arm,
+    *values, trial)`` when ``trace_dir`` is given (else ``None``); its key is ``{arm_key: arm, **scene,
+    "trial": t}``."""
+    trials = []
+    names = list(scene)
+    for values in itertools.product(*scene.values()):
+        for t in range(runs):
+            seed = trial_seed(master, suite, *values, t)
+            for arm in arms:
+                def run(tr: Trial, arm=arm, values=values) -> Dict[str, Any]:
+                    path = trace_dir / trace_name(arm, *values, tr.key["trial"]) if trace_dir is not None else None
+                    return run_one(arm, *values, tr.seed, path)
+
+                trials.append(Trial(key={arm_key: arm, **dict(zip(names, values)), "trial": t}, seed=seed, run=run))
+    return trials

@@ -26,7 +26,7 @@ from typing import Any, Callable, Dict, List, Optional
 from .. import _native
 from ..report import mean, write_table
 from ..simulate import check_trace
-from .runner import Suite, Trial, native_trial, numeric, trial_seed
+from .runner import Suite, Trial, native_trial, numeric, shared_seed_trials, trial_seed
 
 NAME = "table3"
 PLANNERS = ["DWA", "IDWA"]
@@ -64,18 +64,8 @@ def run_one(planner: str, obstacles: int, seed: int, trace_path: Optional[Path] 
 
 
 def _make_trials(runs: int, master: int, trace: bool = False, folder: Optional[Path] = None) -> List[Trial]:
-    trials = []
     tdir = Path(folder) / "traces" if (trace and folder is not None) else None
-    for n in COUNTS:
-        for t in range(runs):
-            seed = seed_of(master, n, t)
-            for planner in PLANNERS:
-                def run(tr: Trial, planner=planner, n=n) -> Dict[str, Any]:
-                    path = tdir / trace_name(planner, n, tr.key["trial"]) if tdir is not None else None
-                    return run_one(planner, n, tr.seed, path)
-
-                trials.append(Trial(key={"planner": planner, "obstacles": n, "trial": t}, seed=seed, run=run))
-    return trials
+    return shared_seed_trials(NAME, runs, master, {"obstacles": COUNTS}, "planner", PLANNERS, run_one, trace_name, tdir)
 
 
 def _config(runs: int) -> Dict[str, Any]:

@@ -28,7 +28,7 @@ from typing import Any, Dict, List, Optional
 
 from .. import _native
 from ..report import mean, write_table
-from .runner import Suite, Trial, native_trial, numeric, trial_seed
+from .runner import Suite, Trial, native_trial, numeric, shared_seed_trials, trial_seed
 
 NAME = "table4"
 STACKS = [s[0] for s in _native.table4_stacks()]
@@ -62,20 +62,8 @@ def run_one(stack: str, obstacles: int, setting: str, seed: int, trace_path: Opt
 
 
 def _make_trials(runs: int, master: int, trace: bool = False, folder: Optional[Path] = None) -> List[Trial]:
-    trials = []
     tdir = Path(folder) / "traces" if (trace and folder is not None) else None
-    for n in COUNTS:
-        for setting in SETTINGS:
-            for t in range(runs):
-                seed = seed_of(master, n, setting, t)
-                for stack in STACKS:
-                    def run(tr: Trial, stack=stack, n=n, setting=setting) -> Dict[str, Any]:
-                        path = tdir / trace_name(stack, n, setting, tr.key["trial"]) if tdir is not None else None
-                        return run_one(stack, n, setting, tr.seed, path)
-
-                    trials.append(Trial(key={"stack": stack, "obstacles": n, "setting": setting, "trial": t},
-                                        seed=seed, run=run))
-    return trials
+    return shared_seed_trials(NAME, runs, master, {"obstacles": COUNTS, "setting": SETTINGS}, "stack", STACKS, run_one, trace_name, tdir)
 
 
 def _config(runs: int) -> Dict[str, Any]:

@@ -18,12 +18,14 @@ use super::obstacles::{SpawnSpec, spawn_obstacles};
 use super::table3::{
     TABLE3_MIN_SPAWN_DISTANCE_M, TABLE3_OBSTACLE_RADIUS_M, TABLE3_OBSTACLE_SPEED_MPS,
 };
-use super::table4::{TABLE4_GLOBAL_CLEARANCE_M, TABLE4_MAP_SIDE, TABLE4_RESOLUTION_M, scene_map};
+use super::table4::{
+    TABLE4_GLOBAL_CLEARANCE_M, TABLE4_MAP_SIDE, TABLE4_RESOLUTION_M, find_stack, scene_map,
+};
 use super::trace::Trace;
 use super::world::{RunStatus, SimParams, SimRobot, World};
 use crate::global::PlannerOptions;
 use crate::grid::GridMap;
-use crate::local::{GuidePath, LocalPlanner, PlannerKind, PlannerParams, RobotLimits, RobotState};
+use crate::local::{GuidePath, LocalPlanner, PlannerKind, PlannerParams, RobotLimits};
 use crate::{Error, Result, derive_seed, rng_from_seed};
 use serde::Serialize;
 
@@ -107,15 +109,8 @@ pub struct Fig6Record {
 }
 
 fn stack(label: &str) -> Result<(&'static str, &'static str, PlannerKind, bool)> {
-    let (l, g, k, c) = FIG6_STACKS.iter().find(|s| s.0 == label).ok_or_else(|| {
-        let names: Vec<&str> = FIG6_STACKS.iter().map(|s| s.0).collect();
-        Error::param(
-            "stack",
-            label,
-            format!("must be one of {}", names.join(", ")),
-        )
-    })?;
-    Ok((l, g, PlannerKind::parse(k).expect("DWA or IDWA"), *c))
+    let &(l, g, k, c) = find_stack(&FIG6_STACKS, label, |s| s.0)?;
+    Ok((l, g, PlannerKind::parse(k).expect("DWA or IDWA"), c))
 }
 
 fn mean(v: &[f64]) -> f64 {
@@ -189,13 +184,10 @@ pub fn fig6_trial_with(
             ),
         };
         globals.push((status == RunStatus::Running).then(|| (route.nodes.clone(), route.length_m)));
-        let first = guide.nodes()[1];
-        let heading = (first[1] - start[1]).atan2(first[0] - start[0]);
+        let planner = LocalPlanner::new(kind, RobotLimits::default(), &PlannerParams::default())?;
         sim_robots.push(SimRobot {
-            state: RobotState::at_rest(start[0], start[1], heading),
-            guide,
-            planner: LocalPlanner::new(kind, RobotLimits::default(), &PlannerParams::default())?,
             status,
+            ..SimRobot::on_guide(guide, planner)
         });
     }
     let spec = SpawnSpec {
@@ -213,15 +205,8 @@ pub fn fig6_trial_with(
             .collect();
         Coordination::new(*coordination_params, &lengths)
     });
-    let mut world = World {
-        map,
-        robots: sim_robots,
-        obstacles,
-        params: sim,
-        t_s: 0.0,
-        steps: 0,
-        coordination,
-    };
+    let mut world = World::new(map, sim_robots, obstacles, sim);
+    world.coordination = coordination;
     let info = TraceInfo {
         planner: label.to_string(),
         seed: Some(seed),

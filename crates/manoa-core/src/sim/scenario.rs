@@ -559,15 +559,9 @@ impl Scenario {
             let lengths: Vec<f64> = robots.iter().map(|r| guide_length_m(&r.guide)).collect();
             Coordination::new(c, &lengths)
         });
-        Ok(World {
-            map: map.clone(),
-            robots,
-            obstacles,
-            params: self.sim,
-            t_s: 0.0,
-            steps: 0,
-            coordination,
-        })
+        let mut world = World::new(map.clone(), robots, obstacles, self.sim);
+        world.coordination = coordination;
+        Ok(world)
     }
 }
 

@@ -126,20 +126,13 @@ pub fn table3_world(
         min_spawn_distance_m: TABLE3_MIN_SPAWN_DISTANCE_M,
     };
     let obs = spawn_obstacles(&map, &spec, &[start, TABLE3_GOAL], &mut rng_from_seed(seed))?;
-    Ok(World {
-        map,
-        robots: vec![SimRobot {
-            state: RobotState::at_rest(TABLE3_START[0], TABLE3_START[1], TABLE3_START[2]),
-            guide: GuidePath::straight(start, TABLE3_GOAL, sim.switch_tolerance_m),
-            planner: LocalPlanner::new(kind, limits, params)?,
-            status: RunStatus::Running,
-        }],
-        obstacles: obs,
-        params: sim,
-        t_s: 0.0,
-        steps: 0,
-        coordination: None,
-    })
+    let robot = SimRobot {
+        state: RobotState::at_rest(TABLE3_START[0], TABLE3_START[1], TABLE3_START[2]),
+        guide: GuidePath::straight(start, TABLE3_GOAL, sim.switch_tolerance_m),
+        planner: LocalPlanner::new(kind, limits, params)?,
+        status: RunStatus::Running,
+    };
+    Ok(World::new(map, vec![robot], obs, sim))
 }
 
 /// Runs one trial of the Table 3 scene with `planner` ("DWA" or "IDWA", any case) and

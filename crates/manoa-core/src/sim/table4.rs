@@ -25,11 +25,11 @@ use super::obstacles::{SpawnSpec, spawn_obstacles};
 use super::table3::{
     TABLE3_MIN_SPAWN_DISTANCE_M, TABLE3_OBSTACLE_RADIUS_M, TABLE3_OBSTACLE_SPEED_MPS,
 };
-use super::world::{RunStatus, SimParams, SimRobot, World};
+use super::world::{SimParams, SimRobot, World};
 use crate::global::PlannerOptions;
 use crate::grid::GridMap;
 use crate::grid::generate::{ObstacleStyle, RandomMapSpec, random_map};
-use crate::local::{LocalPlanner, PlannerKind, PlannerParams, RobotLimits, RobotState};
+use crate::local::{LocalPlanner, PlannerKind, PlannerParams, RobotLimits};
 use crate::{Error, Result, derive_seed, rng_from_seed};
 use serde::Serialize;
 
@@ -164,16 +164,29 @@ pub struct Table4Record {
 }
 
 fn stack(label: &str) -> Result<(&'static str, &'static str, PlannerKind)> {
-    let (l, g, k) = TABLE4_STACKS.iter().find(|s| s.0 == label).ok_or_else(|| {
-        let names: Vec<&str> = TABLE4_STACKS.iter().map(|s| s.0).collect();
+    let &(l, g, k) = find_stack(&TABLE4_STACKS, label, |s| s.0)?;
+    Ok((
+        l,
+        g,
+        PlannerKind::parse(k).expect("the stack table names DWA or IDWA"),
+    ))
+}
+
+/// The entry of `stacks` labelled `label` (`label_of` reads an entry's label); an unknown label
+/// is an error naming `stack` and listing the known ones. Shared by Experiments 3 and 4.
+pub(crate) fn find_stack<'a, T>(
+    stacks: &'a [T],
+    label: &str,
+    label_of: impl Fn(&T) -> &'static str,
+) -> Result<&'a T> {
+    stacks.iter().find(|s| label_of(s) == label).ok_or_else(|| {
+        let names: Vec<&str> = stacks.iter().map(&label_of).collect();
         Error::param(
             "stack",
             label,
             format!("must be one of {}", names.join(", ")),
         )
-    })?;
-    let kind = PlannerKind::parse(k).expect("the stack table names DWA or IDWA");
-    Ok((l, g, kind))
+    })
 }
 
 /// The global route of a trial for `stack`'s global planner (deterministic in `seed`).
@@ -242,22 +255,8 @@ pub fn table4_trial(
     };
     let mut rng = rng_from_seed(derive_seed(seed, &["table4", "obstacles"]));
     let obs = spawn_obstacles(&map, &spec, &[start, goal], &mut rng)?;
-    let first = guide.nodes()[1];
-    let heading = (first[1] - start[1]).atan2(first[0] - start[0]);
-    let mut world = World {
-        map,
-        robots: vec![SimRobot {
-            state: RobotState::at_rest(start[0], start[1], heading),
-            guide,
-            planner: LocalPlanner::new(kind, RobotLimits::default(), &PlannerParams::default())?,
-            status: RunStatus::Running,
-        }],
-        obstacles: obs,
-        params: sim,
-        t_s: 0.0,
-        steps: 0,
-        coordination: None,
-    };
+    let planner = LocalPlanner::new(kind, RobotLimits::default(), &PlannerParams::default())?;
+    let mut world = World::new(map, vec![SimRobot::on_guide(guide, planner)], obs, sim);
     let info = TraceInfo {
         planner: label.to_string(),
         seed: Some(seed),

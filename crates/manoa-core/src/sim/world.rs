@@ -122,6 +122,18 @@ pub struct SimRobot {
 }
 
 impl SimRobot {
+    /// A running robot at rest at its guide's first node, heading along the guide's first
+    /// segment.
+    pub fn on_guide(guide: GuidePath, planner: LocalPlanner) -> Self {
+        let (a, b) = (guide.nodes()[0], guide.nodes()[1]);
+        SimRobot {
+            state: RobotState::at_rest(a[0], a[1], (b[1] - a[1]).atan2(b[0] - a[0])),
+            guide,
+            planner,
+            status: RunStatus::Running,
+        }
+    }
+
     /// The robot's radius, m.
     pub fn radius_m(&self) -> f64 {
         self.planner.limits.radius_m
@@ -149,6 +161,24 @@ pub struct World {
 }
 
 impl World {
+    /// A world at time 0 without coordination (set [`World::coordination`] to add it).
+    pub fn new(
+        map: GridMap,
+        robots: Vec<SimRobot>,
+        obstacles: Vec<MovingObstacle>,
+        params: SimParams,
+    ) -> Self {
+        World {
+            map,
+            robots,
+            obstacles,
+            params,
+            t_s: 0.0,
+            steps: 0,
+            coordination: None,
+        }
+    }
+
     /// The distance from robot `i`'s disc to the nearest static obstacle or border, moving
     /// obstacle disc or other robot disc, m (≤ 0 means a collision).
     pub fn clearance_m(&self, i: usize) -> f64 {
