@@ -3,7 +3,7 @@
 use thiserror::Error;
 
 /// An error raised by a [`crate::Problem`] while evaluating a point (for example a Python
-/// callable that raised). It aborts [`crate::minimize`] cleanly.
+/// callable that raised). It aborts [`crate::minimize()`] cleanly.
 #[derive(Debug, Clone, PartialEq, Eq, Error)]
 #[error("{message}")]
 pub struct EvalError {

@@ -9,7 +9,7 @@ use crate::random::Random;
 /// provide their own.
 ///
 /// It may return fewer than `n` positions (for example when a constructive heuristic fails
-/// for some agents): [`crate::minimize`] fills the rest with [`UniformInit`] draws. Returning
+/// for some agents): [`crate::minimize()`] fills the rest with [`UniformInit`] draws. Returning
 /// more than `n` is allowed; the extra positions are ignored. Positions must have
 /// `bounds.dim()` finite coordinates; they are repaired by the problem before evaluation.
 pub trait Initializer {
@@ -56,7 +56,7 @@ impl Initializer for UniformInit {
 }
 
 /// Initial positions passed explicitly (for example from Python, or a warm start). Fewer
-/// than the population size are completed uniformly by [`crate::minimize`].
+/// than the population size are completed uniformly by [`crate::minimize()`].
 ///
 /// ```
 /// use manoa_optim::{Bounds, ExplicitInit, Initializer, rng_from_seed};

@@ -60,7 +60,7 @@ pub struct Context<'a> {
 }
 
 impl<'a> Context<'a> {
-    /// A context with a fresh FE counter. Normally built by [`crate::minimize`]; public so
+    /// A context with a fresh FE counter. Normally built by [`crate::minimize()`]; public so
     /// algorithms can be unit-tested step by step.
     pub fn new(
         problem: &'a dyn Problem,
@@ -202,7 +202,7 @@ impl<'a> Context<'a> {
     }
 }
 
-/// A population-based optimizer: [`crate::minimize`] evaluates the initial population, calls
+/// A population-based optimizer: [`crate::minimize()`] evaluates the initial population, calls
 /// `init` once, then `step` (one pass) until a termination criterion is met.
 ///
 /// `step` must evaluate at least one point (else the loop could not end by budget) and must

@@ -187,7 +187,7 @@ pub struct Agent {
 ///
 /// `evaluate` must be pure (never draw random numbers), so results do not depend on the
 /// evaluation order or thread count. Fallible objectives (a Python callable that may raise)
-/// implement [`Problem::try_evaluate`]; an error aborts [`crate::minimize`] with
+/// implement [`Problem::try_evaluate`]; an error aborts [`crate::minimize()`] with
 /// [`OptimError::Evaluation`].
 ///
 /// ```

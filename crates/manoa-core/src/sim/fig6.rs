@@ -14,10 +14,8 @@
 use super::coordination::{Coordination, CoordinationParams, dist_to_polyline};
 use super::episode::{TraceInfo, run_episode};
 use super::fusion::plan_route;
-use super::obstacles::{SpawnSpec, spawn_obstacles};
-use super::table3::{
-    TABLE3_MIN_SPAWN_DISTANCE_M, TABLE3_OBSTACLE_RADIUS_M, TABLE3_OBSTACLE_SPEED_MPS,
-};
+use super::obstacles::spawn_obstacles;
+use super::table3::Table3Scene;
 use super::table4::{
     TABLE4_GLOBAL_CLEARANCE_M, TABLE4_MAP_SIDE, TABLE4_RESOLUTION_M, find_stack, scene_map,
 };
@@ -190,12 +188,7 @@ pub fn fig6_trial_with(
             ..SimRobot::on_guide(guide, planner)
         });
     }
-    let spec = SpawnSpec {
-        count: FIG6_OBSTACLES,
-        radius_m: TABLE3_OBSTACLE_RADIUS_M,
-        speed_mps: TABLE3_OBSTACLE_SPEED_MPS,
-        min_spawn_distance_m: TABLE3_MIN_SPAWN_DISTANCE_M,
-    };
+    let spec = Table3Scene::default().obstacles(FIG6_OBSTACLES);
     let mut rng = rng_from_seed(derive_seed(seed, &["fig6", "obstacles"]));
     let obstacles = spawn_obstacles(&map, &spec, &keep, &mut rng)?;
     let coordination = coordinated.then(|| {

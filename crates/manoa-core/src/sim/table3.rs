@@ -47,6 +47,19 @@ impl Default for Table3Scene {
     }
 }
 
+impl Table3Scene {
+    /// `count` moving obstacles of this scene, spawned [`TABLE3_MIN_SPAWN_DISTANCE_M`] from the
+    /// starts and goals (Experiments 3 and 4 use the default scene's).
+    pub fn obstacles(&self, count: usize) -> SpawnSpec {
+        SpawnSpec {
+            count,
+            radius_m: self.obstacle_radius_m,
+            speed_mps: self.obstacle_speed_mps,
+            min_spawn_distance_m: TABLE3_MIN_SPAWN_DISTANCE_M,
+        }
+    }
+}
+
 /// One row of Table 3's runs.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Table3Record {
@@ -119,12 +132,7 @@ pub fn table3_world(
     let sim = SimParams::default();
     let limits = RobotLimits::default();
     let start = [TABLE3_START[0], TABLE3_START[1]];
-    let spec = SpawnSpec {
-        count: obstacles,
-        radius_m: scene.obstacle_radius_m,
-        speed_mps: scene.obstacle_speed_mps,
-        min_spawn_distance_m: TABLE3_MIN_SPAWN_DISTANCE_M,
-    };
+    let spec = scene.obstacles(obstacles);
     let obs = spawn_obstacles(&map, &spec, &[start, TABLE3_GOAL], &mut rng_from_seed(seed))?;
     let robot = SimRobot {
         state: RobotState::at_rest(TABLE3_START[0], TABLE3_START[1], TABLE3_START[2]),

@@ -13,18 +13,16 @@
 //! make every passage at least 2 m wide: on 1 m cells a 0.3 m robot that keeps the paper's
 //! 0.2 m safety distance fits a one-cell corridor with nothing to spare, and the local planners
 //! stall there (a survey: IDWA 20–50 % success, mostly timeouts).
-//! The moving obstacles are Experiment 2's (discs of [`TABLE3_OBSTACLE_RADIUS_M`] at
-//! [`TABLE3_OBSTACLE_SPEED_MPS`], reflecting off the border and the blocks), spawned from the trial
+//! The moving obstacles are Experiment 2's (discs of [`super::table3::TABLE3_OBSTACLE_RADIUS_M`] at
+//! [`super::table3::TABLE3_OBSTACLE_SPEED_MPS`], reflecting off the border and the blocks), spawned from the trial
 //! seed, so every stack of a trial meets the same obstacles. Global paths keep
 //! [`TABLE4_GLOBAL_CLEARANCE_M`] from the blocks; the global planner's seed is derived from the
 //! trial seed. The robot starts at rest, heading along its guide's first segment.
 
 use super::episode::{TraceInfo, run_episode};
 use super::fusion::{GlobalRoute, plan_route};
-use super::obstacles::{SpawnSpec, spawn_obstacles};
-use super::table3::{
-    TABLE3_MIN_SPAWN_DISTANCE_M, TABLE3_OBSTACLE_RADIUS_M, TABLE3_OBSTACLE_SPEED_MPS,
-};
+use super::obstacles::spawn_obstacles;
+use super::table3::Table3Scene;
 use super::world::{SimParams, SimRobot, World};
 use crate::global::PlannerOptions;
 use crate::grid::GridMap;
@@ -247,12 +245,7 @@ pub fn table4_trial(
         _ => return Ok((rec, None)),
     };
     let (start, goal) = setting.endpoints();
-    let spec = SpawnSpec {
-        count: obstacles,
-        radius_m: TABLE3_OBSTACLE_RADIUS_M,
-        speed_mps: TABLE3_OBSTACLE_SPEED_MPS,
-        min_spawn_distance_m: TABLE3_MIN_SPAWN_DISTANCE_M,
-    };
+    let spec = Table3Scene::default().obstacles(obstacles);
     let mut rng = rng_from_seed(derive_seed(seed, &["table4", "obstacles"]));
     let obs = spawn_obstacles(&map, &spec, &[start, goal], &mut rng)?;
     let planner = LocalPlanner::new(kind, RobotLimits::default(), &PlannerParams::default())?;

@@ -1,7 +1,7 @@
 //! Traces: JSON lines. The first line is a [`TraceHeader`] (the raw static map, radii, dt and
 //! the run's context); every further line a [`TraceStep`], the initial state first and then
 //! every simulated step. A trace alone is enough to replay and verify a run
-//! ([`super::verify`]).
+//! ([`super::verify`](mod@super::verify)).
 
 use crate::grid::GridMap;
 use serde::{Deserialize, Serialize};
