@@ -5,17 +5,19 @@ const data = html.match(/<script type="application\/json" id="trace">([\s\S]*?)<
 const code = html.match(/<script>\n([\s\S]*?)<\/script>/)[1];
 const calls = {arc: 0, fillRect: 0, lineTo: 0, fillText: 0};
 function ctx2d() {
-  return new Proxy({}, {get: (t, k) => k in t ? t[k] : (typeof k === "string" && /^[a-z]/.test(k) ?
+  return new Proxy({measureText: s => ({width: 7 * String(s).length})}, {get: (t, k) => k in t ? t[k] : (typeof k === "string" && /^[a-z]/.test(k) ?
     (...a) => { if (k in calls) calls[k]++; } : undefined), set: (t, k, v) => { t[k] = v; return true; }});
 }
 const els = {};
 function el(id) {
   if (!els[id]) els[id] = {id, value: id === "speed" ? "4" : "0", checked: true, textContent: id === "trace" ? data : "",
-    innerHTML: "", style: {}, getContext: () => ctx2d(), width: 0, height: 0, onclick: null, oninput: null};
+    innerHTML: "", style: {}, getContext: () => ctx2d(), width: 0, height: 0, onclick: null, oninput: null,
+    children: [], appendChild(c) { this.children.push(c); }};
   return els[id];
 }
-global.window = {innerWidth: 1000};
-global.document = {getElementById: el, createElement: () => ({getContext: () => ctx2d(), width: 0, height: 0}),
+global.window = {innerWidth: 1000, innerHeight: 800};
+global.document = {getElementById: el, documentElement: {dataset: {}},
+  createElement: () => ({getContext: () => ctx2d(), width: 0, height: 0, style: {}, textContent: ""}),
   addEventListener: (ev, f) => { global._key = f; }};
 const frames = [];
 global.requestAnimationFrame = f => frames.push(f);
