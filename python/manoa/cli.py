@@ -77,16 +77,21 @@ def _add_plan(sub) -> None:
 
 
 def cmd_plan(args) -> int:
+    from ._outputs import FIGURE_EXTENSIONS, check_output
+    from ._progress import busy
     from .planning import load_map, plan
 
+    if args.plot:
+        check_output(args.plot, "--plot", FIGURE_EXTENSIONS)
     m = load_map(args.map)
     options = {}
     if args.population is not None:
         options["population"] = args.population
     if args.fe_budget is not None:
         options["fe_budget"] = args.fe_budget
-    p = plan(m, tuple(args.start), tuple(args.goal), planner=args.planner, seed=args.seed,
-             clearance=args.clearance, **options)
+    with busy(f"planning ({args.planner})"):
+        p = plan(m, tuple(args.start), tuple(args.goal), planner=args.planner, seed=args.seed,
+                 clearance=args.clearance, **options)
     if args.plot:
         from .plots.paths import plot_paths
 
@@ -240,6 +245,9 @@ def cmd_replay(args) -> int:
     if not src.is_file():
         raise BadInput(f"{src}: no such trace file")
     out = Path(args.out) if args.out else src.with_suffix(".html")
+    from ._outputs import check_output
+
+    check_output(out, "--out", (".html", ".htm"))
     try:
         p = write_replay(src, out, title=args.title)
     except Error as e:

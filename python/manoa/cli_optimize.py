@@ -53,8 +53,11 @@ def _curve_on_grid(history: np.ndarray, grid: np.ndarray) -> np.ndarray:
 def cmd_optimize(args) -> int:
     """Runs the ``optimize`` sub-command; returns the exit status."""
     from . import _native
+    from ._outputs import FIGURE_EXTENSIONS, check_output
     from .optim import algorithm_names, function_names, minimize
 
+    if args.plot:
+        check_output(args.plot, "--plot", FIGURE_EXTENSIONS)
     if args.function not in function_names():
         raise BadInput(f"optimize: unknown function {args.function!r} (names: [shifted_][rotated_]<base>, base one "
                        f"of sphere, rastrigin, ackley, rosenbrock, bent_cigar, schwefel)")
@@ -102,7 +105,7 @@ def cmd_optimize(args) -> int:
         ax.set_ylabel("best-so-far cost (median of %d runs)" % args.seeds)
         ax.set_title(f"{args.function}, D = {args.dim}, population {args.population}")
         ax.grid(True, which="both", alpha=0.3)
-        ax.legend()
+        ax.legend(loc="best", framealpha=0.85, fontsize=8)
         fig.tight_layout()
         fig.savefig(args.plot, dpi=120)
         plt.close(fig)

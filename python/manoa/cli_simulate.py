@@ -29,18 +29,26 @@ def add_simulate(sub) -> None:
 
 def cmd_simulate(args) -> int:
     """Runs ``manoa simulate``; returns the exit status."""
+    from ._outputs import check_output
+    from ._progress import busy
     from .cli import EXIT_NO_PATH, EXIT_OK, BadInput
     from .plots.animation import check_animation_target
     from .scenario import load_scenario
     from .simulate import simulate
 
     if args.gif:
+        check_output(args.gif, "--gif", (".gif", ".mp4"))
         try:
             check_animation_target(args.gif)
         except ValueError as e:
             raise BadInput(f"--gif {args.gif}: {e}") from None
+    if args.html:
+        check_output(args.html, "--html", (".html", ".htm"))
+    if args.trace:
+        check_output(args.trace, "--trace")
     scenario = load_scenario(args.scenario)
-    res = simulate(scenario, seed=args.seed, trace=bool(args.trace or args.gif or args.html))
+    with busy(f"simulating {Path(args.scenario).name}"):
+        res = simulate(scenario, seed=args.seed, trace=bool(args.trace or args.gif or args.html))
     outputs = []
     if args.trace:
         outputs.append(str(res.write_trace(args.trace)))

@@ -6,7 +6,7 @@ import json
 import time
 from pathlib import Path
 
-from . import _native, __version__
+from . import _native, __version__, _progress
 from .planning import plan
 from .plots.paths import plot_paths
 from .report import markdown_table
@@ -19,7 +19,7 @@ def _planners():
     return names + extra
 
 
-def _local_demo(out: Path, seed: int, results: dict) -> str:
+def _local_demo(out: Path, seed: int, results: dict, bar=_progress._Silent()) -> str:
     """DWA against IDWA among 40 moving obstacles (the scene of Experiment 2), same seed for both."""
     from .plots.animation import animate_trace
     from .plots.trajectories import plot_trajectories
@@ -28,7 +28,9 @@ def _local_demo(out: Path, seed: int, results: dict) -> str:
     trial_seed = int(_native.derive_seed(seed, ["demo", "table3", "40"]))
     traces, rows = {}, []
     for planner in ["DWA", "IDWA"]:
+        bar.set_postfix_str(f"{planner} among 40 moving obstacles")
         record, lines = _native.table3_trial(planner, 40, trial_seed, True)
+        bar.update(1)
         rec = json.loads(record)
         traces[planner] = read_trace(lines)
         rows.append([planner, rec["status"], rec["path_length_m"], rec["moving_time_s"], rec["smoothness"],
@@ -36,14 +38,16 @@ def _local_demo(out: Path, seed: int, results: dict) -> str:
         results[f"local-{planner}"] = rec
     fig = plot_trajectories(traces, out / "local-40-obstacles.png", title="DWA vs IDWA, 40 moving obstacles",
                             statuses={r[0]: r[1] for r in rows})
+    bar.set_postfix_str("animation")
     gif = animate_trace(traces["IDWA"], out / "idwa-40-obstacles.gif", title="IDWA, 40 moving obstacles")
+    bar.update(1)
     return (f"## Local planning among 40 moving obstacles\n\nThe scene of Experiment 2 (seed {trial_seed}); "
             f"figure `{Path(fig).name}`, animation `{Path(gif).name}`.\n\n"
             + markdown_table(["planner", "status", "driven length (m)", "moving time (s)", "smoothness (rad/m)",
                               "min clearance (m)"], rows, digits=3))
 
 
-def _fusion_demo(out: Path, seed: int, results: dict) -> str:
+def _fusion_demo(out: Path, seed: int, results: dict, bar=_progress._Silent()) -> str:
     """The fusion (Experiment 3's scene, far setting, 20 moving obstacles): MANOA-IDWA against NOA-DWA."""
     from .plots.trajectories import plot_trajectories
     from .simulate import read_trace
@@ -51,7 +55,9 @@ def _fusion_demo(out: Path, seed: int, results: dict) -> str:
     trial_seed = int(_native.derive_seed(seed, ["demo", "table4", "20", "far"]))
     traces, rows = {}, []
     for stack in ["MANOA-IDWA", "NOA-DWA"]:
+        bar.set_postfix_str(f"fusion {stack}")
         record, lines = _native.table4_trial(stack, 20, "far", trial_seed, True)
+        bar.update(1)
         rec = json.loads(record)
         if lines:
             traces[stack] = read_trace(lines)
@@ -70,7 +76,7 @@ def _fusion_demo(out: Path, seed: int, results: dict) -> str:
 
 
 def run_demo(out: Path, seed: int = 0) -> Path:
-    """Writes the demo into ``out`` and returns the folder."""
+    """Writes the demo into ``out`` and returns the folder (a progress bar on stderr when it is a terminal)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
     t0 = time.perf_counter()
@@ -80,9 +86,15 @@ def run_demo(out: Path, seed: int = 0) -> Path:
         ("blocks-40x40", _native.GridMap.random(40, 40, 0.35, seed=seed, style="blocks"), (0.5, 0.5), (39.5, 39.5)),
         ("cells-30x30", _native.GridMap.random(30, 30, 0.40, seed=seed + 1, style="cells"), (0.5, 0.5), (29.5, 29.5)),
     ]
+    planners = _planners()
+    bar = _progress.bar(len(scenes) * len(planners) + 5, desc="demo", unit="step")
     for name, grid, start, goal in scenes:
         grid.save(str(out / f"{name}.map"))
-        plans = {p: plan(grid, start, goal, planner=p, seed=seed) for p in _planners()}
+        plans = {}
+        for p in planners:
+            bar.set_postfix_str(f"{name}: {p}")
+            plans[p] = plan(grid, start, goal, planner=p, seed=seed)
+            bar.update(1)
         fig = plot_paths(grid, plans, str(out / f"{name}.png"), start=start, goal=goal,
                          title=f"{name}, {grid.coverage:.0%} coverage")
         best = plans["optimal"].length_m
@@ -92,8 +104,9 @@ def run_demo(out: Path, seed: int = 0) -> Path:
         sections.append(markdown_table(["planner", "status", "length (m)", "length/optimum", "nodes", "turns", "ms"],
                                        rows, digits=3))
         results[name] = {p: pl.to_dict() for p, pl in plans.items()}
-    sections.append(_local_demo(out, seed, results))
-    sections.append(_fusion_demo(out, seed, results))
+    with bar:
+        sections.append(_local_demo(out, seed, results, bar))
+        sections.append(_fusion_demo(out, seed, results, bar))
     sections.append(f"\nTotal demo time {time.perf_counter() - t0:.2f} s. Lengths obey the no-squeezing rule; "
                     "`optimal` is the exact any-angle shortest path.\n")
     (out / "summary.md").write_text("\n".join(sections), encoding="utf-8")
