@@ -1,5 +1,5 @@
-# Two robots crossing on a generated map with random 1–3-cell blocks (5 % coverage), a map file
-# alternative being e.g. `map: ../maps/warehouse.map` (relative to this file); 10 moving obstacles.
+# Two robots crossing on a generated map with random 1–3-cell blocks (5 % coverage); 10 moving obstacles.
+# A map file may stand instead, relative to this file: see open-map-file.yaml (`map: open-12.map`).
 map: {width: 24, height: 16, coverage: 0.05, seed: 5}
 robots:
   - start: [1.5, 1.5, 0.0]

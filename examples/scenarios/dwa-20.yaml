@@ -1,5 +1,5 @@
 # Plain DWA among 20 moving obstacles on a generated 22 m × 22 m map (paper Experiment 2's setting).
-# Run: manoa simulate examples/scenarios/idwa-20.yaml [--seed N] [--json] [--trace run.jsonl] [--gif run.gif]
+# Run: manoa simulate examples/scenarios/dwa-20.yaml [--seed N] [--json] [--trace run.jsonl] [--gif run.gif]
 map:
   width: 22
   height: 22
