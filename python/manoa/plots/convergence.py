@@ -46,7 +46,7 @@ def plot_convergence(curves: Dict[str, Sequence[np.ndarray]], out: str, title: s
     if title:
         ax.set_title(title)
     ax.grid(alpha=0.3)
-    ax.legend(fontsize=8)
+    ax.legend(loc="best", framealpha=0.85, fontsize=8)
     fig.tight_layout()
     out_path = Path(out)
     fig.savefig(out_path, dpi=120)

@@ -1,4 +1,5 @@
-"""Driven paths from traces on their map (Figure 4 style): robots' paths bold, obstacles' tracks faint."""
+"""Driven paths from traces on their map (Figure 4 style): robots' paths bold, obstacles' tracks faint; axes
+in metres, the legend outside the axes."""
 
 from __future__ import annotations
 
@@ -80,7 +81,10 @@ def plot_trajectories(traces: Dict[str, Sequence[Dict[str, Any]]], out: Union[st
     if steps:
         s0 = np.asarray(first[1]["robots"], dtype=float)
         ax.plot(s0[:, 0], s0[:, 1], "o", color="k", markersize=6)
-    ax.legend(loc="upper left", fontsize=8)
+    ax.set_xlabel("x (m)")
+    ax.set_ylabel("y (m)")
+    # outside the axes, on the right: never over a path, a block or an obstacle
+    ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), borderaxespad=0.0, fontsize=8)
     if title:
         ax.set_title(title)
     out = Path(out)
