@@ -16,6 +16,7 @@ pub mod error;
 pub mod geom;
 pub mod global;
 pub mod grid;
+pub mod limits;
 pub mod local;
 pub mod path;
 pub mod sim;

@@ -1,6 +1,7 @@
 //! The occupancy grid and the coordinate convention (see the crate docs).
 
 use crate::error::{Error, Result};
+use crate::limits;
 use std::sync::OnceLock;
 
 use super::distance::DistanceField;
@@ -41,33 +42,19 @@ impl PartialEq for GridMap {
     }
 }
 
-/// Largest accepted side length in cells (guards against absurd headers).
-pub const MAX_SIDE_CELLS: usize = 1 << 15;
-
 impl GridMap {
-    /// An all-free map of `width × height` cells of `resolution_m` metres.
+    /// An all-free map of `width × height` cells of `resolution_m` metres. Sizes beyond
+    /// [`limits::MAX_CELLS`] (or a side beyond [`limits::MAX_SIDE_CELLS`]) and resolutions outside
+    /// [[`limits::MIN_RESOLUTION_M`], [`limits::MAX_RESOLUTION_M`]] are refused.
     pub fn new(width: usize, height: usize, resolution_m: f64) -> Result<Self> {
-        if width == 0 || width > MAX_SIDE_CELLS {
-            return Err(Error::param(
-                "width",
-                width,
-                format!("must be in 1..={MAX_SIDE_CELLS} cells"),
-            ));
+        if width == 0 {
+            return Err(Error::param("width", width, "must be at least 1 cell"));
         }
-        if height == 0 || height > MAX_SIDE_CELLS {
-            return Err(Error::param(
-                "height",
-                height,
-                format!("must be in 1..={MAX_SIDE_CELLS} cells"),
-            ));
+        if height == 0 {
+            return Err(Error::param("height", height, "must be at least 1 cell"));
         }
-        if !(resolution_m.is_finite() && resolution_m > 0.0) {
-            return Err(Error::param(
-                "resolution",
-                resolution_m,
-                "must be a finite number > 0 (metres per cell)",
-            ));
-        }
+        limits::check_cells("map size", width, height)?;
+        limits::check_resolution("resolution", resolution_m)?;
         let stride = width + 2;
         let mut padded = vec![true; stride * (height + 2)];
         for j in 0..height {
@@ -124,13 +111,7 @@ impl GridMap {
 
     /// Sets the resolution (metres per cell); the cells do not change.
     pub fn set_resolution_m(&mut self, resolution_m: f64) -> Result<()> {
-        if !(resolution_m.is_finite() && resolution_m > 0.0) {
-            return Err(Error::param(
-                "resolution",
-                resolution_m,
-                "must be a finite number > 0 (metres per cell)",
-            ));
-        }
+        limits::check_resolution("resolution", resolution_m)?;
         self.resolution_m = resolution_m;
         Ok(())
     }
@@ -298,6 +279,7 @@ impl GridMap {
         resolution_m: f64,
         flags: &[bool],
     ) -> Result<Self> {
+        limits::check_cells("array", width, height)?;
         if flags.len() != width * height {
             return Err(Error::param(
                 "array",

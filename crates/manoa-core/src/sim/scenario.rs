@@ -13,7 +13,7 @@ use crate::local::{
     GateParams, GuidePath, LocalPlanner, Normalization, PlannerKind, PlannerParams, RobotLimits,
     RobotState, WindowParams,
 };
-use crate::{Error, Result, derive_seed, rng_from_seed};
+use crate::{Error, Result, derive_seed, limits, rng_from_seed};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
@@ -281,6 +281,7 @@ impl Scenario {
         if self.robots.is_empty() {
             return Err(Error::param("robots", "[]", "needs at least one robot"));
         }
+        limits::check_count("robots", self.robots.len(), limits::MAX_ROBOTS, "robots")?;
         for (i, r) in self.robots.iter().enumerate() {
             let p = format!("robots[{i}].");
             for (k, v) in r.start.iter().enumerate() {
@@ -296,6 +297,12 @@ impl Scenario {
             r.limits().validate(&p)?;
         }
         let o = &self.obstacles;
+        limits::check_count(
+            "obstacles.count",
+            o.count,
+            limits::MAX_OBSTACLES,
+            "moving obstacles",
+        )?;
         if !(o.radius_m.is_finite() && o.radius_m > 0.0) {
             return Err(Error::param(
                 "obstacles.radius_m",
@@ -333,6 +340,18 @@ impl Scenario {
             ));
         }
         self.sim.validate()?;
+        let robot_steps = self.robots.len() as f64 * (self.sim.max_time_s / self.sim.dt_s);
+        if robot_steps > limits::MAX_ROBOT_STEPS {
+            return Err(Error::param(
+                "sim.max_time_s",
+                self.sim.max_time_s,
+                format!(
+                    "{} robots × max_time_s / dt_s = {robot_steps:.0} robot-steps, more than the limit of {:.0}",
+                    self.robots.len(),
+                    limits::MAX_ROBOT_STEPS
+                ),
+            ));
+        }
         self.planner.window.validate("planner.window.")?;
         if (self.planner.window.dt_s - self.sim.dt_s).abs() > 1e-12 {
             return Err(Error::param(
@@ -378,6 +397,7 @@ impl Scenario {
             if g.width == 0 || g.height == 0 {
                 return Err(Error::param("map.width", g.width, "must be ≥ 1"));
             }
+            limits::check_cells("map.width × map.height", g.width, g.height)?;
             if !(0.0..1.0).contains(&g.coverage) {
                 return Err(Error::param(
                     "map.coverage",
@@ -392,6 +412,7 @@ impl Scenario {
                     "must be > 0",
                 ));
             }
+            limits::check_resolution("map.resolution_m", g.resolution_m)?;
         }
         Ok(())
     }
@@ -448,28 +469,34 @@ impl Scenario {
         let MapSpec::Generated(g) = &self.map else {
             return Ok(None);
         };
-        let mut keep = Vec::new();
+        limits::check_cells("map.width × map.height", g.width, g.height)?;
+        limits::check_resolution("map.resolution_m", g.resolution_m)?;
+        // Cells under the discs, each once, the box clamped to the map (a bounded loop whatever
+        // the resolution or the radii).
+        let mut kept = vec![false; g.width * g.height];
+        let clamp = |v: f64, n: usize| v.clamp(0.0, n as f64 - 1.0) as usize;
         for r in &self.robots {
             let l = r.limits();
             let reach = (l.radius_m + l.safety_distance_m) / g.resolution_m + 1.0;
             for p in [[r.start[0], r.start[1]], r.goal] {
                 let (cx, cy) = (p[0] / g.resolution_m, p[1] / g.resolution_m);
-                let (i0, i1) = ((cx - reach).floor(), (cx + reach).floor());
-                let (j0, j1) = ((cy - reach).floor(), (cy + reach).floor());
-                let mut j = j0;
-                while j <= j1 {
-                    let mut i = i0;
-                    while i <= i1 {
-                        if i >= 0.0 && j >= 0.0 && (i as usize) < g.width && (j as usize) < g.height
-                        {
-                            keep.push((i as usize, j as usize));
-                        }
-                        i += 1.0;
-                    }
-                    j += 1.0;
+                let (lo_i, hi_i) = ((cx - reach).floor(), (cx + reach).floor());
+                let (lo_j, hi_j) = ((cy - reach).floor(), (cy + reach).floor());
+                if !(hi_i >= 0.0 && hi_j >= 0.0 && lo_i < g.width as f64 && lo_j < g.height as f64)
+                {
+                    continue; // the box misses the map
+                }
+                let (i0, i1) = (clamp(lo_i, g.width), clamp(hi_i, g.width));
+                let (j0, j1) = (clamp(lo_j, g.height), clamp(hi_j, g.height));
+                for j in j0..=j1 {
+                    kept[j * g.width + i0..=j * g.width + i1].fill(true);
                 }
             }
         }
+        let keep: Vec<(usize, usize)> = (0..g.width * g.height)
+            .filter(|&k| kept[k])
+            .map(|k| (k % g.width, k / g.width))
+            .collect();
         let spec = RandomMapSpec {
             width: g.width,
             height: g.height,

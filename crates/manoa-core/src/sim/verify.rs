@@ -46,9 +46,15 @@ pub fn point_square_distance(px: f64, py: f64, x0: f64, y0: f64, s: f64) -> f64 
 /// Whether a disc touches a blocked square or the border of the map given as rows (top row
 /// first, `@` (or any non-`.`) blocked) at resolution `res`, by brute force over the cells
 /// its bounding box covers.
+///
+/// A disc with a non-finite centre or radius, or a map with no cells, counts as a hit (nothing
+/// can be verified about it).
 pub fn disc_hits_map(rows: &[Vec<bool>], res: f64, x: f64, y: f64, r: f64) -> bool {
     let h = rows.len();
     let w = rows.first().map_or(0, |r| r.len());
+    if w == 0 || h == 0 || !(x.is_finite() && y.is_finite() && r.is_finite() && res > 0.0) {
+        return true;
+    }
     let (wm, hm) = (w as f64 * res, h as f64 * res);
     if x - r <= 0.0 || y - r <= 0.0 || x + r >= wm || y + r >= hm {
         return true;
@@ -68,10 +74,94 @@ pub fn disc_hits_map(rows: &[Vec<bool>], res: f64, x: f64, y: f64, r: f64) -> bo
     false
 }
 
+/// Most elementary tests (a robot against a cell, another robot or an obstacle) [`verify`]
+/// makes for one trace: 4 × 10⁹, about 20 s at a few nanoseconds each. A trace needing more
+/// (very many robots or obstacles per step, or robot discs covering very many cells) is
+/// refused rather than verified for minutes.
+pub const MAX_VERIFY_TESTS: f64 = 4e9;
+
+/// The header's checks: the map within [`crate::limits`], a usable resolution and one
+/// finite radius ≥ 0 per robot and obstacle.
+fn check_header(trace: &Trace) -> crate::Result<()> {
+    let h = &trace.header;
+    let bad = |message: String| Err(crate::Error::parse("trace", Some(1), message));
+    if let Err(e) = crate::limits::check_cells("map.width × map.height", h.map.width, h.map.height)
+    {
+        return bad(e.to_string());
+    }
+    if let Err(e) = crate::limits::check_resolution("map.resolution", h.map.resolution) {
+        return bad(e.to_string());
+    }
+    let robots = trace
+        .steps
+        .iter()
+        .map(|s| s.robots.len())
+        .max()
+        .unwrap_or(0);
+    let obstacles = trace
+        .steps
+        .iter()
+        .map(|s| s.obstacles.len())
+        .max()
+        .unwrap_or(0);
+    for (key, radii, n) in [
+        ("robot_radius_m", &h.robot_radius_m, robots),
+        ("obstacle_radius_m", &h.obstacle_radius_m, obstacles),
+    ] {
+        let values: &[f64] = match radii {
+            super::trace::Radii::All(r) => std::slice::from_ref(r),
+            super::trace::Radii::Each(v) => v,
+        };
+        if values.iter().any(|r| !(r.is_finite() && *r >= 0.0)) {
+            return bad(format!("`{key}` must be finite and ≥ 0"));
+        }
+        if let super::trace::Radii::Each(v) = radii
+            && v.len() < n
+        {
+            return bad(format!(
+                "`{key}` lists {} radii, a step has {n} items",
+                v.len()
+            ));
+        }
+    }
+    Ok(())
+}
+
+/// The number of elementary tests [`verify`] would make (an upper bound).
+fn test_count(trace: &Trace) -> f64 {
+    let h = &trace.header;
+    let res = h.map.resolution;
+    let cells = (h.map.width * h.map.height) as f64;
+    let mut total = 0.0;
+    for s in &trace.steps {
+        let n = s.robots.len() as f64;
+        let mut disc_cells = 0.0;
+        for i in 0..s.robots.len() {
+            let side = 2.0 * h.robot_radius_m.get(i) / res + 2.0;
+            disc_cells += (side * side).min(cells);
+        }
+        total += n * (n + s.obstacles.len() as f64) + disc_cells;
+    }
+    total
+}
+
 /// Verifies a trace (see the module docs).
 ///
-/// Errors if the header's map rows do not match its width and height.
+/// Errors if the header's map rows do not match its width and height, if the map or its
+/// resolution is outside [`crate::limits`], if a radius is missing, negative or not finite, or
+/// if the trace needs more than [`MAX_VERIFY_TESTS`] tests.
 pub fn verify(trace: &Trace) -> crate::Result<Verdict> {
+    check_header(trace)?;
+    let tests = test_count(trace);
+    if tests > MAX_VERIFY_TESTS {
+        return Err(crate::Error::parse(
+            "trace",
+            None,
+            format!(
+                "verifying needs about {tests:.3e} disc tests, more than the limit of {MAX_VERIFY_TESTS:.0e}"
+            ),
+        ));
+    }
     let h = &trace.header;
     let rows: Vec<Vec<bool>> = h
         .map
@@ -108,8 +198,9 @@ pub fn verify(trace: &Trace) -> crate::Result<Verdict> {
             last_active[i] = k;
             let p = s.robots[i];
             let r = h.robot_radius_m.get(i);
-            if k > 0 {
-                let q = trace.steps[k - 1].robots[i];
+            if k > 0
+                && let Some(q) = trace.steps[k - 1].robots.get(i)
+            {
                 out[i].path_length_m += (p[0] - q[0]).hypot(p[1] - q[1]);
             }
             let mut hit = disc_hits_map(&rows, res, p[0], p[1], r);

@@ -47,6 +47,16 @@ pub fn parse_rows_at<'a>(
                 }
             }
             n += 1;
+            if n > crate::limits::MAX_SIDE_CELLS || flags.len() > crate::limits::MAX_CELLS {
+                // Stop reading before the flags outgrow the largest map manoa builds.
+                let e = crate::limits::check_cells("map size", n, height + 1)
+                    .err()
+                    .map_or_else(
+                        || "map larger than supported".to_string(),
+                        |e| e.to_string(),
+                    );
+                return Err(Error::parse(source, Some(line), e));
+            }
         }
         match width {
             None => width = Some(n),

@@ -57,13 +57,15 @@ fn read_pgm(bytes: &[u8], source: &str) -> Result<GreyImage> {
         tokens.push(v);
     }
     let (w, h, maxval) = (tokens[0], tokens[1], tokens[2]);
-    if w == 0 || h == 0 || maxval == 0 || maxval > 65535 || w > 1 << 15 || h > 1 << 15 {
+    if w == 0 || h == 0 || maxval == 0 || maxval > 65535 {
         return Err(Error::parse(
             source,
             None,
             format!("unsupported PGM size {w}×{h} or maxval {maxval}"),
         ));
     }
+    crate::limits::check_cells("PGM width × height", w, h)
+        .map_err(|e| Error::parse(source, None, e.to_string()))?;
     let scale = |v: usize| -> u8 { ((v.min(maxval) * 255 + maxval / 2) / maxval) as u8 };
     let mut pixels = Vec::with_capacity(w * h);
     if binary {
@@ -117,20 +119,26 @@ fn read_pgm(bytes: &[u8], source: &str) -> Result<GreyImage> {
 
 fn read_png(bytes: &[u8], source: &str) -> Result<GreyImage> {
     let bad = |e: png::DecodingError| Error::parse(source, None, format!("unreadable PNG: {e}"));
-    let mut decoder = png::Decoder::new(std::io::Cursor::new(bytes));
+    // Room for the largest image of [`crate::limits::MAX_CELLS`] pixels at 16-bit RGBA.
+    let limits = png::Limits {
+        bytes: crate::limits::MAX_CELLS * 8,
+    };
+    let mut decoder = png::Decoder::new_with_limits(std::io::Cursor::new(bytes), limits);
     decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);
     let mut reader = decoder.read_info().map_err(bad)?;
     let (w, h) = {
         let info = reader.info();
         (info.width as usize, info.height as usize)
     };
-    if w == 0 || h == 0 || w > 1 << 15 || h > 1 << 15 {
+    if w == 0 || h == 0 {
         return Err(Error::parse(
             source,
             None,
             format!("unsupported PNG size {w}×{h}"),
         ));
     }
+    crate::limits::check_cells("PNG width × height", w, h)
+        .map_err(|e| Error::parse(source, None, e.to_string()))?;
     let mut buf = vec![
         0u8;
         reader.output_buffer_size().ok_or_else(|| Error::parse(

@@ -64,13 +64,8 @@ pub fn parse_map(text: &str, source: &str) -> Result<GridMap> {
     }
     let h = height.ok_or_else(|| Error::parse(source, Some(k), "header has no `height` line"))?;
     let w = width.ok_or_else(|| Error::parse(source, Some(k), "header has no `width` line"))?;
-    if w > super::super::map::MAX_SIDE_CELLS || h > super::super::map::MAX_SIDE_CELLS {
-        return Err(Error::parse(
-            source,
-            Some(k),
-            format!("map of {w}×{h} cells is larger than supported"),
-        ));
-    }
+    crate::limits::check_cells("width × height", w, h)
+        .map_err(|e| Error::parse(source, Some(k), e.to_string()))?;
     let rows = &lines[k.min(lines.len())..];
     let rows_end = rows
         .iter()

@@ -103,6 +103,8 @@ pub fn parse_yaml(text: &str, source: &str) -> Result<RosMapMeta> {
                         format!("`resolution` must be > 0, got {value}"),
                     ));
                 }
+                crate::limits::check_resolution("resolution", meta.resolution)
+                    .map_err(|e| Error::parse(source, Some(line), e.to_string()))?;
                 seen_res = true;
             }
             "origin" => {

@@ -1,0 +1,165 @@
+//! Size limits on everything a user can ask manoa-core to build: map cells, resolution,
+//! robots, moving obstacles and simulation steps. Every parser and constructor checks its input
+//! against these before it allocates or loops, and refuses anything larger with an
+//! [`Error::InvalidParameter`] naming the key and the limit — so no input hangs, aborts or
+//! exhausts memory.
+//!
+//! Each limit is derived from memory or time on a laptop-class machine (a few GB of memory,
+//! one core), and sits far above anything the benchmarks, the paper's experiments or a real
+//! SLAM map need (Nav2's warehouse map is 1.7 M cells).
+
+use crate::error::{Error, Result};
+
+/// Largest number of cells in a map (`width × height`): 2²⁴ ≈ 16.8 M cells (4096 × 4096).
+///
+/// From memory: a map costs 1 byte per cell for the occupancy, 16 for the distance field
+/// (two `f64`), and a planner adds about 16–24 more (costs, parents, open/closed marks), so
+/// 16.8 M cells take about 0.6–0.7 GB — the most a planning call may take. Ten times Nav2's
+/// warehouse map (1.7 M cells).
+pub const MAX_CELLS: usize = 1 << 24;
+
+/// Largest side of a map in cells: 2¹⁵ = 32768 (a long thin map within [`MAX_CELLS`]; keeps
+/// every cell index and `side²` well inside `usize`/`u32` arithmetic).
+pub const MAX_SIDE_CELLS: usize = 1 << 15;
+
+/// Smallest resolution, metres per cell: 10⁻⁴ m (0.1 mm).
+///
+/// Robot radii, clearances and sensing ranges are given in metres and become cell counts by
+/// dividing by the resolution; loops over the cells under a disc grow as `(r / resolution)²`.
+/// At 0.1 mm a 0.5 m disc spans 10⁴ cells across, so such loops, clamped to the map's
+/// [`MAX_CELLS`], stay bounded; below it (e.g. `1e-300`) `metres / resolution` overflows the
+/// precision of a cell index and a loop stepping one cell at a time no longer advances.
+pub const MIN_RESOLUTION_M: f64 = 1e-4;
+
+/// Largest resolution, metres per cell: 10⁴ m (10 km cells). Above it a map's extent in metres
+/// (up to [`MAX_SIDE_CELLS`] × 10 km = 3.3 × 10⁸ m) and the squared distances computed from it
+/// lose the precision the geometry's exact tests need.
+pub const MAX_RESOLUTION_M: f64 = 1e4;
+
+/// Most robots in one scenario: 256. Every step compares each robot with every other one
+/// (collisions, coordination: `O(robots²)`) and runs one local planner per robot.
+pub const MAX_ROBOTS: usize = 256;
+
+/// Most moving obstacles in one scenario: 10⁴. Every step moves each of them against the map
+/// and every robot senses all of them (`O(robots × obstacles)`: 2.6 M disc tests per step at
+/// the limits), and spawning tries up to `1000 + 200 × count` placements.
+pub const MAX_OBSTACLES: usize = 10_000;
+
+/// Most robot-steps in one simulation: robots × `max_time_s / dt_s` ≤ 2 × 10⁶. A robot-step
+/// (one local-planner window of a few hundred sampled velocities, each predicted over the
+/// horizon against the map and the sensed obstacles) costs about 0.1 ms, so a run at the limit
+/// takes a few minutes and its trace is about 2 × 10⁶ poses (≈ 200 MB of JSON lines).
+pub const MAX_ROBOT_STEPS: f64 = 2e6;
+
+/// Checks a map size against [`MAX_SIDE_CELLS`] and [`MAX_CELLS`]; `key` names the input
+/// (`width`, `map.width`, …) in the error.
+///
+/// ```
+/// use manoa_core::limits::check_cells;
+/// assert!(check_cells("map", 4096, 4096).is_ok());
+/// let e = check_cells("map", 20000, 20000).unwrap_err().to_string();
+/// assert!(e.starts_with("map = 20000×20000 cells: more than the limit of 16777216 cells"), "{e}");
+/// ```
+pub fn check_cells(key: &str, width: usize, height: usize) -> Result<()> {
+    if width > MAX_SIDE_CELLS || height > MAX_SIDE_CELLS {
+        return Err(Error::param(
+            key,
+            format!("{width}×{height} cells"),
+            format!("a side is longer than the limit of {MAX_SIDE_CELLS} cells"),
+        ));
+    }
+    if width.saturating_mul(height) > MAX_CELLS {
+        return Err(Error::param(
+            key,
+            format!("{width}×{height} cells"),
+            format!(
+                "more than the limit of {MAX_CELLS} cells (about 0.7 GB to plan on; \
+                 crop or coarsen the map)"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Checks a resolution (metres per cell): finite and in
+/// [[`MIN_RESOLUTION_M`], [`MAX_RESOLUTION_M`]].
+///
+/// ```
+/// use manoa_core::limits::check_resolution;
+/// assert!(check_resolution("resolution", 0.05).is_ok());
+/// assert!(check_resolution("map.resolution_m", 1e-300).is_err());
+/// ```
+pub fn check_resolution(key: &str, resolution_m: f64) -> Result<()> {
+    if !(resolution_m.is_finite() && resolution_m > 0.0) {
+        return Err(Error::param(
+            key,
+            resolution_m,
+            "must be a finite number > 0 (metres per cell)",
+        ));
+    }
+    if !(MIN_RESOLUTION_M..=MAX_RESOLUTION_M).contains(&resolution_m) {
+        return Err(Error::param(
+            key,
+            resolution_m,
+            format!(
+                "outside the supported range [{MIN_RESOLUTION_M}, {MAX_RESOLUTION_M}] metres per cell"
+            ),
+        ));
+    }
+    Ok(())
+}
+
+/// Checks a count (robots, obstacles, …) against its limit; `what` names the items in the
+/// message.
+///
+/// ```
+/// use manoa_core::limits::{check_count, MAX_ROBOTS};
+/// assert!(check_count("robots", 8, MAX_ROBOTS, "robots").is_ok());
+/// assert!(check_count("robots", 1000, MAX_ROBOTS, "robots").is_err());
+/// ```
+pub fn check_count(key: &str, count: usize, limit: usize, what: &str) -> Result<()> {
+    if count > limit {
+        return Err(Error::param(
+            key,
+            count,
+            format!("more than the limit of {limit} {what}"),
+        ));
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn limits_name_the_key_and_the_limit() {
+        let e = check_cells("map.width", 1 << 20, 2)
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("map.width = 1048576×2 cells"), "{e}");
+        assert!(e.contains("32768"), "{e}");
+        assert!(check_cells("m", MAX_SIDE_CELLS, MAX_CELLS / MAX_SIDE_CELLS).is_ok());
+        assert!(check_cells("m", MAX_SIDE_CELLS, MAX_CELLS / MAX_SIDE_CELLS + 1).is_err());
+        assert!(check_cells("m", usize::MAX, usize::MAX).is_err());
+        for r in [0.0, -1.0, f64::NAN, f64::INFINITY, 1e-300, 1e-5, 1e5] {
+            let e = check_resolution("map.resolution_m", r)
+                .unwrap_err()
+                .to_string();
+            assert!(e.starts_with("map.resolution_m = "), "{e}");
+        }
+        for r in [MIN_RESOLUTION_M, 0.03, 1.0, MAX_RESOLUTION_M] {
+            assert!(check_resolution("r", r).is_ok());
+        }
+        let e = check_count(
+            "obstacles.count",
+            1_000_000,
+            MAX_OBSTACLES,
+            "moving obstacles",
+        );
+        assert_eq!(
+            e.unwrap_err().to_string(),
+            "obstacles.count = 1000000: more than the limit of 10000 moving obstacles"
+        );
+    }
+}
