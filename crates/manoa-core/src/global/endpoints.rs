@@ -1,7 +1,7 @@
 //! Request validation and the links between the start/goal points and the cell graph.
 
 use super::PlanRequest;
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, fmt_num};
 use crate::geom::{self, Point};
 use crate::grid::GridMap;
 
@@ -73,7 +73,11 @@ fn check_point(map: &GridMap, name: &str, p: (f64, f64), c: f64, d: f64) -> Resu
     }
     if !map.contains_world(p.0, p.1) {
         let (w, h) = map.size_m();
-        return Err(bad(format!("outside the map [0, {w}] × [0, {h}] m")));
+        return Err(bad(format!(
+            "outside the map [0, {}] × [0, {}] m",
+            fmt_num(w),
+            fmt_num(h)
+        )));
     }
     let g = map.to_grid(p.0, p.1);
     if !geom::point_in_free_space(map, g) {
@@ -82,7 +86,9 @@ fn check_point(map: &GridMap, name: &str, p: (f64, f64), c: f64, d: f64) -> Resu
     if d > 0.0 && !geom::point_clear(map, g, d) {
         let have = map.clearance_m(p.0, p.1);
         return Err(bad(format!(
-            "clearance {have} m is less than the required {c} m"
+            "clearance {} m is less than the required {} m",
+            fmt_num(have),
+            fmt_num(c)
         )));
     }
     Ok(g)

@@ -17,7 +17,7 @@
 //! ```
 
 use super::{AStar, GlobalPlanner, Optimal, Shortcut, ThetaStar};
-use crate::error::{Error, Result};
+use crate::error::{Error, Result, fmt_num};
 use std::collections::BTreeMap;
 
 /// A boxed planner that can be shared between threads.
@@ -126,7 +126,7 @@ impl OptionSpec {
                         return Err(Error::param(
                             name,
                             x,
-                            format!("must be in [{}, {}]", spec.min, spec.max),
+                            format!("must be in [{}, {}]", fmt_num(spec.min), fmt_num(spec.max)),
                         ));
                     }
                     if spec.integer && x.fract() != 0.0 {
@@ -152,7 +152,7 @@ impl OptionSpec {
 
 fn fmt_value(v: &OptionValue) -> String {
     match v {
-        OptionValue::F64(x) => x.to_string(),
+        OptionValue::F64(x) => fmt_num(*x),
         OptionValue::Bool(b) => b.to_string(),
     }
 }
