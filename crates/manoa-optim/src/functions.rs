@@ -130,7 +130,8 @@ pub struct TestFunction {
 }
 
 impl TestFunction {
-    /// A function of dimension `dim >= 1` (Bent Cigar and Rosenbrock need `dim >= 2`).
+    /// A function of dimension `dim >= 1` (Bent Cigar and Rosenbrock need `dim >= 2`), at most
+    /// [`crate::limits::MAX_DIM`] ([`crate::limits::MAX_ROTATED_DIM`] when rotated).
     pub fn new(
         base: Base,
         dim: usize,
@@ -150,6 +151,7 @@ impl TestFunction {
                 expected: format!("a whole number >= {min_dim} for {}", base.name()),
             });
         }
+        crate::limits::check_dim(dim, rotated)?;
         let bounds = Bounds::uniform(dim, -100.0, 100.0)?;
         let shift = shifted.then(|| {
             let mut r = rng_from_seed(derive_seed(seed, &["functions", base.name(), "shift"]));

@@ -19,6 +19,7 @@ pub mod error;
 pub mod functions;
 pub mod history;
 pub mod init;
+pub mod limits;
 pub mod minimize;
 pub mod optimizer;
 mod params;

@@ -70,6 +70,7 @@ pub fn minimize_with(
     termination.validate()?;
     let bounds = problem.bounds();
     let n = optimizer.population_size();
+    crate::limits::check_run(bounds.dim(), n, termination.max_evaluations)?;
     let mut xs = initializer.positions(bounds, n, rng)?;
     xs.truncate(n);
     for (index, x) in xs.iter().enumerate() {
