@@ -301,11 +301,10 @@ def main(argv: Optional[Sequence[str]] = None) -> int:
         parser = build_parser()
         args = parser.parse_args(argv)
         code = args.func(args)
-    except BadInput as e:
-        print(f"manoa: error: {e}", file=sys.stderr)
-        code = EXIT_BAD_INPUT
-    except Error as e:
-        print(f"manoa: error: {e}", file=sys.stderr)
+    except (BadInput, Error) as e:
+        from ._numbers import tidy  # computed floats in messages: 6 significant digits, no float noise
+
+        print(f"manoa: error: {tidy(str(e))}", file=sys.stderr)
         code = EXIT_BAD_INPUT
     except KeyboardInterrupt:
         print("manoa: interrupted", file=sys.stderr)
