@@ -17,7 +17,8 @@ function el(id) {
 }
 global.window = {innerWidth: 1000, innerHeight: 800};
 global.document = {getElementById: el, documentElement: {dataset: {}},
-  createElement: () => ({getContext: () => ctx2d(), width: 0, height: 0, style: {}, textContent: ""}),
+  createElement: () => ({getContext: () => ctx2d(), width: 0, height: 0, style: {}, textContent: "",
+    children: [], appendChild(c) { this.children.push(c); }}),
   addEventListener: (ev, f) => { global._key = f; }};
 const frames = [];
 global.requestAnimationFrame = f => frames.push(f);

@@ -92,6 +92,8 @@ def test_page_draws_fits_the_window_and_has_a_clean_console(lines, tmp_path):
     dom, console = chromium(page, "--dump-dom")
     assert console == []
     assert 'data-replay="ready"' in dom and 'data-fits="true"' in dom
+    bar = re.search(r'id="scalebar"><span style="width: (\d+)px;"></span><b>([\d.]+) m</b>', dom)
+    assert bar and int(bar[1]) > 20 and float(bar[2]) > 0, dom[-1500:]  # a scale bar in metres
     _, console = chromium(page, f"--screenshot={tmp_path / 'shot.png'}")
     assert console == []
     img = Image.open(tmp_path / "shot.png").convert("RGB")

@@ -18,11 +18,12 @@ canvas{border:1px solid #999;display:block}
 #slider{flex:1;min-width:200px}
 #legend{margin-top:4px}
 #legend span{display:inline-block;margin-right:12px}
+#legend #scalebar span{height:5px;border:2px solid #222;border-top:none;margin:0 6px 0 0;vertical-align:middle}
 """
 
 #: The page's inline script (allowed by its hash): reads the data block ``#trace``, fits the canvas to
-#: the window's width and height, draws map, guides, goals, trails, obstacles, robots and a scale bar in
-#: metres; play / pause, slider, speed, keys. Sets ``data-replay="ready"`` on ``<html>`` once drawn and
+#: the window's width and height, draws map, guides, goals, trails, obstacles and robots, with a scale bar
+#: in metres in the legend (clear of the map); play / pause, slider, speed, keys. Sets ``data-replay="ready"`` on ``<html>`` once drawn and
 #: ``data-fits`` to whether canvas and legend lie inside the window.
 SCRIPT = r"""
 "use strict";
@@ -43,6 +44,9 @@ function dot(text, colour) {
 }
 for (let i = 0; i < nRobots; i++) dot(`● robot ${i}`, col(i));
 dot("● moving obstacles", "#888");
+const scale = document.createElement("span"), scaleBar = document.createElement("span");
+const scaleText = document.createElement("b");
+scale.id = "scalebar"; scale.appendChild(scaleBar); scale.appendChild(scaleText); legend.appendChild(scale);
 function box(e, fallback) { return e.getBoundingClientRect ? e.getBoundingClientRect() : fallback; }
 function layout() {
   const vw = window.innerWidth || 1000, vh = window.innerHeight || 800;
@@ -56,6 +60,8 @@ function layout() {
   const px = v => Math.round(v * res * s);  // cell edges on whole pixels: no seams between blocked cells
   M.rows.forEach((row, r) => { for (let c = 0; c < row.length; c++) if (row[c] !== ".")
     m.fillRect(px(c), cv.height - px(M.height - r), px(c + 1) - px(c), px(M.height - r) - px(M.height - r - 1)); });
+  const len = niceLength(W / 5);
+  scaleBar.style.width = `${Math.round(len * s)}px`; scaleText.textContent = `${+len.toPrecision(6)} m`;
   const c = box(cv, null), l = box(legend, null);
   if (c && l) document.documentElement.dataset.fits = String(c.bottom <= vh && l.bottom <= vh && c.right <= vw);
 }
@@ -63,16 +69,6 @@ function niceLength(target) {
   const p = Math.pow(10, Math.floor(Math.log10(target)));
   for (const f of [5, 2, 1]) if (f * p <= target) return f * p;
   return p;
-}
-function scaleBar() {
-  const len = niceLength(W / 5), px = len * s, x0 = 10, y0 = cv.height - 12;
-  const label = `${+len.toPrecision(6)} m`;
-  ctx.font = "12px sans-serif"; ctx.textAlign = "center"; ctx.textBaseline = "bottom";
-  ctx.fillStyle = "rgba(255,255,255,0.85)";
-  ctx.fillRect(x0 - 6, y0 - 22, Math.max(px, ctx.measureText(label).width) + 12, 30);
-  ctx.strokeStyle = "#000"; ctx.fillStyle = "#000"; ctx.lineWidth = 2; ctx.beginPath();
-  ctx.moveTo(x0, y0 - 4); ctx.lineTo(x0, y0); ctx.lineTo(x0 + px, y0); ctx.lineTo(x0 + px, y0 - 4); ctx.stroke();
-  ctx.fillText(label, x0 + px / 2, y0 - 4);
 }
 function active(step, i) { return !step[3] || step[3][i]; }
 function path(pts) {
@@ -104,7 +100,6 @@ function draw() {
       (parked ? ` · ${parked} robot(s) done` : "");
     slider.value = k;
   }
-  scaleBar();
 }
 function tick(ts) {
   if (!playing) return;
