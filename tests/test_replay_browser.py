@@ -130,3 +130,12 @@ def test_policy_blocks_a_script_smuggled_into_the_page(lines, tmp_path):
     dom, console = chromium(bad, "--dump-dom")
     assert "<title>pwned</title>" not in dom and 'data-replay="ready"' in dom
     assert len(console) == 1 and "Content Security Policy" in console[0]
+
+
+def test_manoa_replay_cli_writes_an_inert_page_from_a_hostile_trace(lines, tmp_path, cli):
+    trace = tmp_path / "hostile.jsonl"
+    trace.write_text("\n".join(hostile(lines)) + "\n", encoding="utf-8")
+    r = cli("replay", trace, "--out", tmp_path / "h.html", "--title", HOSTILE_TITLE)
+    assert r.returncode == 0, r.stderr
+    page = (tmp_path / "h.html").read_text(encoding="utf-8")
+    assert page.count("<script") == 2 and "</script><script>" not in page and "<!--" not in page
