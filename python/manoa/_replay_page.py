@@ -23,8 +23,9 @@ canvas{border:1px solid #999;display:block}
 
 #: The page's inline script (allowed by its hash): reads the data block ``#trace``, fits the canvas to
 #: the window's width and height, draws map, guides, goals, trails, obstacles and robots, with a scale bar
-#: in metres in the legend (clear of the map); play / pause, slider, speed, keys. Sets ``data-replay="ready"`` on ``<html>`` once drawn and
-#: ``data-fits`` to whether canvas and legend lie inside the window.
+#: in metres in the legend (clear of the map); play / pause, slider, speed, keys. Sets
+#: ``data-replay="ready"`` on ``<html>`` once drawn and ``data-fits`` to whether canvas and legend lie
+#: inside the window. Text from the trace only ever goes in through ``textContent``.
 SCRIPT = r"""
 "use strict";
 const D = JSON.parse(document.getElementById("trace").textContent);
