@@ -46,3 +46,13 @@ def test_cli_messages_have_no_float_noise(cli, tmp_path):
 def test_missing_map_is_named_once(cli, tmp_path):
     r = cli("plan", tmp_path / "nothere.map", "--start", "1", "1", "--goal", "2", "2")
     assert r.returncode == 2 and r.stderr.count("nothere.map") == 1, r.stderr
+
+
+def test_docstring_examples_of_the_helpers():
+    import doctest
+
+    import manoa._numbers
+    import manoa.replay
+
+    for mod in (manoa._numbers, manoa.replay):
+        assert doctest.testmod(mod).failed == 0
