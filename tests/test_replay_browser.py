@@ -9,6 +9,7 @@ import json
 import re
 import shutil
 import subprocess
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -76,10 +77,13 @@ def test_policy_allows_exactly_the_inline_script_and_style(lines, tmp_path):
 
 
 def chromium(page: Path, *args: str, timeout: float = 20):
-    """Runs headless chromium on ``page`` in a 1280 × 900 window; returns (stdout, console lines)."""
+    """Runs headless chromium on ``page`` in a 1280 × 900 window, with a profile of its own (beside the
+    page, so runs never share one); returns (stdout, console lines)."""
+    profile = tempfile.mkdtemp(prefix="chromium-", dir=page.parent)
     r = subprocess.run([CHROMIUM, "--headless", "--no-sandbox", "--disable-gpu", "--window-size=1280,900",
-                        "--virtual-time-budget=3000", "--enable-logging=stderr", "--v=0", *args,
-                        page.resolve().as_uri()], capture_output=True, text=True, timeout=timeout)
+                        f"--user-data-dir={profile}", "--no-first-run", "--virtual-time-budget=3000",
+                        "--enable-logging=stderr", "--v=0", *args, page.resolve().as_uri()],
+                       capture_output=True, text=True, timeout=timeout)
     assert r.returncode == 0, r.stderr[-2000:]
     return r.stdout, [x for x in r.stderr.splitlines() if ":CONSOLE" in x]
 
