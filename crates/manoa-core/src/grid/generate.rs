@@ -14,6 +14,7 @@
 
 use crate::error::{Error, Result};
 use crate::grid::{Cell, GridMap};
+use crate::limits::MAX_GENERATOR_PROPOSALS;
 use manoa_optim::{Rng, rng_from_seed};
 use rand::RngExt;
 
@@ -172,6 +173,9 @@ fn neighbours_connected_nearby(map: &GridMap, i: i64, j: i64, s: &mut LocalSearc
 
 /// Generates a random map whose free space is one connected component.
 ///
+/// At most [`MAX_GENERATOR_PROPOSALS`] obstacles are proposed (a bound on the time a large map
+/// at an unreachable coverage takes); a coverage not reached by then is an error.
+///
 /// ```
 /// use manoa_core::grid::generate::{random_map, ObstacleStyle, RandomMapSpec};
 /// let spec = RandomMapSpec::corners(30, 30, 0.4, ObstacleStyle::Cells, 7);
@@ -210,7 +214,8 @@ pub fn random_map(spec: &RandomMapSpec) -> Result<GridMap> {
         ObstacleStyle::Cells => {
             let mut order: Vec<u32> = (0..(w * h) as u32).collect();
             let mut visit = LocalSearch::new();
-            for pass in 0..4 {
+            let mut proposals = 0usize;
+            'passes: for pass in 0..4 {
                 // Fisher–Yates with the seeded stream (a fresh order each pass).
                 for k in (1..order.len()).rev() {
                     let r = rng.random_range(0..=k);
@@ -220,6 +225,10 @@ pub fn random_map(spec: &RandomMapSpec) -> Result<GridMap> {
                 for &c in &order {
                     if blocked >= target {
                         break;
+                    }
+                    proposals += 1;
+                    if proposals > MAX_GENERATOR_PROPOSALS {
+                        break 'passes;
                     }
                     let (i, j) = ((c as usize) % w, (c as usize) / w);
                     if keep[c as usize] || map.is_blocked(i as i64, j as i64) {
@@ -241,7 +250,7 @@ pub fn random_map(spec: &RandomMapSpec) -> Result<GridMap> {
             if max_side == 0 {
                 return Err(Error::param("max_side", max_side, "must be ≥ 1 cell"));
             }
-            let attempts = 50 * w * h + 1000;
+            let attempts = (50 * w * h + 1000).min(MAX_GENERATOR_PROPOSALS);
             for _ in 0..attempts {
                 if blocked >= target {
                     break;

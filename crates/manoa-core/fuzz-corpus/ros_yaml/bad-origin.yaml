@@ -1,0 +1,3 @@
+image: grey.png
+resolution: 1
+origin: [1, 2]

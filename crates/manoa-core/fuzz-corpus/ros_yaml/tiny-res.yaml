@@ -1,0 +1,2 @@
+image: grey.png
+resolution: 1e-300
