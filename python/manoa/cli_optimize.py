@@ -18,6 +18,15 @@ from typing import Dict, List
 import numpy as np
 
 from .cli import EXIT_OK, BadInput, _nonneg_int, _pos_int
+from .exceptions import Error
+
+#: Most coordinate updates (runs × FE budget × dimension) one ``manoa optimize`` command may ask for: 10¹⁰, the
+#: time budget of one run in the Rust core (``manoa_optim::limits::MAX_EVALUATION_COORDS``, about a minute at a
+#: few ns per coordinate) for the whole command, so many seeds cannot add up to hours.
+MAX_COMMAND_COORDS = 1e10
+
+#: Largest seed (the Rust core's seeds are unsigned 64-bit numbers).
+MAX_SEED = 2 ** 64 - 1
 
 
 def add_optimize(sub) -> None:
@@ -50,6 +59,28 @@ def _curve_on_grid(history: np.ndarray, grid: np.ndarray) -> np.ndarray:
     return out
 
 
+def _check_sizes(args, n_algorithms: int) -> None:
+    """Refuses sizes beyond the Rust core's limits (``manoa_optim::limits``) before anything is allocated: the
+    dimension (checked by building the function once), then population and FE budget (checked by a run on the
+    function whose budget is refused before it starts), and the command's total work."""
+    from . import _native
+
+    if args.seed > MAX_SEED:
+        raise BadInput(f"optimize: --seed {args.seed}: more than the largest seed {MAX_SEED}")
+    for option, value in (("--dim", args.dim), ("--population", args.population), ("--fe-budget", args.fe_budget)):
+        if value > MAX_SEED:
+            raise BadInput(f"optimize: {option} {value}: far above the limit (see manoa.optim limits)")
+    try:
+        _native.TestFunction(args.function, args.dim, args.seed)
+    except Error as e:
+        raise BadInput(f"optimize: --dim {args.dim}: {str(e).split(': ', 1)[-1]}") from None
+    total = float(args.seeds) * n_algorithms * args.fe_budget * args.dim
+    if total > MAX_COMMAND_COORDS:
+        raise BadInput(f"optimize: --seeds {args.seeds} × {n_algorithms} algorithms × --fe-budget {args.fe_budget} "
+                       f"× --dim {args.dim} = {total:.3g} coordinate updates, more than the limit of "
+                       f"{MAX_COMMAND_COORDS:.0e}")
+
+
 def cmd_optimize(args) -> int:
     """Runs the ``optimize`` sub-command; returns the exit status."""
     from . import _native
@@ -76,6 +107,7 @@ def cmd_optimize(args) -> int:
         raise BadInput(f"optimize: --fe-budget {args.fe_budget} is below --population {args.population}")
     if args.dim < 2 and ("bent_cigar" in args.function or "rosenbrock" in args.function):
         raise BadInput(f"optimize: --dim {args.dim}: {args.function} needs at least 2 dimensions")
+    _check_sizes(args, len(algos))
 
     bounds = [(-100.0, 100.0)] * args.dim
     grid = np.unique(np.linspace(1, args.fe_budget, 200).round().astype(np.int64))
@@ -85,8 +117,11 @@ def cmd_optimize(args) -> int:
         curves = []
         for k in range(args.seeds):
             s = _native.derive_seed(args.seed, ["optimize", args.function, a, str(k)])
-            r = minimize(args.function, bounds, algorithm=a, population=args.population, fe_budget=args.fe_budget,
-                         seed=s, function_seed=args.seed)
+            try:
+                r = minimize(args.function, bounds, algorithm=a, population=args.population,
+                             fe_budget=args.fe_budget, seed=s, function_seed=args.seed)
+            except Error as e:  # a population or FE budget beyond manoa_optim::limits, refused before the run
+                raise BadInput(f"optimize: {e}") from None
             finals.append(r.fun)
             curves.append(_curve_on_grid(r.history, grid))
         results[a] = {"median": statistics.median(finals), "best": min(finals), "worst": max(finals),

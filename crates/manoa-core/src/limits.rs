@@ -51,12 +51,13 @@ pub const MAX_OBSTACLES: usize = 10_000;
 /// takes a few minutes and its trace is about 2 × 10⁶ poses (≈ 200 MB of JSON lines).
 pub const MAX_ROBOT_STEPS: f64 = 2e6;
 
-/// Most obstacles the random-map generator proposes for one map: 2 × 10⁷ (about 7 s at a few
-/// hundred nanoseconds per proposal and its connectivity test). Maps up to 400 000 cells never
-/// reach it (blocks: `50 × cells` proposals; single cells: at most 4 passes over the cells up
-/// to 5 M cells); larger ones at a coverage that cannot be reached stop there with an error
-/// instead of running for many minutes.
-pub const MAX_GENERATOR_PROPOSALS: usize = 20_000_000;
+/// Most obstacles the random-map generator proposes for one map: 10⁷ (a few seconds at a few
+/// hundred nanoseconds per proposal and its connectivity test). Maps up to 200 000 cells never
+/// reach it (blocks: `50 × cells` proposals; single cells: at most 4 passes over the cells, up
+/// to 2.5 M cells), and a reachable coverage on a larger map is reached well before it (a
+/// 4096 × 4096 map at 35 % blocks takes about 2 s); at a coverage that cannot be reached the
+/// generator stops there with an error instead of running for many minutes.
+pub const MAX_GENERATOR_PROPOSALS: usize = 10_000_000;
 
 /// Checks a map size against [`MAX_SIDE_CELLS`] and [`MAX_CELLS`]; `key` names the input
 /// (`width`, `map.width`, …) in the error.
