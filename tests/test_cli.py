@@ -87,6 +87,6 @@ def test_experiment_paper_runs_the_four_experiments(cli, tmp_path):
         assert (tmp_path / suite / "runs.csv").exists() and (tmp_path / suite / "table.md").exists()
     text = (tmp_path / "paper.md").read_text()
     assert "Experiment 1" in text and "Experiment 3" in text and "| MANOA-IDWA |" in text
-    assert "Experiment 4" in text and "MANOA-IDWA-uncoordinated" in text
+    assert "Experiment 4" in text and "MANOA+-IDWA+-uncoordinated" in text
     again = cli("experiment", "paper", "--runs", "1", "--seed", "2", "--out", tmp_path, "--no-progress")
     assert again.returncode == 0 and "0 run now" in again.stdout  # resumed: nothing left to run

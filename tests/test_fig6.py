@@ -13,7 +13,7 @@ from manoa.scenario import parse_scenario
 
 COLUMNS = ["stack", "robots", "trial", "seed", "status", "reached", "collisions", "timeouts", "no_path",
            "robot_success_rate", "growth_rate", "mean_deviation_m", "max_deviation_m", "makespan_s", "yields",
-           "wait_time_s"]
+           "wait_time_s", "wall_ms"]
 
 
 @pytest.fixture(scope="module")
@@ -35,12 +35,14 @@ def test_smoke_files_columns_and_counts(smoke):
         assert reader.fieldnames == COLUMNS
         rows = list(reader)
     assert len(rows) == len(fig6.STACKS) * 2
+    coordinated = {s[0] for s in _native.fig6_stacks() if s[3]}
+    assert coordinated == {"MANOA-IDWA", "MANOA+-IDWA+"}
     for r in rows:
         n = int(r["robots"])
         assert int(r["reached"]) + int(r["collisions"]) + int(r["timeouts"]) + int(r["no_path"]) == n
         assert float(r["robot_success_rate"]) == int(r["reached"]) / n
         assert (r["status"] == "reached") == (int(r["reached"]) == n)
-        if r["stack"] != "MANOA-IDWA":
+        if r["stack"] not in coordinated:
             assert int(r["yields"]) == 0 and float(r["wait_time_s"]) == 0.0
     for n in (4, 8):
         assert len({r["seed"] for r in rows if int(r["robots"]) == n}) == 1

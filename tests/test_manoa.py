@@ -56,8 +56,11 @@ def test_seeds_reproducible_and_options():
     for name in OPT:
         p = manoa.plan(m, (0.5, 0.5), (24.5, 24.5), planner=name, seed=1, fe_budget=150, population=10)
         assert p.ok and p.evaluations == 150
-    paper = manoa.plan(m, (0.5, 0.5), (24.5, 24.5), planner="manoa", seed=5, refine=False, seed_astar=False)
-    assert paper.ok
+    plus = manoa.plan(m, (0.5, 0.5), (24.5, 24.5), planner="manoa-plus", seed=5)
+    assert plus.ok and plus.length_m <= a.length_m + 1e-9 and plus.searches >= 1 and plus.repairs >= 1
+    same = manoa.plan(m, (0.5, 0.5), (24.5, 24.5), planner="manoa-plus", seed=5, refine=False, seed_astar=False,
+                      corridor=0)
+    assert np.array_equal(same.path, a.path)  # MANOA+ without its additions is the paper's MANOA
     with pytest.raises(manoa.ParameterError):
         manoa.plan(m, (0.5, 0.5), (24.5, 24.5), planner="manoa", population=1)
     with pytest.raises(manoa.ParameterError):
@@ -73,6 +76,11 @@ def test_table2_smoke(tmp_path):
               "convergence-blocks40-20.png"]:
         assert (folder / f).exists(), f
     text = (folder / "table.md").read_text()
-    for n in OPT + ["optimal", "shortcut"]:
-        assert f"| {n} |" in text
-    assert "NOA+init" in (folder / "ablation.md").read_text()
+    for n in ["MANOA", "MANOA+", "MANOA+ initial population alone", "NOA", "HHO", "WOABAT", "FHO", "SO", "A*",
+              "Theta*", "A* + shortcut", "optimum"]:
+        assert f"| {n} |" in text, n
+    assert "An FE is one decode" in text and "Wilcoxon" in text
+    abl = (folder / "ablation.md").read_text()
+    assert "NOA+init" in abl and "MANOA+ -corridor" in abl
+    budget = (folder / "budget.md").read_text()
+    assert "Wilcoxon p" in budget and "MANOA+" in budget

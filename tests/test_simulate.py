@@ -289,12 +289,15 @@ def test_gif_and_mp4(tmp_path, cli):
 
 
 def test_gate_options_from_yaml_change_the_planner(tmp_path):
-    """IDWA's clearance gate can be set from the scenario; IDWA with DWA's gate is another planner."""
-    crowded = BASE.replace("count: 3", "count: 12").replace("seed: 4}", "seed: 8}")
+    """IDWA+'s clearance gate can be set from the scenario; IDWA+ without its gate is another planner."""
+    crowded = BASE.replace("count: 3", "count: 12").replace("seed: 4}", "seed: 8}").replace("{name: idwa}",
+                                                                                          "{name: idwa-plus}")
     default = manoa.simulate(load_scenario(write(tmp_path, crowded, "a.yaml")), trace=True)
-    off = crowded.replace("{name: idwa}", "{name: idwa, gate: {tiered: false, extension_s: 0, reflect: false}}")
+    off = crowded.replace("{name: idwa-plus}", "{name: idwa-plus, gate: {tiered: false, extension_s: 0, "
+                          "span_floor: 0}}")
     plain = manoa.simulate(load_scenario(write(tmp_path, off, "b.yaml")), trace=True)
-    same = crowded.replace("{name: idwa}", "{name: idwa, gate: {tiered: true, extension_s: 2.0, reflect: true}}")
+    same = crowded.replace("{name: idwa-plus}", "{name: idwa-plus, predict: constant_velocity, "
+                           "gate: {tiered: true, extension_s: 2.0, reflect: false, span_floor: 1}}")
     explicit = manoa.simulate(load_scenario(write(tmp_path, same, "c.yaml")), trace=True)
     assert explicit.trace_lines == default.trace_lines  # the defaults spelled out: the same run
     assert plain.trace_lines != default.trace_lines

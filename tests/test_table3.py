@@ -9,11 +9,12 @@ import pytest
 from manoa.experiments import SUITES
 from manoa.experiments import table3
 from manoa.experiments.runner import run_suite
+from manoa.experiments.table3 import PLANNERS
 
 from test_simulate import assert_trace_consistent
 
 COLUMNS = ["planner", "obstacles", "trial", "seed", "status", "path_length_m", "moving_time_s", "smoothness",
-           "min_clearance_m"]
+           "min_clearance_m", "wall_ms"]
 
 
 @pytest.fixture(scope="module")
@@ -34,8 +35,8 @@ def test_smoke_files_and_columns(smoke):
         reader = csv.DictReader(f)
         assert reader.fieldnames == COLUMNS
         rows = list(reader)
-    assert len(rows) == 6
-    assert {r["planner"] for r in rows} == {"DWA", "IDWA"}
+    assert len(rows) == 3 * len(PLANNERS)
+    assert {r["planner"] for r in rows} == set(PLANNERS) >= {"DWA", "DWA+pred", "IDWA", "IDWA+", "IDWA+reflect"}
     assert sorted({int(r["obstacles"]) for r in rows}) == [20, 40, 60]
     assert all(r["status"] in ("reached", "collision", "timeout") for r in rows)
     # the same seed for both planners in a trial
@@ -79,7 +80,7 @@ def test_interrupted_run_leaves_complete_rows_and_traces(tmp_path, monkeypatch):
     text = (folder / "runs.csv").read_text()
     assert text.endswith("\n")
     rows = list(csv.DictReader(text.splitlines()))
-    assert 0 < len(rows) < 6 and all(None not in r.values() and r["status"] for r in rows)
+    assert 0 < len(rows) < 3 * len(PLANNERS) and all(None not in r.values() and r["status"] for r in rows)
     traces = sorted(p.name for p in (folder / "traces").iterdir())
     assert all(t.endswith(".jsonl") and not t.startswith(".") for t in traces)
     for t in traces:  # every file is a complete trace
@@ -89,7 +90,7 @@ def test_interrupted_run_leaves_complete_rows_and_traces(tmp_path, monkeypatch):
     # resume: only the missing trials run
     monkeypatch.setattr(table3, "run_one", real)
     s = run_suite(SUITES["table3"], tmp_path, runs=1, seed=3, jobs=1, progress=False, options={"trace": True})
-    assert s["completed"] == 6 and s["ran_now"] == 6 - len(rows)
+    assert s["completed"] == 3 * len(PLANNERS) and s["ran_now"] == 3 * len(PLANNERS) - len(rows)
 
 
 def test_other_suites_ignore_trace(tmp_path):

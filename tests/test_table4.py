@@ -12,7 +12,7 @@ from manoa import _native
 from manoa.experiments import SUITES, table4
 
 COLUMNS = ["stack", "obstacles", "setting", "trial", "seed", "status", "global_length_m", "path_length_m",
-           "growth_rate", "moving_time_s", "smoothness", "min_clearance_m", "global_ms"]
+           "growth_rate", "moving_time_s", "smoothness", "min_clearance_m", "global_ms", "wall_ms"]
 PAPER_SIX = ["MANOA-IDWA", "NOA-DWA", "HHO-DWA", "WOABAT-DWA", "FHO-DWA", "SO-DWA"]
 
 
@@ -78,7 +78,8 @@ def test_smoke_traces_follow_the_global_path_and_share_obstacles(smoke):
 def test_trial_is_deterministic_and_bad_stacks_are_errors():
     a = table4.run_one("SO-DWA", 20, "near", 11)
     b = table4.run_one("SO-DWA", 20, "near", 11)
-    a.pop("global_ms"), b.pop("global_ms")  # a wall time
+    for k in ("global_ms", "wall_ms"):  # wall times
+        a.pop(k), b.pop(k)
     assert a == b
     with pytest.raises(manoa.Error, match="stack"):
         _native.table4_trial("A*-DWA", 20, "near", 1)

@@ -20,14 +20,15 @@ def _planners():
 
 
 def _local_demo(out: Path, seed: int, results: dict, bar=_progress._Silent()) -> str:
-    """DWA against IDWA among 40 moving obstacles (the scene of Experiment 2), same seed for both."""
+    """DWA and IDWA (the paper's) and IDWA+ (ours) among 40 moving obstacles (the scene of Experiment 2), same
+    seed for all."""
     from .plots.animation import animate_trace
     from .plots.trajectories import plot_trajectories
     from .simulate import read_trace
 
     trial_seed = int(_native.derive_seed(seed, ["demo", "table3", "40"]))
     traces, rows = {}, []
-    for planner in ["DWA", "IDWA"]:
+    for planner in ["DWA", "IDWA", "IDWA+"]:
         bar.set_postfix_str(f"{planner} among 40 moving obstacles")
         record, lines = _native.table3_trial(planner, 40, trial_seed, True)
         bar.update(1)
@@ -36,10 +37,10 @@ def _local_demo(out: Path, seed: int, results: dict, bar=_progress._Silent()) ->
         rows.append([planner, rec["status"], rec["path_length_m"], rec["moving_time_s"], rec["smoothness"],
                      rec["min_clearance_m"]])
         results[f"local-{planner}"] = rec
-    fig = plot_trajectories(traces, out / "local-40-obstacles.png", title="DWA vs IDWA, 40 moving obstacles",
+    fig = plot_trajectories(traces, out / "local-40-obstacles.png", title="DWA, IDWA and IDWA+, 40 moving obstacles",
                             statuses={r[0]: r[1] for r in rows})
     bar.set_postfix_str("animation")
-    gif = animate_trace(traces["IDWA"], out / "idwa-40-obstacles.gif", title="IDWA, 40 moving obstacles")
+    gif = animate_trace(traces["IDWA+"], out / "idwa-plus-40-obstacles.gif", title="IDWA+, 40 moving obstacles")
     bar.update(1)
     return (f"## Local planning among 40 moving obstacles\n\nThe scene of Experiment 2 (seed {trial_seed}); "
             f"figure `{Path(fig).name}`, animation `{Path(gif).name}`.\n\n"
@@ -48,13 +49,14 @@ def _local_demo(out: Path, seed: int, results: dict, bar=_progress._Silent()) ->
 
 
 def _fusion_demo(out: Path, seed: int, results: dict, bar=_progress._Silent()) -> str:
-    """The fusion (Experiment 3's scene, far setting, 20 moving obstacles): MANOA-IDWA against NOA-DWA."""
+    """The fusion (Experiment 3's scene, far setting, 20 moving obstacles): ours (MANOA+-IDWA+, the fusion's
+    default) beside the paper's MANOA-IDWA and NOA-DWA."""
     from .plots.trajectories import plot_trajectories
     from .simulate import read_trace
 
     trial_seed = int(_native.derive_seed(seed, ["demo", "table4", "20", "far"]))
     traces, rows = {}, []
-    for stack in ["MANOA-IDWA", "NOA-DWA"]:
+    for stack in ["MANOA+-IDWA+", "MANOA-IDWA", "NOA-DWA"]:
         bar.set_postfix_str(f"fusion {stack}")
         record, lines = _native.table4_trial(stack, 20, "far", trial_seed, True)
         bar.update(1)
@@ -87,7 +89,7 @@ def run_demo(out: Path, seed: int = 0) -> Path:
         ("cells-30x30", _native.GridMap.random(30, 30, 0.40, seed=seed + 1, style="cells"), (0.5, 0.5), (29.5, 29.5)),
     ]
     planners = _planners()
-    bar = _progress.bar(len(scenes) * len(planners) + 5, desc="demo", unit="step")
+    bar = _progress.bar(len(scenes) * len(planners) + 7, desc="demo", unit="step")
     for name, grid, start, goal in scenes:
         grid.save(str(out / f"{name}.map"))
         plans = {}

@@ -33,6 +33,10 @@ class Plan:
     convergence : ``(K, 2)`` array of (FEs used, best fitness) for metaheuristic planners, else empty.
     evaluations : fitness evaluations (metaheuristics) or node expansions (graph search).
     exact : whether the planner's guarantee holds exactly (``optimal`` with clearance > 0 is approximate).
+    searches : metaheuristic planners: graph searches beyond the FEs (the A* individual, A* repairs of joins,
+        the corridor step's visibility searches); 0 for graph searches.
+    repairs : metaheuristic planners: joins of consecutive must-pass cells computed by the Table-1 insertion
+        (cached joins counted once); 0 for graph searches.
     """
 
     planner: str
@@ -47,6 +51,8 @@ class Plan:
     convergence: np.ndarray = field(default_factory=lambda: np.zeros((0, 2)))
     evaluations: int = 0
     exact: bool = True
+    searches: int = 0
+    repairs: int = 0
     extra: Dict[str, Any] = field(default_factory=dict)
 
     @property
@@ -68,6 +74,8 @@ class Plan:
             "seed": self.seed,
             "evaluations": self.evaluations,
             "exact": self.exact,
+            "searches": self.searches,
+            "repairs": self.repairs,
         }
         if len(self.convergence):
             d["convergence"] = self.convergence.tolist()

@@ -56,3 +56,46 @@ def mean(xs: Sequence[float]) -> float:
 
 def std(xs: Sequence[float]) -> float:
     return statistics.pstdev(xs) if len(xs) > 1 else (0.0 if xs else float("nan"))
+
+
+def wilcoxon_signed_rank(a: Sequence[float], b: Sequence[float]) -> float:
+    """One-sided p-value of the Wilcoxon signed-rank test that the paired values ``a`` tend to be
+    smaller than ``b``.
+
+    Zero differences are dropped (Wilcoxon's rule); ties among the others get mid-ranks. With at most 25
+    non-zero pairs the p-value is exact (the distribution of the rank sum by enumeration over the ranks
+    as given, doubled to keep mid-ranks integral); above that, the normal approximation with a continuity
+    correction. ``nan`` when every pair is tied.
+
+    >>> round(wilcoxon_signed_rank([1, 2, 3, 4, 5, 6], [2, 3, 4, 5, 6, 7]), 4)  # all six smaller
+    0.0156
+    """
+    d = [float(y) - float(x) for x, y in zip(a, b) if float(y) != float(x)]
+    n = len(d)
+    if n == 0:
+        return float("nan")
+    order = sorted(range(n), key=lambda i: abs(d[i]))
+    ranks = [0.0] * n
+    i = 0
+    while i < n:
+        j = i
+        while j + 1 < n and abs(d[order[j + 1]]) == abs(d[order[i]]):
+            j += 1
+        for k in range(i, j + 1):
+            ranks[order[k]] = (i + j) / 2 + 1
+        i = j + 1
+    w_plus = sum(r for r, x in zip(ranks, d) if x > 0)  # pairs where a is smaller
+    if n <= 25:
+        twice = [int(round(2 * r)) for r in ranks]
+        total = sum(twice)
+        counts = [0] * (total + 1)
+        counts[0] = 1
+        for r in twice:
+            for s in range(total, r - 1, -1):
+                counts[s] += counts[s - r]
+        need = int(round(2 * w_plus))
+        return sum(counts[need:]) / 2 ** n
+    mu = n * (n + 1) / 4
+    sigma = math.sqrt(sum(r * r for r in ranks) / 4)
+    z = (w_plus - mu - 0.5) / sigma
+    return 0.5 * math.erfc(z / math.sqrt(2))

@@ -64,25 +64,25 @@ fn ratio_to_optimum() {
     let (lo, hi) = range.split_once("..").unwrap();
     let (lo, hi): (u64, u64) = (lo.parse().unwrap(), hi.parse().unwrap());
     let configs: Vec<(&str, &str, PlannerOptions)> = vec![
-        ("manoa", "manoa", PlannerOptions::new()),
+        ("manoa (paper)", "manoa", PlannerOptions::new()),
+        ("manoa-plus", "manoa-plus", PlannerOptions::new()),
         (
-            "manoa-norefine",
-            "manoa",
-            PlannerOptions::new().with_bool("refine", false),
+            "plus -corridor",
+            "manoa-plus",
+            PlannerOptions::new().with_f64("corridor", 0.0),
         ),
         (
-            "manoa-paper",
-            "manoa",
-            PlannerOptions::new()
-                .with_bool("refine", false)
-                .with_bool("seed_astar", false),
-        ),
-        (
-            "manoa-noseed",
-            "manoa",
+            "plus -seed",
+            "manoa-plus",
             PlannerOptions::new().with_bool("seed_astar", false),
         ),
+        (
+            "plus init only",
+            "manoa-plus",
+            PlannerOptions::new().with_f64("fe_budget", 30.0),
+        ),
         ("shortcut", "shortcut", PlannerOptions::new()),
+        ("theta", "theta", PlannerOptions::new()),
     ];
     let opt = planner_by_name("optimal").unwrap();
     let mut ratios = vec![Vec::new(); configs.len()];
@@ -139,7 +139,7 @@ fn timing_30() {
                 .with_bool("refine", false),
         ),
     ] {
-        let p = planner_with_options("manoa", &o).unwrap();
+        let p = planner_with_options("manoa-plus", &o).unwrap();
         let mut ts = Vec::new();
         for seed in 0..10u64 {
             let m = random_map(&RandomMapSpec::corners(

@@ -45,6 +45,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sim::table3_trial, m)?)?;
     m.add_function(wrap_pyfunction!(sim::table4_trial, m)?)?;
     m.add_function(wrap_pyfunction!(sim::table4_stacks, m)?)?;
+    m.add_function(wrap_pyfunction!(sim::table3_planners, m)?)?;
     m.add_function(wrap_pyfunction!(sim::fig6_trial, m)?)?;
     m.add_function(wrap_pyfunction!(sim::fig6_stacks, m)?)?;
     m.add_function(wrap_pyfunction!(sim::verify_trace, m)?)?;

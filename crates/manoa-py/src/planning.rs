@@ -72,6 +72,8 @@ pub fn plan<'py>(
     d.set_item("evaluations", plan.evaluations)?;
     d.set_item("expansions", plan.expansions)?;
     d.set_item("exact", plan.exact)?;
+    d.set_item("searches", plan.searches)?;
+    d.set_item("repairs", plan.repairs)?;
     if !plan.convergence.is_empty() {
         let conv: Vec<(f64, f64)> = plan
             .convergence

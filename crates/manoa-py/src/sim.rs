@@ -90,8 +90,9 @@ pub fn simulate_scenario(
     ))
 }
 
-/// One trial of the Table 3 scene (``planner`` "DWA" or "IDWA", ``obstacles`` moving discs,
-/// ``seed``). Returns ``(record JSON, trace lines or None)``.
+/// One trial of the Table 3 scene (``planner`` a row label of :func:`table3_planners`, e.g.
+/// "DWA", "IDWA" or "IDWA+"; ``obstacles`` moving discs; ``seed``). Returns
+/// ``(record JSON, trace lines or None)``.
 #[pyfunction]
 #[pyo3(signature = (planner, obstacles, seed, trace = false))]
 pub fn table3_trial(
@@ -109,6 +110,12 @@ pub fn table3_trial(
         serde_json::to_string(&rec).expect("record serializes"),
         lines,
     ))
+}
+
+/// The row labels of Table 3 (``manoa_core::sim::table3::TABLE3_PLANNERS``).
+#[pyfunction]
+pub fn table3_planners() -> Vec<&'static str> {
+    manoa_core::sim::table3::TABLE3_PLANNERS.to_vec()
 }
 
 /// Runs one Experiment 3 trial (``manoa_core::sim::table4``): ``stack`` (e.g. ``"MANOA-IDWA"``)

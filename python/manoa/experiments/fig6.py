@@ -34,9 +34,9 @@ STACKS = [s[0] for s in _native.fig6_stacks()]
 COUNTS = [4, 8]
 COLUMNS = ["stack", "robots", "trial", "seed", "status", "reached", "collisions", "timeouts", "no_path",
            "robot_success_rate", "growth_rate", "mean_deviation_m", "max_deviation_m", "makespan_s", "yields",
-           "wait_time_s"]
+           "wait_time_s", "wall_ms"]
 KEY = ["stack", "robots", "trial"]
-VALUES = COLUMNS[4:]
+VALUES = COLUMNS[4:-1]  # wall_ms is the runner's
 PAPER_ROBOT_SUCCESS = {"MANOA-IDWA": 0.75}
 
 

@@ -281,14 +281,21 @@ def numeric(rows: Iterable[Dict[str, str]], column: str) -> List[float]:
 def native_trial(fn: Callable[..., Any], values: Sequence[str], *args: Any,
                  trace_path: Optional[Path] = None) -> Dict[str, Any]:
     """Runs a native trial ``fn(*args, trace) -> (record JSON, trace lines or None)``; with ``trace_path``,
-    writes the trace there atomically. Returns the record's ``values`` (JSON ``null`` as NaN)."""
+    writes the trace there atomically. Returns the record's ``values`` (JSON ``null`` as NaN) and ``wall_ms``,
+    the trial's wall time (the simulation with its planning, without writing the trace)."""
+    import time
+
     from ..simulate import write_lines_atomic
 
+    t0 = time.perf_counter()
     rec_json, lines = fn(*args, trace_path is not None)
+    wall_ms = (time.perf_counter() - t0) * 1e3
     rec = json.loads(rec_json)
     if trace_path is not None and lines is not None:
         write_lines_atomic(trace_path, lines)
-    return {k: (math.nan if rec[k] is None else rec[k]) for k in values}
+    out = {k: (math.nan if rec[k] is None else rec[k]) for k in values}
+    out["wall_ms"] = round(wall_ms, 3)
+    return out
 
 
 def shared_seed_trials(suite: str, runs: int, master: int, scene: Dict[str, Sequence[Any]], arm_key: str,

@@ -29,7 +29,7 @@ import numpy as np
 
 from .. import _native
 from ..planning import plan
-from ..report import mean, std, write_table
+from ..report import mean, median, std, wilcoxon_signed_rank, write_table
 from .runner import Suite, Trial, numeric, trial_seed
 
 FE_BUDGET = int(os.environ.get("MANOA_TABLE2_FE_BUDGET", "2000"))
@@ -39,19 +39,42 @@ COVERAGE = 0.40
 STYLE = "blocks"
 OPTIMIZERS = ["manoa", "noa", "hho", "woabat", "fho", "so"]
 BASELINES = ["astar", "theta", "shortcut", "optimal"]
-# label -> (planner, options): the ablation of the three strategies (and ours)
+#: Ours beside the paper's: MANOA+ at the same budget, and MANOA+'s initial population alone (its FE budget
+#: = its population: no optimizer step), with the same trial seed as MANOA+ so the two runs pair up.
+OURS: Dict[str, Tuple[str, Dict[str, Any]]] = {
+    "manoa-plus": ("manoa-plus", {}),
+    "manoa-plus-init": ("manoa-plus", {"fe_budget": "population"}),
+    "MANOA+ -A* seed, initial population alone": ("manoa-plus", {"seed_astar": False, "fe_budget": "population"}),
+}
+#: Configurations sharing a trial seed (paired runs).
+SEED_OF = {"manoa-plus-init": "manoa-plus", "MANOA+ -A* seed, initial population alone": "MANOA+ -A* seed"}
+#: The pairs of the budget table: (with the optimizer, its initial population alone).
+BUDGET_PAIRS = [("manoa-plus", "manoa-plus-init"),
+                ("MANOA+ -A* seed", "MANOA+ -A* seed, initial population alone")]
+# label -> (planner, options): the ablation of the paper's three strategies, then of our additions
 ABLATION: Dict[str, Tuple[str, Dict[str, Any]]] = {
     "NOA": ("noa", {}),
     "NOA+init": ("noa", {"grid_init": True}),
     "NOA+simplify": ("noa", {"simplify": True}),
     "NOA+weight": ("noa", {"inertia": True}),
-    "MANOA (paper)": ("manoa", {"refine": False, "seed_astar": False}),
-    "MANOA+refine": ("manoa", {"seed_astar": False}),
-    "MANOA+A* seed, no refine": ("manoa", {"refine": False}),
-    "MANOA (default)": ("manoa", {}),
+    "MANOA": ("manoa", {}),
+    "MANOA+ -corridor": ("manoa-plus", {"corridor": 0}),
+    "MANOA+ -refine": ("manoa-plus", {"refine": False}),
+    "MANOA+ -A* seed": ("manoa-plus", {"seed_astar": False}),
+    "MANOA+ -A* seed, initial population alone": ("manoa-plus", {"seed_astar": False, "fe_budget": "population"}),
+    "MANOA+": ("manoa-plus", {}),
 }
+#: Ablation labels that are rows of the main table.
+_SAME = {"NOA": "noa", "MANOA": "manoa", "MANOA+": "manoa-plus"}
+FE_NOTE = ("An FE is one decode and fitness of one individual: lanes rounded and repaired to admissible cells, "
+           "consecutive must-pass cells joined by the Table-1 insertion (an A* between them where insertion fails; "
+           "joins are cached per cell pair), loops erased, nodes simplified (when on), the fitness computed. The "
+           "FE budget counts the initial population. Work outside the FEs is counted beside them: `searches` (graph "
+           "searches: the A* of MANOA+'s A* individual, A* repairs of failed joins, the corridor step's visibility "
+           "searches) and `repairs` (joins computed by insertion); the corner refinement's segment tests are in the "
+           "wall time only.")
 COLUMNS = ["map", "size", "config", "planner", "trial", "seed", "status", "length_m", "optimal_m", "ratio", "nodes",
-           "turns", "fitness", "fes", "wall_ms", "path", "convergence"]
+           "turns", "fitness", "fes", "searches", "repairs", "wall_ms", "path", "convergence"]
 KEY = ["map", "config", "trial"]
 MOVINGAI = ["room-32-32-4", "maze-32-32-2", "random-32-32-20"]
 
@@ -87,14 +110,18 @@ def _scen(name: str, k: int = 3) -> List[Tuple[Tuple[float, float], Tuple[float,
 
 def _configs() -> Dict[str, Tuple[str, Dict[str, Any]]]:
     out: Dict[str, Tuple[str, Dict[str, Any]]] = {o: (o, {}) for o in OPTIMIZERS}
+    out.update(OURS)
     for label, (p, o) in ABLATION.items():
-        if label not in ("NOA", "MANOA (default)"):
+        if label not in _SAME:
             out[label] = (p, o)
     return out
 
 
-def _label(config: str) -> str:
-    return {"noa": "NOA", "manoa": "MANOA (default)"}.get(config, config)
+#: The main table's rows, in order: the paper's MANOA, ours, then the paper's comparison optimizers.
+MAIN = ["manoa", "manoa-plus", "manoa-plus-init", *OPTIMIZERS[1:]]
+LABELS = {"manoa": "MANOA", "manoa-plus": "MANOA+", "manoa-plus-init": "MANOA+ initial population alone",
+          "noa": "NOA", "hho": "HHO", "woabat": "WOABAT", "fho": "FHO", "so": "SO", "astar": "A*",
+          "theta": "Theta*", "shortcut": "A* + shortcut", "optimal": "optimum"}
 
 
 class _Spec:
@@ -131,14 +158,18 @@ class _Spec:
             p = plan(grid, start, goal, planner=config, seed=seed)
         else:
             planner, opts = _configs()[config]
+            opts = dict(opts)
+            budget = self.population if opts.pop("fe_budget", None) == "population" else self.fe_budget
             p = plan(grid, start, goal, planner=planner, seed=seed, population=self.population,
-                     fe_budget=self.fe_budget, **opts)
+                     fe_budget=budget, **opts)
         conv = p.convergence
         return {"size": grid.width, "planner": p.planner, "status": p.status,
                 "length_m": p.length_m if p.ok else "", "optimal_m": opt,
                 "ratio": p.length_m / opt if p.ok and opt > 0 else "", "nodes": p.nodes, "turns": p.turns,
                 "fitness": float(conv[-1, 1]) if len(conv) else "",
-                "fes": "" if config in BASELINES else p.evaluations, "wall_ms": p.wall_ms,
+                "fes": "" if config in BASELINES else p.evaluations,
+                "searches": "" if config in BASELINES else p.searches,
+                "repairs": "" if config in BASELINES else p.repairs, "wall_ms": p.wall_ms,
                 "path": json.dumps(np.round(p.path, 6).tolist()),
                 "convergence": json.dumps([[int(a), round(float(b), 6)] for a, b in conv])}
 
@@ -147,7 +178,7 @@ class _Spec:
         for mname in self.maps():
             for config in [*_configs(), *BASELINES]:
                 for t in range(1 if config in BASELINES else runs):
-                    seed = trial_seed(master, self.name, mname, config, t)
+                    seed = trial_seed(master, self.name, mname, SEED_OF.get(config, config), t)
 
                     def run(tr: Trial, mname=mname, config=config) -> Dict[str, Any]:
                         return self.run(master, mname, config, tr.seed)
@@ -157,40 +188,93 @@ class _Spec:
 
     def config(self, runs: int) -> Dict[str, Any]:
         return {"maps": self.maps(), "coverage": COVERAGE, "style": STYLE, "optimizers": OPTIMIZERS,
-                "baselines": BASELINES, "ablation": {k: [p, o] for k, (p, o) in ABLATION.items()},
+                "baselines": BASELINES, "ours": {k: [p, o] for k, (p, o) in OURS.items()},
+                "ablation": {k: [p, o] for k, (p, o) in ABLATION.items()},
                 "fe_budget": self.fe_budget, "population": self.population}
 
     def report(self, folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
         header = ["map", "algorithm", "runs", "success", "length mean", "best", "worst", "std", "mean length/optimum",
-                  "nodes", "fitness", "FEs", "ms"]
+                  "median length/optimum", "nodes", "fitness", "FEs", "searches", "repairs", "ms"]
 
         def summary(rs):
             ok = [r for r in rs if r["status"] == "ok"]
             ls = numeric(ok, "length_m")
             return [len(rs), len(ok) / len(rs) if rs else float("nan"), mean(ls), min(ls, default=float("nan")),
-                    max(ls, default=float("nan")), std(ls), mean(numeric(ok, "ratio")), mean(numeric(ok, "nodes")),
-                    mean(numeric(rs, "fitness")), mean(numeric(rs, "fes")), mean(numeric(rs, "wall_ms"))]
+                    max(ls, default=float("nan")), std(ls), mean(numeric(ok, "ratio")), median(numeric(ok, "ratio")),
+                    mean(numeric(ok, "nodes")), mean(numeric(rs, "fitness")), mean(numeric(rs, "fes")),
+                    mean(numeric(rs, "searches")), mean(numeric(rs, "repairs")), mean(numeric(rs, "wall_ms"))]
 
-        table, abl = [], []
+        table, abl, budget = [], [], []
         for mname in self.maps():
-            for config in [*OPTIMIZERS, *BASELINES]:
+            for config in [*MAIN, *BASELINES]:
                 rs = [r for r in rows if r["map"] == mname and r["config"] == config]
                 if rs:
-                    table.append([mname, config, *summary(rs)])
+                    table.append([mname, LABELS.get(config, config), *summary(rs)])
             for label, _ in ABLATION.items():
-                config = {"NOA": "noa", "MANOA (default)": "manoa"}.get(label, label)
+                config = _SAME.get(label, label)
                 rs = [r for r in rows if r["map"] == mname and r["config"] == config]
                 if rs:
                     abl.append([mname, label, *summary(rs)])
+            for full, init in BUDGET_PAIRS:
+                budget.extend(self._budget_row(mname, rows, full, init))
         notes = (f"Equal FE budget {self.fe_budget} and population {self.population} for every optimizer; lengths in "
-                 "metres under the no-squeezing rule; `optimal` is the exact any-angle optimum. `manoa` runs with its "
-                 "defaults (grid-insertion init, simplification, inertia weight, plus our A* individual and corner "
-                 "refinement); the others as plain optimizers on the same problem (uniform init, no simplification).")
-        outputs = write_table(folder, header, table, title=f"Experiment 1 ({self.name})", notes=notes, digits=3)
-        outputs += write_table(folder, header, abl, stem="ablation", title=f"Ablation of MANOA's strategies ({self.name})",
-                               notes="Configurations of one planner (see `docs/paper-notes.md`).", digits=3)
+                 "metres under the no-squeezing rule; `optimum` is the exact any-angle optimum. **MANOA** is the "
+                 "paper's method (NOA + grid-insertion init + simplified nodes + chaotic inertia weight, nothing of "
+                 "ours); **MANOA+** is ours: MANOA + an A* individual in the initial population + the corner "
+                 "refinement + the corridor step (the shortest path through the convex corners within 3 cells of its "
+                 "path); **MANOA+ initial population alone** is MANOA+ with its FE budget equal to its population "
+                 "(no optimizer step, the same trial seeds as MANOA+): the control that shows what the optimizer adds. "
+                 "NOA, HHO, WOABAT, FHO, SO run as plain optimizers on the same problem (uniform init, no "
+                 "simplification). " + FE_NOTE)
+        budget_notes = self._budget_notes(budget)
+        outputs = write_table(folder, header, table, title=f"Experiment 1 ({self.name})",
+                              notes=notes + "\n\n" + budget_notes, digits=3)
+        outputs += write_table(folder, header, abl, stem="ablation", title=f"Ablation of MANOA's strategies and "
+                               f"MANOA+'s additions ({self.name})",
+                               notes="Configurations of one planner (see `docs/paper-notes.md`); each MANOA+ row "
+                               "removes one of our additions. " + FE_NOTE, digits=3)
+        outputs += write_table(folder, ["map", "configuration", "pairs", "mean ratio", "initial population mean ratio",
+                                        "mean gap (m)", "MANOA+ shorter", "ties", "longer", "Wilcoxon p (one-sided)"],
+                               budget, stem="budget", title=f"Does MANOA+'s optimizer earn its budget? ({self.name})",
+                               notes=budget_notes, digits=4)
         outputs += self.figures(folder, rows)
         return outputs
+
+    @staticmethod
+    def _budget_row(mname: str, rows: List[Dict[str, str]], full_config: str, init_config: str) -> List[list]:
+        """A configuration against its initial population alone on one map, paired by trial."""
+        full = {r["trial"]: r for r in rows if r["map"] == mname and r["config"] == full_config and r["status"] == "ok"}
+        init = {r["trial"]: r for r in rows if r["map"] == mname and r["config"] == init_config
+                and r["status"] == "ok"}
+        pairs = [(float(full[t]["length_m"]), float(init[t]["length_m"])) for t in sorted(full) if t in init]
+        if not pairs:
+            return []
+        a, b = [p[0] for p in pairs], [p[1] for p in pairs]
+        eps = 1e-9
+        return [[mname, LABELS.get(full_config, full_config), len(pairs), mean([float(full[t]["ratio"]) for t in full if t in init]),
+                 mean([float(init[t]["ratio"]) for t in full if t in init]), mean([y - x for x, y in pairs]),
+                 sum(x < y - eps for x, y in pairs), sum(abs(x - y) <= eps for x, y in pairs),
+                 sum(x > y + eps for x, y in pairs), wilcoxon_signed_rank(a, b)]]
+
+    @staticmethod
+    def _budget_notes(budget: List[list]) -> str:
+        if not budget:
+            return ""
+        text = ("Each configuration against its own initial population alone (same trial seeds, so each run pairs "
+                "with the initial population it started from; the refinement and the corridor step run on both): the "
+                "mean gap is how much shorter the full run's path is; the Wilcoxon signed-rank test is one-sided (the "
+                "full run shorter), exact for up to 25 pairs. ")
+        for cfg in dict.fromkeys(r[1] for r in budget):
+            rs = [r for r in budget if r[1] == cfg]
+            clear = [r[0] for r in rs if r[9] == r[9] and r[9] < 0.05 and r[5] > 0]
+            not_clear = [r[0] for r in rs if r[0] not in clear]
+            if clear:
+                text += f"{cfg}: the optimizer's budget brings a significant gain (p < 0.05) on {', '.join(clear)}. "
+            if not_clear:
+                text += (f"**{cfg}: on {', '.join(not_clear)} the optimizer does not earn its budget** — the paths "
+                         "of its initial population, after the refinement and the corridor step, are (nearly) as "
+                         "short. ")
+        return text
 
     def figures(self, folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
         from ..plots.convergence import plot_convergence
@@ -207,7 +291,7 @@ class _Spec:
                 continue
             grid, start, goal, opt = self.instance(master, mname)
             paths, curves = {}, {}
-            for config in OPTIMIZERS:
+            for config in [*OPTIMIZERS, "manoa-plus"]:
                 cr = [r for r in rs if r["config"] == config]
                 ok = [r for r in cr if r["status"] == "ok" and r["length_m"]]
                 if ok:

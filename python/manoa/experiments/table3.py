@@ -29,10 +29,34 @@ from ..simulate import check_trace
 from .runner import Suite, Trial, native_trial, numeric, shared_seed_trials, trial_seed
 
 NAME = "table3"
-PLANNERS = ["DWA", "IDWA"]
+#: Every row (``manoa_core::sim::table3::TABLE3_PLANNERS``): the paper's DWA and IDWA, the control DWA+pred
+#: (DWA with IDWA's constant-velocity prediction), ours IDWA+ and IDWA+reflect (its oracle option), and the
+#: ablation of IDWA+'s parts.
+PLANNERS = list(_native.table3_planners())
+#: The rows of ``table.md`` (the rest go to ``ablation.md`` with IDWA+).
+MAIN = ["DWA", "DWA+pred", "IDWA", "IDWA+", "IDWA+reflect"]
+ABLATION = ["IDWA", "IDWA+"] + [p for p in PLANNERS if p not in MAIN]
+#: The planners of Figure 4.
+FIGURE = ["DWA", "IDWA", "IDWA+"]
+#: What each row knows and does (the notes under the tables).
+KNOWS = {
+    "DWA": "the paper's DWA (Eq. 22): moving obstacles seen where they are now",
+    "DWA+pred": "DWA predicting the obstacles at constant velocity (the control for IDWA's three terms)",
+    "IDWA": "the paper's IDWA (Eq. 47): DWA + path following, goal distance, danger zone; constant-velocity "
+            "prediction; the classic admissibility rule",
+    "IDWA+": "ours: IDWA + our clearance gate (time-to-contact tiers, obstacles checked 2 s past the rollout); "
+             "constant-velocity prediction, what a robot with a tracker knows",
+    "IDWA+reflect": "IDWA+ predicting the obstacles' reflections off the map with the simulator's own rule: an "
+                    "oracle, reported for comparison, never a default",
+    "IDWA+-tiers": "IDWA+ without the time-to-contact tiers",
+    "IDWA+-extension": "IDWA+ without the 2 s extension past the rollout",
+    "IDWA-floor": "the paper's IDWA with plain min–max normalization of the clearance column (no span floor, our "
+                  "reading of Eq. 47's normalization that IDWA and IDWA+ use): a robot at rest near a wall may never "
+                  "start",
+}
 COUNTS = [20, 40, 60]
 COLUMNS = ["planner", "obstacles", "trial", "seed", "status", "path_length_m", "moving_time_s", "smoothness",
-           "min_clearance_m"]
+           "min_clearance_m", "wall_ms"]
 KEY = ["planner", "obstacles", "trial"]
 
 #: The paper's Table 3: (obstacles, planner) → (success rate, mean length m, moving time s, smoothness).
@@ -69,7 +93,7 @@ def _make_trials(runs: int, master: int, trace: bool = False, folder: Optional[P
 
 
 def _config(runs: int) -> Dict[str, Any]:
-    return {"planners": PLANNERS, "obstacles": COUNTS, "scene": "manoa_core::sim::table3 (22 m open map, "
+    return {"planners": PLANNERS, "knows": KNOWS, "obstacles": COUNTS, "scene": "manoa_core::sim::table3 (22 m open map, "
             "(1.5, 1.5) → (20.5, 20.5), obstacles r 0.35 m at 0.2–0.5 m/s)", "seed_from": ["obstacles", "trial"]}
 
 
@@ -125,13 +149,10 @@ def write_trace_check(folder: Path, rows: List[Dict[str, str]],
                f"{len(chk['failures'])} disagreements with the reported status or length.")
 
 
-def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
-    header = ["obstacles", "algorithm", "runs", "obstacle avoidance success rate", "paper success rate",
-              "average length of feasible paths (m)", "paper length (m)", "average moving time (s)",
-              "paper moving time (s)", "path smoothness (rad/m)", "paper smoothness", "collisions", "timeouts"]
+def _rows(rows: List[Dict[str, str]], planners: List[str]) -> List[list]:
     table = []
     for n in COUNTS:
-        for planner in PLANNERS:
+        for planner in planners:
             rs = [r for r in rows if r["planner"] == planner and int(r["obstacles"]) == n]
             if not rs:
                 continue
@@ -140,8 +161,18 @@ def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
             table.append([n, planner, len(rs), len(ok) / len(rs), paper[0], mean(numeric(ok, "path_length_m")),
                           paper[1], mean(numeric(ok, "moving_time_s")), paper[2], mean(numeric(ok, "smoothness")),
                           paper[3], sum(r["status"] == "collision" for r in rs),
-                          sum(r["status"] == "timeout" for r in rs)])
-    notes = [SMOOTHNESS,
+                          sum(r["status"] == "timeout" for r in rs), mean(numeric(rs, "wall_ms"))])
+    return table
+
+
+def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
+    header = ["obstacles", "algorithm", "runs", "obstacle avoidance success rate", "paper success rate",
+              "average length of feasible paths (m)", "paper length (m)", "average moving time (s)",
+              "paper moving time (s)", "path smoothness (rad/m)", "paper smoothness", "collisions", "timeouts",
+              "wall ms per run"]
+    table = _rows(rows, MAIN)
+    knows = "What each row knows and does: " + "; ".join(f"**{p}** — {KNOWS[p]}" for p in MAIN) + "."
+    notes = [knows, SMOOTHNESS,
              "Success: the robot's centre within 0.5 m of the goal within 300 s, no collision (its disc touching the "
              "border or an obstacle's disc at any 0.1 s step). Length, moving time and smoothness: means over the "
              "successful runs. Both planners meet the same obstacles in a trial (the seed comes from the obstacle "
@@ -153,6 +184,13 @@ def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
         notes.append(note)
     outputs = write_table(folder, header, table, title="Table 3: DWA and IDWA among moving obstacles",
                           notes="\n\n".join(notes), digits=3) + outputs
+    abl = _rows(rows, ABLATION)
+    if abl:
+        outputs += write_table(folder, header, abl, stem="ablation", title="Ablation of IDWA+'s parts",
+                               notes="Each row removes one part of IDWA+'s clearance gate, or IDWA's span floor: "
+                               + "; ".join(
+                                   f"**{p}** — {KNOWS[p]}" for p in ABLATION) + ". Same trials as Table 3.",
+                               digits=3)
     outputs += _figures(folder, rows)
     return outputs
 
@@ -163,10 +201,10 @@ def _figures(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
     out = []
     for n in (40, 60):
         rs = {r["planner"]: r for r in rows if int(r["obstacles"]) == n and int(r["trial"]) == 0}
-        if set(rs) != set(PLANNERS):
+        if not set(FIGURE) <= set(rs):
             continue
         traces, statuses = {}, {}
-        for planner in PLANNERS:
+        for planner in FIGURE:
             _, lines = _native.table3_trial(planner, n, int(rs[planner]["seed"]), True)
             traces[planner] = [json.loads(x) for x in lines]
             statuses[planner] = rs[planner]["status"]
@@ -175,6 +213,7 @@ def _figures(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
     return out
 
 
-SUITE = Suite(name=NAME, description="DWA vs IDWA among 20/40/60 moving obstacles (paper Table 3, Figure 4)",
+SUITE = Suite(name=NAME, description="DWA, IDWA (the paper's) and IDWA+ (ours) among 20/40/60 moving obstacles "
+              "(paper Table 3, Figure 4), with the controls and the ablation of IDWA+",
               columns=COLUMNS, key_columns=KEY, make_trials=_make_trials, config=_config, report=_report,
               default_runs=20, options={"trace": False, "folder": None})

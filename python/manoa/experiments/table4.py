@@ -37,9 +37,9 @@ COMPARISON = PAPER_STACKS[1:]
 COUNTS = [20, 40]
 SETTINGS = ["near", "far"]
 COLUMNS = ["stack", "obstacles", "setting", "trial", "seed", "status", "global_length_m", "path_length_m",
-           "growth_rate", "moving_time_s", "smoothness", "min_clearance_m", "global_ms"]
+           "growth_rate", "moving_time_s", "smoothness", "min_clearance_m", "global_ms", "wall_ms"]
 KEY = ["stack", "obstacles", "setting", "trial"]
-VALUES = COLUMNS[5:]
+VALUES = COLUMNS[5:-1]  # wall_ms is the runner's
 
 #: The paper's Table 4: success rate, average moving time (s), growth rate against MANOA's path, smoothness.
 PAPER = {"MANOA-IDWA": (0.75, 96.150, 0.091, 1.701), "other five (pooled)": (0.16, 169.562, 0.501, 4.126)}

@@ -105,6 +105,14 @@ pub struct Plan {
     /// Convergence history of metaheuristic planners: `(FEs used, best fitness)` after each
     /// pass of the optimizer; empty for graph searches.
     pub convergence: Vec<(u64, f64)>,
+    /// Work beyond the FEs (metaheuristic planners; 0 for graph searches, whose work is
+    /// `expansions` and `evaluations`): graph searches run — the A* of the A* individual, the
+    /// A* repairs of joins that insertion could not make, the corridor step's visibility
+    /// searches.
+    pub searches: u64,
+    /// Metaheuristic planners: joins of consecutive must-pass cells computed by the Table-1
+    /// insertion (each a repair of the decoded path; cached joins are not counted again).
+    pub repairs: u64,
 }
 
 impl Plan {
@@ -119,6 +127,8 @@ impl Plan {
             wall_time_s: 0.0,
             exact: false,
             convergence: Vec::new(),
+            searches: 0,
+            repairs: 0,
         }
     }
 
@@ -133,6 +143,8 @@ impl Plan {
             wall_time_s: 0.0,
             exact: false,
             convergence: Vec::new(),
+            searches: 0,
+            repairs: 0,
         }
     }
 }

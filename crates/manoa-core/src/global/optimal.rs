@@ -67,7 +67,7 @@ impl GlobalPlanner for Optimal {
                 }
             }
         }
-        let (best, e1, v1) = self.search(map, &ends, ulen);
+        let (best, e1, v1) = self.search(map, &ends, ulen, &|_| true);
         let exact = ends.d == 0.0 && best.is_some();
         let pts = match best {
             Some(b) if len(&b) <= ulen => b,
@@ -200,12 +200,30 @@ impl Buckets {
 }
 
 impl Optimal {
-    /// Visibility-graph A* bounded by `upper` (grid units); the polyline in grid units.
+    /// The shortest path through the convex corners that `keep` accepts (corner points in grid
+    /// units, moved by the clearance), no longer than `upper` (grid units): the exact search of
+    /// [`Optimal`] on a subset of its nodes. `None` when no such path is shorter than `upper`
+    /// (+1e-9). Returns the polyline in grid units, the expansions and the segment tests.
+    ///
+    /// MANOA+'s corridor step uses it with the corners near its path (see
+    /// [`crate::global::meta::corridor`]); with every corner kept it is the optimum.
+    pub fn restricted(
+        map: &GridMap,
+        ends: &Endpoints,
+        upper: f64,
+        keep: &dyn Fn(Point) -> bool,
+    ) -> (Option<Vec<Point>>, u64, u64) {
+        Optimal::default().search(map, ends, upper, keep)
+    }
+
+    /// Visibility-graph A* bounded by `upper` (grid units) over the corners `keep` accepts; the
+    /// polyline in grid units.
     fn search(
         &self,
         map: &GridMap,
         ends: &Endpoints,
         upper: f64,
+        keep: &dyn Fn(Point) -> bool,
     ) -> (Option<Vec<Point>>, u64, u64) {
         let (s, gpt, d) = (ends.start, ends.goal, ends.d);
         let bound = upper + 1e-9;
@@ -232,7 +250,7 @@ impl Optimal {
             } else {
                 c.at
             };
-            if dist(s, at) + dist(at, gpt) > bound {
+            if dist(s, at) + dist(at, gpt) > bound || !keep(at) {
                 continue;
             }
             if d > 0.0 && !geom::point_clear(map, at, d) {

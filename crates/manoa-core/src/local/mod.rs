@@ -19,7 +19,10 @@ pub mod window;
 pub use context::{LocalContext, Observation, ObstacleView};
 pub use evaluator::{CandidateRow, Decision, Evaluation, Evaluator, Normalization};
 pub use guide::GuidePath;
-pub use planner::{GateOptions, GateParams, LocalPlanner, PlannerKind, PlannerParams, dwa, idwa};
+pub use planner::{
+    GateOptions, GateParams, LOCAL_PLANNER_NAMES, LocalPlanner, PlannerKind, PlannerParams,
+    Predict, dwa, idwa, idwa_plus,
+};
 pub use robot::{RobotLimits, RobotState, wrap_angle};
 pub use rollout::Rollouts;
 pub use step_bench::StepBench;

@@ -13,31 +13,64 @@ use super::window::{DynamicWindow, WindowParams};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 
-/// Which planner family.
+/// Which local planner: the paper's two and our variant.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "lowercase")]
+#[serde(rename_all = "kebab-case")]
 pub enum PlannerKind {
     /// Classic DWA (Eq. 22): heading, clearance, velocity; moving obstacles as a snapshot.
     Dwa,
-    /// IDWA (Eq. 47): DWA + path_following, goal_distance, danger_zone; obstacles predicted.
+    /// IDWA as the paper describes it (Eq. 47): DWA + path_following, goal_distance,
+    /// danger_zone; obstacles predicted at constant velocity; the classic admissibility rule,
+    /// no gate of ours.
     Idwa,
+    /// IDWA+ (ours): IDWA + our clearance gate (time-to-contact tiers, a 2 s extension past the
+    /// rollout); obstacles predicted at constant velocity (reflections off the known map only
+    /// with `predict: reflect`).
+    IdwaPlus,
 }
 
+/// The registry names of the local planners, as scenario files spell them.
+pub const LOCAL_PLANNER_NAMES: [&str; 3] = ["dwa", "idwa", "idwa-plus"];
+
 impl PlannerKind {
-    /// The paper's spelling: "DWA" or "IDWA".
+    /// The tables' spelling: "DWA", "IDWA" or "IDWA+".
     pub fn label(self) -> &'static str {
         match self {
             PlannerKind::Dwa => "DWA",
             PlannerKind::Idwa => "IDWA",
+            PlannerKind::IdwaPlus => "IDWA+",
         }
     }
 
-    /// Parses "dwa"/"idwa" (any case).
+    /// The registry name: "dwa", "idwa" or "idwa-plus".
+    pub fn name(self) -> &'static str {
+        match self {
+            PlannerKind::Dwa => "dwa",
+            PlannerKind::Idwa => "idwa",
+            PlannerKind::IdwaPlus => "idwa-plus",
+        }
+    }
+
+    /// Parses a name or label: "dwa", "idwa", "idwa-plus" / "idwa+" (any case).
     pub fn parse(name: &str) -> Option<Self> {
         match name.to_ascii_lowercase().as_str() {
             "dwa" => Some(PlannerKind::Dwa),
             "idwa" => Some(PlannerKind::Idwa),
+            "idwa-plus" | "idwa+" => Some(PlannerKind::IdwaPlus),
             _ => None,
+        }
+    }
+
+    /// Whether the planner has IDWA's three terms (IDWA and IDWA+).
+    pub fn has_idwa_terms(self) -> bool {
+        self != PlannerKind::Dwa
+    }
+
+    /// The default prediction of moving obstacles.
+    pub fn default_predict(self) -> Predict {
+        match self {
+            PlannerKind::Dwa => Predict::Snapshot,
+            _ => Predict::ConstantVelocity,
         }
     }
 
@@ -45,7 +78,7 @@ impl PlannerKind {
     pub fn critic_names(self) -> &'static [&'static str] {
         match self {
             PlannerKind::Dwa => &["clearance", "heading", "velocity"],
-            PlannerKind::Idwa => &[
+            PlannerKind::Idwa | PlannerKind::IdwaPlus => &[
                 "clearance",
                 "heading",
                 "velocity",
@@ -72,11 +105,36 @@ pub const IDWA_WEIGHTS: [(&str, f64); 6] = [
     ("danger_zone", 3.0),
 ];
 
-/// Options of the clearance gate that differ between the families (see
-/// [`ClearanceCritic`]): classic DWA removes every rollout that meets an obstacle within `Δt`
-/// (seen where it is now) and brakes when none is left; IDWA predicts the obstacles (with their
-/// reflections), checks them 2 s past the rollout's end and, when no rollout is contact-free,
-/// keeps the latest-contact tier.
+/// How a local planner predicts the moving obstacles along its rollouts: what it knows.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Predict {
+    /// Where they are now (classic DWA's snapshot).
+    Snapshot,
+    /// Straight on at their current velocity: what a robot with a tracker knows.
+    ConstantVelocity,
+    /// At their velocity with reflections off the known map's border and blocked cells: the
+    /// simulator's own rule, an oracle (IDWA+'s clearance gate only; never a default).
+    Reflect,
+}
+
+impl Predict {
+    /// The scenario spelling: "snapshot", "constant_velocity" or "reflect".
+    pub fn as_str(self) -> &'static str {
+        match self {
+            Predict::Snapshot => "snapshot",
+            Predict::ConstantVelocity => "constant_velocity",
+            Predict::Reflect => "reflect",
+        }
+    }
+}
+
+/// Options of the clearance gate that differ between the planners (see
+/// [`ClearanceCritic`]): classic DWA and the paper's IDWA remove every rollout that meets an
+/// obstacle within `Δt` and brake when none is left; IDWA+ also checks the obstacles 2 s past
+/// the rollout's end and keeps the latest-contact tier when no rollout is contact-free. IDWA and
+/// IDWA+ floor the clearance column's normalization span (our reading of Eq. 47's
+/// normalization), DWA does not.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GateOptions {
     /// [`ClearanceCritic::tiered`].
@@ -92,7 +150,8 @@ pub struct GateOptions {
 }
 
 impl GateOptions {
-    /// The family's defaults.
+    /// The planner's defaults: no gate for DWA and IDWA (IDWA with the span floor of its
+    /// normalization), ours for IDWA+.
     pub fn for_kind(kind: PlannerKind) -> Self {
         match kind {
             PlannerKind::Dwa => GateOptions {
@@ -102,11 +161,21 @@ impl GateOptions {
                 reflect: false,
                 span_floor: 0.0,
             },
+            // the span floor is our reading of the normalization of IDWA's clearance term (Eq. 47),
+            // not a part of the gate: with plain min–max a robot at rest 1 m from a wall never
+            // starts (see docs/paper-notes.md, "Eq. 22 / Eq. 47")
             PlannerKind::Idwa => GateOptions {
+                tiered: false,
+                tier_tolerance_s: 0.0,
+                extension_s: 0.0,
+                reflect: false,
+                span_floor: 1.0,
+            },
+            PlannerKind::IdwaPlus => GateOptions {
                 tiered: true,
                 tier_tolerance_s: 0.0,
                 extension_s: 2.0,
-                reflect: true,
+                reflect: false,
                 span_floor: 1.0,
             },
         }
@@ -185,8 +254,12 @@ pub struct PlannerParams {
     pub window: WindowParams,
     /// Cap of the clearance term, m (default 2.0).
     pub clearance_cap_m: Option<f64>,
-    /// Predict moving obstacles at constant velocity (default: false for DWA, true for IDWA).
+    /// Predict moving obstacles at constant velocity (default: false for DWA, true for IDWA and
+    /// IDWA+); an older spelling of `predict` (`false` = snapshot, `true` = constant velocity).
     pub predict_obstacles: Option<bool>,
+    /// How moving obstacles are predicted (default: [`PlannerKind::default_predict`]);
+    /// `reflect` also sets the gate's `reflect`.
+    pub predict: Option<Predict>,
     /// Column normalization (default min–max).
     pub normalization: Normalization,
     /// β1 of Eq. 35 (default 0.5).
@@ -195,6 +268,35 @@ pub struct PlannerParams {
     pub beta_angle: Option<f64>,
     /// Overrides of the clearance gate (default: the family's [`GateOptions`]).
     pub gate: GateParams,
+}
+
+impl PlannerParams {
+    /// The prediction: `predict`, else `predict_obstacles`, else the planner's default; the
+    /// two keys must agree when both are given (errors name `planner.predict`).
+    pub fn resolve_predict(&self, kind: PlannerKind) -> crate::Result<Predict> {
+        let old = self.predict_obstacles.map(|p| {
+            if p {
+                Predict::ConstantVelocity
+            } else {
+                Predict::Snapshot
+            }
+        });
+        match (self.predict, old) {
+            (Some(p), Some(o)) if (p == Predict::Snapshot) != (o == Predict::Snapshot) => {
+                Err(crate::Error::param(
+                    "planner.predict",
+                    p.as_str(),
+                    format!(
+                        "contradicts planner.predict_obstacles = {}",
+                        self.predict_obstacles.unwrap_or(false)
+                    ),
+                ))
+            }
+            (Some(p), _) => Ok(p),
+            (None, Some(o)) => Ok(o),
+            (None, None) => Ok(kind.default_predict()),
+        }
+    }
 }
 
 /// A DWA-family local planner with reusable buffers.
@@ -249,7 +351,7 @@ impl LocalPlanner {
         let names = kind.critic_names();
         let defaults: &[(&str, f64)] = match kind {
             PlannerKind::Dwa => &DWA_WEIGHTS,
-            PlannerKind::Idwa => &IDWA_WEIGHTS,
+            PlannerKind::Idwa | PlannerKind::IdwaPlus => &IDWA_WEIGHTS,
         };
         for (k, &w) in &params.weights {
             if !names.contains(&k.as_str()) {
@@ -279,12 +381,17 @@ impl LocalPlanner {
                     .map_or(0.0, |x| x.1)
             })
         };
-        let clearance = params.gate.resolve(kind)?.critic(cap);
+        let predict = params.resolve_predict(kind)?;
+        let mut gate = params.gate.resolve(kind)?;
+        if params.predict.is_some() {
+            gate.reflect = predict == Predict::Reflect;
+        }
+        let clearance = gate.critic(cap);
         let mut ev = Evaluator::new(params.normalization)
             .with(Box::new(clearance), weight("clearance"))
             .with(Box::new(HeadingCritic), weight("heading"))
             .with(Box::new(VelocityCritic), weight("velocity"));
-        if kind == PlannerKind::Idwa {
+        if kind.has_idwa_terms() {
             ev = ev
                 .with(Box::new(PathFollowingCritic), weight("path_following"))
                 .with(Box::new(GoalDistanceCritic), weight("goal_distance"))
@@ -294,9 +401,7 @@ impl LocalPlanner {
             kind,
             limits,
             window: params.window,
-            predict_obstacles: params
-                .predict_obstacles
-                .unwrap_or(kind == PlannerKind::Idwa),
+            predict_obstacles: predict != Predict::Snapshot,
             evaluator: ev,
             cmds: Vec::new(),
             rollouts: Rollouts::default(),
@@ -321,7 +426,7 @@ impl LocalPlanner {
         self.kind
     }
 
-    /// "DWA" or "IDWA".
+    /// "DWA", "IDWA" or "IDWA+".
     pub fn label(&self) -> &'static str {
         self.kind.label()
     }
@@ -402,7 +507,8 @@ pub fn dwa(limits: RobotLimits, window: WindowParams) -> LocalPlanner {
     .expect("default DWA parameters are valid")
 }
 
-/// IDWA (Eq. 47) with the default weights [`IDWA_WEIGHTS`]; moving obstacles are predicted.
+/// The paper's IDWA (Eq. 47) with the default weights [`IDWA_WEIGHTS`]; moving obstacles are
+/// predicted at constant velocity.
 pub fn idwa(limits: RobotLimits, window: WindowParams) -> LocalPlanner {
     LocalPlanner::new(
         PlannerKind::Idwa,
@@ -413,4 +519,18 @@ pub fn idwa(limits: RobotLimits, window: WindowParams) -> LocalPlanner {
         },
     )
     .expect("default IDWA parameters are valid")
+}
+
+/// IDWA+ (ours): IDWA with our clearance gate ([`GateOptions::for_kind`]); moving obstacles
+/// predicted at constant velocity.
+pub fn idwa_plus(limits: RobotLimits, window: WindowParams) -> LocalPlanner {
+    LocalPlanner::new(
+        PlannerKind::IdwaPlus,
+        limits,
+        &PlannerParams {
+            window,
+            ..Default::default()
+        },
+    )
+    .expect("default IDWA+ parameters are valid")
 }

@@ -1,6 +1,6 @@
 //! Experiment 4 (paper Figure 6): several robots, each following its own global path, among 20
 //! moving obstacles — NOA-DWA against MANOA-IDWA with priority coordination
-//! ([`super::coordination`]), and our baseline MANOA-IDWA without it.
+//! ([`super::coordination`]), and ours, MANOA+-IDWA+, with and without it ([`FIG6_STACKS`]).
 //!
 //! The scene (chosen): Experiment 3's kind of map — 22 m × 22 m, cells of 2 m, 30 % seeded blocks
 //! ([`FIG6_MAP_SEED`]) — with the cells around eight endpoints kept free; robots swap to the
@@ -42,11 +42,14 @@ pub const FIG6_ROBOTS: [([f64; 2], [f64; 2]); 8] = [
     ([1.0, 11.0], [21.0, 11.0]),
     ([21.0, 11.0], [1.0, 11.0]),
 ];
-/// The stacks: (label, global planner, local planner, coordinated).
-pub const FIG6_STACKS: [(&str, &str, &str, bool); 3] = [
+/// The stacks: (label, global planner, local planner, coordinated). The first two are the
+/// paper's (its MANOA and IDWA, with our reading of its priority coordination); then ours,
+/// MANOA+-IDWA+, coordinated and, as the coordination's control, uncoordinated.
+pub const FIG6_STACKS: [(&str, &str, &str, bool); 4] = [
     ("MANOA-IDWA", "manoa", "IDWA", true),
     ("NOA-DWA", "noa", "DWA", false),
-    ("MANOA-IDWA-uncoordinated", "manoa", "IDWA", false),
+    ("MANOA+-IDWA+", "manoa-plus", "IDWA+", true),
+    ("MANOA+-IDWA+-uncoordinated", "manoa-plus", "IDWA+", false),
 ];
 
 /// The experiment's static map (the same in every trial).
@@ -108,7 +111,7 @@ pub struct Fig6Record {
 
 fn stack(label: &str) -> Result<(&'static str, &'static str, PlannerKind, bool)> {
     let &(l, g, k, c) = find_stack(&FIG6_STACKS, label, |s| s.0)?;
-    Ok((l, g, PlannerKind::parse(k).expect("DWA or IDWA"), c))
+    Ok((l, g, PlannerKind::parse(k).expect("DWA, IDWA or IDWA+"), c))
 }
 
 fn mean(v: &[f64]) -> f64 {
@@ -303,15 +306,15 @@ mod tests {
             let v: serde_json::Value = serde_json::from_str(&lines[1]).unwrap();
             v["obstacles"].clone()
         };
-        let (a, ta) = fig6_trial("MANOA-IDWA", 8, 11, true).unwrap();
-        let (b, tb) = fig6_trial("MANOA-IDWA-uncoordinated", 8, 11, true).unwrap();
+        let (a, ta) = fig6_trial("MANOA+-IDWA+", 8, 11, true).unwrap();
+        let (b, tb) = fig6_trial("MANOA+-IDWA+-uncoordinated", 8, 11, true).unwrap();
         assert_eq!(first_obstacles(&ta.unwrap()), first_obstacles(&tb.unwrap()));
         assert_eq!((b.yields, b.wait_time_s), (0, 0.0));
         assert!(
             a.yields > 0,
             "8 robots swapping across the centre must meet: {a:?}"
         );
-        let again = fig6_trial("MANOA-IDWA", 8, 11, false).unwrap().0;
+        let again = fig6_trial("MANOA+-IDWA+", 8, 11, false).unwrap().0;
         let json = |r: &Fig6Record| serde_json::to_string(r).unwrap(); // NaN-proof comparison
         assert_eq!(json(&again), json(&a));
     }

@@ -12,7 +12,9 @@ use super::episode::{TraceInfo, run_episode};
 use super::obstacles::{SpawnSpec, spawn_obstacles};
 use super::world::{RunStatus, SimParams, SimRobot, World};
 use crate::grid::GridMap;
-use crate::local::{GuidePath, LocalPlanner, PlannerKind, PlannerParams, RobotLimits, RobotState};
+use crate::local::{
+    GuidePath, LocalPlanner, PlannerKind, PlannerParams, Predict, RobotLimits, RobotState,
+};
 use crate::{Error, Result, derive_seed, rng_from_seed};
 use serde::Serialize;
 
@@ -63,7 +65,7 @@ impl Table3Scene {
 /// One row of Table 3's runs.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct Table3Record {
-    /// "DWA" or "IDWA".
+    /// The row's label ([`TABLE3_PLANNERS`]).
     pub planner: String,
     /// Number of moving obstacles.
     pub obstacles: usize,
@@ -93,23 +95,92 @@ pub fn table3_test_seed(k: u64) -> u64 {
     derive_seed(k, &["table3", "test"])
 }
 
-/// Runs one trial with the planner's default parameters (see [`table3_trial_with`]).
+/// Table 3's rows: the paper's two planners, the controls between them and ours, and the
+/// ablation of IDWA+'s parts and of IDWA's span floor (see [`table3_variant`]).
+pub const TABLE3_PLANNERS: [&str; 8] = [
+    "DWA",
+    "DWA+pred",
+    "IDWA",
+    "IDWA+",
+    "IDWA+reflect",
+    "IDWA+-tiers",
+    "IDWA+-extension",
+    "IDWA-floor",
+];
+
+/// The planner and parameters of a Table 3 row:
+///
+/// | label | planner | what it adds or removes |
+/// |---|---|---|
+/// | `DWA` | dwa | the paper's DWA: obstacles where they are now |
+/// | `DWA+pred` | dwa | DWA with constant-velocity prediction (the control for IDWA's terms) |
+/// | `IDWA` | idwa | the paper's IDWA (constant-velocity prediction, no gate) |
+/// | `IDWA+` | idwa-plus | ours: IDWA + the clearance gate, constant-velocity prediction |
+/// | `IDWA+reflect` | idwa-plus | IDWA+ predicting reflections off the map (an oracle) |
+/// | `IDWA+-tiers` | idwa-plus | IDWA+ without the time-to-contact tiers |
+/// | `IDWA+-extension` | idwa-plus | IDWA+ without the 2 s extension |
+/// | `IDWA-floor` | idwa | IDWA with plain min–max normalization (no span floor) |
+///
+/// The plain names `dwa`, `idwa`, `idwa-plus` (any case) are accepted too.
+pub fn table3_variant(label: &str) -> Result<(PlannerKind, PlannerParams)> {
+    let mut p = PlannerParams::default();
+    let kind = match label {
+        "DWA+pred" => {
+            p.predict = Some(Predict::ConstantVelocity);
+            PlannerKind::Dwa
+        }
+        "IDWA+reflect" => {
+            p.predict = Some(Predict::Reflect);
+            PlannerKind::IdwaPlus
+        }
+        "IDWA+-tiers" => {
+            p.gate.tiered = Some(false);
+            PlannerKind::IdwaPlus
+        }
+        "IDWA+-extension" => {
+            p.gate.extension_s = Some(0.0);
+            PlannerKind::IdwaPlus
+        }
+        "IDWA-floor" => {
+            p.gate.span_floor = Some(0.0);
+            PlannerKind::Idwa
+        }
+        other => PlannerKind::parse(other).ok_or_else(|| {
+            Error::param(
+                "planner",
+                other,
+                format!("must be one of {}", TABLE3_PLANNERS.join(", ")),
+            )
+        })?,
+    };
+    Ok((kind, p))
+}
+
+/// Runs one trial of row `label` of [`TABLE3_PLANNERS`] (see [`table3_variant`]); the record
+/// and the trace carry the label.
 ///
 /// ```
 /// use manoa_core::sim::table3::table3_trial;
-/// let (rec, trace) = table3_trial("IDWA", 5, 42, true).unwrap();
-/// assert_eq!(rec.planner, "IDWA");
+/// let (rec, trace) = table3_trial("IDWA+", 5, 42, true).unwrap();
+/// assert_eq!(rec.planner, "IDWA+");
 /// assert!(trace.unwrap().len() > 2);
 /// ```
 pub fn table3_trial(
-    planner: &str,
+    label: &str,
     obstacles: usize,
     seed: u64,
     trace: bool,
 ) -> Result<(Table3Record, Option<Vec<String>>)> {
-    table3_trial_with(
-        planner,
-        &PlannerParams::default(),
+    let (kind, params) = table3_variant(label)?;
+    let label = if PlannerKind::parse(label).is_some() {
+        kind.label()
+    } else {
+        label
+    };
+    run_trial(
+        kind,
+        label,
+        &params,
         &Table3Scene::default(),
         obstacles,
         seed,
@@ -126,8 +197,9 @@ pub fn table3_world(
     obstacles: usize,
     seed: u64,
 ) -> Result<World> {
-    let kind = PlannerKind::parse(planner)
-        .ok_or_else(|| Error::param("planner", planner, "must be \"DWA\" or \"IDWA\""))?;
+    let kind = PlannerKind::parse(planner).ok_or_else(|| {
+        Error::param("planner", planner, "must be \"DWA\", \"IDWA\" or \"IDWA+\"")
+    })?;
     let map = GridMap::new(TABLE3_MAP_SIDE, TABLE3_MAP_SIDE, 1.0)?;
     let sim = SimParams::default();
     let limits = RobotLimits::default();
@@ -143,8 +215,8 @@ pub fn table3_world(
     Ok(World::new(map, vec![robot], obs, sim))
 }
 
-/// Runs one trial of the Table 3 scene with `planner` ("DWA" or "IDWA", any case) and
-/// `params` in `scene`; with `trace`, also returns the JSON lines.
+/// Runs one trial of the Table 3 scene with `planner` ("DWA", "IDWA" or "IDWA+", any case)
+/// and `params` in `scene`; with `trace`, also returns the JSON lines.
 pub fn table3_trial_with(
     planner: &str,
     params: &PlannerParams,
@@ -153,18 +225,31 @@ pub fn table3_trial_with(
     seed: u64,
     trace: bool,
 ) -> Result<(Table3Record, Option<Vec<String>>)> {
-    let kind = PlannerKind::parse(planner)
-        .ok_or_else(|| Error::param("planner", planner, "must be \"DWA\" or \"IDWA\""))?;
-    let mut world = table3_world(planner, params, scene, obstacles, seed)?;
+    let kind = PlannerKind::parse(planner).ok_or_else(|| {
+        Error::param("planner", planner, "must be \"DWA\", \"IDWA\" or \"IDWA+\"")
+    })?;
+    run_trial(kind, kind.label(), params, scene, obstacles, seed, trace)
+}
+
+fn run_trial(
+    kind: PlannerKind,
+    label: &str,
+    params: &PlannerParams,
+    scene: &Table3Scene,
+    obstacles: usize,
+    seed: u64,
+    trace: bool,
+) -> Result<(Table3Record, Option<Vec<String>>)> {
+    let mut world = table3_world(kind.name(), params, scene, obstacles, seed)?;
     let info = TraceInfo {
-        planner: kind.label().to_string(),
+        planner: label.to_string(),
         seed: Some(seed),
     };
     let (out, tr) = run_episode(&mut world, trace.then_some(&info));
     let r = &out.robots[0];
     Ok((
         Table3Record {
-            planner: kind.label().to_string(),
+            planner: label.to_string(),
             obstacles,
             trial: 0,
             seed,

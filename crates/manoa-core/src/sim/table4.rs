@@ -2,8 +2,10 @@
 //!
 //! A stack is a global planner whose key nodes guide a local planner ([`super::fusion`]): the
 //! paper's MANOA-IDWA against NOA-DWA, HHO-DWA, WOABAT-DWA, FHO-DWA and SO-DWA (each optimizer's
-//! own path followed by plain DWA), plus our baselines: Theta*-IDWA (a near-optimal any-angle
-//! path), NOA-IDWA and MANOA-DWA (which separate the global planner's share from the local one's).
+//! own path followed by plain DWA), then ours, MANOA+-IDWA+, with the controls MANOA-IDWA+ and
+//! MANOA+-IDWA (which separate our global and local additions), Theta*-IDWA+ (a near-optimal
+//! any-angle path), NOA-IDWA and MANOA-DWA (which separate the global planner's share from the
+//! local one's among the paper's methods). See [`TABLE4_STACKS`].
 //!
 //! The scene (chosen; the paper gives no dimensions): a 22 m × 22 m map of 11 × 11 cells of 2 m
 //! with seeded blocks (at most 2 × 2 cells, [`TABLE4_MAP_COVERAGE`] of the cells, generator seed
@@ -45,15 +47,21 @@ pub const TABLE4_MAP_SEED: u64 = 4;
 /// safety distance (0.2 m).
 pub const TABLE4_GLOBAL_CLEARANCE_M: f64 = 0.5;
 
-/// The stacks: (label, global planner, local planner). The first six are the paper's.
-pub const TABLE4_STACKS: [(&str, &str, &str); 9] = [
+/// The stacks: (label, global planner, local planner). The first six are the paper's methods
+/// as it describes them; then ours (MANOA+-IDWA+, the fusion's default), the controls that
+/// separate our global and local additions (MANOA-IDWA+, MANOA+-IDWA), a near-optimal global
+/// path under IDWA+ (Theta*-IDWA+), and the paper-method controls NOA-IDWA and MANOA-DWA.
+pub const TABLE4_STACKS: [(&str, &str, &str); 12] = [
     ("MANOA-IDWA", "manoa", "IDWA"),
     ("NOA-DWA", "noa", "DWA"),
     ("HHO-DWA", "hho", "DWA"),
     ("WOABAT-DWA", "woabat", "DWA"),
     ("FHO-DWA", "fho", "DWA"),
     ("SO-DWA", "so", "DWA"),
-    ("Theta*-IDWA", "theta", "IDWA"),
+    ("MANOA+-IDWA+", "manoa-plus", "IDWA+"),
+    ("MANOA-IDWA+", "manoa", "IDWA+"),
+    ("MANOA+-IDWA", "manoa-plus", "IDWA"),
+    ("Theta*-IDWA+", "theta", "IDWA+"),
     ("NOA-IDWA", "noa", "IDWA"),
     ("MANOA-DWA", "manoa", "DWA"),
 ];
@@ -166,7 +174,7 @@ fn stack(label: &str) -> Result<(&'static str, &'static str, PlannerKind)> {
     Ok((
         l,
         g,
-        PlannerKind::parse(k).expect("the stack table names DWA or IDWA"),
+        PlannerKind::parse(k).expect("the stack table names DWA, IDWA or IDWA+"),
     ))
 }
 
@@ -208,8 +216,8 @@ pub fn table4_route(stack_label: &str, setting: Table4Setting, seed: u64) -> Res
 ///
 /// ```
 /// use manoa_core::sim::table4::table4_trial;
-/// let (rec, trace) = table4_trial("Theta*-IDWA", 5, "near", 42, true).unwrap();
-/// assert_eq!((rec.stack.as_str(), rec.setting.as_str()), ("Theta*-IDWA", "near"));
+/// let (rec, trace) = table4_trial("Theta*-IDWA+", 5, "near", 42, true).unwrap();
+/// assert_eq!((rec.stack.as_str(), rec.setting.as_str()), ("Theta*-IDWA+", "near"));
 /// assert!(rec.global_length_m > 19.0 && trace.unwrap().len() > 2);
 /// assert!(table4_trial("A*-DWA", 5, "near", 42, false).is_err());
 /// ```
@@ -277,7 +285,7 @@ mod tests {
         let blocked = a.blocked_count() as f64 / (TABLE4_MAP_SIDE * TABLE4_MAP_SIDE) as f64;
         assert!((blocked - TABLE4_MAP_COVERAGE).abs() < 0.05, "{blocked}");
         for s in [Table4Setting::Near, Table4Setting::Far] {
-            let r = table4_route("Theta*-IDWA", s, 0).unwrap();
+            let r = table4_route("Theta*-IDWA+", s, 0).unwrap();
             assert_eq!(r.status, PlanStatus::Ok);
             let (start, goal) = s.endpoints();
             assert_eq!((r.nodes[0], *r.nodes.last().unwrap()), (start, goal));

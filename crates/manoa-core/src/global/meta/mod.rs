@@ -22,6 +22,7 @@
 //! ```
 
 mod cells;
+pub mod corridor;
 pub mod encoding;
 pub mod insertion;
 pub mod planner;
@@ -30,6 +31,7 @@ pub mod problem;
 pub mod refine;
 
 pub use cells::Cell;
+pub use corridor::{CorridorWork, corridor};
 pub use encoding::{Axis, Encoding};
 pub use insertion::GridInsertion;
 pub use planner::{DEFAULT_FE_BUDGET, DEFAULT_POPULATION, MetaConfig, MetaheuristicPlanner};

@@ -2,6 +2,7 @@
 //! initializer + an FE budget, then (optionally) our corner refinement.
 
 use super::cells::Cell;
+use super::corridor::corridor;
 use super::insertion::GridInsertion;
 use super::problem::{FitnessWeights, PathProblem};
 use super::refine::{CornerIndex, refine};
@@ -15,11 +16,15 @@ use manoa_optim::{Initializer, Termination, UniformInit, minimize, registry};
 use rand::RngExt;
 use std::collections::BTreeMap;
 
-/// Default population of every metaheuristic planner.
-pub const DEFAULT_POPULATION: usize = 20;
-/// Default FE budget of every metaheuristic planner (a 30×30 plan at the defaults takes well
-/// under 50 ms in release builds; see `docs/paper-notes.md`).
-pub const DEFAULT_FE_BUDGET: u64 = 400;
+/// Default population of every metaheuristic planner (Experiment 1's, `manoa experiment table2`).
+pub const DEFAULT_POPULATION: usize = 30;
+/// Default FE budget of every metaheuristic planner (Experiment 1's: a 40×40 plan at the defaults
+/// takes about 0.1 s in release builds; see `docs/paper-notes.md`).
+pub const DEFAULT_FE_BUDGET: u64 = 2000;
+
+/// Most visibility searches of the corridor step (each recentres the corridor on the last
+/// path; it stops as soon as one brings no gain).
+pub const CORRIDOR_ROUNDS: usize = 4;
 
 /// One metaheuristic planner configuration. The paper's ablations are values of it.
 #[derive(Debug, Clone, PartialEq)]
@@ -41,6 +46,13 @@ pub struct MetaConfig {
     pub inertia: bool,
     /// Our corner refinement of the final path.
     pub refine: bool,
+    /// Ours: the corridor step's radius, cells (0 = off): the final path becomes the shortest
+    /// path through the convex corners within this many cells of it ([`super::corridor`]).
+    pub corridor: usize,
+    /// Ours: how many of the best distinct paths met during the run go through the refinement
+    /// and the corridor step, the shortest result kept (1 = only the optimizer's best; only
+    /// with `refine` or `corridor`).
+    pub candidates: usize,
     /// Ours: one individual of the initial population is the A* path between the start and
     /// goal cells (its cell in each lane); the rest come from the initializer.
     pub seed_astar: bool,
@@ -61,6 +73,8 @@ impl MetaConfig {
             simplify: false,
             inertia: false,
             refine: false,
+            corridor: 0,
+            candidates: 1,
             seed_astar: false,
             weights: FitnessWeights::default(),
         }
@@ -135,6 +149,10 @@ impl GlobalPlanner for MetaheuristicPlanner {
             return Ok(p);
         };
         problem.weights = cfg.weights;
+        let polish = cfg.refine || cfg.corridor > 0;
+        if polish && cfg.candidates > 1 {
+            problem.keep_archive(cfg.candidates);
+        }
         let params = BTreeMap::from([("pop_size".to_string(), cfg.population as f64)]);
         let mut opt = registry::optimizer(cfg.optimizer_name(), &params)
             .map_err(|e| Error::param("optimizer", cfg.optimizer_name(), e.to_string()))?;
@@ -159,24 +177,58 @@ impl GlobalPlanner for MetaheuristicPlanner {
         .map_err(|e| Error::param("optimizer", cfg.optimizer_name(), e.to_string()))?;
         let decoded = problem.decode(&run.best_x);
         let mut pts: Vec<Point> = decoded.points;
+        let (joins, astar_joins) = problem.join_work();
+        let mut searches = astar_joins + u64::from(seeded.first.is_some());
         if decoded.unjoined > 0 {
             let mut p = Plan::no_path(0, run.nfev);
             p.wall_time_s = t.elapsed().as_secs_f64();
             p.convergence = run.history.curve();
+            (p.searches, p.repairs) = (searches, joins);
             return Ok(p);
         }
-        if cfg.refine {
-            let index = CornerIndex::new(map, ends.d);
-            let r = refine(map, &index, &pts, ends.d, 2, 50);
-            if crate::geom::polyline_clear(map, &r, ends.d) {
-                pts = r;
+        let mut expansions = 0;
+        if polish {
+            let index = cfg.refine.then(|| CornerIndex::new(map, ends.d));
+            let mut cands: Vec<Vec<Point>> = problem.archive().into_iter().map(|c| c.1).collect();
+            if !cands.contains(&pts) {
+                cands.insert(0, pts.clone());
+            }
+            let mut best: Option<(f64, Vec<Point>)> = None;
+            for c in cands {
+                let mut q = c;
+                if let Some(index) = &index {
+                    let r = refine(map, index, &q, ends.d, 2, 50);
+                    if crate::geom::polyline_clear(map, &r, ends.d) {
+                        q = r;
+                    }
+                }
+                if cfg.corridor > 0 {
+                    let (r, work) = corridor(map, &ends, &q, cfg.corridor, CORRIDOR_ROUNDS);
+                    searches += work.searches;
+                    expansions += work.expansions;
+                    q = r;
+                }
+                let l = polyline_length(&q);
+                if best.as_ref().is_none_or(|b| l < b.0 - 1e-12) {
+                    best = Some((l, q));
+                }
+            }
+            if let Some((_, q)) = best {
+                pts = q;
             }
         }
-        let mut plan = Plan::found(Path::from_grid(map, &pts), 0, run.nfev);
+        let mut plan = Plan::found(Path::from_grid(map, &pts), expansions, run.nfev);
         plan.convergence = run.history.curve();
+        (plan.searches, plan.repairs) = (searches, joins);
         plan.wall_time_s = t.elapsed().as_secs_f64();
         Ok(plan)
     }
+}
+
+fn polyline_length(p: &[Point]) -> f64 {
+    p.windows(2)
+        .map(|s| (s[1].0 - s[0].0).hypot(s[1].1 - s[0].1))
+        .sum()
 }
 
 /// The A* individual: for each lane, the first cell of the A* cell path in that lane.

@@ -7,24 +7,34 @@ use crate::global::registry::{
     BoxedPlanner, OptionSpec, OptionValue, PlannerEntry, PlannerOptions,
 };
 
-/// MANOA: NOA + grid-insertion initialization + simplified path nodes + chaotic inertia
-/// weight, plus our corner refinement (`refine`).
+/// MANOA exactly as the paper describes it: NOA + grid-insertion initialization + simplified
+/// path nodes + chaotic inertia weight, nothing of ours.
 pub fn manoa() -> MetaConfig {
     MetaConfig {
         grid_init: true,
         simplify: true,
         inertia: true,
-        refine: true,
-        seed_astar: true,
         ..MetaConfig::plain("manoa", "noa")
     }
 }
 
-/// MANOA exactly as the paper describes it (no refinement, no A* individual).
-pub fn manoa_paper() -> MetaConfig {
+/// Default corridor radius of MANOA+, cells (see [`super::corridor`]).
+pub const MANOA_PLUS_CORRIDOR: usize = 3;
+/// Default number of MANOA+'s candidates: the best distinct paths of the run that go through the
+/// refinement and the corridor step.
+pub const MANOA_PLUS_CANDIDATES: usize = 8;
+
+/// MANOA+ (ours): [`manoa`] + one A* individual in the initial population (`seed_astar`) + the
+/// corner refinement (`refine`) + the corridor step (`corridor`, radius
+/// [`MANOA_PLUS_CORRIDOR`] cells) applied to the [`MANOA_PLUS_CANDIDATES`] best distinct paths
+/// of the run (`candidates`); each addition a named option.
+pub fn manoa_plus() -> MetaConfig {
     MetaConfig {
-        refine: false,
-        seed_astar: false,
+        name: "manoa-plus".to_string(),
+        refine: true,
+        seed_astar: true,
+        corridor: MANOA_PLUS_CORRIDOR,
+        candidates: MANOA_PLUS_CANDIDATES,
         ..manoa()
     }
 }
@@ -77,7 +87,7 @@ const POP: OptionSpec = num(
 const FE: OptionSpec = num(
     "fe_budget",
     DEFAULT_FE_BUDGET as f64,
-    10.0,
+    4.0,
     10_000_000.0,
     "fitness-evaluation budget (initial population included)",
 );
@@ -99,6 +109,24 @@ const fn inertia(d: bool) -> OptionSpec {
 const fn refine(d: bool) -> OptionSpec {
     switch("refine", d, "corner refinement (ours, beyond the paper)")
 }
+const fn corridor(d: usize) -> OptionSpec {
+    num(
+        "corridor",
+        d as f64,
+        0.0,
+        1000.0,
+        "corridor step's radius in cells, 0 = off (ours, beyond the paper)",
+    )
+}
+const fn candidates(d: usize) -> OptionSpec {
+    num(
+        "candidates",
+        d as f64,
+        1.0,
+        64.0,
+        "best distinct paths polished by refine/corridor, the shortest kept (ours)",
+    )
+}
 const fn seed_astar(d: bool) -> OptionSpec {
     switch(
         "seed_astar",
@@ -113,8 +141,20 @@ const MANOA_OPTIONS: &[OptionSpec] = &[
     grid_init(true),
     simplify(true),
     inertia(true),
+    refine(false),
+    seed_astar(false),
+    corridor(0),
+];
+const MANOA_PLUS_OPTIONS: &[OptionSpec] = &[
+    POP,
+    FE,
+    grid_init(true),
+    simplify(true),
+    inertia(true),
     refine(true),
     seed_astar(true),
+    corridor(MANOA_PLUS_CORRIDOR),
+    candidates(MANOA_PLUS_CANDIDATES),
 ];
 const NOA_OPTIONS: &[OptionSpec] = &[
     POP,
@@ -124,6 +164,7 @@ const NOA_OPTIONS: &[OptionSpec] = &[
     inertia(false),
     refine(false),
     seed_astar(false),
+    corridor(0),
 ];
 /// The comparison optimizers have no inertia weight to switch.
 const OTHER_OPTIONS: &[OptionSpec] = &[
@@ -133,6 +174,7 @@ const OTHER_OPTIONS: &[OptionSpec] = &[
     simplify(false),
     refine(false),
     seed_astar(false),
+    corridor(0),
 ];
 
 /// `base` with the options applied (already validated against the entry's specs).
@@ -144,6 +186,8 @@ pub fn configure(mut base: MetaConfig, o: &PlannerOptions) -> MetaConfig {
     base.inertia = o.bool_or("inertia", base.inertia);
     base.refine = o.bool_or("refine", base.refine);
     base.seed_astar = o.bool_or("seed_astar", base.seed_astar);
+    base.corridor = o.f64_or("corridor", base.corridor as f64) as usize;
+    base.candidates = o.f64_or("candidates", base.candidates as f64) as usize;
     base
 }
 
@@ -151,14 +195,20 @@ fn boxed(c: MetaConfig) -> Result<BoxedPlanner> {
     Ok(Box::new(MetaheuristicPlanner::new(c)))
 }
 
-/// The registry entries `manoa`, `noa`, `hho`, `woabat`, `fho`, `so`.
+/// The registry entries `manoa`, `manoa-plus`, `noa`, `hho`, `woabat`, `fho`, `so`.
 pub fn entries() -> Vec<PlannerEntry> {
     vec![
         PlannerEntry {
             name: "manoa",
-            description: "MANOA: NOA + grid insertion + simplified nodes + inertia weight (+ corner refinement)",
+            description: "MANOA as the paper describes it: NOA + grid insertion + simplified nodes + inertia weight",
             options: MANOA_OPTIONS,
             factory: |o| boxed(configure(manoa(), o)),
+        },
+        PlannerEntry {
+            name: "manoa-plus",
+            description: "MANOA+ (ours): MANOA + an A* individual + corner refinement + the corridor step",
+            options: MANOA_PLUS_OPTIONS,
+            factory: |o| boxed(configure(manoa_plus(), o)),
         },
         PlannerEntry {
             name: "noa",

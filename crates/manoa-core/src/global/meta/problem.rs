@@ -10,6 +10,7 @@ use crate::global::simplify_grid;
 use crate::grid::GridMap;
 use manoa_optim::{Bounds, Evaluation, Problem};
 use std::collections::BTreeMap;
+use std::sync::atomic::{AtomicU64, Ordering};
 use std::sync::{Arc, Mutex};
 
 /// The weights of the fitness (paper: "three normalized criteria", no weights given; ours).
@@ -78,6 +79,11 @@ pub struct PathProblem<'m> {
     /// The fitness weights.
     pub weights: FitnessWeights,
     cache: JoinCache,
+    joins: AtomicU64,
+    astar_joins: AtomicU64,
+    /// Size of the archive of the best distinct decoded paths (0 = no archive).
+    archive_size: usize,
+    archive: Mutex<Vec<(f64, Vec<Point>)>>,
 }
 
 /// The join cache: packed `(from id, to id)` → the join's cells (a pure function of the pair,
@@ -133,6 +139,10 @@ impl<'m> PathProblem<'m> {
             simplify,
             weights: FitnessWeights::default(),
             cache: Mutex::new(BTreeMap::new()),
+            joins: AtomicU64::new(0),
+            astar_joins: AtomicU64::new(0),
+            archive_size: 0,
+            archive: Mutex::new(Vec::new()),
         })
     }
 
@@ -148,6 +158,48 @@ impl<'m> PathProblem<'m> {
     /// The encoding (lanes and repair).
     pub fn encoding(&self) -> &Encoding {
         &self.enc
+    }
+
+    /// Work spent by decoding so far: `(joins computed, of which by A*)`; cached joins are
+    /// counted once.
+    pub fn join_work(&self) -> (u64, u64) {
+        (
+            self.joins.load(Ordering::Relaxed),
+            self.astar_joins.load(Ordering::Relaxed),
+        )
+    }
+
+    /// Keeps the `k` best distinct feasible decoded paths met during the run (by fitness, ties
+    /// to the lexicographically smaller polyline, so the archive does not depend on evaluation
+    /// order); 0 turns the archive off.
+    pub fn keep_archive(&mut self, k: usize) {
+        self.archive_size = k;
+    }
+
+    /// The archived paths, best first (see [`PathProblem::keep_archive`]).
+    pub fn archive(&self) -> Vec<(f64, Vec<Point>)> {
+        self.archive.lock().map(|a| a.clone()).unwrap_or_default()
+    }
+
+    fn remember(&self, fitness: f64, pts: &[Point]) {
+        let k = self.archive_size;
+        let Ok(mut a) = self.archive.lock() else {
+            return;
+        };
+        let worse = |x: &(f64, Vec<Point>)| {
+            x.0.total_cmp(&fitness)
+                .then_with(|| cmp_points(&x.1, pts))
+                .is_gt()
+        };
+        if a.len() >= k && !a.last().is_some_and(worse) {
+            return;
+        }
+        if a.iter().any(|x| x.1 == pts) {
+            return;
+        }
+        let at = a.iter().position(worse).unwrap_or(a.len());
+        a.insert(at, (fitness, pts.to_vec()));
+        a.truncate(k);
     }
 
     /// Clearance in grid units.
@@ -169,10 +221,12 @@ impl<'m> PathProblem<'m> {
             return v.clone();
         }
         let mut out = Vec::new();
+        self.joins.fetch_add(1, Ordering::Relaxed);
         let r: Option<Arc<[Cell]>> =
             if join(self.map, &self.graph, a, b, &mut Orient::Fixed, &mut out) {
                 Some(out.into())
             } else {
+                self.astar_joins.fetch_add(1, Ordering::Relaxed);
                 self.graph.astar(a, b).map(|v| v[1..].into())
             };
         if let Ok(mut c) = self.cache.lock() {
@@ -246,6 +300,17 @@ impl<'m> PathProblem<'m> {
     }
 }
 
+/// Lexicographic order of two polylines (coordinates by `total_cmp`, then length).
+fn cmp_points(a: &[Point], b: &[Point]) -> std::cmp::Ordering {
+    for (p, q) in a.iter().zip(b) {
+        let o = p.0.total_cmp(&q.0).then_with(|| p.1.total_cmp(&q.1));
+        if o.is_ne() {
+            return o;
+        }
+    }
+    a.len().cmp(&b.len())
+}
+
 /// Removes loops from a cell path: when a cell repeats, the part between its two visits goes.
 fn erase_loops(g: &CellGraph, cells: Vec<Cell>) -> Vec<Cell> {
     const NONE: u32 = u32::MAX;
@@ -273,8 +338,12 @@ impl Problem for PathProblem<'_> {
 
     fn evaluate(&self, x: &[f64]) -> Evaluation {
         let d = self.decode(x);
+        let cost = self.fitness(&d.points);
+        if self.archive_size > 0 && d.unjoined == 0 {
+            self.remember(cost, &d.points);
+        }
         Evaluation {
-            cost: self.fitness(&d.points),
+            cost,
             violation: d.unjoined as f64,
         }
     }

@@ -1,0 +1,66 @@
+//! Success of every Table 3 row (DWA, DWA+pred, IDWA, IDWA+, the oracle and the ablation of
+//! IDWA+'s parts) on training and test seeds, or on the Python suite's held-out master seeds.
+//!
+//! `cargo run --release -p manoa-core --example table3_variants [runs] [heldout MASTER...]`
+//!
+//! Without `heldout`: `runs` training seeds ([`table3_training_seed`]) and `runs` test seeds
+//! ([`table3_test_seed`]) per obstacle count. With `heldout`: the trial seeds of
+//! `manoa experiment table3 --seed MASTER --runs runs` for each master seed given.
+
+use manoa_core::sim::table3::{
+    TABLE3_PLANNERS, table3_test_seed, table3_training_seed, table3_trial,
+};
+use rayon::prelude::*;
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let runs: u64 = args.first().and_then(|a| a.parse().ok()).unwrap_or(40);
+    let only: Option<Vec<String>> = std::env::var("ONLY")
+        .ok()
+        .map(|v| v.split(',').map(str::to_string).collect());
+    let labels: Vec<&str> = TABLE3_PLANNERS
+        .iter()
+        .copied()
+        .filter(|l| only.as_ref().is_none_or(|o| o.iter().any(|x| x == l)))
+        .collect();
+    let splits: Vec<(String, Box<dyn Fn(usize, u64) -> u64 + Sync>)> =
+        if let Some(k) = args.iter().position(|a| a == "heldout") {
+            args[k + 1..]
+                .iter()
+                .map(|m| {
+                    let master: u64 = m.parse().expect("a master seed");
+                    let f: Box<dyn Fn(usize, u64) -> u64 + Sync> = Box::new(move |n, t| {
+                        manoa_core::derive_seed(master, &["table3", &n.to_string(), &t.to_string()])
+                    });
+                    (format!("master {master}"), f)
+                })
+                .collect()
+        } else {
+            vec![
+                (
+                    "train".to_string(),
+                    Box::new(|_, t| table3_training_seed(t)) as Box<_>,
+                ),
+                ("test".to_string(), Box::new(|_, t| table3_test_seed(t))),
+            ]
+        };
+    println!("| split | obstacles | planner | success | collisions | timeouts |");
+    println!("|---|---|---|---|---|---|");
+    for (split, seed) in &splits {
+        for n in [20usize, 40, 60] {
+            for &label in &labels {
+                let rows: Vec<String> = (0..runs)
+                    .into_par_iter()
+                    .map(|t| table3_trial(label, n, seed(n, t), false).unwrap().0.status)
+                    .collect();
+                let count = |s: &str| rows.iter().filter(|r| *r == s).count();
+                println!(
+                    "| {split} | {n} | {label} | {:.3} | {} | {} |",
+                    count("reached") as f64 / runs as f64,
+                    count("collision"),
+                    count("timeout")
+                );
+            }
+        }
+    }
+}
