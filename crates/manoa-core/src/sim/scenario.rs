@@ -10,7 +10,8 @@ use crate::global::{OptionValue, PlannerOptions, planner_with_options};
 use crate::grid::GridMap;
 use crate::grid::generate::{ObstacleStyle, RandomMapSpec, random_map};
 use crate::local::{
-    GateParams, GuidePath, LocalPlanner, Normalization, PlannerKind, PlannerParams, RobotLimits,
+    GateParams, GuidePath, LocalPlanner, Normalization, PlannerKind, PlannerParams, Predict,
+    RobotLimits,
     RobotState, WindowParams,
 };
 use crate::{Error, Result, derive_seed, limits, rng_from_seed};
@@ -140,7 +141,7 @@ fn two() -> f64 {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct PlannerSpec {
-    /// "dwa" or "idwa".
+    /// "dwa", "idwa" (the paper's) or "idwa-plus" (ours).
     pub name: String,
     /// Weights by critic name.
     #[serde(default)]
@@ -151,9 +152,13 @@ pub struct PlannerSpec {
     /// Cap of the clearance term, m.
     #[serde(default)]
     pub clearance_cap_m: Option<f64>,
-    /// Predict moving obstacles (default: false for DWA, true for IDWA).
+    /// Predict moving obstacles (default: false for DWA, true for IDWA and IDWA+).
     #[serde(default)]
     pub predict_obstacles: Option<bool>,
+    /// How moving obstacles are predicted: `snapshot`, `constant_velocity` or `reflect` (an
+    /// oracle: the simulator's own reflections).
+    #[serde(default)]
+    pub predict: Option<Predict>,
     /// Column normalization.
     #[serde(default)]
     pub normalization: Normalization,
@@ -176,6 +181,7 @@ impl PlannerSpec {
             window: self.window,
             clearance_cap_m: self.clearance_cap_m,
             predict_obstacles: self.predict_obstacles,
+            predict: self.predict,
             normalization: self.normalization,
             beta_distance: self.beta_distance,
             beta_angle: self.beta_angle,
@@ -336,7 +342,7 @@ impl Scenario {
             return Err(Error::param(
                 "planner.name",
                 &self.planner.name,
-                "must be \"dwa\" or \"idwa\"",
+                "must be \"dwa\", \"idwa\" (the paper's) or \"idwa-plus\" (ours)",
             ));
         }
         self.sim.validate()?;
