@@ -5,14 +5,21 @@ snapshot, ends on arrival, collision or the time limit). Metrics, one definition
 
 * ``status``: ``reached`` (centre within the goal tolerance, no collision), ``collision`` (the robot's
   disc touched a blocked cell's square, the border, an obstacle's disc or another robot's disc),
-  ``timeout``, or ``no_path`` (the scenario's ``global_planner`` found no path to the goal: the robot
-  stays at its start);
+  ``timeout``, ``deadlock`` (the time limit passed while the robot was stuck: not at its goal, not
+  holding for a named reason — a secondary departure or a recovery wait — and less than 5 cm moved in
+  the last 10 s), or ``no_path`` (the scenario's ``global_planner`` found no path to the goal: the
+  robot stays at its start);
 * ``moving_time_s``: the time the robot arrived, collided or timed out;
 * ``path_length_m``: the sum of the distances between the robot's logged positions;
 * ``smoothness``: total absolute heading change (rad) per metre of driven path;
 * ``min_clearance_m``: the smallest gap between the robot's disc and anything else over the run;
 * ``yields`` / ``wait_time_s``: under the scenario's ``coordination``, the robot's holds (secondary
-  departures) and the time it spent holding.
+  departures) and the time it spent holding;
+* ``recoveries``: how often the robot, stuck, started a recovery by itself (yielding into free space,
+  backing off for a robot it outranks, re-planning around static obstacles);
+* ``wall_ms`` (of the run): wall-clock time of the simulation alone (the world's steps, not the scenario's
+  set-up, global planning, metrics or trace), and ``robot_steps``, the running robots summed over the
+  steps: ``wall_ms / robot_steps`` is the cost of one robot-step.
 """
 
 from __future__ import annotations
@@ -42,6 +49,7 @@ class RobotResult:
     min_clearance_m: float
     yields: int = 0
     wait_time_s: float = 0.0
+    recoveries: int = 0
 
     @property
     def reached(self) -> bool:
@@ -52,7 +60,7 @@ class RobotResult:
         """The JSON form."""
         return {"status": self.status, "moving_time_s": self.moving_time_s, "path_length_m": self.path_length_m,
                 "smoothness": self.smoothness, "min_clearance_m": self.min_clearance_m, "yields": self.yields,
-                "wait_time_s": self.wait_time_s}
+                "wait_time_s": self.wait_time_s, "recoveries": self.recoveries}
 
 
 @dataclass
@@ -63,7 +71,7 @@ class SimulationResult:
     --------
     >>> import manoa
     >>> r = manoa.simulate("examples/scenarios/idwa-20.yaml", seed=3)   # doctest: +SKIP
-    >>> r.robots[0].status in ("reached", "collision", "timeout")       # doctest: +SKIP
+    >>> r.robots[0].status in ("reached", "collision", "timeout", "deadlock")  # doctest: +SKIP
     True
     """
 
@@ -74,6 +82,8 @@ class SimulationResult:
     time_s: float
     scenario: Scenario = field(repr=False)
     trace_lines: Optional[List[str]] = field(default=None, repr=False)
+    wall_ms: float = 0.0
+    robot_steps: int = 0
 
     @property
     def all_reached(self) -> bool:
@@ -83,7 +93,8 @@ class SimulationResult:
     def to_dict(self) -> Dict[str, Any]:
         """The JSON object printed by ``manoa simulate --json``."""
         return {"planner": self.planner, "seed": self.seed, "steps": self.steps, "time_s": self.time_s,
-                "all_reached": self.all_reached, "robots": [r.to_dict() for r in self.robots]}
+                "all_reached": self.all_reached, "wall_ms": self.wall_ms, "robot_steps": self.robot_steps,
+                "robots": [r.to_dict() for r in self.robots]}
 
     def trace(self) -> List[Dict[str, Any]]:
         """The trace as parsed JSON objects (header first); requires ``simulate(..., trace=True)``."""
@@ -161,10 +172,12 @@ def simulate(scenario: Union[Scenario, str, os.PathLike], seed: Optional[int] = 
     robots = [RobotResult(status=r["status"], moving_time_s=float(r["moving_time_s"]),
                           path_length_m=float(r["path_length_m"]), smoothness=float(r["smoothness"]),
                           min_clearance_m=float(r["min_clearance_m"]), yields=int(r.get("yields", 0)),
-                          wait_time_s=float(r.get("wait_time_s", 0.0))) for r in out["robots"]]
+                          wait_time_s=float(r.get("wait_time_s", 0.0)),
+                          recoveries=int(r.get("recoveries", 0))) for r in out["robots"]]
     return SimulationResult(robots=robots, seed=scenario.seed, planner=scenario.planner.upper(),
                             steps=int(out["steps"]), time_s=float(out["time_s"]), scenario=scenario,
-                            trace_lines=lines)
+                            trace_lines=lines, wall_ms=float(out.get("wall_ms", 0.0)),
+                            robot_steps=int(out.get("robot_steps", 0)))
 
 
 def read_trace(source: Union[str, os.PathLike, Iterable[str]]) -> List[Dict[str, Any]]:

@@ -98,6 +98,9 @@ pub fn wrap_angle(a: f64) -> f64 {
 pub struct RobotLimits {
     /// Maximum linear speed `v_max`, m/s (chosen: 0.5).
     pub max_speed_mps: f64,
+    /// Minimum linear speed `v_min`, m/s: 0 (the paper's Eq. 21, forward only); below 0 the
+    /// robot may reverse down to this speed (ours, for backing out of a deadlock).
+    pub min_speed_mps: f64,
     /// Maximum yaw rate `ω_max`, rad/s (chosen: 40°/s as PythonRobotics).
     pub max_yaw_rate_rps: f64,
     /// Maximum linear acceleration (and deceleration) `a_v,max`, m/s² (chosen: 0.5).
@@ -114,6 +117,7 @@ impl Default for RobotLimits {
     fn default() -> Self {
         RobotLimits {
             max_speed_mps: 0.5,
+            min_speed_mps: 0.0,
             max_yaw_rate_rps: 40f64.to_radians(),
             max_accel_mps2: 0.5,
             max_yaw_accel_rps2: 200f64.to_radians(),
@@ -124,8 +128,8 @@ impl Default for RobotLimits {
 }
 
 impl RobotLimits {
-    /// Checks every field (finite, positive; radius and safety distance ≥ 0); the error names
-    /// `prefix.field`.
+    /// Checks every field (finite, positive; radius and safety distance ≥ 0; `min_speed_mps` in
+    /// `[−max_speed_mps, 0]`); the error names `prefix.field`.
     pub fn validate(&self, prefix: &str) -> crate::Result<()> {
         let pos = [
             ("max_speed_mps", self.max_speed_mps),
@@ -154,13 +158,27 @@ impl RobotLimits {
                 ));
             }
         }
+        let v = self.min_speed_mps;
+        if !(v.is_finite() && v <= 0.0 && v >= -self.max_speed_mps) {
+            return Err(crate::Error::param(
+                format!("{prefix}min_speed_mps"),
+                v,
+                "must be in [−max_speed_mps, 0]",
+            ));
+        }
         Ok(())
     }
 
-    /// The braking command from `state`: `v → max(0, v − a·dt)`, `ω` toward 0 by at most
-    /// `a_ω·dt` (used when no candidate is admissible).
+    /// The braking command from `state`: `v` toward 0 by at most `a·dt` (from either side, so a
+    /// reversing robot brakes too), `ω` toward 0 by at most `a_ω·dt` (used when no candidate is
+    /// admissible).
     pub fn brake(&self, state: &RobotState, dt_s: f64) -> (f64, f64) {
-        let v = (state.v_mps - self.max_accel_mps2 * dt_s).max(0.0);
+        let dv = self.max_accel_mps2 * dt_s;
+        let v = if state.v_mps > 0.0 {
+            (state.v_mps - dv).max(0.0)
+        } else {
+            (state.v_mps + dv).min(0.0)
+        };
         let dw = self.max_yaw_accel_rps2 * dt_s;
         let w = if state.omega_rps > 0.0 {
             (state.omega_rps - dw).max(0.0)

@@ -76,9 +76,10 @@ pub struct DynamicWindow {
 }
 
 impl DynamicWindow {
-    /// Eq. 21: `0 ≤ v ≤ v_max`, `|ω| ≤ ω_max`, and `v`, `ω` within `a·dt` of the current
-    /// values. A current value outside the limits (never produced by the planner) is first
-    /// clamped, so the window is never empty.
+    /// Eq. 21: `v_min ≤ v ≤ v_max` (`v_min` = [`RobotLimits::min_speed_mps`], 0 in the paper's
+    /// configuration; below 0 the window admits reversing), `|ω| ≤ ω_max`, and `v`, `ω` within
+    /// `a·dt` of the current values. A current value outside the limits (never produced by the
+    /// planner) is first clamped, so the window is never empty.
     ///
     /// ```
     /// use manoa_core::local::{DynamicWindow, RobotLimits, RobotState};
@@ -88,14 +89,15 @@ impl DynamicWindow {
     /// assert!((w.v_max_mps - 0.05).abs() < 1e-12);
     /// ```
     pub fn new(state: &RobotState, limits: &RobotLimits, dt_s: f64) -> Self {
-        let v = state.v_mps.clamp(0.0, limits.max_speed_mps);
+        let v_lo = limits.min_speed_mps.min(0.0);
+        let v = state.v_mps.clamp(v_lo, limits.max_speed_mps);
         let w = state
             .omega_rps
             .clamp(-limits.max_yaw_rate_rps, limits.max_yaw_rate_rps);
         let dv = limits.max_accel_mps2 * dt_s;
         let dw = limits.max_yaw_accel_rps2 * dt_s;
         DynamicWindow {
-            v_min_mps: (v - dv).max(0.0),
+            v_min_mps: (v - dv).max(v_lo),
             v_max_mps: (v + dv).min(limits.max_speed_mps),
             omega_min_rps: (w - dw).max(-limits.max_yaw_rate_rps),
             omega_max_rps: (w + dw).min(limits.max_yaw_rate_rps),

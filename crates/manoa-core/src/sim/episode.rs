@@ -8,6 +8,8 @@
 //! * `smoothness`: total absolute heading change, in radians, per metre of driven path — the
 //!   heading measured between consecutive logged positions, steps shorter than 1e-9 m ignored
 //!   (0 for a path shorter than 1e-9 m).
+//! * `status` at the time limit: `deadlock` if the robot is stuck then (not holding for a named
+//!   reason, less than 5 cm moved in the last 10 s; see [`super::recovery`]), else `timeout`.
 //! * `min_clearance_m`: the minimum over logged steps (initial state included) of the
 //!   distance from the robot disc's boundary to the nearest static obstacle, border, moving
 //!   obstacle disc or other robot disc.
@@ -16,11 +18,13 @@ use super::trace::{Radii, Trace, TraceHeader, TraceMap, TraceStep};
 use super::world::{RunStatus, World};
 use crate::local::wrap_angle;
 use serde::Serialize;
+use std::time::Instant;
 
 /// One robot's outcome.
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct RobotOutcome {
-    /// `reached`, `collision` or `timeout`.
+    /// `reached`, `collision`, `timeout`, `deadlock` (the time limit passed while it was stuck,
+    /// see [`super::recovery`]) or `no_path`.
     pub status: RunStatus,
     /// See the module docs, s.
     pub moving_time_s: f64,
@@ -34,10 +38,12 @@ pub struct RobotOutcome {
     pub yields: u32,
     /// Time spent holding under priority coordination, s.
     pub wait_time_s: f64,
+    /// Recoveries started after being stuck (see [`super::recovery`]).
+    pub recoveries: u32,
 }
 
 /// The outcome of an episode.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, Serialize)]
 pub struct EpisodeOutcome {
     /// One outcome per robot, in robot order.
     pub robots: Vec<RobotOutcome>,
@@ -45,6 +51,20 @@ pub struct EpisodeOutcome {
     pub steps: usize,
     /// Final time, s.
     pub time_s: f64,
+    /// Robot-steps simulated: the running robots summed over the steps.
+    pub robot_steps: usize,
+    /// Wall-clock time of the simulation alone (the world's steps, without the metrics and
+    /// the trace), ms. Not part of equality: two runs of one seed are equal.
+    pub wall_ms: f64,
+}
+
+impl PartialEq for EpisodeOutcome {
+    fn eq(&self, o: &Self) -> bool {
+        self.robots == o.robots
+            && self.steps == o.steps
+            && self.time_s == o.time_s
+            && self.robot_steps == o.robot_steps
+    }
 }
 
 /// Accumulates the smoothness and length metrics of one polyline.
@@ -163,13 +183,17 @@ pub fn run_episode(
         steps_log.push(log_step(world, &drives));
     }
     let max_steps = world.params.max_steps();
+    let (mut robot_steps, mut wall_s) = (0usize, 0.0f64);
     while world.running() && world.steps < max_steps {
         let active: Vec<bool> = world
             .robots
             .iter()
             .map(|r| r.status == RunStatus::Running)
             .collect();
+        robot_steps += active.iter().filter(|&&a| a).count();
+        let t0 = Instant::now();
         world.step();
+        wall_s += t0.elapsed().as_secs_f64();
         for i in 0..n {
             if active[i] {
                 metrics[i].push(world.robots[i].state.position());
@@ -181,9 +205,14 @@ pub fn run_episode(
             steps_log.push(log_step(world, &active));
         }
     }
-    for r in &mut world.robots {
+    let stuck: Vec<bool> = (0..n).map(|i| world.is_stuck(i)).collect();
+    for (r, stuck) in world.robots.iter_mut().zip(stuck) {
         if r.status == RunStatus::Running {
-            r.status = RunStatus::Timeout;
+            r.status = if stuck {
+                RunStatus::Deadlock
+            } else {
+                RunStatus::Timeout
+            };
         }
     }
     let outcome = EpisodeOutcome {
@@ -199,10 +228,13 @@ pub fn run_episode(
                     .coordination
                     .as_ref()
                     .map_or(0.0, |c| c.wait_time_s[i]),
+                recoveries: world.recovery.get(i).map_or(0, |r| r.count),
             })
             .collect(),
         steps: world.steps,
         time_s: world.t_s,
+        robot_steps,
+        wall_ms: wall_s * 1e3,
     };
     let trace = trace.map(|info| Trace {
         header: TraceHeader {

@@ -64,6 +64,9 @@ pub struct RobotSpec {
     /// m/s.
     #[serde(default)]
     pub max_speed_mps: Option<f64>,
+    /// m/s (≤ 0; below 0 the robot may reverse; default 0, the paper's configuration).
+    #[serde(default)]
+    pub min_speed_mps: Option<f64>,
     /// rad/s.
     #[serde(default)]
     pub max_yaw_rate_rps: Option<f64>,
@@ -87,6 +90,7 @@ impl RobotSpec {
         let d = RobotLimits::default();
         RobotLimits {
             max_speed_mps: self.max_speed_mps.unwrap_or(d.max_speed_mps),
+            min_speed_mps: self.min_speed_mps.unwrap_or(d.min_speed_mps),
             max_yaw_rate_rps: self.max_yaw_rate_rps.unwrap_or(d.max_yaw_rate_rps),
             max_accel_mps2: self.max_accel_mps2.unwrap_or(d.max_accel_mps2),
             max_yaw_accel_rps2: self.max_yaw_accel_rps2.unwrap_or(d.max_yaw_accel_rps2),

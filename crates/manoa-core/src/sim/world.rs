@@ -1,8 +1,10 @@
 //! The simulated world: the static map, the robots with their planners and guides, the
 //! moving obstacles, and one fixed-dt step from a single snapshot.
 
-use super::coordination::{Coordination, SharedState};
+use super::coordination::{Coordination, CoordinationParams, SharedState, conflict};
 use super::obstacles::{MovingObstacle, sense};
+use super::recovery::{Aim, Blocker, EscapeQuery, Mode, Recovery, RecoveryParams, escape_route};
+use super::scenario::guide_length_m;
 use crate::grid::GridMap;
 use crate::local::context::{Observation, ObstacleView, dist};
 use crate::local::{GuidePath, LocalPlanner, RobotState};
@@ -89,6 +91,9 @@ pub enum RunStatus {
     Collision,
     /// The time limit passed first.
     Timeout,
+    /// The time limit passed while the robot was stuck (see [`super::recovery`]): not at its
+    /// goal, not holding for a named reason, less than 5 cm moved in the last 10 s.
+    Deadlock,
     /// The scenario's global planner found no path for it: it stays at its start (an outcome,
     /// not an error).
     #[serde(rename = "no_path")]
@@ -96,13 +101,14 @@ pub enum RunStatus {
 }
 
 impl RunStatus {
-    /// `"reached"`, `"collision"`, `"timeout"`, `"no_path"` (or `"running"`).
+    /// `"reached"`, `"collision"`, `"timeout"`, `"deadlock"`, `"no_path"` (or `"running"`).
     pub fn as_str(self) -> &'static str {
         match self {
             RunStatus::Running => "running",
             RunStatus::Reached => "reached",
             RunStatus::Collision => "collision",
             RunStatus::Timeout => "timeout",
+            RunStatus::Deadlock => "deadlock",
             RunStatus::NoPath => "no_path",
         }
     }
@@ -158,6 +164,10 @@ pub struct World {
     /// Priority coordination of the robots (`None`: every robot only sees the others as moving
     /// obstacles).
     pub coordination: Option<Coordination>,
+    /// Stuck detection and recovery parameters (see [`super::recovery`]).
+    pub recovery_params: RecoveryParams,
+    /// Each robot's stuck detector and recovery state (resized to the robots at every step).
+    pub recovery: Vec<Recovery>,
 }
 
 impl World {
@@ -176,7 +186,240 @@ impl World {
             t_s: 0.0,
             steps: 0,
             coordination: None,
+            recovery_params: RecoveryParams::default(),
+            recovery: Vec::new(),
         }
+    }
+
+    /// Positions in the stuck test's window (window steps + 1).
+    fn stuck_len(&self) -> usize {
+        (self.recovery_params.window_s / self.params.dt_s).round() as usize + 1
+    }
+
+    /// Whether running robot `i` is stuck now (see [`super::recovery`]).
+    pub fn is_stuck(&self, i: usize) -> bool {
+        self.robots[i].status == RunStatus::Running
+            && self.recovery.get(i).is_some_and(|r| {
+                !r.is_waiting() && r.is_stuck(self.stuck_len(), self.recovery_params.min_motion_m)
+            })
+    }
+
+    /// Whether robot `i` holds for a named reason this step: a secondary departure (its hold
+    /// or its keep-out row) or a recovery wait.
+    fn held(&self, i: usize) -> bool {
+        self.coordination
+            .as_ref()
+            .is_some_and(|c| c.holding[i] || !c.keep_out[i].is_empty())
+            || self.recovery[i].is_waiting()
+    }
+
+    /// Whether robot `j` outranks robot `i`: the coordination's rank; without coordination
+    /// the shorter guide (fixed for the run, as the coordination's priorities), ties by index.
+    fn outranks(&self, j: usize, i: usize) -> bool {
+        if let Some(c) = &self.coordination {
+            return c.rank[j] < c.rank[i];
+        }
+        let (lj, li) = (
+            guide_length_m(&self.robots[j].guide),
+            guide_length_m(&self.robots[i].guide),
+        );
+        lj < li - 1e-9 || ((lj - li).abs() <= 1e-9 && j < i)
+    }
+
+    /// Updates every running robot's stuck detector and recovery mode (before the robots
+    /// decide; `shared` holds every running robot's shared state).
+    fn update_recovery(&mut self, shared: &[Option<SharedState>]) {
+        let n = self.robots.len();
+        self.recovery.resize_with(n, Recovery::default);
+        let len = self.stuck_len();
+        let p = self.recovery_params;
+        let cparams = self
+            .coordination
+            .as_ref()
+            .map_or_else(CoordinationParams::default, |c| c.params);
+        // robots parked at an escape pose, waiting for others to pass
+        let parked: Vec<bool> = self
+            .recovery
+            .iter()
+            .map(|r| matches!(r.mode, Mode::Wait { retreat: false, .. }))
+            .collect();
+        for i in 0..n {
+            if self.robots[i].status != RunStatus::Running {
+                continue;
+            }
+            let pos = self.robots[i].state.position();
+            let held = self.held(i);
+            self.recovery[i].observe(pos, held, len);
+            if !p.enabled {
+                continue;
+            }
+            let t = self.t_s;
+            let next = match &mut self.recovery[i].mode {
+                Mode::Normal => None,
+                Mode::Escape {
+                    guide,
+                    yield_to,
+                    since_s,
+                    retreat,
+                } => {
+                    guide.update(pos);
+                    if dist(pos, guide.final_goal()) <= p.arrive_tolerance_m {
+                        Some(if yield_to.is_empty() {
+                            Mode::Normal
+                        } else {
+                            Mode::Wait {
+                                yield_to: std::mem::take(yield_to),
+                                since_s: t,
+                                retreat: *retreat,
+                            }
+                        })
+                    } else if t - *since_s > p.max_escape_s {
+                        Some(Mode::Normal)
+                    } else {
+                        None
+                    }
+                }
+                Mode::Wait {
+                    yield_to,
+                    since_s,
+                    retreat,
+                } => {
+                    let me = shared[i].as_ref().expect("running");
+                    let clear = yield_to.iter().all(|&j| {
+                        shared[j].as_ref().is_none_or(|other| {
+                            conflict(me, other, &cparams).is_none() || (*retreat && parked[j])
+                        })
+                    });
+                    (clear || t - *since_s > p.max_wait_s).then_some(Mode::Normal)
+                }
+            };
+            if let Some(m) = next {
+                self.recovery[i].mode = m;
+                self.recovery[i].quiet_until_s = t + p.window_s;
+            }
+            if self.recovery[i].mode == Mode::Normal
+                && t >= self.recovery[i].quiet_until_s
+                && self.recovery[i].is_stuck(len, p.min_motion_m)
+                && !held
+                && !self.start_recovery(i, shared)
+            {
+                self.recovery[i].quiet_until_s = t + 1.0; // try again in a second
+            }
+        }
+    }
+
+    /// Plans the recovery of stuck robot `i` (see [`super::recovery`]); returns whether a
+    /// recovery started (its own, or the back-off of a robot that blocks its escape).
+    fn start_recovery(&mut self, i: usize, shared: &[Option<SharedState>]) -> bool {
+        let p = self.recovery_params;
+        let me = &self.robots[i];
+        let pos = me.state.position();
+        let r = me.radius_m();
+        let near = |q: [f64; 2], rq: f64| dist(pos, q) - r - rq < p.blocker_gap_m;
+        let mut robots = Vec::new();
+        let mut yield_to = Vec::new();
+        let mut outranked = false;
+        for (j, s) in shared.iter().enumerate() {
+            let Some(s) = s else { continue };
+            if j == i || !near(s.position, s.radius_m) {
+                continue;
+            }
+            // a robot already making room for it does not count against it
+            let yielding = match &self.recovery[j].mode {
+                Mode::Escape { yield_to, .. } | Mode::Wait { yield_to, .. } => {
+                    yield_to.contains(&i)
+                }
+                Mode::Normal => false,
+            };
+            outranked |= self.outranks(j, i) && !yielding;
+            yield_to.push(j);
+            robots.push(Blocker {
+                position: s.position,
+                radius_m: s.radius_m,
+                path: Some(s.path.clone()),
+            });
+        }
+        let parked = yield_to.iter().all(|&j| self.recovery[j].is_waiting());
+        if !yield_to.is_empty() && !outranked && !parked {
+            return true; // the robots that block it are making room for it
+        }
+        let mut blockers = robots.clone();
+        for o in &self.obstacles {
+            if near([o.x_m, o.y_m], o.radius_m) {
+                blockers.push(Blocker {
+                    position: [o.x_m, o.y_m],
+                    radius_m: o.radius_m,
+                    path: None,
+                });
+            }
+        }
+        let q = EscapeQuery {
+            position: pos,
+            radius_m: r,
+            safety_m: me.planner.limits.safety_distance_m,
+            avoid: &robots,
+            aim: if blockers.is_empty() || (!outranked && parked) {
+                // nothing that moves blocks it, or only robots parked for it: re-plan around
+                Aim::Toward(me.guide.segment().1)
+            } else {
+                Aim::Yield(&blockers)
+            },
+        };
+        if let Some(route) = escape_route(&self.map, &q, &p) {
+            let yield_to = if outranked { yield_to } else { Vec::new() };
+            return self.begin_escape(i, route, yield_to, false);
+        }
+        if !outranked {
+            return false;
+        }
+        // no way out past them: the robots that outrank it and block its way back off
+        let mut any = false;
+        for &j in &yield_to {
+            if self.recovery[j].mode != Mode::Normal || !self.outranks(j, i) {
+                continue;
+            }
+            let rj = self.robots[j].radius_m();
+            let pj = self.robots[j].state.position();
+            let me_disc = [Blocker {
+                position: pos,
+                radius_m: r,
+                path: None,
+            }];
+            let gap = dist(pj, pos) - r - rj;
+            let q = EscapeQuery {
+                position: pj,
+                radius_m: rj,
+                safety_m: self.robots[j].planner.limits.safety_distance_m,
+                avoid: &me_disc,
+                aim: Aim::Retreat(gap + 2.0 * r),
+            };
+            if let Some(route) = escape_route(&self.map, &q, &p) {
+                any |= self.begin_escape(j, route, vec![i], true);
+            }
+        }
+        any
+    }
+
+    /// Puts robot `i` on an escape route.
+    fn begin_escape(
+        &mut self,
+        i: usize,
+        route: Vec<[f64; 2]>,
+        yield_to: Vec<usize>,
+        retreat: bool,
+    ) -> bool {
+        let Ok(guide) = GuidePath::new(route, self.recovery_params.arrive_tolerance_m) else {
+            return false;
+        };
+        let rec = &mut self.recovery[i];
+        rec.count += 1;
+        rec.mode = Mode::Escape {
+            guide,
+            yield_to,
+            since_s: self.t_s,
+            retreat,
+        };
+        true
     }
 
     /// The distance from robot `i`'s disc to the nearest static obstacle or border, moving
@@ -221,14 +464,15 @@ impl World {
                 robot.guide.update(robot.state.position());
             }
         }
+        let shared: Vec<Option<SharedState>> = self
+            .robots
+            .iter()
+            .map(|r| (r.status == RunStatus::Running).then(|| shared_state(r)))
+            .collect();
         if let Some(c) = &mut self.coordination {
-            let shared: Vec<Option<SharedState>> = self
-                .robots
-                .iter()
-                .map(|r| (r.status == RunStatus::Running).then(|| shared_state(r)))
-                .collect();
             c.decide(&shared, dt);
         }
+        self.update_recovery(&shared);
         for (i, robot) in self.robots.iter_mut().enumerate() {
             if robot.status != RunStatus::Running {
                 cmds.push((0.0, 0.0));
@@ -259,7 +503,21 @@ impl World {
                     });
                 }
             }
-            let (s_i, g_i) = robot.guide.segment();
+            let (s_i, g_i) = match &self.recovery[i].mode {
+                Mode::Escape { guide, .. } => guide.segment(),
+                Mode::Normal | Mode::Wait { .. } => robot.guide.segment(),
+            };
+            if self.recovery[i].is_waiting() {
+                // a recovery wait at the escape pose: brake
+                cmds.push(robot.planner.limits.brake(&robot.state, dt));
+                continue;
+            }
+            if matches!(self.recovery[i].mode, Mode::Escape { .. })
+                && let Some(cmd) = spin_toward(&robot.state, &robot.planner.limits, g_i, dt)
+            {
+                cmds.push(cmd);
+                continue;
+            }
             let obs = Observation {
                 map: &self.map,
                 state: robot.state,
@@ -312,6 +570,33 @@ impl World {
             r.status = s;
         }
     }
+}
+
+/// Heading error above which an escaping robot turns in place before its local planner drives
+/// on, rad (chosen: 0.5).
+const SPIN_ABOVE_RAD: f64 = 0.5;
+
+/// The recovery's turn in place toward `target` (a disc robot's turn in place touches
+/// nothing): braking to a stop, yaw rate toward the target within the yaw limits; `None` when
+/// the heading error is below [`SPIN_ABOVE_RAD`].
+fn spin_toward(
+    s: &RobotState,
+    l: &crate::local::RobotLimits,
+    target: [f64; 2],
+    dt_s: f64,
+) -> Option<(f64, f64)> {
+    let bearing = (target[1] - s.y_m).atan2(target[0] - s.x_m);
+    let err = crate::local::wrap_angle(bearing - s.theta_rad);
+    if err.abs() <= SPIN_ABOVE_RAD {
+        return None;
+    }
+    let (v, _) = l.brake(s, dt_s);
+    let dw = l.max_yaw_accel_rps2 * dt_s;
+    // the fastest yaw rate that can still stop at the target heading
+    let stop = (2.0 * l.max_yaw_accel_rps2 * err.abs()).sqrt();
+    let want = err.signum() * stop.min(l.max_yaw_rate_rps);
+    let w = want.clamp(s.omega_rps - dw, s.omega_rps + dw);
+    Some((v, w))
 }
 
 /// What robot `r` shares with the others (see [`super::coordination`]).
