@@ -21,6 +21,15 @@
 //!   `dist_j` = the distance from `x0` to the square, `angl_j = 0` if `θ1` points at the
 //!   cell centre within its angular half-width `asin((r + res·√2/2)/|x0 − c_j|)`, else `π/2`.
 //!   A moving obstacle at rest (speed < 1e-9 m/s) is treated the same way.
+//!
+//! **Cost** (the same values, computed differently): the static cells enter once per cycle,
+//! not once per candidate. One look-up in the map's distance field (computed once per map)
+//! skips them all when `x0`'s clearance exceeds `brak0` (the usual case in open space). Their
+//! distances enter the means as one sum (it does not depend on the candidate), and their angle
+//! terms as the number of cells whose angular interval `[bearing − half, bearing + half]`
+//! contains the candidate's `θ1`, found by two binary searches in the sorted interval ends —
+//! `O(log S)` per candidate instead of `O(S)` for `S` cells (S grows as 1/res²: about 1,200
+//! cells within 1 m on a 0.05 m map).
 //! * `devi_danger = β1·mean_j dist_j + β2·mean_j angl_j` (Eq. 35, β1 = β2 = 0.5); 0 when no
 //!   obstacle enters the means. Angles are wrapped to `[−π, π)`. Units: a mix of metres and
 //!   radians, as in the paper (normalization makes the mix harmless).
@@ -35,12 +44,63 @@ use std::f64::consts::FRAC_PI_2;
 /// Eq. 32's factor on `r_obstacle` for the minimum braking distance (paper: 5).
 pub const MIN_BRAKING_FACTOR: f64 = 5.0;
 
-/// A static obstacle point within the braking distance (per cycle).
-#[derive(Debug, Clone, Copy)]
-struct StaticPoint {
-    dist_m: f64,
-    bearing_rad: f64,
-    half_width_rad: f64,
+/// The static cells within the braking distance of one cycle, reduced to what the candidates
+/// need: the sum of their distances and their angular intervals (wrapped to `[−π, π]`, an
+/// interval across ±π split in two), as sorted starts and sorted ends.
+#[derive(Debug, Clone, Default)]
+struct StaticCells {
+    count: usize,
+    dist_sum_m: f64,
+    starts: Vec<f64>,
+    ends: Vec<f64>,
+}
+
+impl StaticCells {
+    fn clear(&mut self) {
+        self.count = 0;
+        self.dist_sum_m = 0.0;
+        self.starts.clear();
+        self.ends.clear();
+    }
+
+    /// Adds a cell at distance `d` (m) seen at `bearing` with angular half-width `half`.
+    fn push(&mut self, d: f64, bearing: f64, half: f64) {
+        use std::f64::consts::PI;
+        self.count += 1;
+        self.dist_sum_m += d;
+        let lo = bearing - half;
+        let hi = bearing + half;
+        // bearing ∈ [−π, π], half ∈ [0, π/2]: the interval crosses at most one of ±π
+        if lo < -PI {
+            self.add(lo + 2.0 * PI, PI);
+            self.add(-PI, hi);
+        } else if hi > PI {
+            self.add(lo, PI);
+            self.add(-PI, hi - 2.0 * PI);
+        } else {
+            self.add(lo, hi);
+        }
+    }
+
+    fn add(&mut self, lo: f64, hi: f64) {
+        self.starts.push(lo);
+        self.ends.push(hi);
+    }
+
+    fn finish(&mut self) {
+        self.starts.sort_unstable_by(f64::total_cmp);
+        self.ends.sort_unstable_by(f64::total_cmp);
+    }
+
+    /// How many cells' intervals contain the angle `x` (in `[−π, π)`): the starts at or below
+    /// `x` less the ends below it. A cell split across ±π is counted once (its parts meet only
+    /// at ±π, and `x < π`; at `x = −π` both parts hold it only if one ends exactly at −π, which
+    /// a split never makes).
+    fn covering(&self, x: f64) -> usize {
+        let started = self.starts.partition_point(|&a| a <= x);
+        let ended = self.ends.partition_point(|&b| b < x);
+        started - ended
+    }
 }
 
 /// A moving obstacle's per-cycle terms (they do not depend on the candidate).
@@ -70,7 +130,7 @@ pub struct DangerZoneCritic {
     /// Whether static cells within the braking distance enter the means (Eqs. 44–46).
     pub include_static: bool,
     brak0_m: f64,
-    statics: Vec<StaticPoint>,
+    statics: StaticCells,
     moving: Vec<MovingPoint>,
 }
 
@@ -81,7 +141,7 @@ impl Default for DangerZoneCritic {
             beta_angle: 0.5,
             include_static: true,
             brak0_m: 0.0,
-            statics: Vec::new(),
+            statics: StaticCells::default(),
             moving: Vec::new(),
         }
     }
@@ -159,6 +219,10 @@ impl Critic for DangerZoneCritic {
         let res = map.resolution_m();
         let (x0, y0) = (ctx.state.x_m, ctx.state.y_m);
         let b = self.brak0_m;
+        // one look-up in the distance field: no blocked square (nor the border) within brak0
+        if map.contains_world(x0, y0) && map.clearance_m(x0, y0) > b {
+            return;
+        }
         let i0 = ((x0 - b) / res).floor() as i64;
         let i1 = ((x0 + b) / res).floor() as i64;
         let j0 = ((y0 - b) / res).floor() as i64;
@@ -178,17 +242,18 @@ impl Critic for DangerZoneCritic {
                 }
                 let (cx, cy) = (lx + 0.5 * res, ly + 0.5 * res);
                 let dc = (cx - x0).hypot(cy - y0);
-                self.statics.push(StaticPoint {
-                    dist_m: d,
-                    bearing_rad: (cy - y0).atan2(cx - x0),
-                    half_width_rad: ((l.radius_m + half_diag) / dc.max(1e-12)).min(1.0).asin(),
-                });
+                self.statics.push(
+                    d,
+                    (cy - y0).atan2(cx - x0),
+                    ((l.radius_m + half_diag) / dc.max(1e-12)).min(1.0).asin(),
+                );
             }
         }
+        self.statics.finish();
     }
 
     fn score(&self, ctx: &LocalContext<'_>, out: &mut [Score]) {
-        let n = ctx.obstacles.len() + self.statics.len();
+        let n = ctx.obstacles.len() + self.statics.count;
         if n == 0 {
             out.fill(Score::Value(0.0));
             return;
@@ -239,13 +304,11 @@ impl Critic for DangerZoneCritic {
                 sd += dj;
                 sa += aj;
             }
-            for s in &self.statics {
-                sd += s.dist_m;
-                sa += if wrap_angle(s.bearing_rad - theta1).abs() <= s.half_width_rad {
-                    0.0
-                } else {
-                    FRAC_PI_2
-                };
+            if self.statics.count > 0 {
+                // Eqs. 44–46 summed over the static cells: angl_j = 0 for the cells θ1 points at
+                let pointed = self.statics.covering(theta1);
+                sd += self.statics.dist_sum_m;
+                sa += FRAC_PI_2 * (self.statics.count - pointed) as f64;
             }
             let nf = n as f64;
             *o = Score::Value(self.beta_distance * sd / nf + self.beta_angle * sa / nf);
