@@ -89,7 +89,7 @@ fn trace_never_panics() {
             Ok((t, v)) => {
                 prop_assert_eq!(v.steps, t.steps.len());
                 for rv in v.robots {
-                    prop_assert!(!(rv.path_length_m < 0.0));
+                    prop_assert!(rv.path_length_m >= 0.0 || rv.path_length_m.is_nan());
                 }
                 Ok(true)
             }

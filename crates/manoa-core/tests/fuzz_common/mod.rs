@@ -192,7 +192,7 @@ pub fn inputs(
     prop_oneof![
         2 => (any::<prop::sample::Index>(), any::<u64>())
             .prop_map(move |(i, s)| mutate(&files[i.index(files.len())], &files, tokens, s)),
-        1 => any::<u64>().prop_map(move |s| grammar(s)),
+        1 => any::<u64>().prop_map(grammar),
         1 => prop::collection::vec(any::<u8>(), 0..256).prop_map(move |mut b| {
             // Random bytes, sometimes behind a corpus file's first bytes (its magic / header).
             if b.first().is_some_and(|&x| x < 128) {
