@@ -88,5 +88,7 @@ def test_experiment_paper_runs_the_four_experiments(cli, tmp_path):
     text = (tmp_path / "paper.md").read_text()
     assert "Experiment 1" in text and "Experiment 3" in text and "| MANOA-IDWA |" in text
     assert "Experiment 4" in text and "MANOA+-IDWA+-uncoordinated" in text
+    assert "### Ablation of IDWA+'s parts" in text and "earn its budget" in text and "| MANOA+ |" in text
+    assert "What each row knows" in text and "An FE is one decode" in text
     again = cli("experiment", "paper", "--runs", "1", "--seed", "2", "--out", tmp_path, "--no-progress")
     assert again.returncode == 0 and "0 run now" in again.stdout  # resumed: nothing left to run

@@ -58,10 +58,27 @@ def test_other_seed_is_refused_unless_fresh(tmp_path):
     run_suite(toy_suite([]), tmp_path, runs=2, seed=1, progress=False)
     with pytest.raises(ExperimentError, match="seed"):
         run_suite(toy_suite([]), tmp_path, runs=2, seed=2, progress=False)
-    with pytest.raises(ExperimentError, match="runs"):
-        run_suite(toy_suite([]), tmp_path, runs=3, seed=1, progress=False)
     s = run_suite(toy_suite([]), tmp_path, runs=2, seed=2, fresh=True, progress=False)
     assert s["completed"] == 4
+
+
+def test_a_larger_runs_grows_the_run_and_keeps_the_finished_trials(tmp_path):
+    run_suite(toy_suite([]), tmp_path, runs=2, seed=1, progress=False)
+    path = tmp_path / "toy" / "runs.csv"
+    before = read_rows(path, ["config", "trial", "seed", "value"])
+    calls = []
+    s = run_suite(toy_suite(calls), tmp_path, runs=5, seed=1, jobs=1, progress=False)
+    assert s["completed"] == 10 and s["ran_now"] == 6 and len(calls) == 6
+    after = read_rows(path, ["config", "trial", "seed", "value"])
+    assert after[:4] == before  # kept as they were, the new trials appended
+    assert json.loads((tmp_path / "toy" / "manifest.json").read_text())["runs"] == 5
+    fresh = run_suite(toy_suite([]), tmp_path / "fresh", runs=5, seed=1, jobs=2, progress=False)
+    key = lambda r: (r["config"], r["trial"])  # noqa: E731
+    assert sorted(after, key=key) == sorted(read_rows(tmp_path / "fresh" / "toy" / "runs.csv",
+                                                     ["config", "trial", "seed", "value"]), key=key)
+    assert fresh["completed"] == 10
+    s = run_suite(toy_suite([]), tmp_path, runs=3, seed=1, progress=False)  # smaller: nothing to run
+    assert s["ran_now"] == 0 and s["completed"] == 10
 
 
 def test_interrupted_run_keeps_complete_rows_and_resumes(tmp_path):

@@ -238,7 +238,7 @@ def test_two_robots_generated_blocks(tmp_path):
 def test_examples_load():
     for p in sorted(EXAMPLES.glob("*.yaml")):
         s = load_scenario(p)
-        assert s.planner in ("dwa", "idwa")
+        assert s.planner in ("dwa", "idwa", "idwa-plus")
 
 
 def test_checker_finds_planted_collisions():

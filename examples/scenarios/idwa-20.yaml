@@ -1,4 +1,5 @@
-# IDWA among 20 moving obstacles on a generated 22 m × 22 m map (paper Experiment 2's setting).
+# The paper's IDWA among 20 moving obstacles on a generated open 22 m × 22 m map (discs of 0.3 m at
+# 0.2–0.4 m/s; Experiment 2 itself uses 0.35 m at 0.2–0.5 m/s, `manoa experiment table3`).
 # Run: manoa simulate examples/scenarios/idwa-20.yaml [--seed N] [--json] [--trace run.jsonl] [--gif run.gif]
 map:
   width: 22

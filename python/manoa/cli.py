@@ -215,13 +215,26 @@ _PAPER_TITLES = {"table2": "Experiment 1 — global planning (Table 2, Figure 3)
                  "fig6": "Experiment 4 — several robots by priority (Figure 6)"}
 
 
+#: The further tables of each experiment that ``paper.md`` carries after its main one (with their notes).
+_PAPER_EXTRA = {"table2": ["budget", "ablation"], "table3": ["ablation"], "table4": ["conditions"], "fig6": []}
+
+
 def _write_paper_summary(out: Path) -> Path:
-    """``OUT/paper.md``: each experiment's table, in the paper's order."""
-    parts = ["# The paper's experiments, reproduced by `manoa experiment paper`\n"]
+    """``OUT/paper.md``: each experiment's table with its notes, then its ablation and control tables, in the
+    paper's order."""
+    parts = ["# The paper's experiments, reproduced by `manoa experiment paper`\n",
+             "The paper's methods (MANOA, IDWA, and its stacks) and ours (MANOA+, IDWA+) side by side, with the "
+             "controls that separate them; see the README's \"The paper's methods and ours\".\n"]
     for name in PAPER_SUITES:
         table = out / name / "table.md"
         body = table.read_text(encoding="utf-8").split("\n", 1)[-1] if table.exists() else "(not run)\n"
         parts.append(f"## {_PAPER_TITLES[name]}\n\nFolder `{name}/` (runs, figures, manifest).\n{body}")
+        for stem in _PAPER_EXTRA[name]:
+            extra = out / name / f"{stem}.md"
+            if extra.exists():
+                text = extra.read_text(encoding="utf-8")
+                title, _, rest = text.partition("\n")
+                parts.append(f"### {title.lstrip('# ').strip()}\n{rest}")
     p = out / "paper.md"
     p.write_text("\n".join(parts), encoding="utf-8")
     return p

@@ -23,6 +23,7 @@ fn derive_seed(master: u64, names: Vec<String>) -> u64 {
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("__version__", env!("CARGO_PKG_VERSION"))?;
+    m.add("__git_revision__", env!("MANOA_GIT_REVISION"))?;
     m.add_function(wrap_pyfunction!(derive_seed, m)?)?;
     errors::register(m)?;
     m.add_class::<map::PyGridMap>()?;

@@ -68,15 +68,20 @@ def trial_seed(master: int, suite: str, *names: Any) -> int:
 
 
 def git_revision() -> str:
+    """The git revision of the source: the checkout this package runs from (an editable install), else the
+    one the native module was built from (``_native.__git_revision__``, ``-dirty`` when the tree had
+    uncommitted changes), else ``"unknown"``."""
     try:
         here = Path(__file__).resolve().parent
         out = subprocess.run(
             ["git", "rev-parse", "HEAD"], cwd=here, capture_output=True, text=True, timeout=5, check=False
         )
         rev = out.stdout.strip()
-        return rev if out.returncode == 0 and rev else "unknown"
+        if out.returncode == 0 and rev:
+            return rev
     except (OSError, subprocess.SubprocessError):
-        return "unknown"
+        pass
+    return str(getattr(_native, "__git_revision__", "unknown"))
 
 
 def _key_of(row: Dict[str, Any], key_columns: Sequence[str]) -> tuple:
@@ -180,7 +185,11 @@ def run_suite(
             old = json.loads(manifest_path.read_text(encoding="utf-8"))
         except (OSError, ValueError) as e:
             raise ExperimentError(f"{manifest_path}: unreadable manifest ({e}); use --fresh to start afresh") from None
-        for k in ("seed", "runs", "configuration"):
+        if old.get("seed") == manifest["seed"] and old.get("configuration") == manifest["configuration"]:
+            # growing (or re-reporting) a run: every trial's seed comes from its name, so the trials of
+            # the larger run include the finished ones; the manifest records the largest --runs asked for
+            manifest["runs"] = max(int(old.get("runs") or 0), runs)
+        for k in ("seed", "configuration"):
             if old.get(k) != manifest[k]:
                 raise ExperimentError(
                     f"{manifest_path}: this folder holds a run with {k} = {json.dumps(old.get(k))[:80]}, "
