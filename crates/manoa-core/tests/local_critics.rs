@@ -360,3 +360,55 @@ fn reflection_prediction_matches_the_simulator() {
     assert!(want < 0.9, "it must come back ({want})");
     close(val(s.score(&mut c)[0]), want);
 }
+
+#[test]
+fn clearance_from_the_distance_field_equals_the_square_scan() {
+    // a 0.1 m map with walls and blocks near the robot, rollouts of every kind
+    let mut map = GridMap::new(100, 80, 0.1).unwrap();
+    for j in 0..80 {
+        map.set_blocked(60, j, j < 35 || j > 47);
+    }
+    for i in 20..30 {
+        map.set_blocked(i, 52, true);
+    }
+    let state = RobotState {
+        x_m: 4.0,
+        y_m: 4.1,
+        theta_rad: 0.3,
+        v_mps: 0.4,
+        omega_rps: 0.1,
+    };
+    let cmds: Vec<(f64, f64)> = (0..9)
+        .flat_map(|a| (0..7).map(move |b| (0.1 * a as f64, -0.6 + 0.2 * b as f64)))
+        .collect();
+    let mut rollouts = Rollouts::default();
+    rollouts.generate(&state, &cmds, 30, 0.1);
+    let ctx = LocalContext {
+        map: &map,
+        state,
+        limits: RobotLimits::default(),
+        interim_start_m: [4.0, 4.1],
+        interim_goal_m: [9.0, 4.1],
+        obstacles: &[],
+        predict_obstacles: true,
+        rollouts: &rollouts,
+    };
+    let run = |field_cells: i64| {
+        let mut c = ClearanceCritic::new(2.0);
+        c.field_cells = field_cells;
+        c.prepare(&ctx);
+        let mut out = vec![Score::Value(f64::NAN); rollouts.len()];
+        c.score(&ctx, &mut out);
+        out
+    };
+    let (scan, field) = (run(i64::MAX), run(0));
+    let mut illegal = 0;
+    for (a, b) in scan.iter().zip(&field) {
+        match (a, b) {
+            (Score::Value(x), Score::Value(y)) => assert!((x - y).abs() < 1e-9, "{x} vs {y}"),
+            (Score::Illegal(_), Score::Illegal(_)) => illegal += 1,
+            other => panic!("differ: {other:?}"),
+        }
+    }
+    assert!(illegal < scan.len(), "some rollouts are admissible");
+}

@@ -26,6 +26,11 @@ use crate::local::context::LocalContext;
 use crate::local::robot::RobotState;
 use crate::sim::obstacles::MovingObstacle;
 
+/// Cells in the window around the robot above which the static gap is looked up in the map's
+/// distance field rather than computed against a list of blocked squares (a 1 m map has about
+/// 64 cells there, a 0.1 m map about 6,000). Both give the exact distance.
+pub const FIELD_CELLS: i64 = 1024;
+
 /// The clearance critic (see the module docs).
 #[derive(Debug, Clone)]
 pub struct ClearanceCritic {
@@ -35,6 +40,12 @@ pub struct ClearanceCritic {
     /// Lower-left corners (m) of the blocked cells within reach this cycle.
     squares: Vec<[f64; 2]>,
     rel_sq: Vec<[f64; 2]>,
+    /// This cycle: the static gap comes from the map's distance field (one exact look-up per
+    /// pose) instead of the list of nearby blocked squares — on fine maps, where the window
+    /// around the robot holds more than [`FIELD_CELLS`] cells.
+    use_field: bool,
+    /// Window size, cells, above which the distance field is used (default [`FIELD_CELLS`]).
+    pub field_cells: i64,
     margin_m: f64,
     /// Per near obstacle (this cycle): swept box padded by `r + r_j + cap`
     /// `[x_lo, x_hi, y_lo, y_hi]` and `r + r_j`.
@@ -78,6 +89,8 @@ impl ClearanceCritic {
             near: Vec::new(),
             squares: Vec::new(),
             rel_sq: Vec::new(),
+            use_field: false,
+            field_cells: FIELD_CELLS,
             margin_m: 0.0,
             near_box: Vec::new(),
             near_x: Vec::new(),
@@ -194,6 +207,10 @@ impl Critic for ClearanceCritic {
         let i1 = (((x0[0] + pad) / res).floor() as i64).min(w - 1);
         let j0 = (((x0[1] - pad) / res).floor() as i64).max(0);
         let j1 = (((x0[1] + pad) / res).floor() as i64).min(h - 1);
+        self.use_field = (i1 - i0 + 1).max(0) * (j1 - j0 + 1).max(0) > self.field_cells;
+        if self.use_field {
+            return;
+        }
         for j in j0..=j1 {
             for i in i0..=i1 {
                 if ctx.map.is_blocked(i, j) {
@@ -272,7 +289,13 @@ impl Critic for ClearanceCritic {
             gap[k0..].fill(cap);
             // static gap: exact distance to the border and the nearby blocked squares
             // (`lt_min` is `f64::min` for the finite values here, without the NaN checks)
-            if rel_sq.is_empty() {
+            if self.use_field {
+                // the same gap from the distance field: the exact distance to the nearest blocked
+                // square or the border, capped as below (squares beyond the cap never count)
+                for ((g, &x), &y) in gap.iter_mut().zip(xs).zip(ys) {
+                    *g = lt_min(map.clearance_m(x, y), cap + r) - r;
+                }
+            } else if rel_sq.is_empty() {
                 // √(b²) = b exactly: the border alone needs no square root
                 for ((g, &x), &y) in gap.iter_mut().zip(xs).zip(ys) {
                     let border = lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
