@@ -197,7 +197,7 @@ pub fn run_episode(
         for i in 0..n {
             if active[i] {
                 metrics[i].push(world.robots[i].state.position());
-                min_clear[i] = min_clear[i].min(world.clearance_m(i));
+                min_clear[i] = min_clear[i].min(world.clearance_after_step_m[i]);
                 end_time[i] = world.t_s;
             }
         }

@@ -12,6 +12,7 @@ pub mod fusion;
 pub mod obstacles;
 pub mod recovery;
 pub mod scenario;
+pub mod spatial;
 pub mod table3;
 pub mod table4;
 pub mod trace;

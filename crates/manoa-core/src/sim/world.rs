@@ -2,9 +2,10 @@
 //! moving obstacles, and one fixed-dt step from a single snapshot.
 
 use super::coordination::{Coordination, CoordinationParams, SharedState, conflict};
-use super::obstacles::{MovingObstacle, sense};
+use super::obstacles::MovingObstacle;
 use super::recovery::{Aim, Blocker, EscapeQuery, Mode, Recovery, RecoveryParams, escape_route};
 use super::scenario::guide_length_m;
+use super::spatial::SpatialIndex;
 use crate::grid::GridMap;
 use crate::local::context::{Observation, ObstacleView, dist};
 use crate::local::{GuidePath, LocalPlanner, RobotState};
@@ -168,6 +169,9 @@ pub struct World {
     pub recovery_params: RecoveryParams,
     /// Each robot's stuck detector and recovery state (resized to the robots at every step).
     pub recovery: Vec<Recovery>,
+    /// [`World::clearance_m`] of every robot that was running before the last step, on its
+    /// new pose (NaN for the others).
+    pub clearance_after_step_m: Vec<f64>,
 }
 
 impl World {
@@ -188,6 +192,7 @@ impl World {
             coordination: None,
             recovery_params: RecoveryParams::default(),
             recovery: Vec::new(),
+            clearance_after_step_m: Vec::new(),
         }
     }
 
@@ -473,6 +478,9 @@ impl World {
             c.decide(&shared, dt);
         }
         self.update_recovery(&shared);
+        let (obstacle_index, max_obstacle_r) = self.obstacle_index();
+        let (robot_index, max_robot_r) = self.robot_index();
+        let mut near = Vec::new();
         for (i, robot) in self.robots.iter_mut().enumerate() {
             if robot.status != RunStatus::Running {
                 cmds.push((0.0, 0.0));
@@ -480,8 +488,17 @@ impl World {
             }
             let p = robot.state.position();
             seen.clear();
-            sense(&self.obstacles, p, range, &mut seen);
-            for (j, (s, r)) in snapshot.iter().enumerate() {
+            // what `sense` sees (the same order), from the index's candidates
+            obstacle_index.near(p, range + max_obstacle_r, &mut near);
+            for &k in &near {
+                let o = &self.obstacles[k];
+                if dist(p, [o.x_m, o.y_m]) - o.radius_m <= range {
+                    seen.push(o.view());
+                }
+            }
+            robot_index.near(p, range + max_robot_r, &mut near);
+            for &j in &near {
+                let (s, r) = &snapshot[j];
                 if j != i && dist(p, s.position()) - r <= range {
                     seen.push(ObstacleView {
                         x_m: s.x_m,
@@ -552,12 +569,20 @@ impl World {
         self.steps += 1;
         self.t_s = self.steps as f64 * dt;
         let tol = self.params.goal_tolerance_m;
+        let indices = (self.obstacle_index(), self.robot_index());
+        let mut near = Vec::new();
+        let mut clearance = vec![f64::NAN; self.robots.len()];
+        for (i, c) in clearance.iter_mut().enumerate() {
+            if self.robots[i].status == RunStatus::Running {
+                *c = self.clearance_indexed_m(i, &indices, &mut near);
+            }
+        }
         let judged: Vec<RunStatus> = (0..self.robots.len())
             .map(|i| {
                 let r = &self.robots[i];
                 if r.status != RunStatus::Running {
                     r.status
-                } else if self.clearance_m(i) <= 0.0 {
+                } else if clearance[i] <= 0.0 {
                     RunStatus::Collision
                 } else if dist(r.state.position(), r.guide.final_goal()) <= tol {
                     RunStatus::Reached
@@ -568,6 +593,62 @@ impl World {
             .collect();
         for (r, s) in self.robots.iter_mut().zip(judged) {
             r.status = s;
+        }
+        self.clearance_after_step_m = clearance;
+    }
+
+    /// The moving obstacles' index (cells of the sensing range) and their largest radius.
+    fn obstacle_index(&self) -> (SpatialIndex, f64) {
+        let pts: Vec<[f64; 2]> = self.obstacles.iter().map(|o| [o.x_m, o.y_m]).collect();
+        let r = self
+            .obstacles
+            .iter()
+            .map(|o| o.radius_m)
+            .fold(0.0, f64::max);
+        (self.index_of(&pts), r)
+    }
+
+    /// The robots' index (cells of the sensing range) and their largest radius.
+    fn robot_index(&self) -> (SpatialIndex, f64) {
+        let pts: Vec<[f64; 2]> = self.robots.iter().map(|r| r.state.position()).collect();
+        let r = self.robots.iter().map(|r| r.radius_m()).fold(0.0, f64::max);
+        (self.index_of(&pts), r)
+    }
+
+    fn index_of(&self, pts: &[[f64; 2]]) -> SpatialIndex {
+        let (w, h) = self.map.size_m();
+        SpatialIndex::build(pts, w, h, self.params.sensing_range_m.max(1.0))
+    }
+
+    /// [`World::clearance_m`] from the indices: the discs within 1 m of robot `i`'s disc
+    /// first, and every disc only when none is that near (so the value is exact).
+    fn clearance_indexed_m(
+        &self,
+        i: usize,
+        ((obstacles, ro), (robots, rr)): &((SpatialIndex, f64), (SpatialIndex, f64)),
+        near: &mut Vec<usize>,
+    ) -> f64 {
+        const NEAR_M: f64 = 1.0;
+        let p = self.robots[i].state.position();
+        let r = self.robots[i].radius_m();
+        let static_m = self.map.clearance_m(p[0], p[1]) - r;
+        let mut c = f64::INFINITY;
+        obstacles.near(p, r + ro + NEAR_M, near);
+        for &k in near.iter() {
+            let o = &self.obstacles[k];
+            c = c.min(dist(p, [o.x_m, o.y_m]) - r - o.radius_m);
+        }
+        robots.near(p, r + rr + NEAR_M, near);
+        for &j in near.iter() {
+            if j != i {
+                let q = &self.robots[j];
+                c = c.min(dist(p, q.state.position()) - r - q.radius_m());
+            }
+        }
+        if c <= NEAR_M {
+            c.min(static_m)
+        } else {
+            self.clearance_m(i) // nothing that moves within 1 m: the plain scan
         }
     }
 }
