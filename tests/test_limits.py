@@ -93,7 +93,7 @@ def test_python_api_refuses_a_huge_random_map():
 
 
 def test_a_large_generated_map_at_an_unreachable_coverage_ends(cli, tmp_path):
-    """4096 × 4096 (the cell limit) at 0.95: refused for the coverage, within the generator's proposal bound."""
+    """4096 × 4096 (the cell limit) at 90 % blocks: refused for the coverage, within the generator's proposal bound."""
     t0 = time.monotonic()
     with pytest.raises(manoa.Error, match="coverage"):
         manoa.GridMap.random(4096, 4096, 0.9, style="blocks", max_side=3)
