@@ -141,10 +141,11 @@ def test_scenario_robot_count_beyond_the_limit(cli, tmp_path):
 def test_scenario_steps_beyond_the_limit(cli, tmp_path):
     p = scenario(tmp_path, sim__max_time_s=1.0e6)
     refused(cli, "simulate", p, names=["sim.max_time_s"])
-    p = scenario(tmp_path, sim__max_time_s=1.0e5,
-                 robots=[{"start": [1.5, 1.5, 0], "goal": [10.5, 8.5]}, {"start": [1.5, 8.5, 0], "goal": [10.5, 1.5]},
-                         {"start": [5.5, 5.5, 0], "goal": [10.5, 5.5]}])
-    refused(cli, "simulate", p, names=["sim.max_time_s", "robot-steps"], limit=2000000)
+    p = scenario(tmp_path, sim__max_time_s=1.0e5)
+    refused(cli, "simulate", p, names=["sim.max_time_s", "1000000 steps"], limit=100000)
+    p = scenario(tmp_path, sim__max_time_s=5.0e3,
+                 robots=[{"start": [1.5, 1.5, 0], "goal": [10.5, 8.5]}] * 201)
+    refused(cli, "simulate", p, names=["sim.max_time_s", "robot-steps"], limit=1000000)
 
 
 # ---------------------------------------------------------------- optimizers (optimize)

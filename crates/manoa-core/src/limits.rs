@@ -45,11 +45,17 @@ pub const MAX_ROBOTS: usize = 256;
 /// the limits), and spawning tries up to `1000 + 200 × count` placements.
 pub const MAX_OBSTACLES: usize = 10_000;
 
-/// Most robot-steps in one simulation: robots × `max_time_s / dt_s` ≤ 2 × 10⁶. A robot-step
-/// (one local-planner window of a few hundred sampled velocities, each predicted over the
-/// horizon against the map and the sensed obstacles) costs about 0.1 ms, so a run at the limit
-/// takes a few minutes and its trace is about 2 × 10⁶ poses (≈ 200 MB of JSON lines).
-pub const MAX_ROBOT_STEPS: f64 = 2e6;
+/// Most steps in one simulation: `max_time_s / dt_s` ≤ 10⁵ (10⁴ s of simulated time at the
+/// usual `dt_s` of 0.1 s, 33 times the default `max_time_s` of 300 s). One robot-step (a local
+/// planner window of a few hundred sampled velocities, each predicted over the horizon against
+/// the map and the sensed obstacles) costs about 0.3 ms, so one robot runs to the limit in about
+/// 30 s.
+pub const MAX_STEPS: f64 = 1e5;
+
+/// Most robot-steps in one simulation: robots × `max_time_s / dt_s` ≤ 10⁶ (about 5 minutes at
+/// 0.3 ms per robot-step; [`MAX_ROBOTS`] robots at the default 3000 steps fit). Its trace
+/// holds up to 10⁶ poses (about 100 MB of JSON lines).
+pub const MAX_ROBOT_STEPS: f64 = 1e6;
 
 /// Most obstacles the random-map generator proposes for one map: 10⁷ (a few seconds at a few
 /// hundred nanoseconds per proposal and its connectivity test). Maps up to 200 000 cells never

@@ -350,7 +350,18 @@ impl Scenario {
             ));
         }
         self.sim.validate()?;
-        let robot_steps = self.robots.len() as f64 * (self.sim.max_time_s / self.sim.dt_s);
+        let steps = self.sim.max_time_s / self.sim.dt_s;
+        if steps > limits::MAX_STEPS {
+            return Err(Error::param(
+                "sim.max_time_s",
+                self.sim.max_time_s,
+                format!(
+                    "max_time_s / dt_s = {steps:.0} steps, more than the limit of {:.0}",
+                    limits::MAX_STEPS
+                ),
+            ));
+        }
+        let robot_steps = self.robots.len() as f64 * steps;
         if robot_steps > limits::MAX_ROBOT_STEPS {
             return Err(Error::param(
                 "sim.max_time_s",
