@@ -151,7 +151,7 @@ def test_scenario_steps_beyond_the_limit(cli, tmp_path):
 # ---------------------------------------------------------------- optimizers (optimize)
 
 def test_optimize_rotated_dimension_beyond_the_limit(cli):
-    refused(cli, "optimize", "--function", "rotated_rastrigin", "--dim", 200000, names=["--dim", "200000"], limit=1000)
+    refused(cli, "optimize", "--function", "rotated_rastrigin", "--dim", 200000, names=["--dim", "200000", "limit of 1000 dimensions"])
 
 
 def test_optimize_dimension_beyond_the_limit(cli):

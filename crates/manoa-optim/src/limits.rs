@@ -52,13 +52,6 @@ fn too_large(name: &str, value: f64, expected: String) -> OptimError {
 /// assert!(e.starts_with("parameter \"dim\" = 200000 is out of range"), "{e}");
 /// ```
 pub fn check_dim(dim: usize, rotated: bool) -> Result<(), OptimError> {
-    if dim > MAX_DIM {
-        return Err(too_large(
-            "dim",
-            dim as f64,
-            format!("at most the limit of {MAX_DIM} dimensions"),
-        ));
-    }
     if rotated && dim > MAX_ROTATED_DIM {
         return Err(too_large(
             "dim",
@@ -67,6 +60,13 @@ pub fn check_dim(dim: usize, rotated: bool) -> Result<(), OptimError> {
                 "at most the limit of {MAX_ROTATED_DIM} dimensions for a rotated function \
                  (its rotation is a dense dim × dim matrix)"
             ),
+        ));
+    }
+    if dim > MAX_DIM {
+        return Err(too_large(
+            "dim",
+            dim as f64,
+            format!("at most the limit of {MAX_DIM} dimensions"),
         ));
     }
     Ok(())
@@ -121,6 +121,25 @@ pub fn check_run(dim: usize, population: usize, max_evaluations: u64) -> Result<
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::{Termination, UniformInit, functions, minimize, registry};
+
+    #[test]
+    fn runs_and_functions_are_refused_before_they_allocate() {
+        let t0 = std::time::Instant::now();
+        let e = functions::by_name("rotated_rastrigin", 200_000, 0).unwrap_err();
+        assert!(e.to_string().contains("limit of 1000 dimensions"), "{e}");
+        let f = functions::by_name("sphere", 2, 0).unwrap();
+        let params = std::collections::BTreeMap::from([("pop_size".to_string(), 1e9)]);
+        let mut opt = registry::optimizer("noa", &params).unwrap();
+        let term = Termination::evaluations(1_000_000_000);
+        let e = minimize(&f, &mut *opt, &UniformInit, &term, 0).unwrap_err();
+        assert!(e.to_string().contains("\"population\" = 1000000000"), "{e}");
+        let mut opt = registry::optimizer("noa", &Default::default()).unwrap();
+        let term = Termination::evaluations(MAX_EVALUATIONS + 1);
+        let e = minimize(&f, &mut *opt, &UniformInit, &term, 0).unwrap_err();
+        assert!(e.to_string().contains("\"fe_budget\""), "{e}");
+        assert!(t0.elapsed() < std::time::Duration::from_secs(2));
+    }
 
     #[test]
     fn each_limit_is_refused_with_its_name() {
