@@ -83,6 +83,13 @@ def test_ascii_row_beyond_the_side_limit(cli, tmp_path):
     refused(cli, "plan", p, "--start", 0.5, 0.5, "--goal", 1.5, 0.5, names=["wide.txt:1"], limit=32768)
 
 
+def test_a_file_beyond_the_size_limit_is_not_read(cli, tmp_path):
+    p = tmp_path / "huge.txt"
+    with open(p, "wb") as f:
+        f.truncate(300 << 20)  # sparse: no disk space used
+    refused(cli, "plan", p, "--start", 0.5, 0.5, "--goal", 1.5, 0.5, names=["huge.txt"], limit=256 << 20)
+
+
 def test_python_api_refuses_a_huge_random_map():
     t0 = time.monotonic()
     with pytest.raises(manoa.Error, match="16777216"):
@@ -151,7 +158,8 @@ def test_scenario_steps_beyond_the_limit(cli, tmp_path):
 # ---------------------------------------------------------------- optimizers (optimize)
 
 def test_optimize_rotated_dimension_beyond_the_limit(cli):
-    refused(cli, "optimize", "--function", "rotated_rastrigin", "--dim", 200000, names=["--dim", "200000", "limit of 1000 dimensions"])
+    refused(cli, "optimize", "--function", "rotated_rastrigin", "--dim", 200000,
+            names=["--dim", "200000", "limit of 1000 dimensions"])
 
 
 def test_optimize_dimension_beyond_the_limit(cli):

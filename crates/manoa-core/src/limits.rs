@@ -22,6 +22,12 @@ pub const MAX_CELLS: usize = 1 << 24;
 /// every cell index and `side²` well inside `usize`/`u32` arithmetic).
 pub const MAX_SIDE_CELLS: usize = 1 << 15;
 
+/// Largest map or `.scen` file manoa reads: 256 MiB. The largest map of [`MAX_CELLS`] cells
+/// takes at most about 134 MB in any format it reads (a PNG of 16-bit RGBA pixels stored
+/// uncompressed; Moving AI and ASCII text about 17 MB, a `P2` PGM about 100 MB), so a larger
+/// file cannot be a map manoa builds, and is refused before it is read into memory.
+pub const MAX_FILE_BYTES: u64 = 256 << 20;
+
 /// Smallest resolution, metres per cell: 10⁻⁴ m (0.1 mm).
 ///
 /// Robot radii, clearances and sensing ranges are given in metres and become cell counts by

@@ -67,6 +67,19 @@ fn readers_check_the_header_before_reading_the_cells() {
     assert!(e.starts_with("m.yaml:2: resolution = "), "{e}");
 }
 
+#[test]
+fn files_beyond_the_size_limit_are_not_read() {
+    let path = std::env::temp_dir().join(format!("manoa-limits-{}.map", std::process::id()));
+    let f = std::fs::File::create(&path).unwrap();
+    f.set_len(manoa_core::limits::MAX_FILE_BYTES + 1).unwrap(); // sparse
+    let e = message(quick(|| manoa_core::grid::io::load(&path)));
+    std::fs::remove_file(&path).unwrap();
+    assert!(
+        e.contains("larger than the limit of 268435456 bytes"),
+        "{e}"
+    );
+}
+
 fn scenario(map: &str, robots: usize, count: u64, max_time_s: f64) -> Result<Scenario, Error> {
     let robot = r#"{"start": [1.5, 1.5, 0], "goal": [10.5, 8.5]}"#;
     let robots = vec![robot; robots].join(", ");

@@ -41,10 +41,21 @@ impl MapFormat {
 }
 
 fn read_bytes(path: &Path) -> Result<Vec<u8>> {
-    std::fs::read(path).map_err(|e| Error::Io {
+    let io = |e: std::io::Error| Error::Io {
         path: path.display().to_string(),
         message: io_message(&e),
-    })
+    };
+    let len = std::fs::metadata(path).map_err(io)?.len();
+    if len > crate::limits::MAX_FILE_BYTES {
+        return Err(Error::Io {
+            path: path.display().to_string(),
+            message: format!(
+                "file of {len} bytes is larger than the limit of {} bytes for a map or scenario file",
+                crate::limits::MAX_FILE_BYTES
+            ),
+        });
+    }
+    std::fs::read(path).map_err(io)
 }
 
 fn io_message(e: &std::io::Error) -> String {
