@@ -11,7 +11,7 @@ import json
 import math
 import sys
 from pathlib import Path
-from typing import List, Optional, Sequence
+from typing import Any, Dict, List, Optional, Sequence
 
 from .exceptions import Error
 
@@ -179,6 +179,8 @@ def _add_experiment(sub) -> None:
     p.add_argument("--fresh", action="store_true", help="discard an earlier run in the folder and start afresh")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--trace", action="store_true", help="also write each trial's trace (suites that support it)")
+    p.add_argument("--scenes", default=None,
+                   help="comma-separated subset of a suite's scenes (fleet); a later run without it adds the rest")
     p.set_defaults(func=cmd_experiment)
 
 
@@ -190,9 +192,13 @@ def cmd_experiment(args) -> int:
         raise BadInput(f"experiment: unknown suite {args.name!r} (known: {', '.join(SUITES)}, {PAPER})")
     names = PAPER_SUITES if args.name == PAPER else [args.name]
     for name in names:
+        opts: Dict[str, Any] = {}
+        if args.trace:
+            opts["trace"] = True
+        if args.scenes:
+            opts["scenes"] = [x.strip() for x in args.scenes.split(",") if x.strip()]
         summary = run_suite(SUITES[name], Path(args.out), runs=args.runs, seed=args.seed, jobs=args.jobs,
-                            fresh=args.fresh, progress=not args.no_progress,
-                            options={"trace": True} if args.trace else None)
+                            fresh=args.fresh, progress=not args.no_progress, options=opts or None)
         if summary["interrupted"]:
             print(f"interrupted: {summary['completed']}/{summary['trials']} trials kept in {summary['folder']}/runs.csv; "
                   f"run the same command again to finish", file=sys.stderr)

@@ -35,6 +35,9 @@ from ._atomic import atomic_path
 from .exceptions import Error
 from .scenario import Scenario, ScenarioError, load_scenario
 
+#: The tables' spelling of the local planners.
+_LABELS = {"dwa": "DWA", "idwa": "IDWA", "idwa-plus": "IDWA+"}
+
 __all__ = ["RobotResult", "SimulationResult", "simulate", "write_lines_atomic"]
 
 
@@ -174,7 +177,8 @@ def simulate(scenario: Union[Scenario, str, os.PathLike], seed: Optional[int] = 
                           min_clearance_m=float(r["min_clearance_m"]), yields=int(r.get("yields", 0)),
                           wait_time_s=float(r.get("wait_time_s", 0.0)),
                           recoveries=int(r.get("recoveries", 0))) for r in out["robots"]]
-    return SimulationResult(robots=robots, seed=scenario.seed, planner=scenario.planner.upper(),
+    label = _LABELS.get(scenario.planner.lower(), scenario.planner.upper())
+    return SimulationResult(robots=robots, seed=scenario.seed, planner=label,
                             steps=int(out["steps"]), time_s=float(out["time_s"]), scenario=scenario,
                             trace_lines=lines, wall_ms=float(out.get("wall_ms", 0.0)),
                             robot_steps=int(out.get("robot_steps", 0)))

@@ -10,6 +10,7 @@ from . import table2 as _table2
 from . import table3 as _table3
 from . import table4 as _table4
 from . import fig6 as _fig6
+from . import fleet as _fleet
 
 SUITES: Dict[str, Suite] = {
     _planners.SUITE.name: _planners.SUITE,
@@ -18,6 +19,7 @@ SUITES: Dict[str, Suite] = {
     _table3.SUITE.name: _table3.SUITE,
     _table4.SUITE.name: _table4.SUITE,
     _fig6.SUITE.name: _fig6.SUITE,
+    _fleet.SUITE.name: _fleet.SUITE,
 }
 
 __all__ = ["SUITES", "Suite", "run_suite", "trial_seed"]

@@ -1,0 +1,162 @@
+"""The ORCA arm of the ``fleet`` suite: RVO2 (Optimal Reciprocal Collision Avoidance, van den Berg et al. 2011)
+through the optional ``pyrvo`` package.
+
+Each robot is an ORCA agent (radius 0.3 m, the manoa robots' top speed) whose preferred velocity points at
+the next node of its Theta* guide (the same guides as the manoa arms, keeping radius + safety distance);
+a node counts as passed within 0.5 m. The static map's blocked cells are polygons (one rectangle per run of
+blocked cells in a row, plus the border). The moving obstacles replay the tracks that manoa's simulator gives
+the same seed (they do not yield; each step they are placed where the track says, with its velocity, so
+ORCA sees their motion). The run is written as a manoa trace and judged by the independent checker, like
+the other arms.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Tuple
+
+#: ORCA's parameters (RVO2's examples: neighbour distance 15 m → 5 m here, 10 neighbours, horizons 5 s / 5 s).
+NEIGHBOR_DIST_M = 5.0
+MAX_NEIGHBORS = 10
+TIME_HORIZON_S = 5.0
+TIME_HORIZON_OBST_S = 5.0
+NODE_TOLERANCE_M = 0.5
+
+
+def available() -> Optional[str]:
+    """``None`` when ``pyrvo`` imports, else the reason it does not."""
+    try:
+        import pyrvo  # noqa: F401
+    except ImportError as e:  # pragma: no cover - depends on the extra
+        return f"pyrvo not installed ({e}); pip install \"manoa[orca]\""
+    return None
+
+
+def _polygons(blocked, res: float) -> List[List[Tuple[float, float]]]:
+    h, w = blocked.shape
+    out = []
+    for r in range(h):
+        y0, y1 = (h - 1 - r) * res, (h - r) * res
+        c = 0
+        while c < w:
+            if not blocked[r, c]:
+                c += 1
+                continue
+            c0 = c
+            while c < w and blocked[r, c]:
+                c += 1
+            x0, x1 = c0 * res, c * res
+            out.append([(x0, y0), (x1, y0), (x1, y1), (x0, y1)])  # counter-clockwise
+    W, H, t = w * res, h * res, 1.0
+    out += [[(-t, -t), (W + t, -t), (W + t, 0), (-t, 0)], [(-t, H), (W + t, H), (W + t, H + t), (-t, H + t)],
+            [(-t, 0), (0, 0), (0, H), (-t, H)], [(W, 0), (W + t, 0), (W + t, H), (W, H)]]
+    return out
+
+
+def run(scene, setting: int, seed: int, folder: Optional[Path] = None):
+    """One ORCA run of ``scene``; returns the row's values and the trace lines."""
+    from . import fleet
+    from .events import first_events
+
+    reason = available()
+    if reason is not None:
+        return fleet._skipped(len(scene.robots), reason), None
+    import pyrvo
+
+    # the same world as the manoa arms: their guides and the obstacles' tracks (a run with no coordination)
+    ref_row, ref_lines = fleet.run_manoa(scene, setting, "uncoordinated", seed, folder)
+    head = json.loads(ref_lines[0])
+    obs_tracks = [json.loads(x)["obstacles"] for x in ref_lines[1:]]
+    guides = head["guides"]
+    goals = head["goals"]
+    dt = float(head["dt_s"])
+    tol = float(head["goal_tolerance_m"])
+    r = float(head["robot_radius_m"])
+    ro = float(head["obstacle_radius_m"])
+    vmax = 0.5  # the manoa robots' default top speed
+    steps = int(round(fleet.max_time_s(scene) / dt))
+    sim = pyrvo.RVOSimulator(dt, NEIGHBOR_DIST_M, MAX_NEIGHBORS, TIME_HORIZON_S, TIME_HORIZON_OBST_S, r, vmax)
+    for poly in _polygons(scene.blocked, scene.resolution_m):
+        sim.add_obstacle([(float(x), float(y)) for x, y in poly])
+    sim.process_obstacles()
+    n = len(scene.robots)
+    ids = [sim.add_agent((s[0], s[1])) for s, _ in scene.robots]
+    obs0 = obs_tracks[0] if obs_tracks else []
+    oids = [sim.add_agent((o[0], o[1]), NEIGHBOR_DIST_M, MAX_NEIGHBORS, TIME_HORIZON_S,
+                          TIME_HORIZON_OBST_S, ro, 1.0) for o in obs0]
+    node = [1] * n
+    done = [False] * n
+    lines = [json.dumps({**head, "planner": "ORCA"})]
+    t0 = time.perf_counter()
+    robot_steps = 0
+    state = [[s[0], s[1], s[2], 0.0, 0.0] for s, _ in scene.robots]
+    lines.append(json.dumps({"t": 0.0, "robots": state, "obstacles": obs0}))
+    arrived = [math.nan] * n
+    heading = [s[2] for s, _ in scene.robots]
+    path: List[List[Tuple[float, float]]] = [[tuple(s[:2])] for s, _ in scene.robots]
+    window = int(round(10.0 / dt))  # the simulator's stuck rule: < 5 cm in the last 10 s
+    for k in range(1, steps + 1):
+        track = obs_tracks[min(k, len(obs_tracks) - 1)] if obs_tracks else []
+        prev = obs_tracks[min(k - 1, len(obs_tracks) - 1)] if obs_tracks else []
+        for j, oid in enumerate(oids):
+            vx, vy = (track[j][0] - prev[j][0]) / dt, (track[j][1] - prev[j][1]) / dt
+            sim.set_agent_pref_velocity(oid, (vx, vy))
+        for i, aid in enumerate(ids):
+            if done[i]:
+                sim.set_agent_pref_velocity(aid, (0.0, 0.0))
+                continue
+            p = sim.get_agent_position(aid).to_tuple()
+            g = guides[i] if guides and guides[i] else [scene.robots[i][0][:2], goals[i]]
+            while node[i] < len(g) - 1 and math.dist(p, g[node[i]]) < NODE_TOLERANCE_M:
+                node[i] += 1
+            tx, ty = g[min(node[i], len(g) - 1)]
+            dx, dy = tx - p[0], ty - p[1]
+            d = math.hypot(dx, dy)
+            sp = min(vmax, d / dt) if d > 0 else 0.0
+            sim.set_agent_pref_velocity(aid, (dx / d * sp if d else 0.0, dy / d * sp if d else 0.0))
+            robot_steps += 1
+        sim.do_step()
+        for j, oid in enumerate(oids):  # the obstacles follow their tracks, whatever ORCA did
+            sim.set_agent_position(oid, (track[j][0], track[j][1]))
+        state = []
+        for i, aid in enumerate(ids):
+            if done[i]:  # an arrived robot stays where it arrived, as in manoa's simulator
+                sim.set_agent_position(aid, path[i][-1])
+                sim.set_agent_velocity(aid, (0.0, 0.0))
+            p = sim.get_agent_position(aid).to_tuple()
+            v = sim.get_agent_velocity(aid).to_tuple()
+            speed = math.hypot(*v)
+            if speed > 1e-9:
+                heading[i] = math.atan2(v[1], v[0])
+            state.append([p[0], p[1], heading[i], speed, 0.0])
+            path[i].append(p)
+        active = [not d for d in done]
+        for i in range(n):
+            if not done[i] and math.dist(path[i][-1], goals[i]) <= tol:
+                done[i] = True
+                arrived[i] = k * dt
+        lines.append(json.dumps({"t": round(k * dt, 10), "robots": state, "obstacles": track, "active": active}))
+        if all(done):
+            break
+    wall_ms = (time.perf_counter() - t0) * 1e3
+    from ..simulate import check_trace
+
+    verdicts = check_trace(lines)
+    statuses = []
+    for i, v in enumerate(verdicts):
+        if v["first_collision_step"] is not None:
+            statuses.append("collision")
+        elif done[i]:
+            statuses.append("reached")
+        elif len(path[i]) > window and math.dist(path[i][-1], path[i][-1 - window]) < 0.05:
+            statuses.append("deadlock")
+        else:
+            statuses.append("timeout")
+    events = first_events(lines, statuses)
+    times = [a for a in arrived if a == a]
+    row = fleet._row(n, statuses, events, times, wall_ms, robot_steps, ref_row["moving_obstacles"],
+                     note="RVO2 (pyrvo)")
+    return row, lines
