@@ -18,8 +18,10 @@ use rand::RngExt;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
 
-/// The longest one input may take (parse, and whatever the harness builds from it).
-pub const TIME_BOUND: Duration = Duration::from_secs(2);
+/// The longest one input may take (parse, and whatever the harness builds from it): a hang
+/// detector with room for a loaded machine (the slowest case seen in 10⁶ took 2 s, a 10⁵-cell
+/// generated map while a release build ran beside it).
+pub const TIME_BOUND: Duration = Duration::from_secs(5);
 
 /// The number of cases: `MANOA_FUZZ_CASES`, default 256.
 pub fn cases() -> u32 {
