@@ -13,7 +13,8 @@ from manoa.scenario import parse_scenario
 
 COLUMNS = ["stack", "robots", "trial", "seed", "status", "reached", "collisions", "timeouts", "no_path",
            "robot_success_rate", "growth_rate", "mean_deviation_m", "max_deviation_m", "makespan_s", "yields",
-           "wait_time_s", "wall_ms"]
+           "wait_time_s", "collision_obstacle", "collision_robot", "collision_static", "deadlock", "events",
+           "wall_ms"]
 
 
 @pytest.fixture(scope="module")
@@ -47,6 +48,19 @@ def test_smoke_files_columns_and_counts(smoke):
     for n in (4, 8):
         assert len({r["seed"] for r in rows if int(r["robots"]) == n}) == 1
     assert "paper robot success" in (smoke / "table.md").read_text()
+
+
+def test_smoke_failure_classes_and_trace_check(smoke):
+    assert "0 disagreements" in (smoke / "trace-check.md").read_text()
+    with open(smoke / "runs.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    for r in rows:
+        events = json.loads(r["events"])
+        assert len(events) == int(r["robots"])
+        assert sum(e["event"] == "reached" for e in events) == int(r["reached"])
+        assert sum(int(r[k]) for k in ("collision_obstacle", "collision_robot", "collision_static")) == int(
+            r["collisions"])
+    assert "robot–robot contacts per run" in (smoke / "table.md").read_text()
 
 
 def test_smoke_traces_have_every_robot_and_their_guides(smoke):

@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import json
 import math
-from typing import Any, Dict, List, Sequence
+from typing import Any, Dict, List, Optional, Sequence
 
 from .. import _native
 
@@ -20,11 +20,43 @@ from .. import _native
 TOL_M = 1e-6
 
 
-def first_events(lines: Sequence[str], statuses: Sequence[str]) -> List[Dict[str, Any]]:
-    """Each robot's first event from the trace ``lines`` and the robots' reported ``statuses``:
-    ``{"robot", "event", "t_s", "moving"}``."""
+#: The simulator's stuck rule: less than this many metres moved ...
+STUCK_M = 0.05
+#: ... in the last this many seconds.
+STUCK_S = 10.0
+
+
+def statuses_from_trace(lines: Sequence[str]) -> List[str]:
+    """Each robot's status read off a trace alone: ``reached`` or ``collision`` by the independent checker,
+    else ``deadlock`` when it moved less than 5 cm in the last 10 s of the trace, else ``timeout``. (A robot
+    holding for a named reason at the very end reads as ``deadlock`` here; the simulator knows better.)"""
     from ..simulate import check_trace
 
+    verdicts = check_trace(list(lines))
+    head = json.loads(lines[0])
+    window = int(round(STUCK_S / float(head["dt_s"])))
+    last = json.loads(lines[-1])["robots"]
+    back = json.loads(lines[max(1, len(lines) - 1 - window)])["robots"]
+    out = []
+    for k, v in enumerate(verdicts):
+        if v["first_collision_step"] is not None:
+            out.append("collision")
+        elif v["reached"]:
+            out.append("reached")
+        elif len(lines) - 1 > window and math.hypot(last[k][0] - back[k][0], last[k][1] - back[k][1]) < STUCK_M:
+            out.append("deadlock")
+        else:
+            out.append("timeout")
+    return out
+
+
+def first_events(lines: Sequence[str], statuses: Optional[Sequence[str]] = None) -> List[Dict[str, Any]]:
+    """Each robot's first event from the trace ``lines`` and the robots' reported ``statuses`` (read off the
+    trace by :func:`statuses_from_trace` when not given): ``{"robot", "event", "t_s", "moving"}``."""
+    from ..simulate import check_trace
+
+    if statuses is None:
+        statuses = statuses_from_trace(lines)
     verdicts = check_trace(list(lines))
     head = json.loads(lines[0])
     m = head["map"]

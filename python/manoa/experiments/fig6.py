@@ -34,9 +34,12 @@ STACKS = [s[0] for s in _native.fig6_stacks()]
 COUNTS = [4, 8]
 COLUMNS = ["stack", "robots", "trial", "seed", "status", "reached", "collisions", "timeouts", "no_path",
            "robot_success_rate", "growth_rate", "mean_deviation_m", "max_deviation_m", "makespan_s", "yields",
-           "wait_time_s", "wall_ms"]
+           "wait_time_s", "collision_obstacle", "collision_robot", "collision_static", "deadlock", "events",
+           "wall_ms"]
+#: The failure classes counted per run (each robot's first event, ``events``).
+EVENTS = ["collision_obstacle", "collision_robot", "collision_static", "deadlock"]
 KEY = ["stack", "robots", "trial"]
-VALUES = COLUMNS[4:-1]  # wall_ms is the runner's
+VALUES = COLUMNS[4:COLUMNS.index("collision_obstacle")]  # the rest: from the trace, and the runner's wall_ms
 PAPER_ROBOT_SUCCESS = {"MANOA-IDWA": 0.75}
 
 
@@ -51,8 +54,26 @@ def seed_of(master: int, robots: int, trial: int) -> int:
 
 
 def run_one(stack: str, robots: int, seed: int, trace_path: Optional[Path] = None) -> Dict[str, Any]:
-    """Runs one trial; with ``trace_path``, writes its trace there atomically. Returns the row's values."""
-    return native_trial(_native.fig6_trial, VALUES, stack, robots, seed, trace_path=trace_path)
+    """Runs one trial; with ``trace_path``, writes its trace there atomically. Returns the row's values, with
+    each robot's first event (``events``, from the trace: :mod:`manoa.experiments.events`) and its counts."""
+    from ..simulate import write_lines_atomic
+    from .events import count, first_events
+
+    kept: Dict[str, Any] = {}
+
+    def trial(*args):
+        rec, lines = _native.fig6_trial(*args[:-1], True)
+        kept["lines"] = lines
+        return rec, lines
+
+    row = native_trial(trial, VALUES, stack, robots, seed)
+    lines = kept.get("lines")
+    events = first_events(lines) if lines else []
+    row.update({k: count(events, k) for k in EVENTS})
+    row["events"] = json.dumps(events, separators=(",", ":"))
+    if trace_path is not None and lines is not None:
+        write_lines_atomic(trace_path, lines)
+    return row
 
 
 def _make_trials(runs: int, master: int, trace: bool = False, folder: Optional[Path] = None) -> List[Trial]:
@@ -80,7 +101,8 @@ NOTES = ("Run success: every robot reached its goal. Robot success rate: the mea
 def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
     header = ["robots", "algorithm", "runs", "run success", "robot success rate", "paper robot success",
               "collisions per run", "timeouts per run", "growth rate", "mean deviation (m)", "max deviation (m)",
-              "makespan (s)", "holds per run", "waiting per run (s)"]
+              "makespan (s)", "holds per run", "waiting per run (s)", "robot–obstacle contacts per run",
+              "robot–robot contacts per run", "robot–wall contacts per run", "deadlocks per run"]
     table = []
     for n in COUNTS:
         for stack in STACKS:
@@ -92,10 +114,44 @@ def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
                           mean(numeric(rs, "collisions")), mean(numeric(rs, "timeouts")),
                           mean(numeric(rs, "growth_rate")), mean(numeric(rs, "mean_deviation_m")),
                           max(numeric(rs, "max_deviation_m"), default=math.nan), mean(numeric(rs, "makespan_s")),
-                          mean(numeric(rs, "yields")), mean(numeric(rs, "wait_time_s"))])
+                          mean(numeric(rs, "yields")), mean(numeric(rs, "wait_time_s")),
+                          *[mean(numeric(rs, k)) for k in EVENTS]])
+    notes = NOTES + ("\n\nFailure classes: each robot's first event, read off the trace "
+                     "(`manoa.experiments.events`): a contact with a moving obstacle, another robot or a wall, or, "
+                     "for a robot that never touched anything and did not arrive, deadlock (< 5 cm moved in the "
+                     "last 10 s) or timeout; `events` in `runs.csv` also says when and whether the robot was "
+                     "moving.")
+    checked: List[Path] = []
+    if (folder / "traces").is_dir():
+        p, note = _check_traces(folder, rows)
+        checked.append(p)
+        notes += "\n\n" + note
     outputs = write_table(folder, header, table, title="Experiment 4: several robots by priority among 20 moving "
-                          "obstacles (paper Figure 6)", notes=NOTES, digits=3)
-    return outputs + _figures(folder, rows)
+                          "obstacles (paper Figure 6)", notes=notes, digits=3)
+    return outputs + checked + _figures(folder, rows)
+
+
+def _check_traces(folder: Path, rows: List[Dict[str, str]]):
+    """Every trace against its row by the independent checker: the robots that reached, and those that
+    collided."""
+    from ..simulate import check_trace
+
+    n, bad = 0, []
+    for r in rows:
+        p = folder / "traces" / trace_name(r["stack"], int(r["robots"]), int(r["trial"]))
+        if not p.exists():
+            continue
+        v = check_trace(p)
+        n += 1
+        reached = sum(1 for x in v if x["reached"] and x["first_collision_step"] is None)
+        hit = sum(1 for x in v if x["first_collision_step"] is not None)
+        if reached != int(r["reached"]) or hit != int(r["collisions"]):
+            bad.append(f"- {p.name}: trace {reached} reached, {hit} collided; row {r['reached']}, {r['collisions']}")
+    out = folder / "trace-check.md"
+    out.write_text(f"# Independent trace check\n\n{n} traces checked; {len(bad)} disagreements.\n\n"
+                   + "\n".join(bad) + "\n", encoding="utf-8")
+    return out, (f"Trace check (`manoa.simulate.check_trace`, independent geometry): {n} traces, {len(bad)} "
+                 "disagreements with the reported robots reached and collided.")
 
 
 def _figures(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
