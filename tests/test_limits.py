@@ -155,6 +155,12 @@ def test_scenario_steps_beyond_the_limit(cli, tmp_path):
     refused(cli, "simulate", p, names=["sim.max_time_s", "robot-steps"], limit=1000000)
 
 
+def test_scenario_local_planner_window_beyond_the_limit(cli, tmp_path):
+    for window in ({"v_resolution_mps": 1e-12}, {"predict_time_s": 1e6}):
+        p = scenario(tmp_path, planner__window=window)
+        refused(cli, "simulate", p, names=["planner.window", "predicted poses per step"], limit="1e6")
+
+
 # ---------------------------------------------------------------- optimizers (optimize)
 
 def test_optimize_rotated_dimension_beyond_the_limit(cli):

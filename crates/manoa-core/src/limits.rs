@@ -63,6 +63,73 @@ pub const MAX_STEPS: f64 = 1e5;
 /// holds up to 10⁶ poses (about 100 MB of JSON lines).
 pub const MAX_ROBOT_STEPS: f64 = 1e6;
 
+/// Most poses one local-planner step may predict for one robot: 10⁶ (sampled velocities ×
+/// (rollout steps + 1), bounded from the window's resolutions and the robot's accelerations).
+/// The defaults give at most about 17 000 (a window of about 13 × 43 velocities, each rolled
+/// out over 30 steps) and take about 0.3 ms, about 20 ns a pose; at the limit a step takes about
+/// 20 ms. (A `v_resolution_mps` of `1e-12` asked for 10¹¹ rollouts per step.)
+pub const MAX_WINDOW_POSES: f64 = 1e6;
+
+/// Most poses the local planners may predict in one simulation: 2 × 10¹⁰ (robots × steps ×
+/// poses per step, about 7 minutes at 20 ns a pose; [`MAX_ROBOT_STEPS`] at the default window
+/// fit).
+pub const MAX_SIMULATION_POSES: f64 = 2e10;
+
+/// Checks the local planner's work: the poses one step predicts (an upper bound: every
+/// resolution step across the widest window the robot's accelerations and limits allow, plus
+/// the end points) against [`MAX_WINDOW_POSES`] for every robot, and their sum over `steps`
+/// steps against [`MAX_SIMULATION_POSES`]. `window` must be valid (finite, > 0).
+///
+/// ```
+/// use manoa_core::limits::check_window_work;
+/// use manoa_core::local::{RobotLimits, WindowParams};
+/// let w = WindowParams::default();
+/// assert!(check_window_work(&w, [RobotLimits::default()], 3000.0).is_ok());
+/// let fine = WindowParams { v_resolution_mps: 1e-12, ..w };
+/// let e = check_window_work(&fine, [RobotLimits::default()], 3000.0).unwrap_err();
+/// assert!(e.to_string().starts_with("planner.window = "), "{e}");
+/// ```
+pub fn check_window_work(
+    window: &crate::local::WindowParams,
+    robots: impl IntoIterator<Item = crate::local::RobotLimits>,
+    steps: f64,
+) -> Result<()> {
+    let dt = window.dt_s;
+    let rollout = (window.predict_time_s / dt).round().max(1.0) + 1.0;
+    let mut total = 0.0;
+    for l in robots {
+        let v_span = (2.0 * l.max_accel_mps2 * dt).min(l.max_speed_mps - l.min_speed_mps.min(0.0));
+        let w_span = (2.0 * l.max_yaw_accel_rps2 * dt).min(2.0 * l.max_yaw_rate_rps);
+        let samples = (v_span.max(0.0) / window.v_resolution_mps + 3.0)
+            * (w_span.max(0.0) / window.yaw_rate_resolution_rps + 3.0);
+        let poses = samples * rollout;
+        if !(poses <= MAX_WINDOW_POSES) {
+            return Err(Error::param(
+                "planner.window",
+                format!(
+                    "{{v_resolution_mps: {}, yaw_rate_resolution_rps: {}, predict_time_s: {}}}",
+                    window.v_resolution_mps, window.yaw_rate_resolution_rps, window.predict_time_s
+                ),
+                format!(
+                    "up to {poses:.3e} predicted poses per step, more than the limit of {MAX_WINDOW_POSES:.0e} \
+                     (coarser resolutions or a shorter predict_time_s)"
+                ),
+            ));
+        }
+        total += poses * steps;
+    }
+    if total > MAX_SIMULATION_POSES {
+        return Err(Error::param(
+            "sim.max_time_s",
+            format!("{steps:.0} steps"),
+            format!(
+                "the robots' planners would predict up to {total:.3e} poses, more than the limit of {MAX_SIMULATION_POSES:.0e}"
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Most obstacles the random-map generator proposes for one map: 10⁷ (a few seconds at a few
 /// hundred nanoseconds per proposal and its connectivity test). Maps up to 200 000 cells never
 /// reach it (blocks: `50 × cells` proposals; single cells: at most 4 passes over the cells, up

@@ -125,6 +125,37 @@ fn scenarios_beyond_the_limits() {
 }
 
 #[test]
+fn local_planner_windows_beyond_the_limits() {
+    let with_window = |window: &str, max_time_s: f64| {
+        let robot = r#"{"start": [1.5, 1.5, 0], "goal": [10.5, 8.5]}"#;
+        Scenario::from_json(&format!(
+            r#"{{"map": "a.map", "robots": [{robot}],
+            "obstacles": {{"count": 2, "radius_m": 0.3, "speed_mps": 0.3, "seed": 1}},
+            "planner": {{"name": "dwa", "window": {window}}}, "sim": {{"dt_s": 0.1, "max_time_s": {max_time_s}}}}}"#
+        ))
+    };
+    for w in [
+        r#"{"v_resolution_mps": 1e-12}"#,
+        r#"{"yaw_rate_resolution_rps": 1e-9}"#,
+        r#"{"predict_time_s": 1e6}"#,
+    ] {
+        let e = message(quick(|| with_window(w, 30.0)));
+        assert!(
+            e.starts_with("planner.window = ") && e.contains("limit of 1e6"),
+            "{e}"
+        );
+    }
+    let e = message(quick(|| {
+        with_window(r#"{"v_resolution_mps": 0.0005}"#, 9000.0)
+    }));
+    assert!(
+        e.starts_with("sim.max_time_s = 90000 steps") && e.contains("2e10"),
+        "{e}"
+    );
+    assert!(with_window("{}", 300.0).is_ok());
+}
+
+#[test]
 fn a_tiny_resolution_keep_free_box_is_bounded() {
     // Built directly (no validation): the keep-free loop is clamped to the map, the map refused.
     let mut s = scenario(

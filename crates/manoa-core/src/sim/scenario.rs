@@ -435,6 +435,11 @@ impl Scenario {
             }
             limits::check_resolution("map.resolution_m", g.resolution_m)?;
         }
+        limits::check_window_work(
+            &self.planner.window,
+            self.robots.iter().map(RobotSpec::limits),
+            self.sim.max_time_s / self.sim.dt_s,
+        )?;
         Ok(())
     }
 
