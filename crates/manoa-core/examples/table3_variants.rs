@@ -29,6 +29,9 @@ fn trial(label: &str, n: usize, seed: u64) -> String {
     if let Some(v) = env("X_EXT") {
         p.gate.extension_s = Some(v);
     }
+    if let Some(v) = env("X_GROWTH") {
+        p.gate.growth_mps = Some(v);
+    }
     if let Some(v) = env("X_TOL") {
         p.gate.tier_tolerance_s = Some(v);
     }

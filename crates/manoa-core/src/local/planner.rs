@@ -147,6 +147,8 @@ pub struct GateOptions {
     pub reflect: bool,
     /// [`ClearanceCritic::span_floor_m`] as a fraction of the clearance cap (IDWA 1, DWA 0).
     pub span_floor: f64,
+    /// [`ClearanceCritic::growth_mps`], m/s.
+    pub growth_mps: f64,
 }
 
 impl GateOptions {
@@ -160,6 +162,7 @@ impl GateOptions {
                 extension_s: 0.0,
                 reflect: false,
                 span_floor: 0.0,
+                growth_mps: 0.0,
             },
             // the span floor is our reading of the normalization of IDWA's clearance term (Eq. 47),
             // not a part of the gate: with plain min–max a robot at rest 1 m from a wall never
@@ -170,6 +173,7 @@ impl GateOptions {
                 extension_s: 0.0,
                 reflect: false,
                 span_floor: 1.0,
+                growth_mps: 0.0,
             },
             PlannerKind::IdwaPlus => GateOptions {
                 tiered: true,
@@ -177,6 +181,7 @@ impl GateOptions {
                 extension_s: 2.0,
                 reflect: false,
                 span_floor: 1.0,
+                growth_mps: 0.0,
             },
         }
     }
@@ -189,6 +194,7 @@ impl GateOptions {
         c.extension_s = self.extension_s.max(0.0);
         c.reflect = self.reflect;
         c.span_floor_m = self.span_floor.max(0.0) * cap_m;
+        c.growth_mps = self.growth_mps.max(0.0);
         c
     }
 }
@@ -208,6 +214,8 @@ pub struct GateParams {
     /// [`GateOptions::span_floor`]: the clearance column's smallest normalization span, as a
     /// fraction of the clearance cap (≥ 0).
     pub span_floor: Option<f64>,
+    /// [`GateOptions::growth_mps`]: growth of the predicted obstacles' radius, m/s (≥ 0).
+    pub growth_mps: Option<f64>,
 }
 
 impl GateParams {
@@ -229,6 +237,11 @@ impl GateParams {
                 "planner.gate.span_floor",
                 self.span_floor,
                 &mut g.span_floor,
+            ),
+            (
+                "planner.gate.growth_mps",
+                self.growth_mps,
+                &mut g.growth_mps,
             ),
         ] {
             if let Some(v) = v {

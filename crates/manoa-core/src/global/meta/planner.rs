@@ -49,9 +49,10 @@ pub struct MetaConfig {
     /// Ours: the corridor step's radius, cells (0 = off): the final path becomes the shortest
     /// path through the convex corners within this many cells of it ([`super::corridor`]).
     pub corridor: usize,
-    /// Ours: how many of the best distinct paths met during the run go through the refinement
-    /// and the corridor step, the shortest result kept (1 = only the optimizer's best; only
-    /// with `refine` or `corridor`).
+    /// Ours: how many of the best distinct paths met during the run — and as many of the
+    /// initial population's — go through the refinement and the corridor step, the shortest
+    /// result kept (1 = only the optimizer's best; only with `refine` or `corridor`). Keeping
+    /// the initial population's best means the run never ends worse than its own start.
     pub candidates: usize,
     /// Ours: one individual of the initial population is the A* path between the start and
     /// goal cells (its cell in each lane); the rest come from the initializer.
@@ -151,7 +152,7 @@ impl GlobalPlanner for MetaheuristicPlanner {
         problem.weights = cfg.weights;
         let polish = cfg.refine || cfg.corridor > 0;
         if polish && cfg.candidates > 1 {
-            problem.keep_archive(cfg.candidates);
+            problem.keep_archive(cfg.candidates, cfg.population as u64);
         }
         let params = BTreeMap::from([("pop_size".to_string(), cfg.population as f64)]);
         let mut opt = registry::optimizer(cfg.optimizer_name(), &params)

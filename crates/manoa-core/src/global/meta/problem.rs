@@ -84,6 +84,10 @@ pub struct PathProblem<'m> {
     /// Size of the archive of the best distinct decoded paths (0 = no archive).
     archive_size: usize,
     archive: Mutex<Vec<(f64, Vec<Point>)>>,
+    /// The first `initial_evals` evaluations (the initial population) also fill `initial`.
+    initial_evals: u64,
+    evals: AtomicU64,
+    initial: Mutex<Vec<(f64, Vec<Point>)>>,
 }
 
 /// The join cache: packed `(from id, to id)` → the join's cells (a pure function of the pair,
@@ -143,6 +147,9 @@ impl<'m> PathProblem<'m> {
             astar_joins: AtomicU64::new(0),
             archive_size: 0,
             archive: Mutex::new(Vec::new()),
+            initial_evals: 0,
+            evals: AtomicU64::new(0),
+            initial: Mutex::new(Vec::new()),
         })
     }
 
@@ -171,19 +178,34 @@ impl<'m> PathProblem<'m> {
 
     /// Keeps the `k` best distinct feasible decoded paths met during the run (by fitness, ties
     /// to the lexicographically smaller polyline, so the archive does not depend on evaluation
-    /// order); 0 turns the archive off.
-    pub fn keep_archive(&mut self, k: usize) {
+    /// order), and separately the `k` best of the first `initial_evals` evaluations (the initial
+    /// population); `k = 0` turns the archive off.
+    pub fn keep_archive(&mut self, k: usize, initial_evals: u64) {
         self.archive_size = k;
+        self.initial_evals = initial_evals;
     }
 
-    /// The archived paths, best first (see [`PathProblem::keep_archive`]).
+    /// The archived paths: the best of the initial population, then the best of the whole run
+    /// (each best first, duplicates dropped; see [`PathProblem::keep_archive`]).
     pub fn archive(&self) -> Vec<(f64, Vec<Point>)> {
-        self.archive.lock().map(|a| a.clone()).unwrap_or_default()
+        let mut out = self.initial.lock().map(|a| a.clone()).unwrap_or_default();
+        for c in self.archive.lock().map(|a| a.clone()).unwrap_or_default() {
+            if !out.iter().any(|x| x.1 == c.1) {
+                out.push(c);
+            }
+        }
+        out
     }
 
     fn remember(&self, fitness: f64, pts: &[Point]) {
-        let k = self.archive_size;
-        let Ok(mut a) = self.archive.lock() else {
+        if self.evals.fetch_add(1, Ordering::Relaxed) < self.initial_evals {
+            Self::insert(&self.initial, self.archive_size, fitness, pts);
+        }
+        Self::insert(&self.archive, self.archive_size, fitness, pts);
+    }
+
+    fn insert(archive: &Mutex<Vec<(f64, Vec<Point>)>>, k: usize, fitness: f64, pts: &[Point]) {
+        let Ok(mut a) = archive.lock() else {
             return;
         };
         let worse = |x: &(f64, Vec<Point>)| {

@@ -79,6 +79,10 @@ pub struct ClearanceCritic {
     /// every candidate far from obstacles, a few centimetres of clearance otherwise weigh as much
     /// as the whole range: a robot at rest facing a wall 2 m ahead preferred not to move.
     pub span_floor_m: f64,
+    /// Growth of a predicted obstacle's radius with the prediction's age, m/s (default 0): a
+    /// tracker's constant-velocity prediction grows less certain with time, so the disc it
+    /// predicts at time `t` is `r + growth·t`.
+    pub growth_mps: f64,
 }
 
 impl ClearanceCritic {
@@ -101,7 +105,14 @@ impl ClearanceCritic {
             extension_s: 0.0,
             reflect: false,
             span_floor_m: 0.0,
+            growth_mps: 0.0,
         }
+    }
+
+    /// The predicted obstacles' growth at pose `k + 1` (index `k` of the per-pose arrays), m.
+    #[inline]
+    fn growth_at(&self, k: usize, dt: f64) -> f64 {
+        self.growth_mps * (k + 1) as f64 * dt
     }
 
     /// Poses checked past the rollout's end (moving obstacles only).
@@ -147,7 +158,7 @@ impl Critic for ClearanceCritic {
             let d = (o.x_m - x0[0]).hypot(o.y_m - x0[1]);
             g0 = g0.min(d - r - o.radius_m);
             let travel = if ctx.predict_obstacles {
-                o.speed_mps() * horizon
+                (o.speed_mps() + self.growth_mps) * horizon
             } else {
                 0.0
             };
@@ -329,19 +340,20 @@ impl Critic for ClearanceCritic {
                             *d = lt_min(*d, dx * dx + dy * dy);
                         }
                     }
-                    for (g, &d) in gap.iter_mut().zip(&d2o) {
-                        *g = lt_min(*g, d.sqrt() - rr0);
+                    for (k, (g, &d)) in gap.iter_mut().zip(&d2o).enumerate() {
+                        *g = lt_min(*g, d.sqrt() - rr0 - self.growth_at(k, dt));
                     }
                 } else {
                     for &j in &rel {
                         let rr = self.near_box[j].1;
                         let ox = &self.near_x[j * kk..(j + 1) * kk];
                         let oy = &self.near_y[j * kk..(j + 1) * kk];
-                        for ((((g, &x), &y), &px), &py) in
-                            gap.iter_mut().zip(&px).zip(&py).zip(ox).zip(oy)
+                        for (k, ((((g, &x), &y), &px), &py)) in
+                            gap.iter_mut().zip(&px).zip(&py).zip(ox).zip(oy).enumerate()
                         {
                             let (dx, dy) = (x - px, y - py);
-                            *g = lt_min(*g, (dx * dx + dy * dy).sqrt() - rr);
+                            *g =
+                                lt_min(*g, (dx * dx + dy * dy).sqrt() - rr - self.growth_at(k, dt));
                         }
                     }
                 }
