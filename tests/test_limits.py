@@ -159,6 +159,8 @@ def test_scenario_local_planner_window_beyond_the_limit(cli, tmp_path):
     for window in ({"v_resolution_mps": 1e-12}, {"predict_time_s": 1e6}):
         p = scenario(tmp_path, planner__window=window)
         refused(cli, "simulate", p, names=["planner.window", "predicted poses per step"], limit="1e6")
+    p = scenario(tmp_path, planner={"name": "idwa", "gate": {"extension_s": 1e9}})
+    refused(cli, "simulate", p, names=["planner.gate.extension_s", "predicted poses per step"], limit="1e6")
 
 
 # ---------------------------------------------------------------- optimizers (optimize)

@@ -77,25 +77,35 @@ pub const MAX_SIMULATION_POSES: f64 = 2e10;
 
 /// Checks the local planner's work: the poses one step predicts (an upper bound: every
 /// resolution step across the widest window the robot's accelerations and limits allow, plus
-/// the end points) against [`MAX_WINDOW_POSES`] for every robot, and their sum over `steps`
+/// the end points, each rolled out over `predict_time_s` and checked `extension_s` further
+/// against the obstacles) against [`MAX_WINDOW_POSES`] for every robot, and their sum over `steps`
 /// steps against [`MAX_SIMULATION_POSES`]. `window` must be valid (finite, > 0).
 ///
 /// ```
 /// use manoa_core::limits::check_window_work;
 /// use manoa_core::local::{RobotLimits, WindowParams};
 /// let w = WindowParams::default();
-/// assert!(check_window_work(&w, [RobotLimits::default()], 3000.0).is_ok());
+/// assert!(check_window_work(&w, 2.0, [RobotLimits::default()], 3000.0).is_ok());
 /// let fine = WindowParams { v_resolution_mps: 1e-12, ..w };
-/// let e = check_window_work(&fine, [RobotLimits::default()], 3000.0).unwrap_err();
+/// let e = check_window_work(&fine, 0.0, [RobotLimits::default()], 3000.0).unwrap_err();
 /// assert!(e.to_string().starts_with("planner.window = "), "{e}");
+/// let e = check_window_work(&w, 1e9, [RobotLimits::default()], 3000.0).unwrap_err();
+/// assert!(e.to_string().starts_with("planner.gate.extension_s = "), "{e}");
 /// ```
 pub fn check_window_work(
     window: &crate::local::WindowParams,
+    extension_s: f64,
     robots: impl IntoIterator<Item = crate::local::RobotLimits>,
     steps: f64,
 ) -> Result<()> {
     let dt = window.dt_s;
-    let rollout = (window.predict_time_s / dt).round().max(1.0) + 1.0;
+    let extension = (extension_s / dt).round().max(0.0);
+    let rollout = (window.predict_time_s / dt).round().max(1.0) + 1.0 + extension;
+    let key = if extension > rollout / 2.0 {
+        "planner.gate.extension_s"
+    } else {
+        "planner.window"
+    };
     let mut total = 0.0;
     for l in robots {
         let v_span = (2.0 * l.max_accel_mps2 * dt).min(l.max_speed_mps - l.min_speed_mps.min(0.0));
@@ -105,9 +115,9 @@ pub fn check_window_work(
         let poses = samples * rollout;
         if !(poses <= MAX_WINDOW_POSES) {
             return Err(Error::param(
-                "planner.window",
+                key,
                 format!(
-                    "{{v_resolution_mps: {}, yaw_rate_resolution_rps: {}, predict_time_s: {}}}",
+                    "{{v_resolution_mps: {}, yaw_rate_resolution_rps: {}, predict_time_s: {}, extension_s: {extension_s}}}",
                     window.v_resolution_mps, window.yaw_rate_resolution_rps, window.predict_time_s
                 ),
                 format!(

@@ -435,8 +435,12 @@ impl Scenario {
             }
             limits::check_resolution("map.resolution_m", g.resolution_m)?;
         }
+        let extension_s = (self.planner.gate)
+            .resolve(kind)
+            .map_or(0.0, |g| g.extension_s);
         limits::check_window_work(
             &self.planner.window,
+            extension_s,
             self.robots.iter().map(RobotSpec::limits),
             self.sim.max_time_s / self.sim.dt_s,
         )?;
