@@ -145,6 +145,15 @@ fn local_planner_windows_beyond_the_limits() {
             "{e}"
         );
     }
+    let robot = r#"{"start": [1.5, 1.5, 0], "goal": [10.5, 8.5]}"#;
+    let e = message(quick(|| {
+        Scenario::from_json(&format!(
+            r#"{{"map": "a.map", "robots": [{robot}],
+            "obstacles": {{"count": 2, "radius_m": 0.3, "speed_mps": 0.3, "seed": 1}},
+            "planner": {{"name": "idwa", "gate": {{"extension_s": 1e9}}}}}}"#
+        ))
+    }));
+    assert!(e.starts_with("planner.gate.extension_s = "), "{e}");
     let e = message(quick(|| {
         with_window(r#"{"v_resolution_mps": 0.0005}"#, 9000.0)
     }));
