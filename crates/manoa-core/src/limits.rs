@@ -113,7 +113,7 @@ pub fn check_window_work(
         let samples = (v_span.max(0.0) / window.v_resolution_mps + 3.0)
             * (w_span.max(0.0) / window.yaw_rate_resolution_rps + 3.0);
         let poses = samples * rollout;
-        if !(poses <= MAX_WINDOW_POSES) {
+        if poses.is_nan() || poses > MAX_WINDOW_POSES {
             return Err(Error::param(
                 key,
                 format!(
