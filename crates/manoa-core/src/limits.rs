@@ -148,6 +148,12 @@ pub fn check_window_work(
 /// generator stops there with an error instead of running for many minutes.
 pub const MAX_GENERATOR_PROPOSALS: usize = 10_000_000;
 
+/// Most cells the random-map generator examines under its proposed blocks for one map:
+/// 2 × 10⁸ (about a second). Blocks of up to 3 × 3 cells on maps up to 200 000 cells never reach
+/// it; large blocks (`max_side` in the thousands) near an unreachable coverage would otherwise
+/// scan millions of cells per proposal for [`MAX_GENERATOR_PROPOSALS`] proposals.
+pub const MAX_GENERATOR_CELL_TESTS: usize = 200_000_000;
+
 /// Checks a map size against [`MAX_SIDE_CELLS`] and [`MAX_CELLS`]; `key` names the input
 /// (`width`, `map.width`, …) in the error.
 ///

@@ -14,7 +14,7 @@
 
 use crate::error::{Error, Result};
 use crate::grid::{Cell, GridMap};
-use crate::limits::MAX_GENERATOR_PROPOSALS;
+use crate::limits::{MAX_GENERATOR_CELL_TESTS, MAX_GENERATOR_PROPOSALS};
 use manoa_optim::{Rng, rng_from_seed};
 use rand::RngExt;
 
@@ -173,8 +173,9 @@ fn neighbours_connected_nearby(map: &GridMap, i: i64, j: i64, s: &mut LocalSearc
 
 /// Generates a random map whose free space is one connected component.
 ///
-/// At most [`MAX_GENERATOR_PROPOSALS`] obstacles are proposed (a bound on the time a large map
-/// at an unreachable coverage takes); a coverage not reached by then is an error.
+/// At most [`MAX_GENERATOR_PROPOSALS`] obstacles are proposed, and blocks covering at most
+/// [`MAX_GENERATOR_CELL_TESTS`] cells in all (bounds on the time a large map at an unreachable
+/// coverage takes); a coverage not reached by then is an error.
 ///
 /// ```
 /// use manoa_core::grid::generate::{random_map, ObstacleStyle, RandomMapSpec};
@@ -251,12 +252,17 @@ pub fn random_map(spec: &RandomMapSpec) -> Result<GridMap> {
                 return Err(Error::param("max_side", max_side, "must be ≥ 1 cell"));
             }
             let attempts = (50 * w * h + 1000).min(MAX_GENERATOR_PROPOSALS);
+            let mut cells_examined = 0usize;
             for _ in 0..attempts {
                 if blocked >= target {
                     break;
                 }
                 let bw = rng.random_range(1..=max_side.min(w));
                 let bh = rng.random_range(1..=max_side.min(h));
+                cells_examined += bw * bh;
+                if cells_examined > MAX_GENERATOR_CELL_TESTS {
+                    break; // large blocks near the target: bounded work, a `coverage` error
+                }
                 let x0 = rng.random_range(0..=w - bw);
                 let y0 = rng.random_range(0..=h - bh);
                 let (x1, y1) = (x0 + bw - 1, y0 + bh - 1);
