@@ -304,6 +304,15 @@ impl GridMap {
         self.distance_field().clearance(self, gx, gy) * self.resolution_m
     }
 
+    /// `min(clearance_m(x, y), cap_m)`, exact: one look-up when the point is farther than
+    /// `cap_m` from every obstacle, else a scan of the cells within `cap_m` only (the exact
+    /// [`GridMap::clearance_m`] scans every cell within the clearance itself).
+    pub fn clearance_capped_m(&self, x: f64, y: f64, cap_m: f64) -> f64 {
+        let (gx, gy) = self.to_grid(x, y);
+        let cap = (cap_m / self.resolution_m).max(0.0);
+        self.distance_field().clearance_capped(self, gx, gy, cap) * self.resolution_m
+    }
+
     /// A copy in which every cell whose centre lies closer than `radius_m` to a blocked cell
     /// or the border is blocked (the configuration space of a disc robot of that radius, on
     /// cell centres). `radius_m = 0` returns an identical map.

@@ -191,6 +191,8 @@ pub fn run_episode(
             .map(|r| r.status == RunStatus::Running)
             .collect();
         robot_steps += active.iter().filter(|&&a| a).count();
+        // the step's clearances need be exact only below each robot's minimum so far
+        world.clearance_caps_m.clone_from(&min_clear);
         let t0 = Instant::now();
         world.step();
         wall_s += t0.elapsed().as_secs_f64();

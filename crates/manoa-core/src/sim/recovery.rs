@@ -260,7 +260,7 @@ pub fn escape_route(
     let factor: Vec<Option<f64>> = (0..n)
         .map(|k| {
             let c = centre(k);
-            let clear = map.clearance_m(c[0], c[1]);
+            let clear = map.clearance_capped_m(c[0], c[1], r_m + q.safety_m + 0.01);
             if clear < r_m + 0.02 || min_gap(c, r_m, q.avoid, false) < 0.05 {
                 None
             } else if clear < r_m + q.safety_m {
@@ -362,12 +362,16 @@ pub fn escape_route(
 /// as the route's cells between the two nodes keep.
 fn key_nodes(map: &GridMap, route: &[[f64; 2]], r_m: f64, safety_m: f64) -> Vec<[f64; 2]> {
     let step = 0.5 * map.resolution_m();
-    let clearance: Vec<f64> = route.iter().map(|c| map.clearance_m(c[0], c[1])).collect();
+    let cap = r_m + safety_m + 0.01; // only "keeps r + safety?" and smaller values matter
+    let clearance: Vec<f64> = route
+        .iter()
+        .map(|c| map.clearance_capped_m(c[0], c[1], cap))
+        .collect();
     let clear = |a: [f64; 2], b: [f64; 2], need: f64| {
         let n = (dist(a, b) / step).ceil().max(1.0) as usize;
         (0..=n).all(|k| {
             let f = k as f64 / n as f64;
-            map.clearance_m(a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])) >= need
+            map.clearance_capped_m(a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]), cap) >= need
         })
     };
     let mut out = vec![route[0]];

@@ -170,8 +170,12 @@ pub struct World {
     /// Each robot's stuck detector and recovery state (resized to the robots at every step).
     pub recovery: Vec<Recovery>,
     /// [`World::clearance_m`] of every robot that was running before the last step, on its
-    /// new pose (NaN for the others).
+    /// new pose (NaN for the others), capped at [`World::clearance_caps_m`].
     pub clearance_after_step_m: Vec<f64>,
+    /// Per robot, the clearance above which [`World::clearance_after_step_m`] need not be exact,
+    /// m (missing: ∞, always exact; the episode sets each robot's smallest clearance so far,
+    /// which keeps the run's minimum exact; any cap ≥ 0 keeps the collision test exact).
+    pub clearance_caps_m: Vec<f64>,
 }
 
 impl World {
@@ -193,6 +197,7 @@ impl World {
             recovery_params: RecoveryParams::default(),
             recovery: Vec::new(),
             clearance_after_step_m: Vec::new(),
+            clearance_caps_m: Vec::new(),
         }
     }
 
@@ -620,36 +625,55 @@ impl World {
         SpatialIndex::build(pts, w, h, self.params.sensing_range_m.max(1.0))
     }
 
-    /// [`World::clearance_m`] from the indices: the discs within 1 m of robot `i`'s disc
-    /// first, and every disc only when none is that near (so the value is exact).
+    /// `min(clearance_m(i), cap)` with `cap` = [`World::clearance_caps_m`]`[i]` (∞ if
+    /// missing), from the indices: only the discs and static cells within the cap (or the
+    /// sensing range) of robot `i`'s disc are examined, every disc only when the cap is larger
+    /// and none is within the sensing range.
     fn clearance_indexed_m(
         &self,
         i: usize,
         ((obstacles, ro), (robots, rr)): &((SpatialIndex, f64), (SpatialIndex, f64)),
         near: &mut Vec<usize>,
     ) -> f64 {
-        const NEAR_M: f64 = 1.0;
+        let cap = self
+            .clearance_caps_m
+            .get(i)
+            .copied()
+            .unwrap_or(f64::INFINITY)
+            .max(0.0);
+        let reach = cap.min(self.params.sensing_range_m.max(1.0));
         let p = self.robots[i].state.position();
         let r = self.robots[i].radius_m();
-        let static_m = self.map.clearance_m(p[0], p[1]) - r;
         let mut c = f64::INFINITY;
-        obstacles.near(p, r + ro + NEAR_M, near);
+        obstacles.near(p, r + ro + reach, near);
         for &k in near.iter() {
             let o = &self.obstacles[k];
             c = c.min(dist(p, [o.x_m, o.y_m]) - r - o.radius_m);
         }
-        robots.near(p, r + rr + NEAR_M, near);
+        robots.near(p, r + rr + reach, near);
         for &j in near.iter() {
             if j != i {
                 let q = &self.robots[j];
                 c = c.min(dist(p, q.state.position()) - r - q.radius_m());
             }
         }
-        if c <= NEAR_M {
-            c.min(static_m)
+        let discs = if c <= reach || cap <= reach {
+            c.min(cap) // every disc nearer than `reach` was examined
         } else {
-            self.clearance_m(i) // nothing that moves within 1 m: the plain scan
-        }
+            // nothing that moves within the sensing range and a larger cap: every disc
+            let mut all = f64::INFINITY;
+            for o in &self.obstacles {
+                all = all.min(dist(p, [o.x_m, o.y_m]) - r - o.radius_m);
+            }
+            for (j, q) in self.robots.iter().enumerate() {
+                if j != i {
+                    all = all.min(dist(p, q.state.position()) - r - q.radius_m());
+                }
+            }
+            all.min(cap)
+        };
+        let static_cap = discs.min(cap).max(0.0) + r;
+        discs.min(self.map.clearance_capped_m(p[0], p[1], static_cap) - r)
     }
 }
 

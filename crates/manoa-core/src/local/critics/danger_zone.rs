@@ -220,7 +220,7 @@ impl Critic for DangerZoneCritic {
         let (x0, y0) = (ctx.state.x_m, ctx.state.y_m);
         let b = self.brak0_m;
         // one look-up in the distance field: no blocked square (nor the border) within brak0
-        if map.contains_world(x0, y0) && map.clearance_m(x0, y0) > b {
+        if map.contains_world(x0, y0) && map.clearance_capped_m(x0, y0, 2.0 * b) > b {
             return;
         }
         let i0 = ((x0 - b) / res).floor() as i64;
