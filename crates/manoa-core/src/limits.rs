@@ -1,5 +1,6 @@
-//! Size limits on everything a user can ask manoa-core to build: map cells, resolution,
-//! robots, moving obstacles and simulation steps. Every parser and constructor checks its input
+//! Size limits on everything a user can ask manoa-core to build or read: map cells and sides,
+//! resolution, file sizes, robots, moving obstacles, simulation steps, the local planners' work
+//! and the random-map generator's. Every parser and constructor checks its input
 //! against these before it allocates or loops, and refuses anything larger with an
 //! [`Error::InvalidParameter`] naming the key and the limit — so no input hangs, aborts or
 //! exhausts memory.
