@@ -221,8 +221,9 @@ class _Spec:
                  "metres under the no-squeezing rule; `optimum` is the exact any-angle optimum. **MANOA** is the "
                  "paper's method (NOA + grid-insertion init + simplified nodes + chaotic inertia weight, nothing of "
                  "ours); **MANOA+** is ours: MANOA + an A* individual in the initial population + the corner "
-                 "refinement + the corridor step (the shortest path through the convex corners within 3 cells of its "
-                 "path); **MANOA+ initial population alone** is MANOA+ with its FE budget equal to its population "
+                 "refinement + the corridor step (the shortest path through the convex corners within 3 cells of a "
+                 "path), both applied to the 8 best distinct paths of its initial population and the 8 best of its "
+                 "run, the shortest kept; **MANOA+ initial population alone** is MANOA+ with its FE budget equal to its population "
                  "(no optimizer step, the same trial seeds as MANOA+): the control that shows what the optimizer adds. "
                  "NOA, HHO, WOABAT, FHO, SO run as plain optimizers on the same problem (uniform init, no "
                  "simplification). " + FE_NOTE)
