@@ -179,6 +179,9 @@ def _add_experiment(sub) -> None:
     p.add_argument("--fresh", action="store_true", help="discard an earlier run in the folder and start afresh")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.add_argument("--trace", action="store_true", help="also write each trial's trace (suites that support it)")
+    p.add_argument("--dask", default=None, metavar="ADDRESS",
+                   help="run the trials on a Dask cluster: a scheduler address (tcp://host:8786) or 'local' "
+                        "(a LocalCluster of --jobs workers); pip install \"manoa[dask]\"")
     p.add_argument("--scenes", default=None,
                    help="comma-separated subset of a suite's scenes (fleet); a later run without it adds the rest")
     p.set_defaults(func=cmd_experiment)
@@ -198,7 +201,8 @@ def cmd_experiment(args) -> int:
         if args.scenes:
             opts["scenes"] = [x.strip() for x in args.scenes.split(",") if x.strip()]
         summary = run_suite(SUITES[name], Path(args.out), runs=args.runs, seed=args.seed, jobs=args.jobs,
-                            fresh=args.fresh, progress=not args.no_progress, options=opts or None)
+                            fresh=args.fresh, progress=not args.no_progress, options=opts or None,
+                            dask=args.dask)
         if summary["interrupted"]:
             print(f"interrupted: {summary['completed']}/{summary['trials']} trials kept in {summary['folder']}/runs.csv; "
                   f"run the same command again to finish", file=sys.stderr)

@@ -149,11 +149,18 @@ def run_suite(
     progress: bool = True,
     report: bool = True,
     options: Optional[Dict[str, Any]] = None,
+    dask: Optional[str] = None,
 ) -> Dict[str, Any]:
     """Runs (or resumes) ``suite`` into ``out_dir/suite.name`` and returns a summary dict.
 
     ``options`` (e.g. ``{"trace": True}``) are passed as keywords to the suite's ``make_trials`` when the
     suite declares them in ``Suite.options``; a suite without that option ignores it.
+
+    ``dask``: run the trials on a Dask distributed cluster instead of local threads — a scheduler address
+    (``tcp://host:8786``) or ``"local"`` (a ``LocalCluster`` of ``jobs`` single-threaded worker processes). The
+    client appends each row as its trial finishes, so resuming works the same; a trial on a worker that is lost
+    is run again elsewhere by the scheduler and written once. Trials whose files (traces) go to ``out_dir``
+    need that folder on a file system the workers share.
     """
     opts = dict(suite.options)
     opts.update({k: v for k, v in (options or {}).items() if k in suite.options})
@@ -217,6 +224,9 @@ def run_suite(
     bar = _progress(len(trials), len(trials) - len(todo), suite.name, progress)
     interrupted = False
     started = time.perf_counter()
+    if dask is not None:
+        interrupted = _run_on_dask(dask, jobs, suite, todo, runs_path, bar)
+        todo = []
     pool = ThreadPoolExecutor(max_workers=jobs)
     try:
         with open(runs_path, "a", encoding="utf-8", newline="") as out:
@@ -272,6 +282,52 @@ def run_suite(
     if report and suite.report is not None:
         summary["outputs"] = [str(p) for p in suite.report(folder, rows)]
     return summary
+
+
+def _run_trial(trial: Trial) -> Dict[str, Any]:
+    """A trial's row (its key, seed and values), as a Dask task computes it."""
+    row = dict(trial.key)
+    row["seed"] = trial.seed
+    row.update(trial.run(trial))
+    return row
+
+
+def _run_on_dask(address: str, jobs: int, suite: Suite, todo: List[Trial], runs_path: Path, bar) -> bool:
+    """Runs ``todo`` on a Dask cluster, appending each row to ``runs_path`` as it arrives; returns whether it
+    was interrupted."""
+    try:
+        from distributed import Client, LocalCluster, as_completed
+    except ImportError:
+        raise ExperimentError('--dask needs Dask distributed: pip install "manoa[dask]"') from None
+    cluster = None
+    try:
+        if address == "local":
+            cluster = LocalCluster(n_workers=jobs, threads_per_worker=1, processes=True, dashboard_address=None)
+            client = Client(cluster)
+        else:
+            client = Client(address, timeout="10s")
+    except (OSError, TimeoutError, ValueError) as e:
+        raise ExperimentError(f"--dask {address}: cannot reach the scheduler ({e})") from None
+    futures = []
+    try:
+        for t in todo:
+            name = "-".join(str(t.key[k]) for k in suite.key_columns)
+            futures.append(client.submit(_run_trial, t, key=f"{suite.name}-{name}-{t.seed}", pure=False))
+        with open(runs_path, "a", encoding="utf-8", newline="") as out:
+            for fut in as_completed(futures):
+                out.write(_format_row(suite.columns, fut.result()))
+                out.flush()
+                if bar is not None:
+                    bar.update(1)
+        return False
+    except KeyboardInterrupt:
+        return True
+    finally:
+        for f in futures:
+            f.cancel()
+        client.close()
+        if cluster is not None:
+            cluster.close()
 
 
 def numeric(rows: Iterable[Dict[str, str]], column: str) -> List[float]:
