@@ -1,7 +1,7 @@
 """The ORCA arm of the ``fleet`` suite: RVO2 (Optimal Reciprocal Collision Avoidance, van den Berg et al. 2011)
 through the optional ``pyrvo`` package.
 
-Each robot is an ORCA agent (radius 0.3 m, the manoa robots' top speed) whose preferred velocity points at
+Each robot is an ORCA agent (radius 0.3 m + ``MARGIN_M``, the manoa robots' top speed) whose preferred velocity points at
 the next node of its Theta* guide (the same guides as the manoa arms, keeping radius + safety distance);
 a node counts as passed within 0.5 m. The static map's blocked cells are polygons (one rectangle per run of
 blocked cells in a row, plus the border). The moving obstacles replay the tracks that manoa's simulator gives
@@ -24,6 +24,9 @@ MAX_NEIGHBORS = 10
 TIME_HORIZON_S = 5.0
 TIME_HORIZON_OBST_S = 5.0
 NODE_TOLERANCE_M = 0.5
+#: ORCA's agents are this much larger than the robots, m: RVO2 keeps discs apart to within its single-precision
+#: arithmetic, and touching counts as a contact here (the peers' measurements used a 0.10 m margin).
+MARGIN_M = 0.05
 
 
 def available() -> Optional[str]:
@@ -78,7 +81,8 @@ def run(scene, setting: int, seed: int, folder: Optional[Path] = None):
     ro = float(head["obstacle_radius_m"])
     vmax = 0.5  # the manoa robots' default top speed
     steps = int(round(fleet.max_time_s(scene) / dt))
-    sim = pyrvo.RVOSimulator(dt, NEIGHBOR_DIST_M, MAX_NEIGHBORS, TIME_HORIZON_S, TIME_HORIZON_OBST_S, r, vmax)
+    sim = pyrvo.RVOSimulator(dt, NEIGHBOR_DIST_M, MAX_NEIGHBORS, TIME_HORIZON_S, TIME_HORIZON_OBST_S, r + MARGIN_M,
+                             vmax)
     for poly in _polygons(scene.blocked, scene.resolution_m):
         sim.add_obstacle([(float(x), float(y)) for x, y in poly])
     sim.process_obstacles()
@@ -86,7 +90,7 @@ def run(scene, setting: int, seed: int, folder: Optional[Path] = None):
     ids = [sim.add_agent((s[0], s[1])) for s, _ in scene.robots]
     obs0 = obs_tracks[0] if obs_tracks else []
     oids = [sim.add_agent((o[0], o[1]), NEIGHBOR_DIST_M, MAX_NEIGHBORS, TIME_HORIZON_S,
-                          TIME_HORIZON_OBST_S, ro, 1.0) for o in obs0]
+                          TIME_HORIZON_OBST_S, ro + MARGIN_M, 1.0) for o in obs0]
     node = [1] * n
     done = [False] * n
     lines = [json.dumps({**head, "planner": "ORCA"})]
