@@ -200,7 +200,8 @@ def test_same_seed_same_run(tmp_path):
     a = manoa.simulate(p, seed=11, trace=True)
     b = manoa.simulate(p, seed=11, trace=True)
     c = manoa.simulate(p, seed=12, trace=True)
-    assert a.to_dict() == b.to_dict() and a.trace_lines == b.trace_lines
+    same = lambda r: {k: v for k, v in r.to_dict().items() if k != "wall_ms"}  # noqa: E731 (a timing)
+    assert same(a) == same(b) and a.trace_lines == b.trace_lines
     assert a.trace_lines[1] != c.trace_lines[1]  # other obstacles
 
 

@@ -58,9 +58,12 @@ fn statuses(map: &GridMap, s: &Scenario, recover: bool) -> (Vec<RunStatus>, u32,
 #[test]
 fn a_head_on_pair_that_freezes_ends_deadlock_not_timeout() {
     // they freeze about 20 s in; at 40 s the last 10 s are still
-    let (st, n, _) = statuses(&corridor(true), &head_on_for("", 40.0), false);
+    let (st, n, tr) = statuses(&corridor(true), &head_on_for("", 40.0), false);
     assert_eq!(st, vec![RunStatus::Deadlock, RunStatus::Deadlock]);
     assert_eq!(n, 0);
+    // the independent checker sees the same from the trace alone
+    let v = verify(&tr).unwrap();
+    assert!(v.robots.iter().all(|r| r.deadlocked && r.first_collision_step.is_none()));
     assert_eq!(RunStatus::Deadlock.as_str(), "deadlock");
 }
 
@@ -74,6 +77,7 @@ fn a_head_on_pair_in_a_corridor_with_a_bay_recovers() {
     for r in &v.robots {
         assert_eq!(r.first_collision_step, None);
         assert_eq!(r.reached, Some(true));
+        assert!(!r.deadlocked);
     }
 }
 

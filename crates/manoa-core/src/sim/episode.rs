@@ -147,11 +147,12 @@ fn log_step(world: &World, active: &[bool]) -> TraceStep {
         } else {
             Some(active.to_vec())
         },
-        holding: world
-            .coordination
-            .as_ref()
-            .filter(|c| c.holding.iter().any(|&h| h))
-            .map(|c| c.holding.clone()),
+        // held for a named reason: a secondary departure (hold or keep-out row) or a
+        // recovery wait — what the stuck test and the verifier's `deadlocked` exempt
+        holding: {
+            let held: Vec<bool> = (0..world.robots.len()).map(|i| world.held(i)).collect();
+            held.iter().any(|&h| h).then_some(held)
+        },
     }
 }
 

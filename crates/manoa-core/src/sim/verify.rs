@@ -18,6 +18,10 @@ pub struct RobotVerdict {
     pub path_length_m: f64,
     /// Whether the last active position is within the goal tolerance (if the header has goals).
     pub reached: Option<bool>,
+    /// Whether the robot ends the trace stuck — the status `deadlock`: active to the last step,
+    /// without a collision, not reached, not holding (no `holding` flag) over the last 10 s,
+    /// and every logged position of those 10 s within 5 cm of its last one.
+    pub deadlocked: bool,
 }
 
 /// The verdict of [`verify`].
@@ -183,6 +187,7 @@ pub fn verify(trace: &Trace) -> crate::Result<Verdict> {
             first_collision_step: None,
             path_length_m: 0.0,
             reached: None,
+            deadlocked: false,
         })
         .collect();
     let mut last_active = vec![0usize; n];
@@ -226,8 +231,31 @@ pub fn verify(trace: &Trace) -> crate::Result<Verdict> {
             );
         }
     }
+    let window = (10.0 / h.dt_s.max(1e-9)).round() as usize;
+    for (i, v) in out.iter_mut().enumerate() {
+        v.deadlocked = deadlocked(trace, i, last_active[i], window)
+            && v.first_collision_step.is_none()
+            && v.reached != Some(true);
+    }
     Ok(Verdict {
         robots: out,
         steps: trace.steps.len(),
+    })
+}
+
+/// Whether robot `i`, active to the last step (`last`), spent its last `window` steps within
+/// 5 cm of its last position without a `holding` flag.
+fn deadlocked(trace: &Trace, i: usize, last: usize, window: usize) -> bool {
+    if last + 1 != trace.steps.len() || last < window {
+        return false;
+    }
+    let p = trace.steps[last].robots[i];
+    trace.steps[last - window..=last].iter().all(|s| {
+        let q = s.robots[i];
+        let held = s
+            .holding
+            .as_ref()
+            .is_some_and(|h| h.get(i).copied().unwrap_or(false));
+        !held && (p[0] - q[0]).hypot(p[1] - q[1]) < 0.05
     })
 }

@@ -215,12 +215,12 @@ impl World {
     }
 
     /// Whether robot `i` holds for a named reason this step: a secondary departure (its hold
-    /// or its keep-out row) or a recovery wait.
-    fn held(&self, i: usize) -> bool {
+    /// or its keep-out row) or a recovery wait (the traces' `holding` flags).
+    pub fn held(&self, i: usize) -> bool {
         self.coordination
             .as_ref()
             .is_some_and(|c| c.holding[i] || !c.keep_out[i].is_empty())
-            || self.recovery[i].is_waiting()
+            || self.recovery.get(i).is_some_and(Recovery::is_waiting)
     }
 
     /// Whether robot `j` outranks robot `i`: the coordination's rank; without coordination
