@@ -210,7 +210,8 @@ def check_trace(source: Union[str, os.PathLike, Iterable[str]]) -> List[Dict[str
 
     Returns one dict per robot: ``first_collision_step`` (index of the step line, 0 = the initial
     state, or ``None``), ``path_length_m``, ``reached`` (``None`` without goals in the header),
-    ``steps``.
+    ``deadlocked`` (the status ``deadlock``: active to the last step, no collision, not reached, and
+    over the last 10 s no ``holding`` flag and every position within 5 cm of the last one), ``steps``.
 
     Examples
     --------
@@ -272,8 +273,15 @@ def check_trace(source: Union[str, os.PathLike, Iterable[str]]) -> List[Dict[str
         if tol is not None and i < len(goals) and len(act_idx):
             last = p[act_idx[-1]]
             reached = bool(first is None and np.hypot(*(last - np.asarray(goals[i], dtype=float))) <= float(tol))
+        window = int(round(10.0 / float(head.get("dt_s") or 0.1)))
+        deadlocked = False
+        if len(act_idx) and act_idx[-1] == len(steps) - 1 and len(steps) > window and first is None \
+                and reached is not True:
+            tail = p[len(steps) - 1 - window:]
+            held = any((s.get("holding") or [False] * n)[i] for s in steps[len(steps) - 1 - window:])
+            deadlocked = bool(not held and (np.hypot(*(tail - p[-1]).T) < 0.05).all())
         out.append({"first_collision_step": first, "path_length_m": length, "reached": reached,
-                    "steps": len(steps)})
+                    "deadlocked": deadlocked, "steps": len(steps)})
     return out
 
 
