@@ -12,13 +12,14 @@ the goal) runs the same starts and goals in the same process, in the same run.
 
 Reported per N:
 
-* manoa: ``wall_ms / robot_steps`` from the run (the simulation alone: the world's steps — sensing, every
-  robot's local planner, coordination and recovery, motion, collision checks; one thread), and the CPU
-  time of the whole ``simulate`` call (``time.process_time``: also the scenario's set-up) per robot-step;
+* manoa: the CPU time of the whole ``simulate`` call (``time.process_time``; the scenario's set-up is a
+  negligible part) per robot-step, and ``wall_ms / robot_steps`` from the run (the simulation alone: the
+  world's steps — sensing, every robot's local planner, coordination and recovery, motion, collision
+  checks; one thread; wall-clock, so inflated on a loaded machine);
 * ORCA: CPU time of ``do_step`` (and setting the preferred velocities) per agent-step;
 * robots home without contact (manoa: status ``reached``; ORCA: within 0.5 m of the goal, no two discs
   ever overlapping), runs with every robot home, deadlocked robots (manoa's status ``deadlock``);
-* the ratio manoa / ORCA of the per robot-step CPU.
+* the ratio manoa / ORCA of the CPU per robot-step.
 
 Target (issue 11): ≤ 30 µs CPU per robot-step at N = 64. Timings never go in tests; results and the
 machine they were measured on go in ``bench/README.md``.
@@ -131,8 +132,8 @@ def main(argv=None) -> int:
     sizes = [int(x) for x in a.sizes.split(",")]
     print(f"circle swap, r = {RADIUS_M} m, {SPEED_MPS} m/s, dt {DT_S} s, planner {a.planner}"
           f"{' + coordination' if a.coordination else ''}, time limit {a.max_time:g} s")
-    print(f"{'N':>4} | {'manoa µs/robot-step':>20} {'(cpu incl. set-up)':>19} {'home':>7} {'all':>4} {'dl':>3}"
-          f" | {'ORCA µs/robot-step':>19} {'home':>7} {'all':>4} | {'ratio':>7}")
+    print(f"{'N':>4} | {'manoa CPU µs/r-step':>20} {'(wall, sim alone)':>19} {'home':>7} {'all':>4} {'dl':>3}"
+          f" | {'ORCA CPU µs/r-step':>19} {'home':>7} {'all':>4} | {'ratio':>7}")
     for n in sizes:
         m = run_manoa(n, a.planner, a.coordination, a.max_time)
         o = run_orca(n, a.max_time)
@@ -140,8 +141,8 @@ def main(argv=None) -> int:
             orca, ratio = f"{'skipped':>19} {'':>7} {'':>4}", "   -"
         else:
             orca = f"{o['us_per_robot_step']:>19.2f} {o['home']:>3}/{n:<3} {str(o['all_home'])[0]:>4}"
-            ratio = f"{m['us_per_robot_step'] / max(o['us_per_robot_step'], 1e-9):>7.0f}"
-        print(f"{n:>4} | {m['us_per_robot_step']:>20.1f} {m['cpu_us_per_robot_step']:>19.1f} "
+            ratio = f"{m['cpu_us_per_robot_step'] / max(o['us_per_robot_step'], 1e-9):>7.0f}"
+        print(f"{n:>4} | {m['cpu_us_per_robot_step']:>20.1f} {m['us_per_robot_step']:>19.1f} "
               f"{m['home']:>3}/{n:<3} {str(m['all_home'])[0]:>4} {m['deadlock']:>3} | {orca} | {ratio}", flush=True)
         if a.json:
             print(json.dumps({"n": n, "manoa": m, "orca": o}), flush=True)
