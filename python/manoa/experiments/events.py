@@ -27,9 +27,8 @@ STUCK_S = 10.0
 
 
 def statuses_from_trace(lines: Sequence[str]) -> List[str]:
-    """Each robot's status read off a trace alone: ``reached`` or ``collision`` by the independent checker,
-    else ``deadlock`` when it moved less than 5 cm in the last 10 s of the trace, else ``timeout``. (A robot
-    holding for a named reason at the very end reads as ``deadlock`` here; the simulator knows better.)"""
+    """Each robot's status read off a trace alone: ``reached``, ``collision`` or ``deadlock`` (less than 5 cm in
+    the last 10 s, not holding) by the independent checker, else ``timeout``."""
     from ..simulate import check_trace
 
     verdicts = check_trace(list(lines))
@@ -43,8 +42,10 @@ def statuses_from_trace(lines: Sequence[str]) -> List[str]:
             out.append("collision")
         elif v["reached"]:
             out.append("reached")
-        elif len(lines) - 1 > window and math.hypot(last[k][0] - back[k][0], last[k][1] - back[k][1]) < STUCK_M:
-            out.append("deadlock")
+        elif v.get("deadlocked", False) or (
+                "deadlocked" not in v and len(lines) - 1 > window
+                and math.hypot(last[k][0] - back[k][0], last[k][1] - back[k][1]) < STUCK_M):
+            out.append("deadlock")  # the checker's verdict (holding flags respected), else the plain rule
         else:
             out.append("timeout")
     return out
