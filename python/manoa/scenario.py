@@ -341,8 +341,9 @@ class Scenario:
         """Builds the world once (starts and goals on the map, obstacles spawned); raises
         :class:`ScenarioError` for a start inside an obstacle or too many obstacles."""
         text, paths = self._json()
+        grid = self.map  # a missing or bad map file raises its own error, naming the file once
         try:
-            _native.scenario_build_check(text, self.map)
+            _native.scenario_build_check(text, grid)
         except Error as e:
             raise self.remap(e, paths) from None
         return self

@@ -11,8 +11,7 @@ use crate::grid::GridMap;
 use crate::grid::generate::{ObstacleStyle, RandomMapSpec, random_map};
 use crate::local::{
     GateParams, GuidePath, LocalPlanner, Normalization, PlannerKind, PlannerParams, Predict,
-    RobotLimits,
-    RobotState, WindowParams,
+    RobotLimits, RobotState, WindowParams,
 };
 use crate::{Error, Result, derive_seed, limits, rng_from_seed};
 use serde::{Deserialize, Serialize};
@@ -331,7 +330,11 @@ impl Scenario {
         if lo > hi {
             return Err(Error::param(
                 "obstacles.speed_mps",
-                format!("[{lo}, {hi}]"),
+                format!(
+                    "[{}, {}]",
+                    crate::error::fmt_num(lo),
+                    crate::error::fmt_num(hi)
+                ),
                 "lower bound above upper bound",
             ));
         }
@@ -378,7 +381,10 @@ impl Scenario {
             return Err(Error::param(
                 "planner.window.dt_s",
                 self.planner.window.dt_s,
-                format!("must equal sim.dt_s ({})", self.sim.dt_s),
+                format!(
+                    "must equal sim.dt_s ({})",
+                    crate::error::fmt_num(self.sim.dt_s)
+                ),
             ));
         }
         // the planner's own checks (weights by critic name, β, cap)
