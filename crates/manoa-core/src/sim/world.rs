@@ -354,6 +354,19 @@ impl World {
             return true; // the robots that block it are making room for it
         }
         let mut blockers = robots.clone();
+        // robots that stopped for good (arrived, collided, without a path) are still discs: the
+        // escape route keeps clear of them, though nobody waits for them
+        let mut avoid = robots.clone();
+        for (j, q) in self.robots.iter().enumerate() {
+            let pq = q.state.position();
+            if j != i && q.status != RunStatus::Running && near(pq, q.radius_m()) {
+                avoid.push(Blocker {
+                    position: pq,
+                    radius_m: q.radius_m(),
+                    path: None,
+                });
+            }
+        }
         for o in &self.obstacles {
             if near([o.x_m, o.y_m], o.radius_m) {
                 blockers.push(Blocker {
@@ -367,7 +380,7 @@ impl World {
             position: pos,
             radius_m: r,
             safety_m: me.planner.limits.safety_distance_m,
-            avoid: &robots,
+            avoid: &avoid,
             aim: if blockers.is_empty() || (!outranked && parked) {
                 // nothing that moves blocks it, or only robots parked for it: re-plan around
                 Aim::Toward(me.guide.segment().1)
