@@ -251,7 +251,7 @@ def test_checker_finds_planted_collisions():
     ok = [json.dumps(head), step(0, 0.5, 0.5, [[3.5, 0.5]]), step(0.1, 2.5, 2.5, [[3.5, 0.5]]),
           step(0.2, 3.4, 2.4, [[3.5, 0.5]])]
     assert check_trace(ok)[0] == {"first_collision_step": None, "path_length_m": pytest.approx(
-        math.hypot(2, 2) + math.hypot(0.9, 0.1)), "reached": True, "steps": 3}
+        math.hypot(2, 2) + math.hypot(0.9, 0.1)), "reached": True, "deadlocked": False, "steps": 3}
     near_cell = ok[:2] + [step(0.1, 1.5, 0.75, [[3.5, 0.5]])]  # 0.25 m below the blocked cell (1, 1)
     assert check_trace(near_cell)[0]["first_collision_step"] == 1
     near_obs = ok[:2] + [step(0.1, 3.0, 0.5, [[3.5, 0.5]])]
