@@ -16,6 +16,9 @@ use manoa_core::sim::table3::{
 };
 use rayon::prelude::*;
 
+/// A split's trial seed: `(obstacles, trial) → seed`.
+type SeedOf = Box<dyn Fn(usize, u64) -> u64 + Sync>;
+
 fn env(name: &str) -> Option<f64> {
     std::env::var(name).ok().and_then(|v| v.parse().ok())
 }
@@ -57,27 +60,26 @@ fn main() {
         .copied()
         .filter(|l| only.as_ref().is_none_or(|o| o.iter().any(|x| x == l)))
         .collect();
-    let splits: Vec<(String, Box<dyn Fn(usize, u64) -> u64 + Sync>)> =
-        if let Some(k) = args.iter().position(|a| a == "heldout") {
-            args[k + 1..]
-                .iter()
-                .map(|m| {
-                    let master: u64 = m.parse().expect("a master seed");
-                    let f: Box<dyn Fn(usize, u64) -> u64 + Sync> = Box::new(move |n, t| {
-                        manoa_core::derive_seed(master, &["table3", &n.to_string(), &t.to_string()])
-                    });
-                    (format!("master {master}"), f)
-                })
-                .collect()
-        } else {
-            vec![
-                (
-                    "train".to_string(),
-                    Box::new(|_, t| table3_training_seed(t)) as Box<_>,
-                ),
-                ("test".to_string(), Box::new(|_, t| table3_test_seed(t))),
-            ]
-        };
+    let splits: Vec<(String, SeedOf)> = if let Some(k) = args.iter().position(|a| a == "heldout") {
+        args[k + 1..]
+            .iter()
+            .map(|m| {
+                let master: u64 = m.parse().expect("a master seed");
+                let f: SeedOf = Box::new(move |n, t| {
+                    manoa_core::derive_seed(master, &["table3", &n.to_string(), &t.to_string()])
+                });
+                (format!("master {master}"), f)
+            })
+            .collect()
+    } else {
+        vec![
+            (
+                "train".to_string(),
+                Box::new(|_, t| table3_training_seed(t)) as Box<_>,
+            ),
+            ("test".to_string(), Box::new(|_, t| table3_test_seed(t))),
+        ]
+    };
     let counts: Vec<usize> = std::env::var("COUNTS")
         .map(|v| v.split(',').map(|x| x.parse().unwrap()).collect())
         .unwrap_or_else(|_| vec![20, 40, 60]);

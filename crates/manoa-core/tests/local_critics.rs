@@ -366,7 +366,7 @@ fn clearance_from_the_distance_field_equals_the_square_scan() {
     // a 0.1 m map with walls and blocks near the robot, rollouts of every kind
     let mut map = GridMap::new(100, 80, 0.1).unwrap();
     for j in 0..80 {
-        map.set_blocked(60, j, j < 35 || j > 47);
+        map.set_blocked(60, j, !(35..=47).contains(&j));
     }
     for i in 20..30 {
         map.set_blocked(i, 52, true);
