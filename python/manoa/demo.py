@@ -70,7 +70,8 @@ def _fusion_demo(out: Path, seed: int, results: dict, bar=_progress._Silent()) -
     rows = [[float("nan") if v is None else v for v in r] for r in rows]
     fig = plot_trajectories(traces, out / "fusion-20-obstacles.png", guides=True, statuses={r[0]: r[1] for r in rows},
                             title="The fusion: global path (dashed) followed among 20 moving obstacles")
-    return (f"## The fusion: MANOA-IDWA and NOA-DWA\n\nThe scene of Experiment 3 (far setting, seed {trial_seed}): "
+    return ("## The fusion: MANOA+-IDWA+ (ours) beside the paper's MANOA-IDWA and NOA-DWA\n\n"
+            f"The scene of Experiment 3 (far setting, seed {trial_seed}): "
             f"each global planner plans on the static map, the local planner follows its key nodes. Figure "
             f"`{Path(fig).name}`.\n\n"
             + markdown_table(["stack", "status", "global length (m)", "driven length (m)", "growth rate",
