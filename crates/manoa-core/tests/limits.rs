@@ -191,6 +191,13 @@ fn traces_with_ragged_steps_or_bad_headers_do_not_panic() {
     );
     let v = verify(&Trace::parse(&ragged).unwrap()).unwrap();
     assert_eq!(v.steps, 3);
+    // a long dt_s makes the deadlock window one step: the ragged step is inside it
+    let long_dt = ragged.replace(
+        r#""dt_s":0.1"#,
+        r#""dt_s":10.0,"goals":[[3,0.5],[3,0.5]],"goal_tolerance_m":0.1"#,
+    );
+    let v = verify(&Trace::parse(&long_dt).unwrap()).unwrap();
+    assert!(!v.robots[1].deadlocked);
     let radii = ragged.replace(r#""robot_radius_m":0.3"#, r#""robot_radius_m":[0.3]"#);
     let e = message(verify(&Trace::parse(&radii).unwrap()));
     assert!(e.contains("`robot_radius_m` lists 1 radii"), "{e}");

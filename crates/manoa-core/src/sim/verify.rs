@@ -251,7 +251,10 @@ fn deadlocked(trace: &Trace, i: usize, last: usize, window: usize) -> bool {
     }
     let p = trace.steps[last].robots[i];
     trace.steps[last - window..=last].iter().all(|s| {
-        let q = s.robots[i];
+        // a step without robot `i` (a ragged trace) breaks the stay
+        let Some(q) = s.robots.get(i).copied() else {
+            return false;
+        };
         let held = s
             .holding
             .as_ref()
