@@ -2,7 +2,8 @@
 //! paper; issue 11 "no frozen robot").
 //!
 //! **Stuck.** A running robot that is not holding for a named reason (a secondary departure of
-//! [`super::coordination`]: its hold or its keep-out row; or a recovery wait, below) and whose
+//! [`super::coordination`] — its hold or its keep-out row — for at most `max_wait_s` without a
+//! break, since the robot it waits for may be stuck itself; or a recovery wait, below) and whose
 //! every logged position of the last `window_s` (10 s) lies within `min_motion_m` (5 cm) of its
 //! position now. A run that ends at the time limit with a stuck robot gives it the status
 //! `deadlock`, not `timeout`.
@@ -55,7 +56,8 @@ pub struct RecoveryParams {
     pub margin_m: f64,
     /// An escape pose is reached within this distance, m (0.15).
     pub arrive_tolerance_m: f64,
-    /// Longest wait at an escape pose, s (30).
+    /// Longest wait at an escape pose, and longest secondary-departure hold that still counts
+    /// as a named reason, s (30).
     pub max_wait_s: f64,
     /// Longest drive to an escape pose, s (20).
     pub max_escape_s: f64,
@@ -116,6 +118,8 @@ pub struct Recovery {
     pub count: u32,
     /// No recovery starts before this time, s (a full window after the last one ended).
     pub quiet_until_s: f64,
+    /// How long a secondary departure has held the robot without a break, s.
+    pub held_for_s: f64,
 }
 
 impl Default for Recovery {
@@ -125,6 +129,7 @@ impl Default for Recovery {
             mode: Mode::Normal,
             count: 0,
             quiet_until_s: 0.0,
+            held_for_s: 0.0,
         }
     }
 }

@@ -216,11 +216,20 @@ impl World {
 
     /// Whether robot `i` holds for a named reason this step: a secondary departure (its hold
     /// or its keep-out row) or a recovery wait (the traces' `holding` flags).
+    ///
+    /// A secondary departure that has held the robot for more than
+    /// [`RecoveryParams::max_wait_s`] without a break no longer counts: the robot it waits for
+    /// may itself be stuck.
     pub fn held(&self, i: usize) -> bool {
-        self.coordination
+        let departure = self
+            .coordination
             .as_ref()
-            .is_some_and(|c| c.holding[i] || !c.keep_out[i].is_empty())
-            || self.recovery.get(i).is_some_and(Recovery::is_waiting)
+            .is_some_and(|c| c.holding[i] || !c.keep_out[i].is_empty());
+        let fresh = self
+            .recovery
+            .get(i)
+            .is_none_or(|r| r.held_for_s <= self.recovery_params.max_wait_s);
+        (departure && fresh) || self.recovery.get(i).is_some_and(Recovery::is_waiting)
     }
 
     /// Whether robot `j` outranks robot `i`: the coordination's rank; without coordination
@@ -258,6 +267,16 @@ impl World {
                 continue;
             }
             let pos = self.robots[i].state.position();
+            let departure = self
+                .coordination
+                .as_ref()
+                .is_some_and(|c| c.holding[i] || !c.keep_out[i].is_empty());
+            let r = &mut self.recovery[i];
+            r.held_for_s = if departure {
+                r.held_for_s + self.params.dt_s
+            } else {
+                0.0
+            };
             let held = self.held(i);
             self.recovery[i].observe(pos, held, len);
             if !p.enabled {
