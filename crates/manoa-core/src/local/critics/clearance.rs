@@ -26,9 +26,10 @@ use crate::local::context::LocalContext;
 use crate::local::robot::RobotState;
 use crate::sim::obstacles::MovingObstacle;
 
-/// Cells in the window around the robot above which the static gap is looked up in the map's
-/// distance field rather than computed against a list of blocked squares (a 1 m map has about
-/// 64 cells there, a 0.1 m map about 6,000). Both give the exact distance.
+/// Boundary squares (blocked cells with a free 4-neighbour) in the window around the robot above
+/// which the static gap is looked up in the map's distance field rather than computed against
+/// the list of squares (a 1 m map has at most a few dozen there; a 0.1 m corridor a few
+/// hundred). Both give the exact distance; the list is faster while it is short.
 pub const FIELD_CELLS: i64 = 1024;
 
 /// The clearance critic (see the module docs).
@@ -41,10 +42,11 @@ pub struct ClearanceCritic {
     squares: Vec<[f64; 2]>,
     rel_sq: Vec<[f64; 2]>,
     /// This cycle: the static gap comes from the map's distance field (one exact look-up per
-    /// pose) instead of the list of nearby blocked squares — on fine maps, where the window
-    /// around the robot holds more than [`FIELD_CELLS`] cells.
+    /// pose) instead of the list of nearby boundary squares — when the window around the robot
+    /// holds more than [`FIELD_CELLS`] of them.
     use_field: bool,
-    /// Window size, cells, above which the distance field is used (default [`FIELD_CELLS`]).
+    /// Boundary squares in the window above which the distance field is used (default
+    /// [`FIELD_CELLS`]).
     pub field_cells: i64,
     margin_m: f64,
     /// Per near obstacle (this cycle): swept box padded by `r + r_j + cap`
@@ -218,16 +220,23 @@ impl Critic for ClearanceCritic {
         let i1 = (((x0[0] + pad) / res).floor() as i64).min(w - 1);
         let j0 = (((x0[1] - pad) / res).floor() as i64).max(0);
         let j1 = (((x0[1] + pad) / res).floor() as i64).min(h - 1);
-        self.use_field = (i1 - i0 + 1).max(0) * (j1 - j0 + 1).max(0) > self.field_cells;
-        if self.use_field {
-            return;
-        }
+        // only boundary squares (blocked, with a free 4-neighbour inside the map): the point of a
+        // blocked region nearest to a free point lies on the region's boundary, so the minimum over
+        // them is the minimum over all (the same value, bit for bit)
+        let map = ctx.map;
+        let free = |i: i64, j: i64| i >= 0 && j >= 0 && i < w && j < h && !map.is_blocked(i, j);
         for j in j0..=j1 {
             for i in i0..=i1 {
-                if ctx.map.is_blocked(i, j) {
+                if map.is_blocked(i, j)
+                    && (free(i - 1, j) || free(i + 1, j) || free(i, j - 1) || free(i, j + 1))
+                {
                     self.squares.push([i as f64 * res, j as f64 * res]);
                 }
             }
+        }
+        self.use_field = self.squares.len() as i64 > self.field_cells;
+        if self.use_field {
+            self.squares.clear();
         }
     }
 
