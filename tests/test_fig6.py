@@ -11,10 +11,9 @@ from manoa import _native
 from manoa.experiments import SUITES, fig6
 from manoa.scenario import parse_scenario
 
-COLUMNS = ["stack", "robots", "trial", "seed", "status", "reached", "collisions", "timeouts", "no_path",
+COLUMNS = ["stack", "robots", "trial", "seed", "status", "reached", "collisions", "timeouts", "no_path", "deadlocks",
            "robot_success_rate", "growth_rate", "mean_deviation_m", "max_deviation_m", "makespan_s", "yields",
-           "wait_time_s", "collision_obstacle", "collision_robot", "collision_static", "deadlock", "events",
-           "wall_ms"]
+           "wait_time_s", "collision_obstacle", "collision_robot", "collision_static", "events", "wall_ms"]
 
 
 @pytest.fixture(scope="module")
@@ -40,7 +39,8 @@ def test_smoke_files_columns_and_counts(smoke):
     assert coordinated == {"MANOA-IDWA", "MANOA+-IDWA+"}
     for r in rows:
         n = int(r["robots"])
-        assert int(r["reached"]) + int(r["collisions"]) + int(r["timeouts"]) + int(r["no_path"]) == n
+        assert int(r["reached"]) + int(r["collisions"]) + int(r["timeouts"]) + int(r["no_path"]) + int(
+            r["deadlocks"]) == n
         assert float(r["robot_success_rate"]) == int(r["reached"]) / n
         assert (r["status"] == "reached") == (int(r["reached"]) == n)
         if r["stack"] not in coordinated:
@@ -60,6 +60,7 @@ def test_smoke_failure_classes_and_trace_check(smoke):
         assert sum(e["event"] == "reached" for e in events) == int(r["reached"])
         assert sum(int(r[k]) for k in ("collision_obstacle", "collision_robot", "collision_static")) == int(
             r["collisions"])
+        assert sum(e["event"] == "deadlock" for e in events) == int(r["deadlocks"])
     assert "robot–robot contacts per run" in (smoke / "table.md").read_text()
 
 

@@ -32,12 +32,11 @@ from .runner import Suite, Trial, native_trial, numeric, shared_seed_trials, tri
 NAME = "fig6"
 STACKS = [s[0] for s in _native.fig6_stacks()]
 COUNTS = [4, 8]
-COLUMNS = ["stack", "robots", "trial", "seed", "status", "reached", "collisions", "timeouts", "no_path",
+COLUMNS = ["stack", "robots", "trial", "seed", "status", "reached", "collisions", "timeouts", "no_path", "deadlocks",
            "robot_success_rate", "growth_rate", "mean_deviation_m", "max_deviation_m", "makespan_s", "yields",
-           "wait_time_s", "collision_obstacle", "collision_robot", "collision_static", "deadlock", "events",
-           "wall_ms"]
-#: The failure classes counted per run (each robot's first event, ``events``).
-EVENTS = ["collision_obstacle", "collision_robot", "collision_static", "deadlock"]
+           "wait_time_s", "collision_obstacle", "collision_robot", "collision_static", "events", "wall_ms"]
+#: The contact classes counted per run (each robot's first event, ``events``).
+EVENTS = ["collision_obstacle", "collision_robot", "collision_static"]
 KEY = ["stack", "robots", "trial"]
 VALUES = COLUMNS[4:COLUMNS.index("collision_obstacle")]  # the rest: from the trace, and the runner's wall_ms
 PAPER_ROBOT_SUCCESS = {"MANOA-IDWA": 0.75}
@@ -115,7 +114,7 @@ def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
                           mean(numeric(rs, "growth_rate")), mean(numeric(rs, "mean_deviation_m")),
                           max(numeric(rs, "max_deviation_m"), default=math.nan), mean(numeric(rs, "makespan_s")),
                           mean(numeric(rs, "yields")), mean(numeric(rs, "wait_time_s")),
-                          *[mean(numeric(rs, k)) for k in EVENTS]])
+                          *[mean(numeric(rs, k)) for k in EVENTS], mean(numeric(rs, "deadlocks"))])
     notes = NOTES + ("\n\nFailure classes: each robot's first event, read off the trace "
                      "(`manoa.experiments.events`): a contact with a moving obstacle, another robot or a wall, or, "
                      "for a robot that never touched anything and did not arrive, deadlock (< 5 cm moved in the "

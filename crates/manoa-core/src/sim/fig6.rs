@@ -82,7 +82,8 @@ pub struct Fig6Record {
     pub trial: usize,
     /// The trial seed.
     pub seed: u64,
-    /// "reached" (every robot), else the first of "collision", "no_path", "timeout" that occurred.
+    /// "reached" (every robot), else the first of "collision", "no_path", "deadlock", "timeout"
+    /// that occurred.
     pub status: String,
     /// Robots that reached their goals.
     pub reached: usize,
@@ -92,6 +93,8 @@ pub struct Fig6Record {
     pub timeouts: usize,
     /// Robots without a global path.
     pub no_path: usize,
+    /// Robots stuck at the time limit (status `deadlock`).
+    pub deadlocks: usize,
     /// `reached / robots`.
     pub robot_success_rate: f64,
     /// Mean over the robots that reached of (driven − global) / global.
@@ -128,7 +131,10 @@ fn mean(v: &[f64]) -> f64 {
 /// ```
 /// use manoa_core::sim::fig6::fig6_trial;
 /// let (rec, trace) = fig6_trial("MANOA-IDWA", 4, 3, true).unwrap();
-/// assert_eq!((rec.robots, rec.reached + rec.collisions + rec.timeouts + rec.no_path), (4, 4));
+/// assert_eq!(
+///     (rec.robots, rec.reached + rec.collisions + rec.timeouts + rec.no_path + rec.deadlocks),
+///     (4, 4)
+/// );
 /// assert!(trace.unwrap().len() > 2);
 /// assert!(fig6_trial("MANOA-IDWA", 5, 3, false).is_err());
 /// ```
@@ -210,11 +216,12 @@ pub fn fig6_trial_with(
     let (out, tr) = run_episode(&mut world, Some(&info));
     let tr: Trace = tr.expect("a trace was asked for");
     let count = |s: RunStatus| out.robots.iter().filter(|r| r.status == s).count();
-    let (reached, collisions, timeouts, no_path) = (
+    let (reached, collisions, timeouts, no_path, deadlocks) = (
         count(RunStatus::Reached),
         count(RunStatus::Collision),
         count(RunStatus::Timeout),
         count(RunStatus::NoPath),
+        count(RunStatus::Deadlock),
     );
     let mut growth = Vec::new();
     let mut dev_mean = Vec::new();
@@ -242,6 +249,8 @@ pub fn fig6_trial_with(
         "collision"
     } else if no_path > 0 {
         "no_path"
+    } else if deadlocks > 0 {
+        "deadlock"
     } else {
         "timeout"
     };
@@ -255,6 +264,7 @@ pub fn fig6_trial_with(
         collisions,
         timeouts,
         no_path,
+        deadlocks,
         robot_success_rate: reached as f64 / robots as f64,
         growth_rate: mean(&growth),
         mean_deviation_m: mean(&dev_mean),
