@@ -66,4 +66,4 @@ def test_scenario_edits_give_a_result_or_a_manoa_error(edits, drop):
         assert msg.startswith("fuzz.yaml") and "\n" not in msg, msg
         return
     assert len(r.robots) == len(data["robots"])
-    assert all(x.status in ("reached", "collision", "timeout", "no_path") for x in r.robots)
+    assert all(x.status in ("reached", "collision", "timeout", "deadlock", "no_path") for x in r.robots)

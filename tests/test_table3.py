@@ -38,7 +38,7 @@ def test_smoke_files_and_columns(smoke):
     assert len(rows) == 3 * len(PLANNERS)
     assert {r["planner"] for r in rows} == set(PLANNERS) >= {"DWA", "DWA+pred", "IDWA", "IDWA+", "IDWA+reflect"}
     assert sorted({int(r["obstacles"]) for r in rows}) == [20, 40, 60]
-    assert all(r["status"] in ("reached", "collision", "timeout") for r in rows)
+    assert all(r["status"] in ("reached", "collision", "timeout", "deadlock") for r in rows)
     # the same seed for both planners in a trial
     for n in (20, 40, 60):
         seeds = {r["seed"] for r in rows if int(r["obstacles"]) == n}

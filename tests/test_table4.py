@@ -46,7 +46,7 @@ def test_smoke_files_columns_and_shared_seeds(smoke):
     rows = rows_of(smoke)
     assert len(rows) == len(table4.STACKS) * 2 * 2
     assert {r["stack"] for r in rows} == set(table4.STACKS)
-    assert all(r["status"] in ("reached", "collision", "timeout", "no_path") for r in rows)
+    assert all(r["status"] in ("reached", "collision", "timeout", "deadlock", "no_path") for r in rows)
     for n in (20, 40):
         for setting in ("near", "far"):
             assert len({r["seed"] for r in rows if int(r["obstacles"]) == n and r["setting"] == setting}) == 1

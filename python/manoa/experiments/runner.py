@@ -62,6 +62,11 @@ class Suite:
     options: Dict[str, Any] = field(default_factory=dict)  # option → default; passed to make_trials as keywords
 
 
+#: Most trials per configuration (``--runs``): the largest suite runs ~50 configurations, so 10,000 runs is
+#: already half a million trials.
+MAX_RUNS = 10_000
+
+
 def trial_seed(master: int, suite: str, *names: Any) -> int:
     """The seed of a trial named ``names`` in ``suite`` (see ``manoa_optim::derive_seed``)."""
     return int(_native.derive_seed(int(master), [suite, *[str(n) for n in names]]))
@@ -165,6 +170,8 @@ def run_suite(
     opts = dict(suite.options)
     opts.update({k: v for k, v in (options or {}).items() if k in suite.options})
     runs = suite.default_runs if runs is None else int(runs)
+    if runs > MAX_RUNS:
+        raise ExperimentError(f"--runs = {runs}: at most the limit of {MAX_RUNS} trials per configuration")
     if runs < 1:
         raise ExperimentError(f"--runs = {runs}: must be ≥ 1")
     jobs = jobs or os.cpu_count() or 1

@@ -125,7 +125,7 @@ def check_traces(folder: Path, rows: List[Dict[str, str]], tol_m: float = 1e-6,
                             f"or not at the goal")
         if r["status"] == "collision" and v["first_collision_step"] is None:
             problems.append("reported collision, no collision in the trace")
-        if r["status"] == "timeout" and (v["first_collision_step"] is not None or v["reached"]):
+        if r["status"] in ("timeout", "deadlock") and (v["first_collision_step"] is not None or v["reached"]):
             problems.append("reported timeout, trace disagrees")
         if abs(v["path_length_m"] - float(r["path_length_m"])) > tol_m:
             problems.append(f"length {float(r['path_length_m']):.9f} m reported, {v['path_length_m']:.9f} m in trace")
@@ -161,14 +161,14 @@ def _rows(rows: List[Dict[str, str]], planners: List[str]) -> List[list]:
             table.append([n, planner, len(rs), len(ok) / len(rs), paper[0], mean(numeric(ok, "path_length_m")),
                           paper[1], mean(numeric(ok, "moving_time_s")), paper[2], mean(numeric(ok, "smoothness")),
                           paper[3], sum(r["status"] == "collision" for r in rs),
-                          sum(r["status"] == "timeout" for r in rs), mean(numeric(rs, "wall_ms"))])
+                          sum(r["status"] in ("timeout", "deadlock") for r in rs), mean(numeric(rs, "wall_ms"))])
     return table
 
 
 def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
     header = ["obstacles", "algorithm", "runs", "obstacle avoidance success rate", "paper success rate",
               "average length of feasible paths (m)", "paper length (m)", "average moving time (s)",
-              "paper moving time (s)", "path smoothness (rad/m)", "paper smoothness", "collisions", "timeouts",
+              "paper moving time (s)", "path smoothness (rad/m)", "paper smoothness", "collisions", "timeouts or deadlocks",
               "wall ms per run"]
     table = _rows(rows, MAIN)
     knows = "What each row knows and does: " + "; ".join(f"**{p}** — {KNOWS[p]}" for p in MAIN) + "."

@@ -78,12 +78,12 @@ def _summary(rs: List[Dict[str, str]]) -> List[Any]:
     count = lambda s: sum(r["status"] == s for r in rs)  # noqa: E731
     return [len(rs), len(ok) / len(rs) if rs else math.nan, mean(numeric(ok, "moving_time_s")),
             mean(numeric(ok, "growth_rate")), mean(numeric(ok, "smoothness")), mean(numeric(ok, "path_length_m")),
-            mean(numeric(rs, "global_length_m")), count("collision"), count("timeout"), count("no_path")]
+            mean(numeric(rs, "global_length_m")), count("collision"), count("timeout") + count("deadlock"), count("no_path")]
 
 
 SUMMARY_HEADER = ["runs", "obstacle avoidance success rate", "average moving time (s)",
                   "path length growth rate vs global path", "path smoothness (rad/m)", "average driven length (m)",
-                  "average global length (m)", "collisions", "timeouts", "no global path"]
+                  "average global length (m)", "collisions", "timeouts or deadlocks", "no global path"]
 
 NOTES = ("Success: the robot's centre within 0.5 m of the goal within 300 s, no collision (its disc touching a "
          "block, the border or an obstacle's disc at any 0.1 s step). Moving time, growth rate "

@@ -77,6 +77,10 @@ const fn switch(name: &'static str, default: bool, help: &'static str) -> Option
     }
 }
 
+/// Largest FE budget of a metaheuristic planner: 2,000 FEs take about 0.1 s on a 40 × 40 map, so
+/// 200,000 take about 10 s there (and grow with the map); beyond that a plan would run for minutes.
+pub const MAX_PLANNER_FES: f64 = 200_000.0;
+
 const POP: OptionSpec = num(
     "population",
     DEFAULT_POPULATION as f64,
@@ -88,7 +92,7 @@ const FE: OptionSpec = num(
     "fe_budget",
     DEFAULT_FE_BUDGET as f64,
     4.0,
-    10_000_000.0,
+    MAX_PLANNER_FES,
     "fitness-evaluation budget (initial population included)",
 );
 
