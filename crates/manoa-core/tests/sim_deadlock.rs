@@ -63,7 +63,11 @@ fn a_head_on_pair_that_freezes_ends_deadlock_not_timeout() {
     assert_eq!(n, 0);
     // the independent checker sees the same from the trace alone
     let v = verify(&tr).unwrap();
-    assert!(v.robots.iter().all(|r| r.deadlocked && r.first_collision_step.is_none()));
+    assert!(
+        v.robots
+            .iter()
+            .all(|r| r.deadlocked && r.first_collision_step.is_none())
+    );
     assert_eq!(RunStatus::Deadlock.as_str(), "deadlock");
 }
 

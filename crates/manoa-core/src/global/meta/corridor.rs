@@ -50,46 +50,37 @@ pub fn corridor_mask(map: &GridMap, pts: &[Point], radius: usize) -> Vec<bool> {
     }
     // dilate: rows then columns (a Chebyshev ball is a square)
     let r = radius as i64;
-    let mut rows = vec![false; w * h];
-    for j in 0..h {
+    let rows = dilate_lines(&on, h, w, |line, k| line * w + k, r);
+    dilate_lines(&rows, w, h, |line, k| k * w + line, r)
+}
+
+/// Marks every cell within `r` of a marked cell along each of `lines` lines of `len` cells
+/// (`at(line, k)` is the index of cell `k` of a line): one forward and one backward pass.
+fn dilate_lines(
+    on: &[bool],
+    lines: usize,
+    len: usize,
+    at: impl Fn(usize, usize) -> usize,
+    r: i64,
+) -> Vec<bool> {
+    let mut out = vec![false; on.len()];
+    for line in 0..lines {
         let mut last: i64 = i64::MIN / 2;
-        // forward pass: distance to the last marked cell on the left
-        for i in 0..w {
-            if on[j * w + i] {
-                last = i as i64;
+        for k in 0..len {
+            if on[at(line, k)] {
+                last = k as i64;
             }
-            if i as i64 - last <= r {
-                rows[j * w + i] = true;
+            if k as i64 - last <= r {
+                out[at(line, k)] = true;
             }
         }
         let mut next: i64 = i64::MAX / 2;
-        for i in (0..w).rev() {
-            if on[j * w + i] {
-                next = i as i64;
+        for k in (0..len).rev() {
+            if on[at(line, k)] {
+                next = k as i64;
             }
-            if next - i as i64 <= r {
-                rows[j * w + i] = true;
-            }
-        }
-    }
-    let mut out = vec![false; w * h];
-    for i in 0..w {
-        let mut last: i64 = i64::MIN / 2;
-        for j in 0..h {
-            if rows[j * w + i] {
-                last = j as i64;
-            }
-            if j as i64 - last <= r {
-                out[j * w + i] = true;
-            }
-        }
-        let mut next: i64 = i64::MAX / 2;
-        for j in (0..h).rev() {
-            if rows[j * w + i] {
-                next = j as i64;
-            }
-            if next - j as i64 <= r {
-                out[j * w + i] = true;
+            if next - k as i64 <= r {
+                out[at(line, k)] = true;
             }
         }
     }
