@@ -28,13 +28,19 @@ from ._atomic import atomic_path
 from ._replay_page import render
 from .exceptions import Error
 
+#: Largest trace file a replay reads, bytes (a 3,000-step run with 40 obstacles is about 2 MB).
+MAX_TRACE_BYTES = 512 * 2 ** 20
+
 _COLOURS = ["#d62728", "#1f77b4", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b", "#e377c2", "#bcbd22", "#17becf",
             "#7f7f7f"]
 
 
 def _lines(source: Union[str, os.PathLike, Iterable[str]]) -> List[str]:
     if isinstance(source, (str, os.PathLike)) and not str(source).lstrip().startswith("{"):
-        return Path(source).read_text(encoding="utf-8").splitlines()
+        p = Path(source)
+        if p.exists() and p.stat().st_size > MAX_TRACE_BYTES:
+            raise Error(f"{p}: {p.stat().st_size} bytes, more than the limit of {MAX_TRACE_BYTES} for a trace")
+        return p.read_text(encoding="utf-8").splitlines()
     if isinstance(source, str):
         return source.splitlines()
     return list(source)

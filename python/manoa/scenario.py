@@ -395,6 +395,10 @@ def parse_scenario(text: str, source: str = "scenario", base_dir: Optional[Union
     return s
 
 
+#: Largest scenario file, bytes (a scenario is a few kilobytes; 16 MiB leaves room for long guides).
+MAX_SCENARIO_BYTES = 16 * 2 ** 20
+
+
 def load_scenario(path: Union[str, os.PathLike], check_world: bool = True) -> Scenario:
     """Loads and validates a YAML scenario file (a relative ``map`` path is relative to the file).
 
@@ -409,6 +413,9 @@ def load_scenario(path: Union[str, os.PathLike], check_world: bool = True) -> Sc
     """
     p = Path(path)
     try:
+        size = p.stat().st_size
+        if size > MAX_SCENARIO_BYTES:
+            raise ScenarioError(f"{p}: {size} bytes, more than the limit of {MAX_SCENARIO_BYTES} for a scenario file")
         text = p.read_text(encoding="utf-8")
     except FileNotFoundError:
         raise ScenarioError(f"{p}: no such file") from None
