@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import json
 import math
-from typing import Any, Dict, List, Optional, Sequence
+from typing import Any, Dict, List, Optional, Sequence, Tuple
 
 from .. import _native
 
@@ -81,6 +81,16 @@ def first_events(lines: Sequence[str], statuses: Optional[Sequence[str]] = None)
         event = min(gaps, key=lambda e: gaps[e])
         out.append({"robot": k, "event": event, "t_s": round(float(s["t"]), 3), "moving": speed > 0.01})
     return out
+
+
+def home_and_contacts(trace: Any) -> Tuple[int, int]:
+    """The independent checker's count of robots home without contact, and of robots that touched
+    something, in a trace (a path or its lines)."""
+    from ..simulate import check_trace
+
+    v = check_trace(trace)
+    home = sum(1 for x in v if x["reached"] and x["first_collision_step"] is None)
+    return home, sum(1 for x in v if x["first_collision_step"] is not None)
 
 
 def count(events: Sequence[Dict[str, Any]], name: str) -> int:

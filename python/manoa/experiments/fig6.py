@@ -133,17 +133,15 @@ def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
 def _check_traces(folder: Path, rows: List[Dict[str, str]]):
     """Every trace against its row by the independent checker: the robots that reached, and those that
     collided."""
-    from ..simulate import check_trace
+    from .events import home_and_contacts
 
     n, bad = 0, []
     for r in rows:
         p = folder / "traces" / trace_name(r["stack"], int(r["robots"]), int(r["trial"]))
         if not p.exists():
             continue
-        v = check_trace(p)
+        reached, hit = home_and_contacts(p)
         n += 1
-        reached = sum(1 for x in v if x["reached"] and x["first_collision_step"] is None)
-        hit = sum(1 for x in v if x["first_collision_step"] is not None)
         if reached != int(r["reached"]) or hit != int(r["collisions"]):
             bad.append(f"- {p.name}: trace {reached} reached, {hit} collided; row {r['reached']}, {r['collisions']}")
     out = folder / "trace-check.md"

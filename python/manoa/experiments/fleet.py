@@ -191,7 +191,7 @@ def _config(runs: int) -> Dict[str, Any]:
 def check_traces(folder: Path, rows: List[Dict[str, str]]) -> Dict[str, Any]:
     """Checks every row with a trace: the independent checker's reached/collision verdicts must give the row's
     ``home`` count and its contacts."""
-    from ..simulate import check_trace
+    from .events import home_and_contacts
 
     tdir = folder / "traces"
     checked, failures = 0, []
@@ -201,10 +201,8 @@ def check_traces(folder: Path, rows: List[Dict[str, str]]) -> Dict[str, Any]:
         p = tdir / trace_name(r["scene"], int(r["obstacles"]), r["arm"], int(r["trial"]))
         if not p.exists():
             continue
-        v = check_trace(p)
+        home, contacts = home_and_contacts(p)
         checked += 1
-        home = sum(1 for x in v if x["reached"] and x["first_collision_step"] is None)
-        contacts = sum(1 for x in v if x["first_collision_step"] is not None)
         reported = sum(int(r[k]) for k in ("collision_robot", "collision_obstacle", "collision_static"))
         if home != int(r["home"]) or contacts != reported:
             failures.append(f"{p.name}: trace says {home} home and {contacts} contacts, row {r['home']} and "
