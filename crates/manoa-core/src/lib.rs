@@ -13,6 +13,7 @@
 #![deny(missing_docs)]
 
 pub mod error;
+pub mod fleet;
 pub mod geom;
 pub mod global;
 pub mod grid;

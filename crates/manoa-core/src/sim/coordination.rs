@@ -26,10 +26,47 @@
 use crate::local::context::dist;
 use serde::{Deserialize, Serialize};
 
+/// How several robots are coordinated (the scenario key `coordination.mode`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CoordinationMode {
+    /// The paper's priority coordination read as this module describes it: priority and
+    /// secondary departures decided step by step from the shared states.
+    Reactive,
+    /// Ours (the cited technique): prioritized planning in space–time before the run
+    /// ([`crate::fleet`]); the timed plans are the robots' guides and their order of passage
+    /// is kept ([`crate::fleet::execute`]).
+    Prioritized,
+}
+
+impl CoordinationMode {
+    /// `"reactive"` or `"prioritized"`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            CoordinationMode::Reactive => "reactive",
+            CoordinationMode::Prioritized => "prioritized",
+        }
+    }
+}
+
 /// Coordination parameters (chosen; the paper gives none).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields, default)]
 pub struct CoordinationParams {
+    /// `reactive` or `prioritized`; missing: `prioritized` when the scenario has several
+    /// robots and a global planner, else `reactive`.
+    pub mode: Option<CoordinationMode>,
+    /// Prioritized: how long the start of a robot not planned yet is reserved, s (10).
+    pub start_reserve_s: f64,
+    /// Prioritized: most re-schedulings (16).
+    pub max_reschedules: usize,
+    /// Prioritized: target step of the planning lattice, m (0.15; see
+    /// [`crate::fleet::lattice::step_for`]).
+    pub lattice_m: f64,
+    /// Prioritized: the planning speed as a fraction of each robot's maximum speed (0.8).
+    pub plan_speed_fraction: f64,
+    /// Prioritized: the departure delay added per re-scheduling of a symmetric conflict, s (5).
+    pub delay_step_s: f64,
     /// Robots share their state within this range, m (5.0: the sensing range).
     pub comm_range_m: f64,
     /// Extra gap between the two discs that defines the conflict zone, m (0.3).
@@ -51,6 +88,12 @@ pub struct CoordinationParams {
 impl Default for CoordinationParams {
     fn default() -> Self {
         CoordinationParams {
+            mode: None,
+            start_reserve_s: 10.0,
+            max_reschedules: 16,
+            lattice_m: 0.15,
+            plan_speed_fraction: 0.8,
+            delay_step_s: 5.0,
             comm_range_m: 5.0,
             margin_m: 0.3,
             horizon_s: 10.0,
@@ -70,18 +113,44 @@ impl CoordinationParams {
             ("horizon_s", self.horizon_s),
             ("tau_s", self.tau_s),
             ("hold_buffer_m", self.hold_buffer_m),
+            ("start_reserve_s", self.start_reserve_s),
+            ("lattice_m", self.lattice_m),
+            ("plan_speed_fraction", self.plan_speed_fraction),
+            ("delay_step_s", self.delay_step_s),
         ] {
-            if !(v.is_finite() && v >= 0.0) || (k == "horizon_s" && v <= 0.0) {
+            let strict = matches!(k, "horizon_s" | "lattice_m" | "plan_speed_fraction");
+            if !(v.is_finite() && v >= 0.0) || (strict && v <= 0.0) {
                 return Err(crate::Error::param(
                     format!("coordination.{k}"),
                     v,
-                    if k == "horizon_s" {
+                    if strict {
                         "must be > 0"
                     } else {
                         "must be finite and ≥ 0"
                     },
                 ));
             }
+        }
+        if self.lattice_m < 0.01 {
+            return Err(crate::Error::param(
+                "coordination.lattice_m",
+                self.lattice_m,
+                "must be ≥ 0.01 m",
+            ));
+        }
+        if self.plan_speed_fraction > 1.0 {
+            return Err(crate::Error::param(
+                "coordination.plan_speed_fraction",
+                self.plan_speed_fraction,
+                "must be ≤ 1",
+            ));
+        }
+        if self.max_reschedules > 1000 {
+            return Err(crate::Error::param(
+                "coordination.max_reschedules",
+                self.max_reschedules,
+                "must be ≤ 1000",
+            ));
         }
         Ok(())
     }

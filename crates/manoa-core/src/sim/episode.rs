@@ -226,11 +226,13 @@ pub fn run_episode(
                 path_length_m: metrics[i].length_m,
                 smoothness: metrics[i].smoothness(),
                 min_clearance_m: min_clear[i],
-                yields: world.coordination.as_ref().map_or(0, |c| c.yields[i]),
+                yields: world.coordination.as_ref().map_or(0, |c| c.yields[i])
+                    + world.executor.as_ref().map_or(0, |e| e.holds[i]),
                 wait_time_s: world
                     .coordination
                     .as_ref()
-                    .map_or(0.0, |c| c.wait_time_s[i]),
+                    .map_or(0.0, |c| c.wait_time_s[i])
+                    + world.executor.as_ref().map_or(0.0, |e| e.wait_time_s[i]),
                 recoveries: world.recovery.get(i).map_or(0, |r| r.count),
             })
             .collect(),

@@ -10,6 +10,7 @@ pub mod episode;
 pub mod fig6;
 pub mod fusion;
 pub mod obstacles;
+pub mod prioritized;
 pub mod recovery;
 pub mod scenario;
 pub mod spatial;

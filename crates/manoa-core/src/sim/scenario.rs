@@ -2,7 +2,7 @@
 //! keys rejected, `validate()` with errors naming the key path, and the construction of a
 //! [`World`] from a scenario and an already-built [`GridMap`].
 
-use super::coordination::{Coordination, CoordinationParams};
+use super::coordination::{Coordination, CoordinationMode, CoordinationParams};
 use super::fusion::plan_route;
 use super::obstacles::{SpawnSpec, spawn_obstacles};
 use super::world::{RunStatus, SimParams, SimRobot, World};
@@ -618,13 +618,45 @@ impl Scenario {
             min_spawn_distance_m: o.min_spawn_distance_m,
         };
         let obstacles = spawn_obstacles(map, &spec, &keep, &mut rng_from_seed(o.seed))?;
-        let coordination = self.coordination.map(|c| {
-            let lengths: Vec<f64> = robots.iter().map(|r| guide_length_m(&r.guide)).collect();
-            Coordination::new(c, &lengths)
-        });
+        let mode = self.coordination_mode();
+        let coordination = self
+            .coordination
+            .filter(|_| mode == Some(CoordinationMode::Reactive))
+            .map(|c| {
+                let lengths: Vec<f64> = robots.iter().map(|r| guide_length_m(&r.guide)).collect();
+                Coordination::new(c, &lengths)
+            });
         let mut world = World::new(map.clone(), robots, obstacles, self.sim);
         world.coordination = coordination;
+        if let (Some(c), Some(CoordinationMode::Prioritized)) = (&self.coordination, mode) {
+            let clearances: Vec<f64> = self
+                .robots
+                .iter()
+                .map(|r| {
+                    let l = r.limits();
+                    self.global_planner
+                        .as_ref()
+                        .and_then(|g| g.clearance_m)
+                        .unwrap_or(l.radius_m + l.safety_distance_m)
+                })
+                .collect();
+            super::prioritized::coordinate(&mut world, c, &clearances);
+        }
         Ok(world)
+    }
+
+    /// The coordination mode the run uses (`None` without `coordination`): the one named, or
+    /// `prioritized` when the scenario has several robots and a global planner, else
+    /// `reactive`.
+    pub fn coordination_mode(&self) -> Option<CoordinationMode> {
+        let c = self.coordination.as_ref()?;
+        Some(c.mode.unwrap_or(
+            if self.robots.len() >= 2 && self.global_planner.is_some() {
+                CoordinationMode::Prioritized
+            } else {
+                CoordinationMode::Reactive
+            },
+        ))
     }
 }
 

@@ -6,6 +6,7 @@ use super::obstacles::MovingObstacle;
 use super::recovery::{Aim, Blocker, EscapeQuery, Mode, Recovery, RecoveryParams, escape_route};
 use super::scenario::guide_length_m;
 use super::spatial::SpatialIndex;
+use crate::fleet::execute::{Command, Executor};
 use crate::grid::GridMap;
 use crate::local::context::{Observation, ObstacleView, dist};
 use crate::local::{GuidePath, LocalPlanner, RobotState};
@@ -176,6 +177,19 @@ pub struct World {
     /// m (missing: ∞, always exact; the episode sets each robot's smallest clearance so far,
     /// which keeps the run's minimum exact; any cap ≥ 0 keeps the collision test exact).
     pub clearance_caps_m: Vec<f64>,
+    /// Under prioritized coordination, the executor of the robots' timed plans (see
+    /// [`crate::fleet::execute`]).
+    pub executor: Option<Executor>,
+    /// This step's timed-plan command per robot (`None`: no plan, or not running).
+    plan_cmds: Vec<Option<Command>>,
+    /// Per robot, how long it has waited at a hold point for a robot that does not move, s.
+    plan_stale_s: Vec<f64>,
+    /// Per robot, whether its wait at a hold point is for a named reason this step (the
+    /// robot it waits for moves, or waits for one that does).
+    plan_fresh: Vec<bool>,
+    /// Per robot on a timed plan, whether it is turning in place toward its interim goal
+    /// (see [`PLAN_SPIN_ABOVE_RAD`]).
+    plan_spin: Vec<bool>,
 }
 
 impl World {
@@ -198,6 +212,11 @@ impl World {
             recovery: Vec::new(),
             clearance_after_step_m: Vec::new(),
             clearance_caps_m: Vec::new(),
+            executor: None,
+            plan_cmds: Vec::new(),
+            plan_stale_s: Vec::new(),
+            plan_fresh: Vec::new(),
+            plan_spin: Vec::new(),
         }
     }
 
@@ -229,7 +248,90 @@ impl World {
             .recovery
             .get(i)
             .is_none_or(|r| r.held_for_s <= self.recovery_params.max_wait_s);
-        (departure && fresh) || self.recovery.get(i).is_some_and(Recovery::is_waiting)
+        let planned = self.plan_fresh.get(i).copied().unwrap_or(false);
+        (departure && fresh) || planned || self.recovery.get(i).is_some_and(Recovery::is_waiting)
+    }
+
+    /// Robot `i`'s timed-plan command of the last step (prioritized coordination).
+    pub fn plan_command(&self, i: usize) -> Option<Command> {
+        self.plan_cmds.get(i).copied().flatten()
+    }
+
+    /// Computes every running robot's timed-plan command (prioritized coordination), which
+    /// holds are for a named reason (the robot waited for moves, or waits itself for a robot
+    /// that moves), and releases a robot that has waited `window_s` for robots that do not.
+    fn update_plans(&mut self) {
+        let n = self.robots.len();
+        self.plan_cmds.clear();
+        self.plan_cmds.resize(n, None);
+        self.plan_stale_s.resize(n, 0.0);
+        self.plan_fresh.clear();
+        self.plan_fresh.resize(n, false);
+        if self.executor.is_none() {
+            return;
+        }
+        let len = self.stuck_len();
+        let ex = self.executor.as_mut().expect("checked");
+        let stopped: Vec<bool> = self
+            .robots
+            .iter()
+            .map(|r| r.status != RunStatus::Running)
+            .collect();
+        let stop = |j: usize| stopped[j];
+        for (i, r) in self.robots.iter().enumerate() {
+            if r.status == RunStatus::Running {
+                self.plan_cmds[i] = ex.command(
+                    i,
+                    r.state.position(),
+                    r.planner.limits.max_accel_mps2,
+                    self.params.dt_s,
+                    &stop,
+                );
+            }
+        }
+        let moving: Vec<bool> = (0..n)
+            .map(|j| {
+                !stopped[j]
+                    && self
+                        .recovery
+                        .get(j)
+                        .is_none_or(|r| !r.is_stuck(len, self.recovery_params.min_motion_m))
+            })
+            .collect();
+        // fixpoint: a wait is fresh if the robot waited for moves or has a fresh wait itself
+        let waits: Vec<Option<usize>> = self
+            .plan_cmds
+            .iter()
+            .map(|c| c.and_then(|c| c.waiting_for))
+            .collect();
+        let mut fresh = vec![false; n];
+        loop {
+            let mut changed = false;
+            for i in 0..n {
+                if let Some(j) = waits[i]
+                    && !fresh[i]
+                    && (moving[j] || fresh[j])
+                {
+                    fresh[i] = true;
+                    changed = true;
+                }
+            }
+            if !changed {
+                break;
+            }
+        }
+        for i in 0..n {
+            if waits[i].is_some() && !fresh[i] {
+                self.plan_stale_s[i] += self.params.dt_s;
+                if self.plan_stale_s[i] > self.recovery_params.window_s {
+                    ex.release(i, &stop);
+                    self.plan_stale_s[i] = 0.0;
+                }
+            } else {
+                self.plan_stale_s[i] = 0.0;
+            }
+        }
+        self.plan_fresh = fresh;
     }
 
     /// Whether robot `j` outranks robot `i`: the coordination's rank; without coordination
@@ -514,10 +616,12 @@ impl World {
         if let Some(c) = &mut self.coordination {
             c.decide(&shared, dt);
         }
+        self.update_plans();
         self.update_recovery(&shared);
         let (obstacle_index, max_obstacle_r) = self.obstacle_index();
         let (robot_index, max_robot_r) = self.robot_index();
         let mut near = Vec::new();
+        self.plan_spin.resize(self.robots.len(), false);
         for (i, robot) in self.robots.iter_mut().enumerate() {
             if robot.status != RunStatus::Running {
                 cmds.push((0.0, 0.0));
@@ -537,11 +641,26 @@ impl World {
             for &j in &near {
                 let (s, r) = &snapshot[j];
                 if j != i && dist(p, s.position()) - r <= range {
+                    let (vx, vy) = match self.plan_cmds.get(j).copied().flatten() {
+                        // a robot on a timed plan: its speed (at most its cap) toward its
+                        // interim goal, along its shared path
+                        Some(c) => {
+                            let d = [c.interim_goal[0] - s.x_m, c.interim_goal[1] - s.y_m];
+                            let l = d[0].hypot(d[1]);
+                            let v = s.v_mps.min(c.speed_cap_mps).max(0.0);
+                            if l > 1e-6 {
+                                (v * d[0] / l, v * d[1] / l)
+                            } else {
+                                (0.0, 0.0)
+                            }
+                        }
+                        None => (s.v_mps * s.theta_rad.cos(), s.v_mps * s.theta_rad.sin()),
+                    };
                     seen.push(ObstacleView {
                         x_m: s.x_m,
                         y_m: s.y_m,
-                        vx_mps: s.v_mps * s.theta_rad.cos(),
-                        vy_mps: s.v_mps * s.theta_rad.sin(),
+                        vx_mps: vx,
+                        vy_mps: vy,
                         radius_m: *r,
                     });
                 }
@@ -557,9 +676,11 @@ impl World {
                     });
                 }
             }
-            let (s_i, g_i) = match &self.recovery[i].mode {
-                Mode::Escape { guide, .. } => guide.segment(),
-                Mode::Normal | Mode::Wait { .. } => robot.guide.segment(),
+            let plan = self.plan_cmds.get(i).copied().flatten();
+            let (s_i, g_i) = match (&self.recovery[i].mode, plan) {
+                (Mode::Escape { guide, .. }, _) => guide.segment(),
+                (Mode::Normal | Mode::Wait { .. }, Some(c)) => (c.interim_start, c.interim_goal),
+                (Mode::Normal | Mode::Wait { .. }, None) => robot.guide.segment(),
             };
             if self.recovery[i].is_waiting() {
                 // a recovery wait at the escape pose: brake
@@ -572,6 +693,29 @@ impl World {
                 cmds.push(cmd);
                 continue;
             }
+            // a robot on a timed plan, allowed to move, whose interim goal lies far off its
+            // heading turns in place first (a disc's turn in place touches nothing; the local
+            // planner alone may stand still there)
+            
+            if let Some(c) = plan
+                && self.recovery[i].mode == Mode::Normal
+            {
+                let off = dist(robot.state.position(), c.interim_goal);
+                let bearing = (c.interim_goal[1] - robot.state.y_m)
+                    .atan2(c.interim_goal[0] - robot.state.x_m);
+                let err = crate::local::wrap_angle(bearing - robot.state.theta_rad).abs();
+                let movable = off > PLAN_SPIN_MIN_OFFSET_M && c.speed_cap_mps > 0.05;
+                self.plan_spin[i] = movable
+                    && (err > PLAN_SPIN_ABOVE_RAD
+                        || (self.plan_spin[i] && err > PLAN_SPIN_UNTIL_RAD));
+                if self.plan_spin[i]
+                    && let Some(cmd) =
+                        spin_toward(&robot.state, &robot.planner.limits, c.interim_goal, dt)
+                {
+                    cmds.push(cmd);
+                    continue;
+                }
+            }
             let obs = Observation {
                 map: &self.map,
                 state: robot.state,
@@ -579,7 +723,21 @@ impl World {
                 interim_goal_m: g_i,
                 obstacles: &seen,
             };
-            let d = robot.planner.command(&obs, false);
+            // a timed plan's speed cap (never asking for more than the deceleration limit)
+            let full = robot.planner.limits.max_speed_mps;
+            let slowest = robot.state.v_mps - robot.planner.limits.max_accel_mps2 * dt;
+            let cap = match plan {
+                Some(c) if !matches!(self.recovery[i].mode, Mode::Escape { .. }) => {
+                    c.speed_cap_mps.max(slowest).max(0.0).min(full)
+                }
+                _ => full,
+            };
+            robot.planner.limits.max_speed_mps = cap;
+            let mut d = robot.planner.command(&obs, false);
+            robot.planner.limits.max_speed_mps = full;
+            if cap < full {
+                d.v_mps = d.v_mps.max(slowest.min(cap));
+            }
             let holding = self
                 .coordination
                 .as_ref()
@@ -708,6 +866,18 @@ impl World {
         discs.min(self.map.clearance_capped_m(p[0], p[1], static_cap) - r)
     }
 }
+
+/// Heading error to the interim goal above which a robot on a timed plan turns in place,
+/// rad (chosen: 1.2, about 70°).
+pub const PLAN_SPIN_ABOVE_RAD: f64 = 1.2;
+
+/// A robot on a timed plan turning in place does so until its heading error is below this,
+/// rad (chosen: 0.5, as the recovery's).
+pub const PLAN_SPIN_UNTIL_RAD: f64 = 0.5;
+
+/// A robot on a timed plan turns in place only toward an interim goal farther than this, m
+/// (chosen: 0.2).
+pub const PLAN_SPIN_MIN_OFFSET_M: f64 = 0.2;
 
 /// Heading error above which an escaping robot turns in place before its local planner drives
 /// on, rad (chosen: 0.5).

@@ -1,0 +1,80 @@
+//! Diagnostics of prioritized coordination on one scenario (JSON, its `map` a file next to
+//! it): the schedule (order, re-schedulings, delays, timed paths' end times) and the run
+//! (each robot's status, progress along its plan, holds).
+//!
+//! `cargo run --release -p manoa-core --example fleet_probe -- SCENARIO.json`
+
+use manoa_core::grid::io::load;
+use manoa_core::sim::episode::run_episode;
+use manoa_core::sim::Scenario;
+use std::path::Path;
+
+fn main() {
+    let path = std::env::args().nth(1).expect("a scenario JSON file");
+    let text = std::fs::read_to_string(&path).expect("readable");
+    let s = Scenario::from_json(&text).expect("a scenario");
+    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
+    let map_name = v["map"].as_str().expect("a map file");
+    let dir = Path::new(&path).parent().unwrap();
+    let map = load(&dir.join("maps").join(map_name))
+        .or_else(|_| load(&dir.join(map_name)))
+        .expect("the map");
+    let t0 = std::time::Instant::now();
+    let mut world = s.build_world(&map).expect("a world");
+    println!("build {:.1} ms, mode {:?}", t0.elapsed().as_secs_f64() * 1e3, s.coordination_mode());
+    if let Some(ex) = &world.executor {
+        println!("order {:?} reschedules {} delays {:?}", ex.order, ex.reschedules, ex.delays_s);
+        for i in 0..world.robots.len() {
+            println!(
+                "robot {i}: plan {} waypoints {} planned arrival {:?}",
+                ex.has_plan(i),
+                ex.path(i).map_or(0, |p| p.len()),
+                ex.planned_arrival_s(i)
+            );
+        }
+    }
+    if let Ok(r) = std::env::var("PLAN") {
+        let i: usize = r.parse().unwrap();
+        let ex = world.executor.as_ref().unwrap();
+        let pts = ex.path(i).unwrap();
+        for (k, p) in pts.iter().enumerate() {
+            if k % 5 == 0 || k + 1 == pts.len() {
+                print!("{k}:({:.2},{:.2}) ", p[0], p[1]);
+            }
+        }
+        println!();
+    }
+    if let Ok(watch) = std::env::var("WATCH") {
+        let i: usize = watch.parse().unwrap();
+        let mut w2 = s.build_world(&map).unwrap();
+        for k in 0..600 {
+            w2.step();
+            if k % 10 == 0 {
+                let st = w2.robots[i].state;
+                let c = w2.plan_command(i);
+                println!(
+                    "t {:.1} ({:.2},{:.2},{:.2}) v {:.2} {:?} prog {:?} {:?} held {} stuck {}",
+                    w2.t_s, st.x_m, st.y_m, st.theta_rad, st.v_mps, w2.robots[i].status,
+                    w2.executor.as_ref().and_then(|e| e.progress(i)),
+                    c.map(|c| (c.interim_start, c.interim_goal, c.speed_cap_mps, c.waiting_for)),
+                    w2.held(i), w2.is_stuck(i)
+                );
+            }
+        }
+    }
+    let (out, _) = run_episode(&mut world, None);
+    for (i, r) in out.robots.iter().enumerate() {
+        let p = world.robots[i].state.position();
+        println!(
+            "robot {i}: {:?} at ({:.2}, {:.2}) t {:.1} progress {:?} holds {} wait {:.1} rec {}",
+            r.status,
+            p[0],
+            p[1],
+            r.moving_time_s,
+            world.executor.as_ref().and_then(|e| e.progress(i)),
+            r.yields,
+            r.wait_time_s,
+            r.recoveries
+        );
+    }
+}

@@ -1,0 +1,338 @@
+//! The reservation table of prioritized planning: the timed paths of the robots planned so far
+//! (and the start discs of those not yet planned), as moving discs, and the two questions the
+//! safe-interval search asks of them — *when* is a point unsafe, and *does* a timed move meet
+//! any of them.
+//!
+//! A timed path is piecewise linear in time: waypoints `(position, time)`, and after its last
+//! time the robot stays at its last position for ever. Two discs conflict when their centres
+//! come closer than the pair's gap (radii plus the coordination margin, see
+//! [`super::schedule`]).
+
+use crate::local::context::dist;
+
+/// One linear piece of a reserved motion: from `p0` at `t0_s` to `p1` at `t1_s` (`t1_s` may be
+/// `∞` for a disc that stays at `p0 = p1`), disc radius `radius_m`, owned by robot `owner`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Piece {
+    /// Start position, m.
+    pub p0: [f64; 2],
+    /// End position, m.
+    pub p1: [f64; 2],
+    /// Start time, s.
+    pub t0_s: f64,
+    /// End time, s (`∞` allowed when `p0 = p1`).
+    pub t1_s: f64,
+    /// Robot index.
+    pub owner: usize,
+    /// Whether this is the start reservation of a robot not planned yet (see
+    /// [`super::schedule`]) rather than a piece of a timed path.
+    pub start_hold: bool,
+}
+
+impl Piece {
+    /// Velocity, m/s (0 for a stay).
+    fn velocity(&self) -> [f64; 2] {
+        let dt = self.t1_s - self.t0_s;
+        if !dt.is_finite() || dt <= 0.0 {
+            return [0.0, 0.0];
+        }
+        [(self.p1[0] - self.p0[0]) / dt, (self.p1[1] - self.p0[1]) / dt]
+    }
+
+    /// Position at `t_s` (clamped to the piece's times).
+    fn at(&self, t_s: f64) -> [f64; 2] {
+        let v = self.velocity();
+        let tau = (t_s - self.t0_s).max(0.0);
+        [self.p0[0] + v[0] * tau, self.p0[1] + v[1] * tau]
+    }
+}
+
+/// A timed path: positions with their times (strictly increasing is not required: equal
+/// times are a jump of length 0).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimedPath {
+    /// Positions, m.
+    pub points: Vec<[f64; 2]>,
+    /// Arrival time at each point, s (non-decreasing; the first is 0).
+    pub times_s: Vec<f64>,
+}
+
+impl TimedPath {
+    /// The path's pieces (moves and waits) and a final stay for ever, owned by `owner`.
+    pub fn pieces(&self, owner: usize) -> Vec<Piece> {
+        let mut out = Vec::with_capacity(self.points.len());
+        for k in 1..self.points.len() {
+            let (t0, t1) = (self.times_s[k - 1], self.times_s[k]);
+            if t1 > t0 {
+                out.push(Piece {
+                    p0: self.points[k - 1],
+                    p1: self.points[k],
+                    t0_s: t0,
+                    t1_s: t1,
+                    owner,
+                    start_hold: false,
+                });
+            }
+        }
+        let last = *self.points.last().expect("a timed path has a point");
+        out.push(Piece {
+            p0: last,
+            p1: last,
+            t0_s: *self.times_s.last().expect("and a time"),
+            t1_s: f64::INFINITY,
+            owner,
+            start_hold: false,
+        });
+        out
+    }
+
+    /// The time of the last waypoint, s.
+    pub fn end_s(&self) -> f64 {
+        *self.times_s.last().expect("a timed path has a time")
+    }
+
+    /// The position at time `t_s`, m.
+    pub fn at(&self, t_s: f64) -> [f64; 2] {
+        let k = self.times_s.partition_point(|&t| t <= t_s);
+        if k == 0 {
+            return self.points[0];
+        }
+        if k >= self.points.len() {
+            return *self.points.last().expect("a point");
+        }
+        let (t0, t1) = (self.times_s[k - 1], self.times_s[k]);
+        let f = if t1 > t0 { (t_s - t0) / (t1 - t0) } else { 1.0 };
+        let (a, b) = (self.points[k - 1], self.points[k]);
+        [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])]
+    }
+}
+
+/// The reserved pieces, bucketed by the squares of side `bucket_m` their swept boxes (padded
+/// by the largest gap) touch.
+#[derive(Debug, Clone)]
+pub struct Reservations {
+    pieces: Vec<Piece>,
+    bucket_m: f64,
+    nx: usize,
+    ny: usize,
+    buckets: Vec<Vec<u32>>,
+    pad_m: f64,
+    /// Latest finite time of any piece, s: after it nothing moves.
+    pub settled_s: f64,
+    stamp: Vec<u32>,
+    epoch: u32,
+}
+
+impl Reservations {
+    /// An empty table over a `width_m × height_m` map whose gaps are at most `pad_m`.
+    pub fn new(width_m: f64, height_m: f64, pad_m: f64) -> Self {
+        let bucket_m = pad_m.max(0.5) * 2.0;
+        let nx = ((width_m / bucket_m).ceil() as usize).max(1);
+        let ny = ((height_m / bucket_m).ceil() as usize).max(1);
+        Reservations {
+            pieces: Vec::new(),
+            bucket_m,
+            nx,
+            ny,
+            buckets: vec![Vec::new(); nx * ny],
+            pad_m,
+            settled_s: 0.0,
+            stamp: Vec::new(),
+            epoch: 0,
+        }
+    }
+
+    fn bucket_range(&self, lo: [f64; 2], hi: [f64; 2]) -> (usize, usize, usize, usize) {
+        let c = |v: f64, n: usize| ((v / self.bucket_m).floor().max(0.0) as usize).min(n - 1);
+        (
+            c(lo[0], self.nx),
+            c(hi[0], self.nx),
+            c(lo[1], self.ny),
+            c(hi[1], self.ny),
+        )
+    }
+
+    /// Adds a piece.
+    pub fn add(&mut self, piece: Piece) {
+        let k = self.pieces.len() as u32;
+        let lo = [
+            piece.p0[0].min(piece.p1[0]) - self.pad_m,
+            piece.p0[1].min(piece.p1[1]) - self.pad_m,
+        ];
+        let hi = [
+            piece.p0[0].max(piece.p1[0]) + self.pad_m,
+            piece.p0[1].max(piece.p1[1]) + self.pad_m,
+        ];
+        let (i0, i1, j0, j1) = self.bucket_range(lo, hi);
+        for j in j0..=j1 {
+            for i in i0..=i1 {
+                self.buckets[j * self.nx + i].push(k);
+            }
+        }
+        if piece.t1_s.is_finite() {
+            self.settled_s = self.settled_s.max(piece.t1_s);
+        } else {
+            self.settled_s = self.settled_s.max(piece.t0_s);
+        }
+        self.pieces.push(piece);
+        self.stamp.push(0);
+    }
+
+    /// Calls `f` once for every piece whose padded box may meet the box `lo..hi`.
+    fn for_near(&mut self, lo: [f64; 2], hi: [f64; 2], mut f: impl FnMut(&Piece)) {
+        self.epoch = self.epoch.wrapping_add(1);
+        if self.epoch == 0 {
+            self.stamp.iter_mut().for_each(|s| *s = 0);
+            self.epoch = 1;
+        }
+        let (i0, i1, j0, j1) = self.bucket_range(lo, hi);
+        for j in j0..=j1 {
+            for i in i0..=i1 {
+                for &k in &self.buckets[j * self.nx + i] {
+                    let k = k as usize;
+                    if self.stamp[k] != self.epoch {
+                        self.stamp[k] = self.epoch;
+                        f(&self.pieces[k]);
+                    }
+                }
+            }
+        }
+    }
+
+    /// The safe intervals of a disc standing at `c`: the maximal time intervals in `[0, ∞)`
+    /// during which no reserved disc is closer than `gap(piece)` (a gap ≤ 0 ignores the
+    /// piece), ascending.
+    pub fn safe_intervals(&mut self, c: [f64; 2], gap: &dyn Fn(&Piece) -> f64) -> Vec<(f64, f64)> {
+        let mut unsafe_: Vec<(f64, f64)> = Vec::new();
+        self.for_near(c, c, |p| {
+            let g = gap(p);
+            if g > 0.0
+                && let Some(iv) = unsafe_interval(p, c, g)
+            {
+                unsafe_.push(iv);
+            }
+        });
+        complement(unsafe_)
+    }
+
+    /// Whether the move from `a` (leaving at `t0_s`) to `b` (arriving at `t1_s`) comes closer
+    /// than `gap(piece)` to any reserved disc (a gap ≤ 0 ignores the piece).
+    pub fn move_conflicts(
+        &mut self,
+        a: [f64; 2],
+        b: [f64; 2],
+        t0_s: f64,
+        t1_s: f64,
+        gap: &dyn Fn(&Piece) -> f64,
+    ) -> bool {
+        let lo = [a[0].min(b[0]), a[1].min(b[1])];
+        let hi = [a[0].max(b[0]), a[1].max(b[1])];
+        let mut hit = false;
+        self.for_near(lo, hi, |p| {
+            if !hit {
+                let g = gap(p);
+                hit = g > 0.0 && move_meets(p, a, b, t0_s, t1_s, g);
+            }
+        });
+        hit
+    }
+}
+
+/// The open time interval during which piece `p` is closer than `gap` to the point `c`.
+fn unsafe_interval(p: &Piece, c: [f64; 2], gap: f64) -> Option<(f64, f64)> {
+    let v = p.velocity();
+    let d0 = [p.p0[0] - c[0], p.p0[1] - c[1]];
+    let a = v[0] * v[0] + v[1] * v[1];
+    let cc = d0[0] * d0[0] + d0[1] * d0[1] - gap * gap;
+    let span = p.t1_s - p.t0_s;
+    if a <= 1e-18 {
+        return (cc < 0.0).then_some((p.t0_s, p.t1_s));
+    }
+    let b = 2.0 * (d0[0] * v[0] + d0[1] * v[1]);
+    let disc = b * b - 4.0 * a * cc;
+    if disc <= 0.0 {
+        return None;
+    }
+    let sq = disc.sqrt();
+    let lo = ((-b - sq) / (2.0 * a)).max(0.0);
+    let hi = ((-b + sq) / (2.0 * a)).min(span);
+    (lo < hi).then_some((p.t0_s + lo, p.t0_s + hi))
+}
+
+/// Whether a disc moving linearly from `a` at `t0` to `b` at `t1` comes closer than `gap` to
+/// piece `p` while both exist.
+fn move_meets(p: &Piece, a: [f64; 2], b: [f64; 2], t0: f64, t1: f64, gap: f64) -> bool {
+    let u0 = t0.max(p.t0_s);
+    let u1 = t1.min(p.t1_s);
+    if u0 > u1 {
+        return false;
+    }
+    let w = if t1 > t0 {
+        [(b[0] - a[0]) / (t1 - t0), (b[1] - a[1]) / (t1 - t0)]
+    } else {
+        [0.0, 0.0]
+    };
+    let me = [a[0] + w[0] * (u0 - t0), a[1] + w[1] * (u0 - t0)];
+    let other = p.at(u0);
+    let v = p.velocity();
+    let q = [me[0] - other[0], me[1] - other[1]];
+    let dv = [w[0] - v[0], w[1] - v[1]];
+    let a2 = dv[0] * dv[0] + dv[1] * dv[1];
+    let tau = if a2 > 1e-18 {
+        (-(q[0] * dv[0] + q[1] * dv[1]) / a2).clamp(0.0, u1 - u0)
+    } else {
+        0.0
+    };
+    let closest = [q[0] + dv[0] * tau, q[1] + dv[1] * tau];
+    dist(closest, [0.0, 0.0]) < gap
+}
+
+/// The complement in `[0, ∞)` of a union of intervals, ascending.
+fn complement(mut bad: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
+    bad.sort_by(|x, y| x.0.total_cmp(&y.0));
+    let mut out = Vec::new();
+    let mut t = 0.0f64;
+    for (lo, hi) in bad {
+        if lo > t {
+            out.push((t, lo));
+        }
+        t = t.max(hi);
+        if t == f64::INFINITY {
+            return out;
+        }
+    }
+    out.push((t, f64::INFINITY));
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_passing_disc_makes_a_point_unsafe_while_it_is_near() {
+        let mut r = Reservations::new(10.0, 10.0, 1.0);
+        let path = TimedPath {
+            points: vec![[0.0, 5.0], [10.0, 5.0]],
+            times_s: vec![0.0, 10.0],
+        };
+        for p in path.pieces(0) {
+            r.add(p);
+        }
+        let gap = |_: &Piece| 1.0;
+        let s = r.safe_intervals([5.0, 5.0], &gap);
+        assert_eq!(s, vec![(0.0, 4.0), (6.0, f64::INFINITY)]); // the end stay (x = 10) is far
+        let s = r.safe_intervals([5.0, 5.5], &gap);
+        assert_eq!(s.len(), 2);
+        let half = (1.0f64 - 0.25).sqrt();
+        assert!((s[0].1 - (5.0 - half)).abs() < 1e-9 && (s[1].0 - (5.0 + half)).abs() < 1e-9);
+        // the end stay is unsafe for ever
+        let s = r.safe_intervals([9.5, 5.0], &gap);
+        assert_eq!(s.len(), 1);
+        assert!(s[0].1 < 10.0 && s[0].1 > 8.0);
+        // a crossing move at the same time meets it; a later one does not
+        assert!(r.move_conflicts([5.0, 0.0], [5.0, 10.0], 0.0, 10.0, &gap));
+        assert!(!r.move_conflicts([5.0, 0.0], [5.0, 4.0], 0.0, 10.0, &gap));
+        assert!(!r.move_conflicts([5.0, 4.0], [5.0, 6.0], 7.0, 8.0, &gap));
+    }
+}
