@@ -13,7 +13,11 @@
 //!   symmetric conflict, e.g. two robots head-on in a corridor whose bay neither can reach
 //!   before the other passes it), the robots ahead of it in the order instead leave their
 //!   starts `delay_step_s` later than in the last attempt, giving it time to get out of the
-//!   way. Attempts that repeat an (order, delays) pair end the re-scheduling.
+//!   way. Attempts that repeat an (order, delays) pair end this phase.
+//! - **random restarts** (ours): if that phase ends without a timed path for every robot, up
+//!   to `random_restarts` attempts with a random order and random departure delays (multiples
+//!   of `delay_step_s`, at most 8) follow, from a generator seeded by the robot count (the
+//!   same scenario gives the same schedule).
 //!
 //! **Gap** of a pair (chosen): the sum of the radii plus `margin_m`; for two robots whose
 //! starts (or goals) are closer than that, slightly less than that distance (else neither could
@@ -24,6 +28,8 @@ use super::reservation::{Piece, Reservations, TimedPath};
 use super::sipp::{self, Query, Waypoint, timed_path};
 use crate::grid::GridMap;
 use crate::local::context::dist;
+use rand::RngExt;
+use rand::seq::SliceRandom;
 use std::collections::{HashMap, HashSet};
 
 /// A robot to plan.
@@ -58,6 +64,8 @@ pub struct ScheduleParams {
     pub max_expansions: usize,
     /// Added to the departure delay of the robots ahead of a failing robot, s.
     pub delay_step_s: f64,
+    /// Random restarts after the re-scheduling (see the module docs).
+    pub random_restarts: usize,
 }
 
 /// One robot's timed plan.
@@ -78,6 +86,8 @@ pub struct Schedule {
     pub plans: Vec<Option<Plan>>,
     /// Re-schedulings done.
     pub reschedules: usize,
+    /// Random restarts done.
+    pub restarts: usize,
     /// Each robot's departure delay in the kept attempt, s.
     pub delays_s: Vec<f64>,
     /// The pair gaps used, m (`gaps[i][j]`).
@@ -134,6 +144,9 @@ pub fn schedule(
     type Kept = (usize, Vec<usize>, Vec<Option<Plan>>, Vec<f64>);
     let mut kept: Option<Kept> = None;
     let mut reschedules = 0;
+    let mut restarts = 0;
+    let mut random_phase = false;
+    let mut rng = crate::rng_from_seed(crate::derive_seed(n as u64, &["schedule"]));
     if let Some(&f) = order.first() {
         topped.insert(f);
     }
@@ -195,8 +208,18 @@ pub fn schedule(
             kept = Some((count, order.clone(), plans, delays.clone()));
         }
         let Some(f) = first_failure else { break };
-        if reschedules >= p.max_reschedules {
-            break;
+        if reschedules >= p.max_reschedules || random_phase {
+            if restarts >= p.random_restarts {
+                break;
+            }
+            // a random restart
+            random_phase = true;
+            restarts += 1;
+            order.shuffle(&mut rng);
+            for d in delays.iter_mut() {
+                *d = p.delay_step_s * rng.random_range(0..=8) as f64;
+            }
+            continue;
         }
         if topped.insert(f) {
             let mut next = vec![f];
@@ -208,16 +231,17 @@ pub fn schedule(
                 delays[k] += p.delay_step_s;
             }
         }
-        if tried.contains(&key(&order, &delays)) {
-            break;
-        }
         reschedules += 1;
+        if tried.contains(&key(&order, &delays)) {
+            random_phase = true; // the next failure restarts at random
+        }
     }
     let (_, order, plans, delays_s) = kept.expect("one attempt");
     Schedule {
         order,
         plans,
         reschedules,
+        restarts,
         delays_s,
         gaps,
     }
@@ -252,6 +276,7 @@ mod tests {
             max_time_s: 300.0,
             max_expansions: 200_000,
             delay_step_s: 5.0,
+            random_restarts: 0,
         }
     }
 

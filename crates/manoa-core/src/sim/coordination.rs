@@ -67,6 +67,8 @@ pub struct CoordinationParams {
     pub plan_speed_fraction: f64,
     /// Prioritized: the departure delay added per re-scheduling of a symmetric conflict, s (5).
     pub delay_step_s: f64,
+    /// Prioritized: random restarts after the re-scheduling (32).
+    pub random_restarts: usize,
     /// Robots share their state within this range, m (5.0: the sensing range).
     pub comm_range_m: f64,
     /// Extra gap between the two discs that defines the conflict zone, m (0.3).
@@ -94,6 +96,7 @@ impl Default for CoordinationParams {
             lattice_m: 0.15,
             plan_speed_fraction: 0.8,
             delay_step_s: 5.0,
+            random_restarts: 32,
             comm_range_m: 5.0,
             margin_m: 0.3,
             horizon_s: 10.0,
@@ -145,12 +148,17 @@ impl CoordinationParams {
                 "must be ≤ 1",
             ));
         }
-        if self.max_reschedules > 1000 {
-            return Err(crate::Error::param(
-                "coordination.max_reschedules",
-                self.max_reschedules,
-                "must be ≤ 1000",
-            ));
+        for (k, v) in [
+            ("max_reschedules", self.max_reschedules),
+            ("random_restarts", self.random_restarts),
+        ] {
+            if v > 1000 {
+                return Err(crate::Error::param(
+                    format!("coordination.{k}"),
+                    v,
+                    "must be ≤ 1000",
+                ));
+            }
         }
         Ok(())
     }

@@ -43,6 +43,7 @@ pub fn coordinate(world: &mut World, p: &CoordinationParams, clearances_m: &[f64
         max_time_s: world.params.max_time_s,
         max_expansions: MAX_EXPANSIONS,
         delay_step_s: p.delay_step_s,
+        random_restarts: p.random_restarts,
     };
     let s = schedule(&world.map, &agents, &order, &sp);
     let tol = world.params.switch_tolerance_m;
