@@ -44,6 +44,25 @@ fn main() {
         }
         println!();
     }
+    if let Ok(t) = std::env::var("CHAIN") {
+        let t: f64 = t.parse().unwrap();
+        let mut w2 = s.build_world(&map).unwrap();
+        while w2.t_s < t {
+            w2.step();
+        }
+        for i in 0..w2.robots.len() {
+            let c = w2.plan_command(i);
+            println!(
+                "chain robot {i} {:?} at {:?} block {:?} prog {:?} waits for {:?} cap {:?}",
+                w2.robots[i].status,
+                w2.executor.as_ref().and_then(|e| e.blocking(i)),
+                w2.robots[i].state.position(),
+                w2.executor.as_ref().and_then(|e| e.progress(i)),
+                c.and_then(|c| c.waiting_for),
+                c.map(|c| c.speed_cap_mps)
+            );
+        }
+    }
     if let Ok(watch) = std::env::var("WATCH") {
         let i: usize = watch.parse().unwrap();
         let mut w2 = s.build_world(&map).unwrap();

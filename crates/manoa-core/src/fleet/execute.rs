@@ -1,18 +1,25 @@
 //! Following timed plans in the simulator, robust to delays: the plans fix an **order of
 //! passage** (an action-dependency graph, Hönig et al. 2019), not a timetable.
 //!
-//! For every waypoint `k` of robot `i` and every other robot `j`, the latest waypoint `m` of
-//! `j` within the pair's gap of it that `j` reaches before `i` reaches `k` is a *dependency*:
-//! `i` may not go on to `k` until `j` has gone past `m`. A robot's **hold point** is the last
+//! For every waypoint `k` of robot `i` and every other robot `j` that comes within the pair's
+//! gap of `k` before `i` gets there, the last waypoint `m'` that `j` reaches before `i` reaches
+//! `k` (by the plans' times) is a *dependency*: `i` may not go on to `k` until `j` has reached
+//! `m'` (or come within [`LAG_M`] of path of it). Every dependency points back in plan time,
+//! so they form no cycle, however late a robot runs; the plan keeps `j` a gap away from `k`
+//! when `i` gets there, and the coordination margin covers the lag and a lattice step. A robot's **hold point** is the last
 //! waypoint before its first unmet dependency; it follows its path (the local planner's
 //! interim start and goal: its last reached waypoint and the point `lookahead_m` further on,
 //! never beyond the hold point) with its speed capped so that it can stop at the hold point
-//! (`v ≤ √(2·0.8·a·d)`). Since the plans are collision-free, dependencies follow the plans'
-//! times and form no cycle; a robot that has stopped for good (arrived, collided) satisfies
-//! every dependency on it.
+//! (`v ≤ √(2·0.8·a·d)`). A robot that has stopped for good (arrived, collided) satisfies every
+//! dependency on it.
 
 use super::schedule::Schedule;
 use crate::local::context::dist;
+
+/// How far (path length) a robot may lag behind the waypoint another waits for, m (chosen:
+/// 0.25, inside the coordination margin): robots that follow each other closely in the plan
+/// then move together instead of one waypoint at a time.
+pub const LAG_M: f64 = 0.25;
 
 /// One robot's plan being followed.
 #[derive(Debug, Clone, PartialEq)]
@@ -90,7 +97,8 @@ impl Executor {
                 })
             })
             .collect();
-        // dependencies: for each (i, k) and j, the latest m of j near k with arrive_j(m) < arrive_i(k)
+        // dependencies: for each (i, k) and j that comes within the gap of k before i gets
+        // there, the last waypoint m' of j that j reaches before i reaches k
         for i in 0..n {
             let Some(pi) = &s.plans[i] else { continue };
             let mut deps = vec![Vec::new(); pi.waypoints.len()];
@@ -100,15 +108,19 @@ impl Executor {
                 }
                 let Some(pj) = &s.plans[j] else { continue };
                 let g = s.gaps[i][j];
+                let arrive_j: Vec<f64> = pj.waypoints.iter().map(|w| w.arrive_s).collect();
+                let arc_j = &tracks[j].as_ref().expect("planned").arc_m;
                 for (k, wk) in pi.waypoints.iter().enumerate() {
-                    let mut latest = None;
-                    for (m, wm) in pj.waypoints.iter().enumerate() {
-                        if wm.arrive_s < wk.arrive_s && dist(wk.position, wm.position) < g {
-                            latest = Some(m);
-                        }
-                    }
-                    if let Some(m) = latest {
-                        deps[k].push((j as u32, m as u32));
+                    let before = arrive_j.partition_point(|&t| t < wk.arrive_s);
+                    let near = pj.waypoints[..before]
+                        .iter()
+                        .any(|wm| dist(wk.position, wm.position) < g);
+                    if near {
+                        // `j` may lag its plan by up to LAG_M of path (earlier waypoints
+                        // still point back in time: no cycle)
+                        let m = before - 1;
+                        let lagged = arc_j[..=m].partition_point(|&a| a < arc_j[m] - LAG_M);
+                        deps[k].push((j as u32, lagged.min(m) as u32));
                     }
                 }
             }
@@ -142,6 +154,24 @@ impl Executor {
         self.tracks.get(i)?.as_ref().map(|t| t.end_s)
     }
 
+    /// What holds robot `i`: its hold point, and the robot, waypoint and that robot's progress
+    /// it waits for (`None` when it may drive to its goal); for diagnostics.
+    pub fn blocking(&self, i: usize) -> Option<(usize, usize, usize, usize)> {
+        let t = self.tracks.get(i)?.as_ref()?;
+        for k in t.progress + 1..t.points.len() {
+            if k <= t.released {
+                continue;
+            }
+            for &(j, m) in &t.deps[k] {
+                let pj = self.tracks[j as usize].as_ref().map_or(usize::MAX, |o| o.progress);
+                if pj < m as usize {
+                    return Some((k - 1, j as usize, m as usize, pj));
+                }
+            }
+        }
+        None
+    }
+
     /// Robot `i`'s last reached waypoint.
     pub fn progress(&self, i: usize) -> Option<usize> {
         self.tracks.get(i)?.as_ref().map(|t| t.progress)
@@ -160,7 +190,7 @@ impl Executor {
                 if stopped(j) {
                     continue;
                 }
-                let done = self.tracks[j].as_ref().is_none_or(|o| o.progress > m as usize);
+                let done = self.tracks[j].as_ref().is_none_or(|o| o.progress >= m as usize);
                 if !done {
                     return (k - 1, Some(j));
                 }

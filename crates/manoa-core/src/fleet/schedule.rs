@@ -45,6 +45,8 @@ pub struct Agent {
     pub clearance_m: f64,
     /// Planning speed, m/s.
     pub speed_mps: f64,
+    /// A timed path may end this close to the goal, m (see [`super::sipp::Query`]).
+    pub goal_radius_m: f64,
 }
 
 /// Parameters of the prioritized planner.
@@ -178,6 +180,7 @@ pub fn schedule(
                 max_time_s: p.max_time_s,
                 max_expansions: p.max_expansions,
                 depart_after_s: delays[i],
+                goal_radius_m: a.goal_radius_m,
             };
             let gap = |pc: &Piece| -> f64 {
                 if pc.owner == i || (pc.start_hold && planned[pc.owner]) {
@@ -287,6 +290,7 @@ mod tests {
             radius_m: 0.3,
             clearance_m: 0.5,
             speed_mps: 0.4,
+            goal_radius_m: 0.0,
         }
     }
 

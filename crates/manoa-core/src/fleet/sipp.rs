@@ -8,8 +8,10 @@
 //! one move at the planning speed; the earliest departure whose move meets no reserved disc
 //! (tried every [`DEPART_STEP_S`]) gives the arrival in each safe interval of the neighbour.
 //! The robot's exact start and goal are two extra nodes joined to the lattice points near them.
-//! The goal counts only in a safe interval that never ends (the robot stays there). The
-//! heuristic is the static lattice distance to the goal at the planning speed (admissible).
+//! The goal counts only in a safe interval that never ends (the robot stays there); so does
+//! any lattice point within `goal_radius_m` of the goal (the simulator's arrival tolerance:
+//! a robot stops where it arrives, and that is where it stays). The heuristic is the static
+//! lattice distance to the goal, less `goal_radius_m`, at the planning speed.
 
 use super::lattice::Lattice;
 use super::reservation::{Piece, Reservations, TimedPath};
@@ -53,6 +55,8 @@ pub struct Query<'a> {
     pub max_expansions: usize,
     /// Earliest departure from the start, s (a delayed departure, see [`super::schedule`]).
     pub depart_after_s: f64,
+    /// A lattice point this close to the goal ends the path too, m.
+    pub goal_radius_m: f64,
 }
 
 /// Why a search found no timed path.
@@ -153,9 +157,10 @@ pub fn plan(
                 .fold(if direct { dist(q.start, q.goal) } else { f64::INFINITY }, f64::min)
                 / v
         } else {
-            h_dist[u] / v
+            (h_dist[u] - q.goal_radius_m).max(0.0) / v
         }
     };
+    let ends = |u: usize| u == goal || (u < n && dist(lat.point(u), q.goal) <= q.goal_radius_m);
     let mut intervals: HashMap<usize, Vec<(f64, f64)>> = HashMap::new();
     let mut safe = |u: usize, res: &mut Reservations| -> Vec<(f64, f64)> {
         intervals
@@ -185,7 +190,7 @@ pub fn plan(
         if best.get(&(s.node, s.interval)).is_some_and(|&b| b < g) {
             continue;
         }
-        if s.node == goal {
+        if ends(s.node) && safe(s.node, res)[s.interval].1.is_infinite() {
             return Ok(unwind(&states, si, &pos));
         }
         expansions += 1;
@@ -326,6 +331,7 @@ mod tests {
             max_time_s: 100.0,
             max_expansions: 100_000,
             depart_after_s: 0.0,
+            goal_radius_m: 0.0,
         };
         let mut res = Reservations::new(10.0, 5.0, 1.0);
         let w = plan(&q, &mut res, &|_| 1.0).unwrap();
@@ -366,6 +372,7 @@ mod tests {
             max_time_s: 100.0,
             max_expansions: 100_000,
             depart_after_s: 0.0,
+            goal_radius_m: 0.0,
         };
         let w = plan(&q, &mut res, &|_| 1.0).unwrap();
         let tp = timed_path(&w);

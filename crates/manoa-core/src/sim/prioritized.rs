@@ -13,6 +13,9 @@ use crate::local::GuidePath;
 /// Most states one robot's search expands (chosen: 400,000, about a second).
 pub const MAX_EXPANSIONS: usize = 400_000;
 
+/// A timed path may end this much inside the arrival tolerance, m (chosen: 0.05).
+pub const GOAL_MARGIN_M: f64 = 0.05;
+
 /// Plans the running robots of `world` (each keeping `clearances_m[i]` from the static map)
 /// and installs the executor; a robot without a timed plan keeps its guide and drives
 /// reactively. Returns the number of robots with a timed plan.
@@ -27,6 +30,7 @@ pub fn coordinate(world: &mut World, p: &CoordinationParams, clearances_m: &[f64
             radius_m: r.radius_m(),
             clearance_m: c,
             speed_mps: r.planner.limits.max_speed_mps * p.plan_speed_fraction,
+            goal_radius_m: (world.params.goal_tolerance_m - GOAL_MARGIN_M).max(0.0),
         })
         .collect();
     let lengths: Vec<f64> = world.robots.iter().map(|r| guide_length_m(&r.guide)).collect();
@@ -50,7 +54,9 @@ pub fn coordinate(world: &mut World, p: &CoordinationParams, clearances_m: &[f64
     let mut planned = 0;
     for (i, plan) in s.plans.iter().enumerate() {
         let Some(plan) = plan else { continue };
-        let nodes: Vec<[f64; 2]> = plan.waypoints.iter().map(|w| w.position).collect();
+        let mut nodes: Vec<[f64; 2]> = plan.waypoints.iter().map(|w| w.position).collect();
+        // the guide ends at the goal itself (arrival is judged there)
+        nodes.push(agents[i].goal);
         if let Ok(g) = GuidePath::new(corners(&nodes), tol) {
             world.robots[i].guide = g;
             planned += 1;
