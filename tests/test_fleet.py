@@ -55,7 +55,7 @@ def test_obstacle_count_follows_the_free_space():
 def test_smoke_run_rows_traces_and_replays(tmp_path):
     s = run_suite(SUITES["fleet"], tmp_path, runs=1, seed=3, jobs=2, progress=False,
                   options={"trace": True, "scenes": ["circle-4"]})
-    assert s["completed"] == s["trials"] == 6
+    assert s["completed"] == s["trials"] == 2 * len(fleet.ARMS)
     folder = tmp_path / "fleet"
     with open(folder / "runs.csv", newline="") as f:
         rows = list(csv.DictReader(f))

@@ -1,9 +1,13 @@
 """Suite ``fleet``: the standard multi-robot scenes of the field (``fleet_scenes``) — circle swaps of 4 to 64
 robots, a doorway, corridors with bays, a four-way crossing, the Moving AI warehouse — each without and with
-moving obstacles, for three arms:
+moving obstacles, for four arms:
 
-- ``coordinated``: ours — IDWA+ following Theta* guides (``global_planner: {name: theta}``, keeping the robot's
-  radius plus its safety distance) with priority coordination (``coordination: {}``);
+- ``coordinated``: ours — IDWA+ with ``global_planner: {name: theta}`` (its paths' lengths give the priorities)
+  and ``coordination: {}``, which with several robots and a global planner is prioritized planning in
+  space–time (``manoa_core::fleet``: safe-interval planning in priority order, start reservation,
+  re-scheduling; the timed plans are the guides and their order of passage is kept);
+- ``reactive``: the same with ``coordination: {mode: reactive}`` — the paper's priority coordination as we read
+  it (priority and secondary departures, step by step) on the Theta* guides;
 - ``uncoordinated``: the same without coordination;
 - ``orca``: ORCA (RVO2 via the optional ``pyrvo``; ``pip install "manoa[orca]"``), its preferred velocity
   towards the next node of the same Theta* guide, the same static map as polygons and the same moving
@@ -38,7 +42,7 @@ from .events import count, first_events
 from .runner import Suite, Trial, numeric, trial_seed
 
 NAME = "fleet"
-ARMS = ["coordinated", "uncoordinated", "orca"]
+ARMS = ["coordinated", "reactive", "uncoordinated", "orca"]
 SETTINGS = [0, 20]
 COLUMNS = ["scene", "obstacles", "arm", "trial", "seed", "status", "robots", "home", "collision_robot",
            "collision_obstacle", "collision_static", "deadlocks", "timeouts", "no_path", "makespan_s",
@@ -95,6 +99,8 @@ def scenario_text(scene: fleet_scenes.Scene, map_name: str, n_obstacles: int, se
             f"sim: {{max_time_s: {max_time_s(scene)}}}\n")
     if arm == "coordinated":
         text += "coordination: {}\n"
+    elif arm == "reactive":
+        text += "coordination: {mode: reactive}\n"
     return text
 
 
@@ -246,7 +252,10 @@ def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
                               sum(int(r["collision_static"]) for r in ran), sum(int(r["deadlocks"]) for r in ran),
                               sum(int(r["timeouts"]) for r in ran), mean(numeric(ran, "makespan_s")),
                               median(numeric(ran, "us_per_robot_step")), ""])
-    notes = ["Arms: **coordinated** — ours: IDWA+ following Theta* guides with priority coordination; "
+    notes = ["Arms: **coordinated** — ours: IDWA+ with prioritized planning in space–time (timed plans on a "
+             "lattice, priorities by Theta* path length, start reservation, re-scheduling; the plans' order of "
+             "passage kept); **reactive** — IDWA+ on Theta* guides with the paper's priority and secondary "
+             "departures step by step; "
              "**uncoordinated** — the same without coordination; **orca** — ORCA (RVO2 via `pyrvo`) towards the "
              "next node of the same Theta* guide, with the same static map (polygons) and the same moving "
              "obstacles (their recorded tracks; they do not yield). What each knows: the manoa arms see the "
