@@ -89,8 +89,9 @@ def max_time_s(scene: fleet_scenes.Scene) -> float:
 
 def scenario_text(scene: fleet_scenes.Scene, map_name: str, n_obstacles: int, seed: int, arm: str) -> str:
     """The scenario of one run in the documented YAML schema."""
+    safety = "" if scene.safety_m is None else f", safety_distance_m: {scene.safety_m}"
     robots = "\n".join(f"  - {{start: {json.dumps(s)}, goal: {json.dumps(g)}, radius_m: "
-                       f"{fleet_scenes.ROBOT_RADIUS_M}}}" for s, g in scene.robots)
+                       f"{fleet_scenes.ROBOT_RADIUS_M}{safety}}}" for s, g in scene.robots)
     lo, hi = OBSTACLE_SPEED_MPS
     text = (f"map: {map_name}\nrobots:\n{robots}\n"
             f"obstacles: {{count: {n_obstacles}, radius_m: {OBSTACLE_RADIUS_M}, speed_mps: [{lo}, {hi}], "

@@ -11,7 +11,8 @@ blocked, at a resolution) and robots (start ``[x, y, θ]``, goal ``[x, y]``, wor
   opposite end.
 - ``warehouse-N``: the Moving AI map ``warehouse-10-20-10-2-1`` (1 m cells, read from
   ``../shared/benchmarks/movingai``), N robots from the first rows of its ``even`` scenario file whose
-  starts and goals are distinct.
+  starts and goals are distinct; its 1 m aisles leave 0.2 m beside a robot, so its robots keep a safety
+  distance of 0.1 m (the default 0.2 m makes every move inadmissible).
 
 Every scene is deterministic (no seed); the moving obstacles come from the trial seed.
 """
@@ -38,6 +39,8 @@ class Scene:
     resolution_m: float
     robots: List[Tuple[List[float], List[float]]] = field(default_factory=list)
     note: str = ""
+    #: The robots' safety distance, m (``None``: the default, 0.2 m).
+    safety_m: Optional[float] = None
 
     @property
     def size_m(self) -> Tuple[float, float]:
@@ -166,7 +169,10 @@ def warehouse(n: int) -> Optional[Scene]:
         robots.append(_robot(s, g))
         if len(robots) == n:
             break
-    return Scene(f"warehouse-{n}", a, 1.0, robots, "Moving AI warehouse-10-20-10-2-1 (1 m cells)")
+    # its 1 m aisles leave 0.2 m beside a 0.3 m robot: the default 0.2 m safety distance would make every
+    # move inadmissible, so the robots keep 0.1 m
+    return Scene(f"warehouse-{n}", a, 1.0, robots, "Moving AI warehouse-10-20-10-2-1 (1 m cells; safety 0.1 m)",
+                 safety_m=0.1)
 
 
 #: The suite's scenes, in table order.
