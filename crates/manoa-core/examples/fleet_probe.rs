@@ -5,8 +5,8 @@
 //! `cargo run --release -p manoa-core --example fleet_probe -- SCENARIO.json`
 
 use manoa_core::grid::io::load;
-use manoa_core::sim::episode::run_episode;
 use manoa_core::sim::Scenario;
+use manoa_core::sim::episode::run_episode;
 use std::path::Path;
 
 fn main() {
@@ -21,9 +21,16 @@ fn main() {
         .expect("the map");
     let t0 = std::time::Instant::now();
     let mut world = s.build_world(&map).expect("a world");
-    println!("build {:.1} ms, mode {:?}", t0.elapsed().as_secs_f64() * 1e3, s.coordination_mode());
+    println!(
+        "build {:.1} ms, mode {:?}",
+        t0.elapsed().as_secs_f64() * 1e3,
+        s.coordination_mode()
+    );
     if let Some(ex) = &world.executor {
-        println!("order {:?} reschedules {} delays {:?}", ex.order, ex.reschedules, ex.delays_s);
+        println!(
+            "order {:?} reschedules {} delays {:?}",
+            ex.order, ex.reschedules, ex.delays_s
+        );
         for i in 0..world.robots.len() {
             println!(
                 "robot {i}: plan {} waypoints {} planned arrival {:?}",
@@ -73,10 +80,21 @@ fn main() {
                 let c = w2.plan_command(i);
                 println!(
                     "t {:.1} ({:.2},{:.2},{:.2}) v {:.2} {:?} prog {:?} {:?} held {} stuck {}",
-                    w2.t_s, st.x_m, st.y_m, st.theta_rad, st.v_mps, w2.robots[i].status,
+                    w2.t_s,
+                    st.x_m,
+                    st.y_m,
+                    st.theta_rad,
+                    st.v_mps,
+                    w2.robots[i].status,
                     w2.executor.as_ref().and_then(|e| e.progress(i)),
-                    c.map(|c| (c.interim_start, c.interim_goal, c.speed_cap_mps, c.waiting_for)),
-                    w2.held(i), w2.is_stuck(i)
+                    c.map(|c| (
+                        c.interim_start,
+                        c.interim_goal,
+                        c.speed_cap_mps,
+                        c.waiting_for
+                    )),
+                    w2.held(i),
+                    w2.is_stuck(i)
                 );
             }
         }

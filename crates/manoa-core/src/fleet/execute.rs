@@ -15,6 +15,7 @@
 
 use super::schedule::Schedule;
 use crate::local::context::dist;
+use std::collections::BTreeMap;
 
 /// How far (path length) a robot may lag behind the waypoint another waits for, m (chosen:
 /// 0.25, inside the coordination margin): robots that follow each other closely in the plan
@@ -99,20 +100,48 @@ impl Executor {
             .collect();
         // dependencies: for each (i, k) and j that comes within the gap of k before i gets
         // there, the last waypoint m' of j that j reaches before i reaches k
-        for i in 0..n {
-            let Some(pi) = &s.plans[i] else { continue };
-            let mut deps = vec![Vec::new(); pi.waypoints.len()];
-            for j in 0..n {
-                if j == i {
-                    continue;
+        // j's waypoints by squares of the largest gap: the first index in each square
+        let side = s.gaps.iter().flatten().copied().fold(0.1, f64::max);
+        let cell = |p: [f64; 2]| ((p[0] / side).floor() as i64, (p[1] / side).floor() as i64);
+        let first_in: Vec<BTreeMap<(i64, i64), usize>> = s
+            .plans
+            .iter()
+            .map(|p| {
+                let mut m = BTreeMap::new();
+                if let Some(p) = p {
+                    for (k, w) in p.waypoints.iter().enumerate() {
+                        m.entry(cell(w.position)).or_insert(k);
+                    }
                 }
-                let Some(pj) = &s.plans[j] else { continue };
+                m
+            })
+            .collect();
+        for (i, pi) in s.plans.iter().enumerate() {
+            let Some(pi) = pi else { continue };
+            let mut deps = vec![Vec::new(); pi.waypoints.len()];
+            for (j, pj) in s.plans.iter().enumerate() {
+                let Some(pj) = pj.as_ref().filter(|_| j != i) else {
+                    continue;
+                };
                 let g = s.gaps[i][j];
                 let arrive_j: Vec<f64> = pj.waypoints.iter().map(|w| w.arrive_s).collect();
                 let arc_j = &tracks[j].as_ref().expect("planned").arc_m;
                 for (k, wk) in pi.waypoints.iter().enumerate() {
                     let before = arrive_j.partition_point(|&t| t < wk.arrive_s);
-                    let near = pj.waypoints[..before]
+                    // the first of j's waypoints in the squares around k: a bound for the scan
+                    let (ci, cj) = cell(wk.position);
+                    let mut from = usize::MAX;
+                    for di in -1..=1 {
+                        for dj in -1..=1 {
+                            if let Some(&f) = first_in[j].get(&(ci + di, cj + dj)) {
+                                from = from.min(f);
+                            }
+                        }
+                    }
+                    if from >= before {
+                        continue;
+                    }
+                    let near = pj.waypoints[from..before]
                         .iter()
                         .any(|wm| dist(wk.position, wm.position) < g);
                     if near {
@@ -163,7 +192,9 @@ impl Executor {
                 continue;
             }
             for &(j, m) in &t.deps[k] {
-                let pj = self.tracks[j as usize].as_ref().map_or(usize::MAX, |o| o.progress);
+                let pj = self.tracks[j as usize]
+                    .as_ref()
+                    .map_or(usize::MAX, |o| o.progress);
                 if pj < m as usize {
                     return Some((k - 1, j as usize, m as usize, pj));
                 }
@@ -190,7 +221,9 @@ impl Executor {
                 if stopped(j) {
                     continue;
                 }
-                let done = self.tracks[j].as_ref().is_none_or(|o| o.progress >= m as usize);
+                let done = self.tracks[j]
+                    .as_ref()
+                    .is_none_or(|o| o.progress >= m as usize);
                 if !done {
                     return (k - 1, Some(j));
                 }
@@ -239,7 +272,8 @@ impl Executor {
             let l = dist(a, b);
             if l > 1e-9 {
                 let along = ((pos[0] - a[0]) * (b[0] - a[0]) + (pos[1] - a[1]) * (b[1] - a[1])) / l;
-                let off = ((pos[0] - a[0]) * (b[1] - a[1]) - (pos[1] - a[1]) * (b[0] - a[0])).abs() / l;
+                let off =
+                    ((pos[0] - a[0]) * (b[1] - a[1]) - (pos[1] - a[1]) * (b[0] - a[0])).abs() / l;
                 if along >= l && off <= 2.0 * reach {
                     t.progress += 1;
                     continue;
@@ -268,7 +302,11 @@ impl Executor {
             if t.arc_m[k + 1] >= target_arc {
                 let (a, b) = (t.points[k], t.points[k + 1]);
                 let l = t.arc_m[k + 1] - t.arc_m[k];
-                let f = if l > 1e-12 { (target_arc - t.arc_m[k]) / l } else { 1.0 };
+                let f = if l > 1e-12 {
+                    (target_arc - t.arc_m[k]) / l
+                } else {
+                    1.0
+                };
                 g = [a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])];
                 break;
             }

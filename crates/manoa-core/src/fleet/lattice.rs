@@ -94,9 +94,8 @@ impl Lattice {
         };
         // a move keeps the clearance if its end points do and the points between them, every
         // quarter of a cell or less, do too
-        let samples = ((step * std::f64::consts::SQRT_2 / (map.resolution_m() / 4.0)).ceil()
-            as usize)
-            .max(2);
+        let samples =
+            ((step * std::f64::consts::SQRT_2 / (map.resolution_m() / 4.0)).ceil() as usize).max(2);
         for id in 0..nx * ny {
             if !lat.free[id] {
                 continue;

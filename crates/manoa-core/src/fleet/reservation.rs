@@ -36,7 +36,10 @@ impl Piece {
         if !dt.is_finite() || dt <= 0.0 {
             return [0.0, 0.0];
         }
-        [(self.p1[0] - self.p0[0]) / dt, (self.p1[1] - self.p0[1]) / dt]
+        [
+            (self.p1[0] - self.p0[0]) / dt,
+            (self.p1[1] - self.p0[1]) / dt,
+        ]
     }
 
     /// Position at `t_s` (clamped to the piece's times).

@@ -30,7 +30,7 @@ use crate::grid::GridMap;
 use crate::local::context::dist;
 use rand::RngExt;
 use rand::seq::SliceRandom;
-use std::collections::{HashMap, HashSet};
+use std::collections::{BTreeMap, BTreeSet};
 
 /// A robot to plan.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -115,34 +115,24 @@ pub fn pair_gaps(agents: &[Agent], margin_m: f64) -> Vec<Vec<f64>> {
 }
 
 /// Plans every robot in `order` (see the module docs).
-pub fn schedule(
-    map: &GridMap,
-    agents: &[Agent],
-    order: &[usize],
-    p: &ScheduleParams,
-) -> Schedule {
+pub fn schedule(map: &GridMap, agents: &[Agent], order: &[usize], p: &ScheduleParams) -> Schedule {
     let n = agents.len();
     let gaps = pair_gaps(agents, p.margin_m);
-    let mut lattices: HashMap<u64, Lattice> = HashMap::new();
+    let mut lattices: BTreeMap<u64, Lattice> = BTreeMap::new();
     for a in agents {
         lattices
             .entry(a.clearance_m.to_bits())
             .or_insert_with(|| Lattice::new(map, p.lattice_m, a.clearance_m));
     }
-    let pad = gaps
-        .iter()
-        .flatten()
-        .copied()
-        .fold(0.0, f64::max)
-        .max(0.1);
+    let pad = gaps.iter().flatten().copied().fold(0.0, f64::max).max(0.1);
     let (w, h) = map.size_m();
     let mut order = order.to_vec();
     let mut delays = vec![0.0f64; n];
     let key = |o: &[usize], d: &[f64]| -> (Vec<usize>, Vec<u64>) {
         (o.to_vec(), d.iter().map(|x| x.to_bits()).collect())
     };
-    let mut tried: HashSet<(Vec<usize>, Vec<u64>)> = HashSet::new();
-    let mut topped: HashSet<usize> = HashSet::new();
+    let mut tried: BTreeSet<(Vec<usize>, Vec<u64>)> = BTreeSet::new();
+    let mut topped: BTreeSet<usize> = BTreeSet::new();
     type Kept = (usize, Vec<usize>, Vec<Option<Plan>>, Vec<f64>);
     let mut kept: Option<Kept> = None;
     let mut reschedules = 0;
@@ -320,7 +310,10 @@ mod tests {
             !(corridor || bay)
         })
         .unwrap();
-        let agents = vec![agent([1.0, 1.7], [11.0, 1.7]), agent([11.0, 1.7], [1.0, 1.7])];
+        let agents = vec![
+            agent([1.0, 1.7], [11.0, 1.7]),
+            agent([11.0, 1.7], [1.0, 1.7]),
+        ];
         let s = schedule(&map, &agents, &[0, 1], &params());
         assert!(s.plans.iter().all(Option::is_some), "{:?}", s.order);
         assert_separated(&s);

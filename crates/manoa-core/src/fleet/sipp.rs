@@ -18,7 +18,7 @@ use super::reservation::{Piece, Reservations, TimedPath};
 use crate::grid::GridMap;
 use crate::local::context::dist;
 use std::cmp::Ordering;
-use std::collections::{BinaryHeap, HashMap};
+use std::collections::{BTreeMap, BinaryHeap};
 
 /// Departure times are tried this far apart when a move meets a reserved disc, s.
 pub const DEPART_STEP_S: f64 = 0.1;
@@ -135,7 +135,7 @@ pub fn plan(
     if (start_join.is_empty() || goal_join.is_empty()) && !direct {
         return Err(Failure::Unattached);
     }
-    let goal_links: HashMap<usize, f64> = goal_join.iter().copied().collect();
+    let goal_links: BTreeMap<usize, f64> = goal_join.iter().copied().collect();
     let h_dist = lat.distances_from(&goal_join);
     let v = q.speed_mps.max(1e-6);
     let pos = |u: usize| -> [f64; 2] {
@@ -151,21 +151,23 @@ pub fn plan(
         if u == goal {
             0.0
         } else if u == start {
-            start_join
-                .iter()
-                .map(|&(p, d)| d + h_dist[p])
-                .fold(if direct { dist(q.start, q.goal) } else { f64::INFINITY }, f64::min)
-                / v
+            start_join.iter().map(|&(p, d)| d + h_dist[p]).fold(
+                if direct {
+                    dist(q.start, q.goal)
+                } else {
+                    f64::INFINITY
+                },
+                f64::min,
+            ) / v
         } else {
             (h_dist[u] - q.goal_radius_m).max(0.0) / v
         }
     };
     let ends = |u: usize| u == goal || (u < n && dist(lat.point(u), q.goal) <= q.goal_radius_m);
-    let mut intervals: HashMap<usize, Vec<(f64, f64)>> = HashMap::new();
+    let mut intervals: Vec<Option<Vec<(f64, f64)>>> = vec![None; n + 2];
     let mut safe = |u: usize, res: &mut Reservations| -> Vec<(f64, f64)> {
-        intervals
-            .entry(u)
-            .or_insert_with(|| res.safe_intervals(pos(u), gap))
+        intervals[u]
+            .get_or_insert_with(|| res.safe_intervals(pos(u), gap))
             .clone()
     };
     let s0 = safe(start, res);
@@ -179,15 +181,19 @@ pub fn plan(
         depart_parent_s: 0.0,
         parent: usize::MAX,
     }];
-    let mut best: HashMap<(usize, usize), f64> = HashMap::new();
-    best.insert((start, 0), 0.0);
+    // best arrival per (node, interval)
+    let mut best: Vec<Vec<(usize, f64)>> = vec![Vec::new(); n + 2];
+    let get = |b: &Vec<Vec<(usize, f64)>>, u: usize, k: usize| {
+        b[u].iter().find(|e| e.0 == k).map(|e| e.1)
+    };
+    best[start].push((0, 0.0));
     let mut open = BinaryHeap::new();
     open.push(Open(h(start), 0.0, 0));
     let mut expansions = 0;
     let mut succ: Vec<(usize, f64)> = Vec::new();
     while let Some(Open(_, g, si)) = open.pop() {
         let s = states[si];
-        if best.get(&(s.node, s.interval)).is_some_and(|&b| b < g) {
+        if get(&best, s.node, s.interval).is_some_and(|b| b < g) {
             continue;
         }
         if ends(s.node) && safe(s.node, res)[s.interval].1.is_infinite() {
@@ -246,10 +252,13 @@ pub fn plan(
                 if arrive > q.max_time_s {
                     continue;
                 }
-                if best.get(&(u, k)).is_some_and(|&b| b <= arrive) {
+                if get(&best, u, k).is_some_and(|b| b <= arrive) {
                     continue;
                 }
-                best.insert((u, k), arrive);
+                match best[u].iter_mut().find(|e| e.0 == k) {
+                    Some(e) => e.1 = arrive,
+                    None => best[u].push((k, arrive)),
+                }
                 states.push(State {
                     node: u,
                     interval: k,

@@ -33,7 +33,11 @@ pub fn coordinate(world: &mut World, p: &CoordinationParams, clearances_m: &[f64
             goal_radius_m: (world.params.goal_tolerance_m - GOAL_MARGIN_M).max(0.0),
         })
         .collect();
-    let lengths: Vec<f64> = world.robots.iter().map(|r| guide_length_m(&r.guide)).collect();
+    let lengths: Vec<f64> = world
+        .robots
+        .iter()
+        .map(|r| guide_length_m(&r.guide))
+        .collect();
     let rank = ranks_by_length(&lengths);
     let mut order: Vec<usize> = (0..agents.len())
         .filter(|&i| world.robots[i].status == RunStatus::Running)

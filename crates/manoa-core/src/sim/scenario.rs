@@ -650,13 +650,14 @@ impl Scenario {
     /// `reactive`.
     pub fn coordination_mode(&self) -> Option<CoordinationMode> {
         let c = self.coordination.as_ref()?;
-        Some(c.mode.unwrap_or(
-            if self.robots.len() >= 2 && self.global_planner.is_some() {
-                CoordinationMode::Prioritized
-            } else {
-                CoordinationMode::Reactive
-            },
-        ))
+        Some(
+            c.mode
+                .unwrap_or(if self.robots.len() >= 2 && self.global_planner.is_some() {
+                    CoordinationMode::Prioritized
+                } else {
+                    CoordinationMode::Reactive
+                }),
+        )
     }
 }
 
