@@ -45,7 +45,7 @@ fn main() {
         let ex = world.executor.as_ref().unwrap();
         let pts = ex.path(i).unwrap();
         for (k, p) in pts.iter().enumerate() {
-            if k % 5 == 0 || k + 1 == pts.len() {
+            if k < 14 || k % 5 == 0 || k + 1 == pts.len() {
                 print!("{k}:({:.2},{:.2}) ", p[0], p[1]);
             }
         }

@@ -265,6 +265,23 @@ impl Executor {
                 t.progress = k;
                 continue;
             }
+            // or the waypoint in that window nearest the robot, when it is nearer than the last
+            // reached one and within `2 reach` (the local planner cut a corner of the path)
+            let here = dist(pos, t.points[t.progress]);
+            let mut nearest: Option<(usize, f64)> = None;
+            for k in t.progress + 1..=hold {
+                if t.arc_m[k] - base > self.lookahead_m {
+                    break;
+                }
+                let d = dist(pos, t.points[k]);
+                if d < here && d <= 2.0 * reach && nearest.is_none_or(|(_, b)| d < b) {
+                    nearest = Some((k, d));
+                }
+            }
+            if let Some((k, _)) = nearest {
+                t.progress = k;
+                continue;
+            }
             if t.progress >= hold {
                 break;
             }
