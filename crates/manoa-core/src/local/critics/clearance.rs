@@ -21,9 +21,10 @@
 //! admissible only if it gets no closer than now — otherwise every candidate would be illegal
 //! and the robot could only brake, even away from the obstacle. A gap ≤ 0 is always illegal.
 
+use super::extension::Extension;
+use super::moving_gap::{Discs, GapParams, Scratch, lower_gaps, lt_min};
 use super::{Critic, Score};
 use crate::local::context::LocalContext;
-use crate::local::robot::RobotState;
 use crate::sim::obstacles::MovingObstacle;
 
 /// Boundary squares (blocked cells with a free 4-neighbour) in the window around the robot above
@@ -54,8 +55,11 @@ pub struct ClearanceCritic {
     near_box: Vec<([f64; 4], f64)>,
     /// Centres of the near obstacles at poses 1..poses (struct of arrays, `poses − 1` per
     /// obstacle): predicted at each pose's time, or now (snapshot). Shared by all rollouts.
-    near_x: Vec<f64>,
-    near_y: Vec<f64>,
+    discs: Discs,
+    /// The near obstacles' indices (into `near_box` and `discs`), nearest first.
+    order: Vec<usize>,
+    /// Every rollout's extension past its end (this cycle).
+    ext: Extension,
     /// If true, any contact within the whole prediction time makes a rollout illegal
     /// (PythonRobotics' rule); if false (default), only a contact the robot could not brake
     /// before (Fox et al. 1997's admissible velocities).
@@ -99,8 +103,9 @@ impl ClearanceCritic {
             field_cells: FIELD_CELLS,
             margin_m: 0.0,
             near_box: Vec::new(),
-            near_x: Vec::new(),
-            near_y: Vec::new(),
+            discs: Discs::default(),
+            order: Vec::new(),
+            ext: Extension::default(),
             full_horizon: true,
             tiered: false,
             tier_tolerance_s: 0.0,
@@ -109,12 +114,6 @@ impl ClearanceCritic {
             span_floor_m: 0.0,
             growth_mps: 0.0,
         }
-    }
-
-    /// The predicted obstacles' growth at pose `k + 1` (index `k` of the per-pose arrays), m.
-    #[inline]
-    fn growth_at(&self, k: usize, dt: f64) -> f64 {
-        self.growth_mps * (k + 1) as f64 * dt
     }
 
     /// Poses checked past the rollout's end (moving obstacles only).
@@ -171,11 +170,10 @@ impl Critic for ClearanceCritic {
         self.margin_m = g0.min(ctx.limits.safety_distance_m).max(1e-9);
         let kk = ctx.rollouts.poses().saturating_sub(1) + ke;
         self.near_box.clear();
-        self.near_x.clear();
-        self.near_y.clear();
+        self.discs.clear(kk);
         for &j in &self.near {
             let o = &ctx.obstacles[j];
-            let start = self.near_x.len();
+            let start = self.discs.x_m.len();
             // a disc farther from every static obstacle than it can travel cannot reflect:
             // then the straight line is the simulator's motion
             let bounces = ctx.predict_obstacles
@@ -192,25 +190,36 @@ impl Critic for ClearanceCritic {
                 };
                 for _ in 1..=kk {
                     m.step(ctx.map, dt);
-                    self.near_x.push(m.x_m);
-                    self.near_y.push(m.y_m);
+                    self.discs.x_m.push(m.x_m);
+                    self.discs.y_m.push(m.y_m);
                 }
             } else {
                 for k in 1..=kk {
                     let p = o.at(k as f64 * dt, ctx.predict_obstacles);
-                    self.near_x.push(p[0]);
-                    self.near_y.push(p[1]);
+                    self.discs.x_m.push(p[0]);
+                    self.discs.y_m.push(p[1]);
                 }
             }
             let (mut b, pad) = ([o.x_m, o.x_m, o.y_m, o.y_m], r + o.radius_m + cap);
-            for (&x, &y) in self.near_x[start..].iter().zip(&self.near_y[start..]) {
+            for (&x, &y) in self.discs.x_m[start..].iter().zip(&self.discs.y_m[start..]) {
                 b = [b[0].min(x), b[1].max(x), b[2].min(y), b[3].max(y)];
             }
+            self.discs.finish(start, r + o.radius_m, [o.x_m, o.y_m]);
             self.near_box.push((
                 [b[0] - pad, b[1] + pad, b[2] - pad, b[3] + pad],
                 r + o.radius_m,
             ));
         }
+        // nearest first, so that the pruning's bound falls early (any order gives the same gaps)
+        self.order.clear();
+        self.order.extend(0..self.near.len());
+        let d0 = |k: usize| {
+            let o = &ctx.obstacles[self.near[k]];
+            (o.x_m - x0[0]).hypot(o.y_m - x0[1]) - o.radius_m
+        };
+        self.order
+            .sort_by(|&a, &b| d0(a).total_cmp(&d0(b)).then(a.cmp(&b)));
+        self.ext.compute(ctx.rollouts, ke);
         // blocked cells (inside the map; the border is exact and analytic) within reach
         self.squares.clear();
         let res = ctx.map.resolution_m();
@@ -256,9 +265,16 @@ impl Critic for ClearanceCritic {
         let mut py = vec![0.0f64; kk];
         let mut rel: Vec<usize> = Vec::with_capacity(self.near_box.len());
         let mut rel_sq = self.rel_sq.clone();
-        // per pose k ≥ 1 of the current rollout: the gap, and the nearest obstacle's d²
+        // per pose k ≥ 1 of the current rollout: the gap
         let mut gap = vec![0.0f64; kk];
-        let mut d2o = vec![0.0f64; kk];
+        let mut scratch = Scratch::default();
+        let gp = GapParams {
+            robot_step_m: 0.0,
+            floor_m: lt_max(margin, HIT_GAP_M),
+            growth_mps: self.growth_mps,
+            dt_s: dt,
+            bbox_m: [0.0; 4],
+        };
         // per rollout (tiered only): first contact time (∞ if none) and minimum gap
         let mut tiers: Vec<(f64, f64, f64)> =
             Vec::with_capacity(if self.tiered { out.len() } else { 0 });
@@ -266,30 +282,12 @@ impl Critic for ClearanceCritic {
             // obstacles whose (swept) disc can come within `cap` of this rollout's box
             px[..k0].copy_from_slice(&ro.xs(c)[1..]);
             py[..k0].copy_from_slice(&ro.ys(c)[1..]);
-            let mut bb = ro.bbox_m[c];
-            if ke > 0 {
-                let e = ro.end(c);
-                let mut st = RobotState {
-                    x_m: e[0],
-                    y_m: e[1],
-                    theta_rad: ro.theta_end_rad[c],
-                    v_mps: ro.v_mps[c],
-                    omega_rps: ro.omega_rps[c],
-                };
-                for k in k0..kk {
-                    st = st.advanced(st.v_mps, st.omega_rps, dt);
-                    px[k] = st.x_m;
-                    py[k] = st.y_m;
-                    bb = [
-                        bb[0].min(st.x_m),
-                        bb[1].min(st.y_m),
-                        bb[2].max(st.x_m),
-                        bb[3].max(st.y_m),
-                    ];
-                }
-            }
+            px[k0..].copy_from_slice(self.ext.xs(c));
+            py[k0..].copy_from_slice(self.ext.ys(c));
+            let bb = self.ext.bbox_m[c];
             rel.clear();
-            for (j, (b, _)) in self.near_box.iter().enumerate() {
+            for &j in &self.order {
+                let b = &self.near_box[j].0;
                 if b[1] >= bb[0] && b[0] <= bb[2] && b[3] >= bb[1] && b[2] <= bb[3] {
                     rel.push(j);
                 }
@@ -333,40 +331,13 @@ impl Critic for ClearanceCritic {
                     *g = lt_min(d2.sqrt(), cap + r) - r;
                 }
             }
-            // moving obstacles: squared distances first, one square root per pose when the
-            // relevant discs share a radius (min of √ = √ of min), else one per pair
-            if let Some(&j0) = rel.first() {
-                let rr0 = self.near_box[j0].1;
-                if rel.iter().all(|&j| self.near_box[j].1 == rr0) {
-                    d2o.fill(f64::INFINITY);
-                    for &j in &rel {
-                        let ox = &self.near_x[j * kk..(j + 1) * kk];
-                        let oy = &self.near_y[j * kk..(j + 1) * kk];
-                        for ((((d, &x), &y), &px), &py) in
-                            d2o.iter_mut().zip(&px).zip(&py).zip(ox).zip(oy)
-                        {
-                            let (dx, dy) = (x - px, y - py);
-                            *d = lt_min(*d, dx * dx + dy * dy);
-                        }
-                    }
-                    for (k, (g, &d)) in gap.iter_mut().zip(&d2o).enumerate() {
-                        *g = lt_min(*g, d.sqrt() - rr0 - self.growth_at(k, dt));
-                    }
-                } else {
-                    for &j in &rel {
-                        let rr = self.near_box[j].1;
-                        let ox = &self.near_x[j * kk..(j + 1) * kk];
-                        let oy = &self.near_y[j * kk..(j + 1) * kk];
-                        for (k, ((((g, &x), &y), &px), &py)) in
-                            gap.iter_mut().zip(&px).zip(&py).zip(ox).zip(oy).enumerate()
-                        {
-                            let (dx, dy) = (x - px, y - py);
-                            *g =
-                                lt_min(*g, (dx * dx + dy * dy).sqrt() - rr - self.growth_at(k, dt));
-                        }
-                    }
-                }
-            }
+            // moving obstacles (exact, pruned: see `moving_gap`)
+            let step = GapParams {
+                robot_step_m: ro.v_mps[c].abs() * dt * (1.0 + 1e-12) + 1e-12,
+                bbox_m: bb,
+                ..gp
+            };
+            lower_gaps(&mut gap, &px, &py, &self.discs, &rel, &step, &mut scratch);
             // the first contact ends the scan (Fox et al.: can the robot stop before it?)
             let commit_s = if self.full_horizon {
                 f64::INFINITY
@@ -424,12 +395,6 @@ impl Critic for ClearanceCritic {
 
 /// A gap at or below this is a touch for the time-to-contact tiers, m.
 const HIT_GAP_M: f64 = 0.02;
-
-/// `a.min(b)` for non-NaN operands, as one `minsd`/`minpd`.
-#[inline(always)]
-fn lt_min(a: f64, b: f64) -> f64 {
-    if a < b { a } else { b }
-}
 
 /// `a.max(b)` for non-NaN operands, as one `maxsd`/`maxpd`.
 #[inline(always)]

@@ -13,8 +13,10 @@
 
 pub mod clearance;
 pub mod danger_zone;
+pub mod extension;
 pub mod goal_distance;
 pub mod heading;
+pub mod moving_gap;
 pub mod path_following;
 pub mod velocity;
 

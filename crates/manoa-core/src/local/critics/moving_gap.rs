@@ -1,0 +1,302 @@
+//! The moving obstacles' part of the clearance gate's per-pose gaps, with exact pruning.
+//!
+//! A rollout's verdict depends on its gaps `g_k` only through: the minimum over all poses, the
+//! first pose below the safety margin (and the gap there), and the first pose at or below the
+//! touch gap. So an obstacle's term `|p_k − o_k| − r − r_j − growth_k` at pose `k` can be left
+//! out whenever it is at least `t = max(U, floor)`, `U` being the smallest gap already known
+//! (from static obstacles and the obstacles done so far: an upper bound on the final minimum)
+//! and `floor` the larger of the margin and the touch gap: then it is never a pose's minimum
+//! below `U`, never below the margin and never a touch — every output is the same, bit for bit.
+//!
+//! The test runs per block of [`BLOCK_POSES`] poses on the middle pose: robot and obstacle each
+//! move at most one step length per pose (the robot `|v|·dt`, the obstacle its largest step of
+//! the prediction), so `|p_k − o_k| ≥ |p_mid − o_mid| − (step_robot + step_obstacle)·|k − mid|`;
+//! a block whose bound clears `t` (with [`PRUNE_SLACK_M`] for rounding) is skipped. Obstacles go
+//! nearest first (the caller's order), so `U` falls early.
+
+/// Poses per block of the pruning test.
+pub const BLOCK_POSES: usize = 5;
+
+/// Slack of the pruning test against rounding, m (a skipped term clears `t` by at least this).
+pub const PRUNE_SLACK_M: f64 = 1e-6;
+
+/// The discs near the robot this cycle: centres at poses `0..poses` (pose `k` at time
+/// `(k + 1)·dt`), struct of arrays, `poses` per disc.
+#[derive(Debug, Clone, Default)]
+pub struct Discs {
+    /// Poses per disc.
+    pub poses: usize,
+    /// Centre x per disc and pose, m.
+    pub x_m: Vec<f64>,
+    /// Centre y per disc and pose, m.
+    pub y_m: Vec<f64>,
+    /// Robot radius plus disc radius, per disc, m.
+    pub reach_m: Vec<f64>,
+    /// An upper bound on the distance between consecutive centres, per disc, m.
+    pub step_m: Vec<f64>,
+    /// Bounding box `[x_min, y_min, x_max, y_max]` of each disc's centres, m.
+    pub bbox_m: Vec<[f64; 4]>,
+    /// Centres at the middle pose of each block, per disc (`blocks` each), m.
+    mid_x: Vec<f64>,
+    mid_y: Vec<f64>,
+}
+
+impl Discs {
+    /// Removes every disc (`poses` per disc from now on).
+    pub fn clear(&mut self, poses: usize) {
+        self.poses = poses;
+        self.x_m.clear();
+        self.y_m.clear();
+        self.reach_m.clear();
+        self.step_m.clear();
+        self.bbox_m.clear();
+        self.mid_x.clear();
+        self.mid_y.clear();
+    }
+
+    /// Closes the disc whose centres were just pushed onto `x_m`, `y_m` (from `start`), with
+    /// radius sum `reach_m`, starting at `from` (the centre now); returns its index.
+    pub fn finish(&mut self, start: usize, reach_m: f64, from: [f64; 2]) -> usize {
+        let (mut px, mut py) = (from[0], from[1]);
+        let mut d2 = 0.0f64;
+        let mut b = [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        for (&x, &y) in self.x_m[start..].iter().zip(&self.y_m[start..]) {
+            d2 = d2.max((x - px) * (x - px) + (y - py) * (y - py));
+            (px, py) = (x, y);
+            b = [b[0].min(x), b[1].min(y), b[2].max(x), b[3].max(y)];
+        }
+        for m in Blocks::new(self.poses) {
+            self.mid_x.push(self.x_m[start + m.mid]);
+            self.mid_y.push(self.y_m[start + m.mid]);
+        }
+        self.bbox_m.push(b);
+        self.reach_m.push(reach_m);
+        self.step_m.push(d2.sqrt() * (1.0 + 1e-12) + 1e-12);
+        self.reach_m.len() - 1
+    }
+
+    fn path(&self, j: usize) -> (&[f64], &[f64]) {
+        let p = self.poses;
+        (&self.x_m[j * p..(j + 1) * p], &self.y_m[j * p..(j + 1) * p])
+    }
+
+    fn mids(&self, j: usize) -> (&[f64], &[f64]) {
+        let nb = self.poses.div_ceil(BLOCK_POSES);
+        (
+            &self.mid_x[j * nb..(j + 1) * nb],
+            &self.mid_y[j * nb..(j + 1) * nb],
+        )
+    }
+}
+
+/// One block of poses: `start..end`, its middle pose and the largest index distance from it.
+#[derive(Debug, Clone, Copy)]
+struct Block {
+    start: usize,
+    end: usize,
+    mid: usize,
+    half: f64,
+}
+
+/// The blocks of `poses` poses, in order.
+struct Blocks {
+    poses: usize,
+    next: usize,
+}
+
+impl Blocks {
+    fn new(poses: usize) -> Self {
+        Blocks { poses, next: 0 }
+    }
+}
+
+impl Iterator for Blocks {
+    type Item = Block;
+    fn next(&mut self) -> Option<Block> {
+        let start = self.next;
+        if start >= self.poses {
+            return None;
+        }
+        let end = (start + BLOCK_POSES).min(self.poses);
+        self.next = end;
+        let mid = (start + end - 1) / 2;
+        Some(Block {
+            start,
+            end,
+            mid,
+            half: (mid - start).max(end - 1 - mid) as f64,
+        })
+    }
+}
+
+/// Scratch of [`lower_gaps`], reused between rollouts.
+#[derive(Debug, Clone, Default)]
+pub struct Scratch {
+    d2: Vec<f64>,
+    touched: Vec<bool>,
+    blocks: Vec<Block>,
+    mid_x: Vec<f64>,
+    mid_y: Vec<f64>,
+    live: Vec<usize>,
+    dmid: Vec<f64>,
+}
+
+/// What [`lower_gaps`] needs besides the poses and the gaps.
+#[derive(Debug, Clone, Copy)]
+pub struct GapParams {
+    /// The largest distance between consecutive robot poses, m.
+    pub robot_step_m: f64,
+    /// The larger of the safety margin and the touch gap, m.
+    pub floor_m: f64,
+    /// Growth of the predicted discs' radius, m/s.
+    pub growth_mps: f64,
+    /// Bounding box `[x_min, y_min, x_max, y_max]` of the robot poses, m.
+    pub bbox_m: [f64; 4],
+    /// Time between poses, s.
+    pub dt_s: f64,
+}
+
+impl GapParams {
+    #[inline]
+    fn growth(&self, k: usize) -> f64 {
+        self.growth_mps * (k + 1) as f64 * self.dt_s
+    }
+}
+
+/// Lowers each `gap[k]` (static part already in) to the gap to the discs `rel` (indices into
+/// `discs`, nearest first) at robot pose `(px[k], py[k])`, leaving out only terms that cannot
+/// change the verdict (see the module docs). When the discs share a radius, the squared
+/// distances are reduced first and one square root taken per pose (√ of the min = min of √).
+pub fn lower_gaps(
+    gap: &mut [f64],
+    px: &[f64],
+    py: &[f64],
+    discs: &Discs,
+    rel: &[usize],
+    p: &GapParams,
+    scratch: &mut Scratch,
+) {
+    let Some(&first) = rel.first() else {
+        return;
+    };
+    let kk = gap.len();
+    let rr0 = discs.reach_m[first];
+    let shared = rel.iter().all(|&j| discs.reach_m[j] == rr0);
+    let mut u = gap.iter().fold(f64::INFINITY, |a, &g| lt_min(a, g));
+    let Scratch {
+        d2: d2o,
+        touched,
+        blocks,
+        mid_x,
+        mid_y,
+        live,
+        dmid,
+    } = scratch;
+    if blocks.len() != kk.div_ceil(BLOCK_POSES) || blocks.last().is_none_or(|b| b.end != kk) {
+        blocks.clear();
+        blocks.extend(Blocks::new(kk));
+    }
+    let nb = blocks.len();
+    touched.clear();
+    touched.resize(nb, false);
+    mid_x.clear();
+    mid_y.clear();
+    mid_x.extend(blocks.iter().map(|b| px[b.mid]));
+    mid_y.extend(blocks.iter().map(|b| py[b.mid]));
+    if shared {
+        d2o.clear();
+        d2o.resize(kk, f64::INFINITY);
+    }
+    // pass 1: the middle pose of every block of every disc that can come within reach of the
+    // rollout's box: its squared distance, and its term (an actual gap, so a bound on the minimum)
+    let rb = p.bbox_m;
+    live.clear();
+    dmid.clear();
+    for &j in rel {
+        let ob = discs.bbox_m[j];
+        let bx = lt_max(lt_max(ob[0] - rb[2], rb[0] - ob[2]), 0.0);
+        let by = lt_max(lt_max(ob[1] - rb[3], rb[1] - ob[3]), 0.0);
+        let t = if u > p.floor_m { u } else { p.floor_m };
+        let reach = t + discs.reach_m[j] + p.growth(kk - 1) + PRUNE_SLACK_M;
+        if bx * bx + by * by > reach * reach {
+            continue;
+        }
+        live.push(j);
+        let (mx, my) = discs.mids(j);
+        let start = dmid.len();
+        dmid.extend(mid_x.iter().zip(mid_y.iter()).zip(mx.iter().zip(my)).map(
+            |((&ax, &ay), (&bx, &by))| {
+                let (dx, dy) = (ax - bx, ay - by);
+                dx * dx + dy * dy
+            },
+        ));
+        let d2 = dmid[start..]
+            .iter()
+            .fold(f64::INFINITY, |a, &d| lt_min(a, d));
+        u = lt_min(u, d2.sqrt() - discs.reach_m[j]);
+    }
+    // pass 2: the poses of the blocks whose bound does not clear `t`
+    for (n, &j) in live.iter().enumerate() {
+        let rr = discs.reach_m[j];
+        let st = p.robot_step_m + discs.step_m[j];
+        let t = if u > p.floor_m { u } else { p.floor_m };
+        let (ox, oy) = discs.path(j);
+        let mut low = f64::INFINITY;
+        for ((b, hit), &d2) in blocks
+            .iter()
+            .zip(touched.iter_mut())
+            .zip(&dmid[n * nb..(n + 1) * nb])
+        {
+            let reach = t + rr + p.growth(b.end - 1) + st * b.half + PRUNE_SLACK_M;
+            if d2 > reach * reach {
+                continue;
+            }
+            *hit = true;
+            let r = b.start..b.end;
+            let poses = px[r.clone()].iter().zip(&py[r.clone()]);
+            let centres = ox[r.clone()].iter().zip(&oy[r.clone()]);
+            if shared {
+                for ((d, (&x, &y)), (&cx, &cy)) in d2o[r].iter_mut().zip(poses).zip(centres) {
+                    let (dx, dy) = (x - cx, y - cy);
+                    let d2 = dx * dx + dy * dy;
+                    *d = lt_min(*d, d2);
+                    low = lt_min(low, d2);
+                }
+            } else {
+                for (k, ((&x, &y), (&cx, &cy))) in r.clone().zip(poses.zip(centres)) {
+                    let (dx, dy) = (x - cx, y - cy);
+                    let g = (dx * dx + dy * dy).sqrt() - rr - p.growth(k);
+                    gap[k] = lt_min(gap[k], g);
+                    low = lt_min(low, g);
+                }
+            }
+        }
+        // an upper bound on the final minimum (growth ≥ 0 only lowers the terms)
+        let bound = if shared { low.sqrt() - rr } else { low };
+        u = lt_min(u, bound);
+    }
+    if shared {
+        for (b, _) in blocks.iter().zip(touched.iter()).filter(|(_, t)| **t) {
+            for k in b.start..b.end {
+                gap[k] = lt_min(gap[k], d2o[k].sqrt() - rr0 - p.growth(k));
+            }
+        }
+    }
+}
+
+/// `a.max(b)` for non-NaN operands, as one `maxsd`/`maxpd`.
+#[inline(always)]
+pub fn lt_max(a: f64, b: f64) -> f64 {
+    if a > b { a } else { b }
+}
+
+/// `a.min(b)` for non-NaN operands, as one `minsd`/`minpd`.
+#[inline(always)]
+pub fn lt_min(a: f64, b: f64) -> f64 {
+    if a < b { a } else { b }
+}
