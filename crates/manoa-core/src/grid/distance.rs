@@ -6,6 +6,15 @@
 //! inside it; [`DistanceField::clearance`] and [`DistanceField::clearance_capped`] then return the
 //! **exact** distance from a point to the nearest blocked square (or the map border) by scanning
 //! only the cells that could be nearer.
+//!
+//! The field also holds the *boundary* squares (blocked cells with a free 4-neighbour inside the
+//! map: the point of a blocked region nearest to a free point lies on one of them) as a few
+//! axis-aligned rectangles ([`DistanceField::boundary_rects`]): each row's maximal runs of
+//! boundary squares, merged with the runs of the rows below that span the same columns. The
+//! distance from a point to a rectangle is the minimum of its distances to the rectangle's
+//! squares, so a clearance over the rectangles is the clearance over the squares; but a wall, a
+//! pillar or a door frame is at most four rectangles at any resolution, where it is hundreds of
+//! squares on a fine map.
 
 use super::map::GridMap;
 
@@ -22,6 +31,65 @@ pub struct DistanceField {
     centre_d2: Vec<f64>,
     /// A lower bound on the clearance of every point of each cell (0 for blocked cells).
     cell_lower: Vec<f64>,
+    /// The boundary squares as rectangles `[i0, j0, i1, j1]` (inclusive cell ranges), by `j0`.
+    rects: Vec<[u32; 4]>,
+    /// The blocked cells as rectangles, the same way.
+    filled: Vec<[u32; 4]>,
+}
+
+/// The boundary squares of `map` (blocked, with a free 4-neighbour inside the map) as
+/// rectangles `[i0, j0, i1, j1]` (inclusive): each row's maximal runs, a run extending the
+/// rectangle of the row below when that one spans the same columns.
+fn boundary_rects(map: &GridMap) -> Vec<[u32; 4]> {
+    let (w, h) = (map.width() as i64, map.height() as i64);
+    let free = |i: i64, j: i64| i >= 0 && j >= 0 && i < w && j < h && !map.is_blocked(i, j);
+    rects_of(map, |i, j| {
+        map.is_blocked(i, j)
+            && (free(i - 1, j) || free(i + 1, j) || free(i, j - 1) || free(i, j + 1))
+    })
+}
+
+/// The cells of `map` where `on` holds, as rectangles `[i0, j0, i1, j1]` (inclusive): each row's
+/// maximal runs, a run extending the rectangle of the row below when that one spans the same
+/// columns; sorted by `(j0, i0)`.
+fn rects_of(map: &GridMap, on: impl Fn(i64, i64) -> bool) -> Vec<[u32; 4]> {
+    let (w, h) = (map.width() as i64, map.height() as i64);
+    let mut done: Vec<[u32; 4]> = Vec::new();
+    let mut open: Vec<[u32; 4]> = Vec::new(); // ending at the previous row, by i0
+    let mut next: Vec<[u32; 4]> = Vec::new();
+    for j in 0..h {
+        next.clear();
+        let mut k = 0; // into `open`
+        let mut i = 0;
+        while i < w {
+            if !on(i, j) {
+                i += 1;
+                continue;
+            }
+            let i0 = i;
+            while i < w && on(i, j) {
+                i += 1;
+            }
+            let (a, b) = (i0 as u32, (i - 1) as u32);
+            while k < open.len() && open[k][0] < a {
+                done.push(open[k]);
+                k += 1;
+            }
+            if k < open.len() && open[k][0] == a && open[k][2] == b {
+                let mut r = open[k];
+                r[3] = j as u32;
+                next.push(r);
+                k += 1;
+            } else {
+                next.push([a, j as u32, b, j as u32]);
+            }
+        }
+        done.extend_from_slice(&open[k..]);
+        std::mem::swap(&mut open, &mut next);
+    }
+    done.extend_from_slice(&open);
+    done.sort_by_key(|r| (r[1], r[0]));
+    done
 }
 
 /// Stand-in for "infinitely far" in the transform (every padded column has blocked ends, so
@@ -107,7 +175,47 @@ impl DistanceField {
             height: h,
             centre_d2,
             cell_lower,
+            rects: boundary_rects(map),
+            filled: rects_of(map, |i, j| map.is_blocked(i, j)),
         }
+    }
+
+    /// The boundary squares (blocked cells with a free 4-neighbour inside the map) as rectangles
+    /// `[i0, j0, i1, j1]` (inclusive cell ranges; together they cover exactly the boundary
+    /// squares, without overlap), sorted by `(j0, i0)`.
+    ///
+    /// ```
+    /// use manoa_core::GridMap;
+    /// let mut m = GridMap::new(8, 8, 0.5).unwrap();
+    /// for j in 1..5 {
+    ///     for i in 2..6 {
+    ///         m.set_blocked(i, j, true); // a 4 × 4 block: its ring of 12 boundary squares
+    ///     }
+    /// }
+    /// let r = m.distance_field().boundary_rects();
+    /// assert_eq!(r, &[[2, 1, 5, 1], [2, 2, 2, 3], [5, 2, 5, 3], [2, 4, 5, 4]]);
+    /// ```
+    pub fn boundary_rects(&self) -> &[[u32; 4]] {
+        &self.rects
+    }
+
+    /// The blocked cells as rectangles `[i0, j0, i1, j1]` (inclusive cell ranges, no overlap),
+    /// sorted by `(j0, i0)`: for a point outside every blocked square, the minimum distance to
+    /// them is its clearance (the nearest blocked square is a boundary square), from fewer
+    /// rectangles than [`DistanceField::boundary_rects`] (a block is one, not its ring of four).
+    ///
+    /// ```
+    /// use manoa_core::GridMap;
+    /// let mut m = GridMap::new(8, 8, 0.5).unwrap();
+    /// for j in 1..5 {
+    ///     for i in 2..6 {
+    ///         m.set_blocked(i, j, true);
+    ///     }
+    /// }
+    /// assert_eq!(m.distance_field().blocked_rects(), &[[2, 1, 5, 4]]);
+    /// ```
+    pub fn blocked_rects(&self) -> &[[u32; 4]] {
+        &self.filled
     }
 
     /// Distance in grid units from the centre of cell `(i, j)` to the nearest blocked cell

@@ -3,7 +3,9 @@
 //!
 //! For each pose `k ≥ 1` of a rollout, the *gap* is the distance from the robot's disc
 //! (radius `radius_m`) to the nearest static obstacle (blocked square or map border, exact:
-//! the border analytically, the blocked squares near the rollout by point-to-square distance) or moving-obstacle disc — where the obstacle is now (DWA's
+//! the border analytically, the blocked squares near the rollout by point-to-square distance,
+//! over the map's boundary rectangles [`crate::grid::DistanceField::boundary_rects`], each the
+//! minimum over its squares) or moving-obstacle disc — where the obstacle is now (DWA's
 //! snapshot) or predicted at constant velocity at the pose's time (IDWA). The score is the
 //! rollout's minimum gap, capped at `cap_m` (metres).
 //!
@@ -27,10 +29,11 @@ use super::{Critic, Score};
 use crate::local::context::LocalContext;
 use crate::sim::obstacles::MovingObstacle;
 
-/// Boundary squares (blocked cells with a free 4-neighbour) in the window around the robot above
-/// which the static gap is looked up in the map's distance field rather than computed against
-/// the list of squares (a 1 m map has at most a few dozen there; a 0.1 m corridor a few
-/// hundred). Both give the exact distance; the list is faster while it is short.
+/// Boundary rectangles (runs of blocked cells with a free 4-neighbour, see
+/// [`crate::grid::DistanceField::boundary_rects`]) in the window around the robot above which the
+/// static gap is looked up in the map's distance field rather than computed against the list of
+/// rectangles (walls and blocks are a few rectangles at any resolution; a diagonal wall is one
+/// per cell). Both give the exact distance; the list is faster while it is short.
 pub const FIELD_CELLS: i64 = 1024;
 
 /// The clearance critic (see the module docs).
@@ -39,14 +42,20 @@ pub struct ClearanceCritic {
     /// Cap of the score, m (chosen: 2.0).
     pub cap_m: f64,
     near: Vec<usize>,
-    /// Lower-left corners (m) of the blocked cells within reach this cycle.
-    squares: Vec<[f64; 2]>,
-    rel_sq: Vec<[f64; 2]>,
+    /// The blocked rectangles ([`crate::grid::DistanceField::blocked_rects`]) within reach this
+    /// cycle: `[x_lo, y_lo, x_hi − res, y_hi − res]` (m; the lower-left corners of their
+    /// lower-left and upper-right squares). A pose outside every blocked square has its static
+    /// gap from them.
+    squares: Vec<[f64; 4]>,
+    /// The boundary rectangles within reach, the same way: the static gap of a pose inside a
+    /// blocked square (the distance to the nearest boundary square, as ever).
+    ring: Vec<[f64; 4]>,
+    rel_sq: Vec<[f64; 4]>,
     /// This cycle: the static gap comes from the map's distance field (one exact look-up per
-    /// pose) instead of the list of nearby boundary squares — when the window around the robot
-    /// holds more than [`FIELD_CELLS`] of them.
+    /// pose) instead of the list of nearby boundary rectangles — when the window around the
+    /// robot holds more than [`FIELD_CELLS`] of them.
     use_field: bool,
-    /// Boundary squares in the window above which the distance field is used (default
+    /// Boundary rectangles in the window above which the distance field is used (default
     /// [`FIELD_CELLS`]).
     pub field_cells: i64,
     margin_m: f64,
@@ -98,6 +107,7 @@ impl ClearanceCritic {
             cap_m,
             near: Vec::new(),
             squares: Vec::new(),
+            ring: Vec::new(),
             rel_sq: Vec::new(),
             use_field: false,
             field_cells: FIELD_CELLS,
@@ -154,7 +164,9 @@ impl Critic for ClearanceCritic {
         let horizon = ctx.rollouts.horizon_s() + ke as f64 * dt;
         let reach = ctx.rollouts.v_mps.iter().fold(0.0f64, |a, &v| a.max(v)) * horizon;
         self.near.clear();
-        let mut g0 = ctx.map.clearance_m(x0[0], x0[1]) - r;
+        // the static gap now matters only below the safety distance (the margin is at most that)
+        let g0_cap = r + ctx.limits.safety_distance_m + 1e-6;
+        let mut g0 = ctx.map.clearance_capped_m(x0[0], x0[1], g0_cap) - r;
         for (j, o) in ctx.obstacles.iter().enumerate() {
             let d = (o.x_m - x0[0]).hypot(o.y_m - x0[1]);
             g0 = g0.min(d - r - o.radius_m);
@@ -231,21 +243,19 @@ impl Critic for ClearanceCritic {
         let j1 = (((x0[1] + pad) / res).floor() as i64).min(h - 1);
         // only boundary squares (blocked, with a free 4-neighbour inside the map): the point of a
         // blocked region nearest to a free point lies on the region's boundary, so the minimum over
-        // them is the minimum over all (the same value, bit for bit)
-        let map = ctx.map;
-        let free = |i: i64, j: i64| i >= 0 && j >= 0 && i < w && j < h && !map.is_blocked(i, j);
-        for j in j0..=j1 {
-            for i in i0..=i1 {
-                if map.is_blocked(i, j)
-                    && (free(i - 1, j) || free(i + 1, j) || free(i, j - 1) || free(i, j + 1))
-                {
-                    self.squares.push([i as f64 * res, j as f64 * res]);
-                }
-            }
+        // them is the minimum over all (the same value, bit for bit); as the map's rectangles of
+        // them, each giving the minimum over its squares
+        self.ring.clear();
+        if i0 <= i1 && j0 <= j1 {
+            let window = [i0 as u32, j0 as u32, i1 as u32, j1 as u32];
+            let field = ctx.map.distance_field();
+            in_window(field.blocked_rects(), window, res, &mut self.squares);
+            in_window(field.boundary_rects(), window, res, &mut self.ring);
         }
         self.use_field = self.squares.len() as i64 > self.field_cells;
         if self.use_field {
             self.squares.clear();
+            self.ring.clear();
         }
     }
 
@@ -295,9 +305,9 @@ impl Critic for ClearanceCritic {
             rel_sq.clear();
             let pad = r + cap;
             for sq in &self.squares {
-                if sq[0] + res + pad >= bb[0]
+                if sq[2] + res + pad >= bb[0]
                     && sq[0] - pad <= bb[2]
-                    && sq[1] + res + pad >= bb[1]
+                    && sq[3] + res + pad >= bb[1]
                     && sq[1] - pad <= bb[3]
                 {
                     rel_sq.push(*sq);
@@ -322,11 +332,10 @@ impl Critic for ClearanceCritic {
             } else {
                 for ((g, &x), &y) in gap.iter_mut().zip(xs).zip(ys) {
                     let border = lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
-                    let mut d2 = border * border;
-                    for sq in &rel_sq {
-                        let dx = (sq[0] - x).max(0.0).max(x - sq[0] - res);
-                        let dy = (sq[1] - y).max(0.0).max(y - sq[1] - res);
-                        d2 = d2.min(dx * dx + dy * dy);
+                    let mut d2 = rect_d2(border * border, &rel_sq, x, y, res);
+                    if d2 == 0.0 {
+                        // inside (or on) a blocked square: the boundary squares, as ever
+                        d2 = rect_d2(border * border, &self.ring, x, y, res);
                     }
                     *g = lt_min(d2.sqrt(), cap + r) - r;
                 }
@@ -389,6 +398,36 @@ impl Critic for ClearanceCritic {
                     Score::Illegal("collision")
                 };
             }
+        }
+    }
+}
+
+/// `min(d2, squared distance from (x, y) to each rectangle)`; a rectangle
+/// `[x_lo, y_lo, x_hi − res, y_hi − res]` (m) gives the minimum over its squares, bit for bit.
+#[inline]
+fn rect_d2(mut d2: f64, rects: &[[f64; 4]], x: f64, y: f64, res: f64) -> f64 {
+    for sq in rects {
+        let dx = (sq[0] - x).max(0.0).max(x - sq[2] - res);
+        let dy = (sq[1] - y).max(0.0).max(y - sq[3] - res);
+        d2 = d2.min(dx * dx + dy * dy);
+    }
+    d2
+}
+
+/// Appends to `out` every rectangle of `rects` (cell ranges, sorted by `j0`) that meets the cell
+/// window `[i0, j0, i1, j1]`, as `[x_lo, y_lo, x_hi − res, y_hi − res]` (m).
+fn in_window(rects: &[[u32; 4]], w: [u32; 4], res: f64, out: &mut Vec<[f64; 4]>) {
+    for q in rects {
+        if q[1] > w[3] {
+            break; // sorted by j0
+        }
+        if q[3] >= w[1] && q[2] >= w[0] && q[0] <= w[2] {
+            out.push([
+                q[0] as f64 * res,
+                q[1] as f64 * res,
+                q[2] as f64 * res,
+                q[3] as f64 * res,
+            ]);
         }
     }
 }

@@ -220,7 +220,10 @@ impl Critic for DangerZoneCritic {
         let (x0, y0) = (ctx.state.x_m, ctx.state.y_m);
         let b = self.brak0_m;
         // one look-up in the distance field: no blocked square (nor the border) within brak0
-        if map.contains_world(x0, y0) && map.clearance_capped_m(x0, y0, 2.0 * b) > b {
+        // (`min(clearance, cap) > b` for any cap above b is `clearance > b`; the scan of an
+        // exact look-up grows with the cap)
+        let cap = b * (1.0 + 1e-9) + 1e-12;
+        if map.contains_world(x0, y0) && map.clearance_capped_m(x0, y0, cap) > b {
             return;
         }
         let i0 = ((x0 - b) / res).floor() as i64;
