@@ -28,6 +28,8 @@ pub struct Rollouts {
     /// Per distinct yaw rate (scratch): `ω`, and the prefix sums `Σ_{i<k} cos φ_i`,
     /// `Σ_{i<k} sin φ_i` of the chord headings `φ_i = θ0 + ω·dt/2 + i·ω·dt`, `poses` each.
     tab_w: Vec<f64>,
+    /// Per distinct yaw rate (scratch): `sinc(ω·dt/2)`.
+    tab_sinc: Vec<f64>,
     tab_c: Vec<f64>,
     tab_s: Vec<f64>,
 }
@@ -58,6 +60,7 @@ impl Rollouts {
         // window is v outer, ω inner) reuses the same prefix sums of chord directions:
         // pose k = x0 + chord(v, ω) · Σ_{i<k} (cos φ_i, sin φ_i).
         self.tab_w.clear();
+        self.tab_sinc.clear();
         self.tab_c.clear();
         self.tab_s.clear();
         let mut hint = 0;
@@ -81,6 +84,7 @@ impl Rollouts {
                 let (sr, cr) = (w * dt_s).sin_cos();
                 let (mut ax, mut ay) = (0.0, 0.0);
                 self.tab_w.push(w);
+                self.tab_sinc.push(sinc(0.5 * w * dt_s));
                 self.tab_c.push(0.0);
                 self.tab_s.push(0.0);
                 for _ in 1..p {
@@ -95,7 +99,7 @@ impl Rollouts {
                 self.tab_w.len() - 1
             };
             hint = slot + 1;
-            let chord = v * dt_s * sinc(0.5 * w * dt_s);
+            let chord = v * dt_s * self.tab_sinc[slot];
             let cs = &self.tab_c[slot * p..(slot + 1) * p];
             let ss = &self.tab_s[slot * p..(slot + 1) * p];
             let xs = &mut self.x_m[c * p..(c + 1) * p];

@@ -67,6 +67,8 @@ pub struct ClearanceCritic {
     discs: Discs,
     /// The near obstacles' indices (into `near_box` and `discs`), nearest first.
     order: Vec<usize>,
+    /// Their distances (the sort key of `order`), m.
+    order_key: Vec<f64>,
     /// Every rollout's extension past its end (this cycle).
     ext: Extension,
     /// If true, any contact within the whole prediction time makes a rollout illegal
@@ -115,6 +117,7 @@ impl ClearanceCritic {
             near_box: Vec::new(),
             discs: Discs::default(),
             order: Vec::new(),
+            order_key: Vec::new(),
             ext: Extension::default(),
             full_horizon: true,
             tiered: false,
@@ -223,15 +226,21 @@ impl Critic for ClearanceCritic {
             ));
         }
         // nearest first, so that the pruning's bound falls early (any order gives the same gaps)
-        self.order.clear();
-        self.order.extend(0..self.near.len());
-        let d0 = |k: usize| {
-            let o = &ctx.obstacles[self.near[k]];
-            (o.x_m - x0[0]).hypot(o.y_m - x0[1]) - o.radius_m
-        };
-        self.order
-            .sort_by(|&a, &b| d0(a).total_cmp(&d0(b)).then(a.cmp(&b)));
         self.ext.compute(ctx.rollouts, ke);
+        // only discs whose padded box meets the box of all rollouts
+        let all = self.ext.all_m;
+        self.order.clear();
+        self.order
+            .extend((0..self.near.len()).filter(|&k| meets(&self.near_box[k].0, &all)));
+        self.order_key.clear();
+        self.order_key.extend(self.near.iter().map(|&j| {
+            let o = &ctx.obstacles[j];
+            let (dx, dy) = (o.x_m - x0[0], o.y_m - x0[1]);
+            (dx * dx + dy * dy).sqrt() - o.radius_m
+        }));
+        let key = &self.order_key;
+        self.order
+            .sort_by(|&a, &b| key[a].total_cmp(&key[b]).then(a.cmp(&b)));
         // blocked cells (inside the map; the border is exact and analytic) within reach
         self.squares.clear();
         let res = ctx.map.resolution_m();
@@ -278,6 +287,7 @@ impl Critic for ClearanceCritic {
         // per pose k ≥ 1 of the current rollout: the gap
         let mut gap = vec![0.0f64; kk];
         let mut scratch = Scratch::default();
+        let mut group_rel: Vec<Option<Vec<usize>>> = vec![None; self.ext.groups.len()];
         let gp = GapParams {
             robot_step_m: 0.0,
             floor_m: lt_max(margin, HIT_GAP_M),
@@ -295,13 +305,27 @@ impl Critic for ClearanceCritic {
             px[k0..].copy_from_slice(self.ext.xs(c));
             py[k0..].copy_from_slice(self.ext.ys(c));
             let bb = self.ext.bbox_m[c];
-            rel.clear();
-            for &j in &self.order {
-                let b = &self.near_box[j].0;
-                if b[1] >= bb[0] && b[0] <= bb[2] && b[3] >= bb[1] && b[2] <= bb[3] {
-                    rel.push(j);
-                }
+            // the discs near this rollout's group (the same arc at other speeds), then near it
+            let g = self.ext.group_of[c];
+            if group_rel[g].is_none() {
+                let gb = self.ext.group_bbox_m[g];
+                group_rel[g] = Some(
+                    self.order
+                        .iter()
+                        .copied()
+                        .filter(|&j| meets(&self.near_box[j].0, &gb))
+                        .collect(),
+                );
             }
+            rel.clear();
+            rel.extend(
+                group_rel[g]
+                    .as_deref()
+                    .unwrap_or_default()
+                    .iter()
+                    .copied()
+                    .filter(|&j| meets(&self.near_box[j].0, &bb)),
+            );
             rel_sq.clear();
             let pad = r + cap;
             for sq in &self.squares {
@@ -323,6 +347,12 @@ impl Critic for ClearanceCritic {
                 for ((g, &x), &y) in gap.iter_mut().zip(xs).zip(ys) {
                     *g = lt_min(map.clearance_m(x, y), cap + r) - r;
                 }
+            } else if rel_sq.is_empty()
+                && lt_min(lt_min(bb[0], bb[1]), lt_min(wm - bb[2], hm - bb[3])) >= cap + r
+            {
+                // the box (so every pose) at least `cap + r` inside the border: the capped gap,
+                // the same value as below
+                gap[..k0].fill((cap + r) - r);
             } else if rel_sq.is_empty() {
                 // √(b²) = b exactly: the border alone needs no square root
                 for ((g, &x), &y) in gap.iter_mut().zip(xs).zip(ys) {
@@ -400,6 +430,12 @@ impl Critic for ClearanceCritic {
             }
         }
     }
+}
+
+/// Whether a padded disc box `[x_lo, x_hi, y_lo, y_hi]` meets a box `[x_min, y_min, x_max, y_max]`.
+#[inline]
+fn meets(b: &[f64; 4], bb: &[f64; 4]) -> bool {
+    b[1] >= bb[0] && b[0] <= bb[2] && b[3] >= bb[1] && b[2] <= bb[3]
 }
 
 /// `min(d2, squared distance from (x, y) to each rectangle)`; a rectangle

@@ -265,56 +265,78 @@ impl Critic for DangerZoneCritic {
         let th0 = ctx.state.theta_rad;
         let ro = ctx.rollouts;
         let horizon = ro.horizon_s();
-        for (c, o) in out.iter_mut().enumerate() {
-            let w = ro.omega_rps[c];
-            let theta1 = wrap_angle(th0 + 0.5 * w * horizon);
-            let theta5 = wrap_angle(ro.theta_end_rad[c]);
-            let xe = ro.end(c);
-            let brak_end = braking_distance_m(ro.v_mps[c], l.max_accel_mps2, l.safety_distance_m);
-            let (mut sd, mut sa) = (0.0, 0.0);
-            for m in &self.moving {
-                let (dj, aj) = match *m {
-                    MovingPoint::Far { d0 } => (d0, FRAC_PI_2),
-                    MovingPoint::AtRest { d0, theta3, half } => {
-                        let a = if wrap_angle(theta3 - theta1).abs() <= half {
+        let nc = out.len();
+        // candidate-major sums in the obstacles' order, computed obstacle by obstacle across all
+        // candidates: each candidate's sum is added in the same order (the same bits), and an
+        // obstacle's term that is the same for every candidate is one vector add
+        let theta1: Vec<f64> = (0..nc)
+            .map(|c| wrap_angle(th0 + 0.5 * ro.omega_rps[c] * horizon))
+            .collect();
+        let mut sd = vec![0.0f64; nc];
+        let mut sa = vec![0.0f64; nc];
+        for m in &self.moving {
+            match *m {
+                MovingPoint::Far { d0 } => {
+                    for (d, a) in sd.iter_mut().zip(sa.iter_mut()) {
+                        *d += d0;
+                        *a += FRAC_PI_2;
+                    }
+                }
+                MovingPoint::AtRest { d0, theta3, half } => {
+                    for ((d, a), &t1) in sd.iter_mut().zip(sa.iter_mut()).zip(&theta1) {
+                        *d += d0;
+                        *a += if wrap_angle(theta3 - t1).abs() <= half {
                             0.0
                         } else {
                             FRAC_PI_2
                         };
-                        (d0, a)
                     }
-                    MovingPoint::Moving {
-                        d0,
-                        theta3,
-                        half,
-                        theta2,
-                        pe,
-                    } => {
-                        if in_cone(theta3, theta1, theta2, half) {
+                }
+                MovingPoint::Moving {
+                    d0,
+                    theta3,
+                    half,
+                    theta2,
+                    pe,
+                } => {
+                    for (c, ((d, a), &t1)) in
+                        sd.iter_mut().zip(sa.iter_mut()).zip(&theta1).enumerate()
+                    {
+                        let (dj, aj) = if in_cone(theta3, t1, theta2, half) {
+                            let xe = ro.end(c);
                             let de = dist(xe, pe);
+                            let brak_end = braking_distance_m(
+                                ro.v_mps[c],
+                                l.max_accel_mps2,
+                                l.safety_distance_m,
+                            );
                             let a = if de > brak_end {
                                 FRAC_PI_2
                             } else {
+                                let theta5 = wrap_angle(ro.theta_end_rad[c]);
                                 let theta7 = (pe[1] - xe[1]).atan2(pe[0] - xe[0]);
                                 bisector_distance(theta5, theta2, theta7)
                             };
                             (de, a)
                         } else {
                             (d0, FRAC_PI_2)
-                        }
+                        };
+                        *d += dj;
+                        *a += aj;
                     }
-                };
-                sd += dj;
-                sa += aj;
+                }
             }
+        }
+        let nf = n as f64;
+        for (c, o) in out.iter_mut().enumerate() {
+            let (mut d, mut a) = (sd[c], sa[c]);
             if self.statics.count > 0 {
                 // Eqs. 44–46 summed over the static cells: angl_j = 0 for the cells θ1 points at
-                let pointed = self.statics.covering(theta1);
-                sd += self.statics.dist_sum_m;
-                sa += FRAC_PI_2 * (self.statics.count - pointed) as f64;
+                let pointed = self.statics.covering(theta1[c]);
+                d += self.statics.dist_sum_m;
+                a += FRAC_PI_2 * (self.statics.count - pointed) as f64;
             }
-            let nf = n as f64;
-            *o = Score::Value(self.beta_distance * sd / nf + self.beta_angle * sa / nf);
+            *o = Score::Value(self.beta_distance * d / nf + self.beta_angle * a / nf);
         }
     }
 }

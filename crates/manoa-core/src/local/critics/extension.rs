@@ -10,7 +10,8 @@
 use crate::local::robot::{sinc, wrap_angle};
 use crate::local::rollout::Rollouts;
 
-/// Extension poses of every rollout of one cycle (struct of arrays, `poses_per` per rollout).
+/// Extension poses of every rollout of one cycle (struct of arrays, `poses_per` per rollout),
+/// and the rollouts grouped by yaw rate.
 #[derive(Debug, Clone, Default)]
 pub struct Extension {
     poses_per: usize,
@@ -20,15 +21,43 @@ pub struct Extension {
     pub y_m: Vec<f64>,
     /// Bounding box `[x_min, y_min, x_max, y_max]` of each rollout's poses and its extension, m.
     pub bbox_m: Vec<[f64; 4]>,
-    /// Per distinct `(ω, θ_end)` (scratch): their bits, and the cosines and sines of the
+    /// The bounding box of all of them, m.
+    pub all_m: [f64; 4],
+    /// Each rollout's group: the rollouts of one `(ω, θ_end)`, the same arc at other speeds.
+    pub group_of: Vec<usize>,
+    /// Each group's rollouts, ascending.
+    pub groups: Vec<Vec<usize>>,
+    /// The bounding box of each group's `bbox_m`, m.
+    pub group_bbox_m: Vec<[f64; 4]>,
+    /// Per group (scratch): its key's bits, `sinc(ω·dt/2)`, and the cosines and sines of the
     /// extension's chord headings, `poses_per` each.
     keys: Vec<(u64, u64)>,
+    sincs: Vec<f64>,
     cos: Vec<f64>,
     sin: Vec<f64>,
 }
 
+/// The empty box (the identity of [`union`]).
+const EMPTY: [f64; 4] = [
+    f64::INFINITY,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    f64::NEG_INFINITY,
+];
+
+/// The bounding box of two boxes `[x_min, y_min, x_max, y_max]`.
+fn union(a: [f64; 4], b: [f64; 4]) -> [f64; 4] {
+    [
+        a[0].min(b[0]),
+        a[1].min(b[1]),
+        a[2].max(b[2]),
+        a[3].max(b[3]),
+    ]
+}
+
 impl Extension {
-    /// Recomputes the `poses_per` extension poses of every rollout of `ro` (none if 0).
+    /// Recomputes the groups and the `poses_per` extension poses of every rollout of `ro` (none
+    /// if 0).
     pub fn compute(&mut self, ro: &Rollouts, poses_per: usize) {
         let n = ro.len();
         let dt = ro.dt_s();
@@ -37,54 +66,81 @@ impl Extension {
         self.y_m.resize(n * poses_per, 0.0);
         self.bbox_m.clear();
         self.bbox_m.extend_from_slice(&ro.bbox_m);
-        if poses_per == 0 {
-            return;
+        self.group(ro);
+        for (g, members) in self.groups.iter().enumerate() {
+            if poses_per == 0 {
+                break;
+            }
+            // RobotState::advanced's headings: θ_end first (unwrapped), then wrapped; once per
+            // group
+            let c0 = members[0];
+            let (w, th) = (ro.omega_rps[c0], ro.theta_end_rad[c0]);
+            let half = 0.5 * w * dt;
+            let mut theta = th;
+            self.cos.clear();
+            self.sin.clear();
+            for _ in 0..poses_per {
+                let (s, co) = (theta + half).sin_cos();
+                self.cos.push(co);
+                self.sin.push(s);
+                theta = wrap_angle(theta + w * dt);
+            }
+            let sc = self.sincs[g];
+            for &c in members {
+                let chord = ro.v_mps[c] * dt * sc;
+                let e = ro.end(c);
+                let (mut x, mut y) = (e[0], e[1]);
+                let mut bb = ro.bbox_m[c];
+                let xs = &mut self.x_m[c * poses_per..(c + 1) * poses_per];
+                let ys = &mut self.y_m[c * poses_per..(c + 1) * poses_per];
+                for (((xo, yo), &co), &si) in xs.iter_mut().zip(ys).zip(&self.cos).zip(&self.sin) {
+                    x += chord * co;
+                    y += chord * si;
+                    *xo = x;
+                    *yo = y;
+                    bb = [bb[0].min(x), bb[1].min(y), bb[2].max(x), bb[3].max(y)];
+                }
+                self.bbox_m[c] = bb;
+            }
         }
+        self.all_m = self.bbox_m.iter().fold(EMPTY, |a, &b| union(a, b));
+        self.group_bbox_m.clear();
+        self.group_bbox_m.resize(self.groups.len(), EMPTY);
+        for (c, &g) in self.group_of.iter().enumerate() {
+            self.group_bbox_m[g] = union(self.group_bbox_m[g], self.bbox_m[c]);
+        }
+    }
+
+    /// Groups the rollouts by `(ω, θ_end)` (the window's order is `v` outer, `ω` inner).
+    fn group(&mut self, ro: &Rollouts) {
+        let dt = ro.dt_s();
         self.keys.clear();
-        self.cos.clear();
-        self.sin.clear();
+        self.sincs.clear();
+        self.group_of.clear();
+        for g in &mut self.groups {
+            g.clear();
+        }
         let mut hint = 0;
-        for c in 0..n {
+        for c in 0..ro.len() {
             let (w, th) = (ro.omega_rps[c], ro.theta_end_rad[c]);
             let key = (w.to_bits(), th.to_bits());
-            let slot = if self.keys.get(hint) == Some(&key) {
+            let g = if self.keys.get(hint) == Some(&key) {
                 hint
-            } else if let Some(s) = self.keys.iter().position(|k| *k == key) {
-                s
+            } else if let Some(g) = self.keys.iter().position(|k| *k == key) {
+                g
             } else {
-                // RobotState::advanced's headings: θ_end first (unwrapped), then wrapped
-                let half = 0.5 * w * dt;
-                let mut theta = th;
-                for _ in 0..poses_per {
-                    let (s, co) = (theta + half).sin_cos();
-                    self.cos.push(co);
-                    self.sin.push(s);
-                    theta = wrap_angle(theta + w * dt);
-                }
                 self.keys.push(key);
+                self.sincs.push(sinc(0.5 * w * dt));
                 self.keys.len() - 1
             };
-            hint = slot + 1;
-            let half = 0.5 * w * dt;
-            let chord = ro.v_mps[c] * dt * sinc(half);
-            let e = ro.end(c);
-            let (mut x, mut y) = (e[0], e[1]);
-            let mut bb = ro.bbox_m[c];
-            let (cs, ss) = (
-                &self.cos[slot * poses_per..(slot + 1) * poses_per],
-                &self.sin[slot * poses_per..(slot + 1) * poses_per],
-            );
-            let xs = &mut self.x_m[c * poses_per..(c + 1) * poses_per];
-            let ys = &mut self.y_m[c * poses_per..(c + 1) * poses_per];
-            for k in 0..poses_per {
-                x += chord * cs[k];
-                y += chord * ss[k];
-                xs[k] = x;
-                ys[k] = y;
-                bb = [bb[0].min(x), bb[1].min(y), bb[2].max(x), bb[3].max(y)];
+            hint = g + 1;
+            if self.groups.len() <= g {
+                self.groups.resize_with(g + 1, Vec::new);
             }
-            self.bbox_m[c] = bb;
+            self.groups[g].push(c);
+            self.group_of.push(g);
         }
+        self.groups.truncate(self.keys.len());
     }
 
     /// Extension x coordinates of rollout `c`, m.

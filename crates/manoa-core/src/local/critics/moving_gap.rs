@@ -101,6 +101,8 @@ struct Block {
     end: usize,
     mid: usize,
     half: f64,
+    /// The discs' growth at the block's last pose, m (set by [`lower_gaps`]).
+    grow: f64,
 }
 
 /// The blocks of `poses` poses, in order.
@@ -130,6 +132,7 @@ impl Iterator for Blocks {
             end,
             mid,
             half: (mid - start).max(end - 1 - mid) as f64,
+            grow: 0.0,
         })
     }
 }
@@ -140,10 +143,15 @@ pub struct Scratch {
     d2: Vec<f64>,
     touched: Vec<bool>,
     blocks: Vec<Block>,
+    /// `(growth_mps, dt_s)` of `blocks`' growth.
+    grown: (f64, f64),
     mid_x: Vec<f64>,
     mid_y: Vec<f64>,
     live: Vec<usize>,
     dmid: Vec<f64>,
+    /// The disc and pose of the smallest term of the last call: the previous rollout's
+    /// nearest approach, a close neighbour of this one's, tried first for the bound.
+    seed: Option<(usize, usize)>,
 }
 
 /// What [`lower_gaps`] needs besides the poses and the gaps.
@@ -192,14 +200,36 @@ pub fn lower_gaps(
         d2: d2o,
         touched,
         blocks,
+        grown,
         mid_x,
         mid_y,
         live,
         dmid,
+        seed,
     } = scratch;
-    if blocks.len() != kk.div_ceil(BLOCK_POSES) || blocks.last().is_none_or(|b| b.end != kk) {
+    if let Some((j, k)) = *seed
+        && j < discs.reach_m.len()
+        && k < kk
+    {
+        // an actual term of this rollout: a bound on its minimum from the start
+        let (ox, oy) = discs.path(j);
+        let (dx, dy) = (px[k] - ox[k], py[k] - oy[k]);
+        u = lt_min(
+            u,
+            (dx * dx + dy * dy).sqrt() - discs.reach_m[j] - p.growth(k),
+        );
+    }
+    let mut nearest = (f64::INFINITY, None);
+    if blocks.len() != kk.div_ceil(BLOCK_POSES)
+        || blocks.last().is_none_or(|b| b.end != kk)
+        || *grown != (p.growth_mps, p.dt_s)
+    {
         blocks.clear();
-        blocks.extend(Blocks::new(kk));
+        blocks.extend(Blocks::new(kk).map(|b| Block {
+            grow: p.growth(b.end - 1),
+            ..b
+        }));
+        *grown = (p.growth_mps, p.dt_s);
     }
     let nb = blocks.len();
     touched.clear();
@@ -246,39 +276,55 @@ pub fn lower_gaps(
         let st = p.robot_step_m + discs.step_m[j];
         let t = if u > p.floor_m { u } else { p.floor_m };
         let (ox, oy) = discs.path(j);
-        let mut low = f64::INFINITY;
-        for ((b, hit), &d2) in blocks
-            .iter()
-            .zip(touched.iter_mut())
-            .zip(&dmid[n * nb..(n + 1) * nb])
-        {
-            let reach = t + rr + p.growth(b.end - 1) + st * b.half + PRUNE_SLACK_M;
-            if d2 > reach * reach {
-                continue;
+        let (mut low, mut low_at) = (f64::INFINITY, 0);
+        let base = t + rr + PRUNE_SLACK_M;
+        let d2s = &dmid[n * nb..(n + 1) * nb];
+        // the blocks to do, as bits (a branch-free pass), 64 blocks at a time
+        for chunk in (0..nb).step_by(64) {
+            let top = (chunk + 64).min(nb);
+            let mut mask = 0u64;
+            for (i, (b, &d2)) in blocks[chunk..top].iter().zip(&d2s[chunk..top]).enumerate() {
+                let reach = base + b.grow + st * b.half;
+                mask |= u64::from(d2 <= reach * reach) << i;
             }
-            *hit = true;
-            let r = b.start..b.end;
-            let poses = px[r.clone()].iter().zip(&py[r.clone()]);
-            let centres = ox[r.clone()].iter().zip(&oy[r.clone()]);
-            if shared {
-                for ((d, (&x, &y)), (&cx, &cy)) in d2o[r].iter_mut().zip(poses).zip(centres) {
-                    let (dx, dy) = (x - cx, y - cy);
-                    let d2 = dx * dx + dy * dy;
-                    *d = lt_min(*d, d2);
-                    low = lt_min(low, d2);
+            while mask != 0 {
+                let bi = chunk + mask.trailing_zeros() as usize;
+                mask &= mask - 1;
+                let b = &blocks[bi];
+                touched[bi] = true;
+                let r = b.start..b.end;
+                let poses = px[r.clone()].iter().zip(&py[r.clone()]);
+                let centres = ox[r.clone()].iter().zip(&oy[r.clone()]);
+                let mut blow = f64::INFINITY;
+                if shared {
+                    for ((d, (&x, &y)), (&cx, &cy)) in d2o[r].iter_mut().zip(poses).zip(centres) {
+                        let (dx, dy) = (x - cx, y - cy);
+                        let d2 = dx * dx + dy * dy;
+                        *d = lt_min(*d, d2);
+                        blow = lt_min(blow, d2);
+                    }
+                } else {
+                    for (k, ((&x, &y), (&cx, &cy))) in r.clone().zip(poses.zip(centres)) {
+                        let (dx, dy) = (x - cx, y - cy);
+                        let g = (dx * dx + dy * dy).sqrt() - rr - p.growth(k);
+                        gap[k] = lt_min(gap[k], g);
+                        blow = lt_min(blow, g);
+                    }
                 }
-            } else {
-                for (k, ((&x, &y), (&cx, &cy))) in r.clone().zip(poses.zip(centres)) {
-                    let (dx, dy) = (x - cx, y - cy);
-                    let g = (dx * dx + dy * dy).sqrt() - rr - p.growth(k);
-                    gap[k] = lt_min(gap[k], g);
-                    low = lt_min(low, g);
+                if blow < low {
+                    (low, low_at) = (blow, b.mid);
                 }
             }
         }
         // an upper bound on the final minimum (growth ≥ 0 only lowers the terms)
         let bound = if shared { low.sqrt() - rr } else { low };
         u = lt_min(u, bound);
+        if bound < nearest.0 {
+            nearest = (bound, Some((j, low_at)));
+        }
+    }
+    if nearest.1.is_some() {
+        *seed = nearest.1;
     }
     if shared {
         for (b, _) in blocks.iter().zip(touched.iter()).filter(|(_, t)| **t) {

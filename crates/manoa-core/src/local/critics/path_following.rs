@@ -43,7 +43,12 @@ pub fn dist_line(start: [f64; 2], goal: [f64; 2], end: [f64; 2], r_obstacle_m: f
     } else {
         [start[0] + p * d0[0], start[1] + p * d0[1]]
     };
-    let dl0 = if dist(end, start) <= 1e-9 {
+    // |d| > 1e-9 on an axis already puts the end beyond 1e-9 m (hypot ≥ the larger
+    // coordinate): the square root only when both are tiny
+    let near_start = (end[0] - start[0]).abs() <= 1e-9
+        && (end[1] - start[1]).abs() <= 1e-9
+        && dist(end, start) <= 1e-9;
+    let dl0 = if near_start {
         START_PENALTY_FACTOR * r_obstacle_m
     } else {
         dist(end, pp)
