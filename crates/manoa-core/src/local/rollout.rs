@@ -30,6 +30,10 @@ pub struct Rollouts {
     tab_w: Vec<f64>,
     /// Per distinct yaw rate (scratch): `sinc(ω·dt/2)`.
     tab_sinc: Vec<f64>,
+    /// Per distinct yaw rate (scratch): the poses of the smallest and largest prefix sums
+    /// `[argmin Σcos, argmax Σcos, argmin Σsin, argmax Σsin]` — where every candidate of that
+    /// yaw rate has its bounding box (`x0 + chord·a` is monotone in `a`).
+    tab_ext: Vec<[usize; 4]>,
     tab_c: Vec<f64>,
     tab_s: Vec<f64>,
 }
@@ -61,6 +65,7 @@ impl Rollouts {
         // pose k = x0 + chord(v, ω) · Σ_{i<k} (cos φ_i, sin φ_i).
         self.tab_w.clear();
         self.tab_sinc.clear();
+        self.tab_ext.clear();
         self.tab_c.clear();
         self.tab_s.clear();
         let mut hint = 0;
@@ -96,7 +101,14 @@ impl Rollouts {
                     co = co * cr - s * sr;
                     s = s2;
                 }
-                self.tab_w.len() - 1
+                let k = self.tab_w.len() - 1;
+                self.tab_ext.push([
+                    arg_extreme(&self.tab_c[k * p..], |a, b| a < b),
+                    arg_extreme(&self.tab_c[k * p..], |a, b| a > b),
+                    arg_extreme(&self.tab_s[k * p..], |a, b| a < b),
+                    arg_extreme(&self.tab_s[k * p..], |a, b| a > b),
+                ]);
+                k
             };
             hint = slot + 1;
             let chord = v * dt_s * self.tab_sinc[slot];
@@ -110,9 +122,15 @@ impl Rollouts {
             for (y, &a) in ys.iter_mut().zip(ss) {
                 *y = y0 + chord * a;
             }
-            let (lx, hx) = min_max(xs);
-            let (ly, hy) = min_max(ys);
-            self.bbox_m.push([lx, ly, hx, hy]);
+            // rounding is monotone: the extremes of x0 + chord·a lie at a's (swapped when the
+            // chord is negative), the same values as a scan of the poses
+            let [i0, i1, j0, j1] = self.tab_ext[slot];
+            let (i0, i1, j0, j1) = if chord >= 0.0 {
+                (i0, i1, j0, j1)
+            } else {
+                (i1, i0, j1, j0)
+            };
+            self.bbox_m.push([xs[i0], ys[j0], xs[i1], ys[j1]]);
         }
     }
 
@@ -158,24 +176,13 @@ impl Rollouts {
     }
 }
 
-/// Minimum and maximum of a non-empty slice of finite values (four independent lanes,
-/// plain comparisons: `minpd`/`maxpd`).
-fn min_max(v: &[f64]) -> (f64, f64) {
-    let mut lo = [v[0]; 4];
-    let mut hi = [v[0]; 4];
-    let c = v.chunks_exact(4);
-    for &x in c.remainder() {
-        lo[0] = if x < lo[0] { x } else { lo[0] };
-        hi[0] = if x > hi[0] { x } else { hi[0] };
-    }
-    for q in c {
-        for k in 0..4 {
-            lo[k] = if q[k] < lo[k] { q[k] } else { lo[k] };
-            hi[k] = if q[k] > hi[k] { q[k] } else { hi[k] };
+/// The index of the first element of a non-empty slice that no later element `better`s.
+fn arg_extreme(v: &[f64], better: impl Fn(f64, f64) -> bool) -> usize {
+    let mut k = 0;
+    for (i, &x) in v.iter().enumerate() {
+        if better(x, v[k]) {
+            k = i;
         }
     }
-    (
-        lo[0].min(lo[1]).min(lo[2].min(lo[3])),
-        hi[0].max(hi[1]).max(hi[2].max(hi[3])),
-    )
+    k
 }

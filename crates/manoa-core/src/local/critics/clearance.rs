@@ -360,6 +360,9 @@ impl Critic for ClearanceCritic {
                     *g = lt_min(border, cap + r) - r;
                 }
             } else {
+                // d² ≥ fl((cap + r)²) gives √d² ≥ cap + r (√fl(a²) = a, √ monotone): the capped
+                // value without the square root
+                let (far, far2) = (cap + r, (cap + r) * (cap + r));
                 for ((g, &x), &y) in gap.iter_mut().zip(xs).zip(ys) {
                     let border = lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
                     let mut d2 = rect_d2(border * border, &rel_sq, x, y, res);
@@ -367,7 +370,11 @@ impl Critic for ClearanceCritic {
                         // inside (or on) a blocked square: the boundary squares, as ever
                         d2 = rect_d2(border * border, &self.ring, x, y, res);
                     }
-                    *g = lt_min(d2.sqrt(), cap + r) - r;
+                    *g = if d2 >= far2 {
+                        far
+                    } else {
+                        lt_min(d2.sqrt(), far)
+                    } - r;
                 }
             }
             // moving obstacles (exact, pruned: see `moving_gap`)
@@ -443,9 +450,10 @@ fn meets(b: &[f64; 4], bb: &[f64; 4]) -> bool {
 #[inline]
 fn rect_d2(mut d2: f64, rects: &[[f64; 4]], x: f64, y: f64, res: f64) -> f64 {
     for sq in rects {
-        let dx = (sq[0] - x).max(0.0).max(x - sq[2] - res);
-        let dy = (sq[1] - y).max(0.0).max(y - sq[3] - res);
-        d2 = d2.min(dx * dx + dy * dy);
+        // (`lt_max` for `f64::max`: the same value up to the sign of a zero, squared away)
+        let dx = lt_max(lt_max(sq[0] - x, 0.0), x - sq[2] - res);
+        let dy = lt_max(lt_max(sq[1] - y, 0.0), y - sq[3] - res);
+        d2 = lt_min(d2, dx * dx + dy * dy);
     }
     d2
 }
