@@ -24,7 +24,7 @@
 //! and the robot could only brake, even away from the obstacle. A gap ≤ 0 is always illegal.
 
 use super::extension::Extension;
-use super::moving_gap::{Discs, GapParams, Scratch, lower_gaps, lt_min};
+use super::moving_gap::{Discs, GapParams, PRUNE_SLACK_M, Scratch, lower_gaps, lt_min};
 use super::{Critic, Score};
 use crate::local::context::LocalContext;
 use crate::sim::obstacles::MovingObstacle;
@@ -286,6 +286,8 @@ impl Critic for ClearanceCritic {
         let mut rel_sq = self.rel_sq.clone();
         // per pose k ≥ 1 of the current rollout: the gap
         let mut gap = vec![0.0f64; kk];
+        // per pose (scratch): the squared static distance
+        let mut sd2 = vec![0.0f64; k0];
         let mut scratch = Scratch::default();
         let mut group_rel: Vec<Option<Vec<usize>>> = vec![None; self.ext.groups.len()];
         let gp = GapParams {
@@ -294,7 +296,10 @@ impl Critic for ClearanceCritic {
             growth_mps: self.growth_mps,
             dt_s: dt,
             bbox_m: [0.0; 4],
+            stop_below_m: f64::NEG_INFINITY,
         };
+        // whether some rollout so far is free of contact
+        let mut any_free = false;
         // per rollout (tiered only): first contact time (∞ if none) and minimum gap
         let mut tiers: Vec<(f64, f64, f64)> =
             Vec::with_capacity(if self.tiered { out.len() } else { 0 });
@@ -363,18 +368,24 @@ impl Critic for ClearanceCritic {
                 // d² ≥ fl((cap + r)²) gives √d² ≥ cap + r (√fl(a²) = a, √ monotone): the capped
                 // value without the square root
                 let (far, far2) = (cap + r, (cap + r) * (cap + r));
-                for ((g, &x), &y) in gap.iter_mut().zip(xs).zip(ys) {
+                for ((d, &x), &y) in sd2.iter_mut().zip(xs).zip(ys) {
                     let border = lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
-                    let mut d2 = rect_d2(border * border, &rel_sq, x, y, res);
-                    if d2 == 0.0 {
+                    *d = rect_d2(border * border, &rel_sq, x, y, res);
+                    if *d == 0.0 {
                         // inside (or on) a blocked square: the boundary squares, as ever
-                        d2 = rect_d2(border * border, &self.ring, x, y, res);
+                        *d = rect_d2(border * border, &self.ring, x, y, res);
                     }
-                    *g = if d2 >= far2 {
-                        far
-                    } else {
-                        lt_min(d2.sqrt(), far)
-                    } - r;
+                }
+                // the exact gap where it can count: at or below the larger of the rollout's
+                // smallest static gap and the margin floor (the same argument as for the discs,
+                // `moving_gap`: a larger gap is never the minimum, a contact or a touch); the
+                // cap elsewhere (at least the exact gap, so it changes no verdict)
+                let capped = |d2: f64| if d2 >= far2 { far } else { lt_min(d2.sqrt(), far) } - r;
+                let low = sd2[..k0].iter().fold(f64::INFINITY, |a, &d| lt_min(a, d));
+                let lim = lt_max(capped(low), gp.floor_m) + r + PRUNE_SLACK_M;
+                let lim2 = lim * lim;
+                for (g, &d2) in gap.iter_mut().zip(&sd2[..k0]) {
+                    *g = if d2 > lim2 { far - r } else { capped(d2) };
                 }
             }
             // moving obstacles (exact, pruned: see `moving_gap`)
@@ -383,7 +394,28 @@ impl Critic for ClearanceCritic {
                 bbox_m: bb,
                 ..gp
             };
-            lower_gaps(&mut gap, &px, &py, &self.discs, &rel, &step, &mut scratch);
+            // a contact is all that counts of a rollout that will be illegal for it: always
+            // without tiers (any contact within Δt), and with tiers once some rollout is free
+            // of contact (then no tier is kept)
+            let early = self.full_horizon && (!self.tiered || any_free);
+            if early && gap[..k0].iter().any(|&g| g < margin) {
+                *out_c = Score::Illegal("collision");
+                if self.tiered {
+                    tiers.push((0.0, 0.0, 0.0));
+                }
+                continue;
+            }
+            let stop = GapParams {
+                stop_below_m: if early { margin } else { f64::NEG_INFINITY },
+                ..step
+            };
+            if lower_gaps(&mut gap, &px, &py, &self.discs, &rel, &stop, &mut scratch) {
+                *out_c = Score::Illegal("collision");
+                if self.tiered {
+                    tiers.push((0.0, 0.0, 0.0)); // a contact (finite): no tier is kept
+                }
+                continue;
+            }
             // the first contact ends the scan (Fox et al.: can the robot stop before it?)
             let commit_s = if self.full_horizon {
                 f64::INFINITY
@@ -411,6 +443,7 @@ impl Critic for ClearanceCritic {
                     .map_or(f64::INFINITY, |k| (k + 1) as f64 * dt);
                 tiers.push((contact, hit, deep));
             }
+            any_free |= contact.is_infinite();
             *out_c = if illegal {
                 Score::Illegal("collision")
             } else {

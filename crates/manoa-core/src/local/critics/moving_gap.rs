@@ -167,6 +167,9 @@ pub struct GapParams {
     pub bbox_m: [f64; 4],
     /// Time between poses, s.
     pub dt_s: f64,
+    /// Stop as soon as a term is found below this, m (`-∞`: never): the caller needs to know
+    /// only whether some pose is below it (see [`lower_gaps`]).
+    pub stop_below_m: f64,
 }
 
 impl GapParams {
@@ -180,6 +183,9 @@ impl GapParams {
 /// `discs`, nearest first) at robot pose `(px[k], py[k])`, leaving out only terms that cannot
 /// change the verdict (see the module docs). When the discs share a radius, the squared
 /// distances are reduced first and one square root taken per pose (√ of the min = min of √).
+///
+/// Returns true, with `gap` unfinished, if it stopped because a term is below
+/// [`GapParams::stop_below_m`] (so some pose's gap is).
 pub fn lower_gaps(
     gap: &mut [f64],
     px: &[f64],
@@ -188,9 +194,9 @@ pub fn lower_gaps(
     rel: &[usize],
     p: &GapParams,
     scratch: &mut Scratch,
-) {
+) -> bool {
     let Some(&first) = rel.first() else {
-        return;
+        return false;
     };
     let kk = gap.len();
     let rr0 = discs.reach_m[first];
@@ -268,7 +274,12 @@ pub fn lower_gaps(
         let d2 = dmid[start..]
             .iter()
             .fold(f64::INFINITY, |a, &d| lt_min(a, d));
-        u = lt_min(u, d2.sqrt() - discs.reach_m[j]);
+        // a term at a middle pose is at most this (growth ≥ 0)
+        let at_mid = d2.sqrt() - discs.reach_m[j];
+        if at_mid < p.stop_below_m {
+            return true;
+        }
+        u = lt_min(u, at_mid);
     }
     // pass 2: the poses of the blocks whose bound does not clear `t`
     for (n, &j) in live.iter().enumerate() {
@@ -314,6 +325,11 @@ pub fn lower_gaps(
                 if blow < low {
                     (low, low_at) = (blow, b.mid);
                 }
+                // the block's smallest term is at most this (growth ≥ 0)
+                let term = if shared { blow.sqrt() - rr } else { blow };
+                if term < p.stop_below_m {
+                    return true;
+                }
             }
         }
         // an upper bound on the final minimum (growth ≥ 0 only lowers the terms)
@@ -333,6 +349,7 @@ pub fn lower_gaps(
             }
         }
     }
+    false
 }
 
 /// `a.max(b)` for non-NaN operands, as one `maxsd`/`maxpd`.
