@@ -304,3 +304,82 @@ impl DistanceField {
         best2.sqrt()
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::RngExt;
+
+    fn d2_to(q: &[u32; 4], x: f64, y: f64) -> f64 {
+        let (x0, y0, x1, y1) = (q[0] as f64, q[1] as f64, q[2] as f64, q[3] as f64);
+        let dx = (x0 - x).max(0.0).max(x - x1 - 1.0);
+        let dy = (y0 - y).max(0.0).max(y - y1 - 1.0);
+        dx * dx + dy * dy
+    }
+
+    #[test]
+    fn rectangles_cover_their_cells_and_give_the_squares_minimum() {
+        let mut rng = crate::rng_from_seed(5);
+        for _ in 0..40 {
+            let (w, h) = (rng.random_range(1..30), rng.random_range(1..30));
+            let mut m = GridMap::new(w, h, 1.0).unwrap();
+            for _ in 0..rng.random_range(0..60) {
+                let (i, j) = (rng.random_range(0..w), rng.random_range(0..h));
+                let (a, b) = (rng.random_range(1..5), rng.random_range(1..5));
+                for jj in j..(j + b).min(h) {
+                    for ii in i..(i + a).min(w) {
+                        m.set_blocked(ii, jj, true);
+                    }
+                }
+            }
+            let f = m.distance_field();
+            let free = |i: i64, j: i64| m.is_free(i, j);
+            let boundary = |i: i64, j: i64| {
+                m.is_blocked(i, j)
+                    && (free(i - 1, j) || free(i + 1, j) || free(i, j - 1) || free(i, j + 1))
+            };
+            for (rects, on) in [
+                (
+                    f.blocked_rects(),
+                    &(|i, j| m.is_blocked(i, j)) as &dyn Fn(i64, i64) -> bool,
+                ),
+                (f.boundary_rects(), &boundary as &dyn Fn(i64, i64) -> bool),
+            ] {
+                let mut count = vec![0; w * h];
+                for q in rects {
+                    for j in q[1]..=q[3] {
+                        for i in q[0]..=q[2] {
+                            count[j as usize * w + i as usize] += 1;
+                        }
+                    }
+                }
+                for j in 0..h {
+                    for i in 0..w {
+                        let want = usize::from(on(i as i64, j as i64));
+                        assert_eq!(count[j * w + i], want, "cell ({i}, {j})");
+                    }
+                }
+                // the minimum over a rectangle is the minimum over its squares, bit for bit
+                for _ in 0..50 {
+                    let (x, y) = (
+                        rng.random_range(-1.0..w as f64 + 1.0),
+                        rng.random_range(-1.0..h as f64 + 1.0),
+                    );
+                    let by_rect = rects
+                        .iter()
+                        .fold(f64::INFINITY, |a, q| a.min(d2_to(q, x, y)));
+                    let by_square = rects.iter().fold(f64::INFINITY, |a, q| {
+                        let mut a = a;
+                        for j in q[1]..=q[3] {
+                            for i in q[0]..=q[2] {
+                                a = a.min(d2_to(&[i, j, i, j], x, y));
+                            }
+                        }
+                        a
+                    });
+                    assert_eq!(by_rect.to_bits(), by_square.to_bits());
+                }
+            }
+        }
+    }
+}

@@ -363,3 +363,115 @@ pub fn lt_max(a: f64, b: f64) -> f64 {
 pub fn lt_min(a: f64, b: f64) -> f64 {
     if a < b { a } else { b }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::RngExt;
+
+    /// What a rollout's verdict reads from its gaps: the minimum, the first pose below the
+    /// margin and its gap, the first pose at or below the touch gap.
+    fn verdict(gap: &[f64], margin: f64, hit: f64) -> (f64, Option<(usize, f64)>, Option<usize>) {
+        let low = gap.iter().fold(f64::INFINITY, |a, &g| lt_min(a, g));
+        let contact = gap.iter().position(|&g| g < margin).map(|k| (k, gap[k]));
+        (low, contact, gap.iter().position(|&g| g <= hit))
+    }
+
+    #[test]
+    fn pruned_gaps_give_the_verdict_of_every_term_bit_for_bit() {
+        let mut rng = crate::rng_from_seed(11);
+        let mut scratch = Scratch::default();
+        for trial in 0..400 {
+            let kk = rng.random_range(1..60);
+            let (margin, hit) = (0.2 - 1e-9, 0.02);
+            let growth = if trial % 3 == 0 { 0.05 } else { 0.0 };
+            // a robot arc and discs on straight lines around it
+            let (mut x, mut y, mut th) = (0.0f64, 0.0f64, rng.random_range(-3.0f64..3.0));
+            let (v, w) = (rng.random_range(0.0..0.5), rng.random_range(-0.7..0.7));
+            let (mut px, mut py) = (Vec::new(), Vec::new());
+            for _ in 0..kk {
+                x += v * 0.1 * th.cos();
+                y += v * 0.1 * th.sin();
+                th += w * 0.1;
+                px.push(x);
+                py.push(y);
+            }
+            let mut discs = Discs::default();
+            discs.clear(kk);
+            let n = rng.random_range(1..12);
+            let same = trial % 2 == 0;
+            for _ in 0..n {
+                let (ox, oy) = (rng.random_range(-3.0..3.0), rng.random_range(-3.0..3.0));
+                let (vx, vy) = (rng.random_range(-0.5..0.5), rng.random_range(-0.5..0.5));
+                let start = discs.x_m.len();
+                for k in 1..=kk {
+                    discs.x_m.push(ox + vx * 0.1 * k as f64);
+                    discs.y_m.push(oy + vy * 0.1 * k as f64);
+                }
+                let rr = if same {
+                    0.6
+                } else {
+                    rng.random_range(0.3..0.8)
+                };
+                discs.finish(start, rr, [ox, oy]);
+            }
+            let cap = 2.0;
+            let stat: Vec<f64> = (0..kk).map(|_| rng.random_range(-0.1..cap)).collect();
+            // every term, no pruning
+            let mut full = stat.clone();
+            for j in 0..n {
+                for k in 0..kk {
+                    let (dx, dy) = (px[k] - discs.x_m[j * kk + k], py[k] - discs.y_m[j * kk + k]);
+                    let g = (dx * dx + dy * dy).sqrt()
+                        - discs.reach_m[j]
+                        - growth * (k + 1) as f64 * 0.1;
+                    full[k] = lt_min(full[k], g);
+                }
+            }
+            let bb = px.iter().zip(&py).fold(
+                [
+                    f64::INFINITY,
+                    f64::INFINITY,
+                    f64::NEG_INFINITY,
+                    f64::NEG_INFINITY,
+                ],
+                |b, (&x, &y)| [b[0].min(x), b[1].min(y), b[2].max(x), b[3].max(y)],
+            );
+            let p = GapParams {
+                robot_step_m: v * 0.1 * (1.0 + 1e-12) + 1e-12,
+                floor_m: lt_max(margin, hit),
+                growth_mps: growth,
+                bbox_m: bb,
+                dt_s: 0.1,
+                stop_below_m: f64::NEG_INFINITY,
+            };
+            let rel: Vec<usize> = (0..n).collect();
+            let mut gap = stat.clone();
+            assert!(!lower_gaps(
+                &mut gap,
+                &px,
+                &py,
+                &discs,
+                &rel,
+                &p,
+                &mut scratch
+            ));
+            assert_eq!(
+                verdict(&gap, margin, hit),
+                verdict(&full, margin, hit),
+                "trial {trial}"
+            );
+            // stopping early: only when some pose is in contact
+            let mut gap = stat.clone();
+            let stop = GapParams {
+                stop_below_m: margin,
+                ..p
+            };
+            if lower_gaps(&mut gap, &px, &py, &discs, &rel, &stop, &mut scratch) {
+                assert!(full.iter().any(|&g| g < margin), "trial {trial}");
+            } else {
+                assert_eq!(verdict(&gap, margin, hit), verdict(&full, margin, hit));
+            }
+        }
+    }
+}
