@@ -22,6 +22,15 @@
 //! current pose, e.g. an obstacle came close), the margin shrinks to `g0`: a rollout is then
 //! admissible only if it gets no closer than now — otherwise every candidate would be illegal
 //! and the robot could only brake, even away from the obstacle. A gap ≤ 0 is always illegal.
+//!
+//! **Cost** (the same verdicts, bit for bit, computed with less work; issue 11, item 7): the
+//! static gap comes from the map's blocked rectangles (a wall or a block is one at any
+//! resolution; see [`crate::grid::DistanceField::blocked_rects`]), its square root only at poses
+//! that can count; the discs' terms are pruned block by block by exact bounds
+//! ([`super::moving_gap`]); the extension past the rollout's end is computed once per yaw rate
+//! ([`super::extension`]); and a rollout that will be illegal for any contact stops at the first
+//! contact found. A term left out is never a pose's minimum below the rollout's minimum, never a
+//! contact and never a touch, so the score, the contact time and the tiers are unchanged.
 
 use super::extension::Extension;
 use super::moving_gap::{Discs, GapParams, PRUNE_SLACK_M, Scratch, lower_gaps, lt_min};

@@ -29,7 +29,9 @@
 //! terms as the number of cells whose angular interval `[bearing − half, bearing + half]`
 //! contains the candidate's `θ1`, found by two binary searches in the sorted interval ends —
 //! `O(log S)` per candidate instead of `O(S)` for `S` cells (S grows as 1/res²: about 1,200
-//! cells within 1 m on a 0.05 m map).
+//! cells within 1 m on a 0.05 m map). The moving obstacles' sums are taken obstacle by obstacle
+//! across all candidates (each candidate's sum still in the obstacles' order: the same bits), so
+//! an obstacle whose term does not depend on the candidate is one vector add.
 //! * `devi_danger = β1·mean_j dist_j + β2·mean_j angl_j` (Eq. 35, β1 = β2 = 0.5); 0 when no
 //!   obstacle enters the means. Angles are wrapped to `[−π, π)`. Units: a mix of metres and
 //!   radians, as in the paper (normalization makes the mix harmless).

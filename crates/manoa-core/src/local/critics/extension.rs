@@ -1,7 +1,7 @@
 //! The clearance gate's extension of every rollout past its end (the robot continuing its arc
 //! at the candidate's command), computed once per cycle.
 //!
-//! Each extension pose is the one [`RobotState::advanced`] gives, step after step, from the
+//! Each extension pose is the one [`crate::local::RobotState::advanced`] gives, step after step, from the
 //! rollout's end — bit for bit: the chord headings (and so their sines and cosines) depend on the
 //! yaw rate and the end heading only, which every candidate sharing a yaw rate shares, so they
 //! are computed once per distinct yaw rate (a window has ~40) instead of once per candidate
