@@ -1,10 +1,12 @@
 """Benchmark: one fleet step, per robot, in the circle swap — manoa beside ORCA (RVO2 via ``pyrvo``).
 
     python bench/bench_fleet.py [--sizes 4,8,16,32,64] [--planner idwa-plus] [--coordination]
-                                [--max-time 120] [--json]
+                                [--max-time 120] [--resolution 1.0] [--json]
 
 The scene: N robots (radius 0.3 m, 0.5 m/s) evenly on a circle of radius ``max(4, N / 2π)`` m (neighbours
-about 1 m apart) in an open square map of 1 m cells, each going to the antipodal point; no moving obstacles.
+about 1 m apart) in an open square map of 1 m cells (``--resolution``: the same map in finer cells), each
+going to the antipodal point; no moving obstacles. (Static obstacles at several resolutions:
+``cargo run --release -p manoa-core --example fleet_timing -- 8 0.05 pillars``.)
 manoa runs it as a scenario (``manoa.simulate``; the local planner ``--planner``, optionally with
 ``coordination: {}``); ORCA (RVO2's solver through ``pyrvo``: neighbour distance 5 m as manoa's sensing
 range, 10 neighbours, time horizons 5 s, the same radius, speed and 0.1 s step; preferred velocity toward
@@ -53,25 +55,26 @@ def circle(n: int):
     return starts, goals, side
 
 
-def scenario_yaml(n: int, planner: str, coordination: bool, max_time_s: float) -> str:
+def scenario_yaml(n: int, planner: str, coordination: bool, max_time_s: float, resolution_m: float = 1.0) -> str:
     starts, goals, side = circle(n)
+    cells = int(round(side / resolution_m))
     robots = "\n".join(
         f"  - {{start: [{x:.6f}, {y:.6f}, {t:.6f}], goal: [{gx:.6f}, {gy:.6f}], radius_m: {RADIUS_M}, "
         f"max_speed_mps: {SPEED_MPS}}}"
         for (x, y, t), (gx, gy) in zip(starts, goals))
     coord = "coordination: {}\n" if coordination else ""
-    return (f"map: {{width: {side}, height: {side}, coverage: 0.0, seed: 1}}\n"
+    return (f"map: {{width: {cells}, height: {cells}, coverage: 0.0, seed: 1, resolution_m: {resolution_m}}}\n"
             f"robots:\n{robots}\n"
             f"obstacles: {{count: 0, radius_m: 0.3, speed_mps: 0.3, seed: 1}}\n"
             f"planner: {{name: {planner}}}\n{coord}"
             f"sim: {{dt_s: {DT_S}, max_time_s: {max_time_s}, goal_tolerance_m: {GOAL_TOLERANCE_M}}}\n")
 
 
-def run_manoa(n: int, planner: str, coordination: bool, max_time_s: float) -> dict:
+def run_manoa(n: int, planner: str, coordination: bool, max_time_s: float, resolution_m: float = 1.0) -> dict:
     import manoa
     from manoa.scenario import parse_scenario
 
-    s = parse_scenario(scenario_yaml(n, planner, coordination, max_time_s))
+    s = parse_scenario(scenario_yaml(n, planner, coordination, max_time_s, resolution_m))
     t0 = time.process_time()
     r = manoa.simulate(s)
     cpu = time.process_time() - t0
@@ -127,15 +130,16 @@ def main(argv=None) -> int:
     ap.add_argument("--planner", default="idwa-plus")
     ap.add_argument("--coordination", action="store_true", help="add coordination: {} to manoa's scenario")
     ap.add_argument("--max-time", type=float, default=120.0, help="time limit of each run, s")
+    ap.add_argument("--resolution", type=float, default=1.0, help="manoa's map cell size, m (the same open map)")
     ap.add_argument("--json", action="store_true", help="print the rows as JSON lines too")
     a = ap.parse_args(argv)
     sizes = [int(x) for x in a.sizes.split(",")]
     print(f"circle swap, r = {RADIUS_M} m, {SPEED_MPS} m/s, dt {DT_S} s, planner {a.planner}"
-          f"{' + coordination' if a.coordination else ''}, time limit {a.max_time:g} s")
+          f"{' + coordination' if a.coordination else ''}, {a.resolution:g} m cells, time limit {a.max_time:g} s")
     print(f"{'N':>4} | {'manoa CPU µs/r-step':>20} {'(wall, sim alone)':>19} {'home':>7} {'all':>4} {'dl':>3}"
           f" | {'ORCA CPU µs/r-step':>19} {'home':>7} {'all':>4} | {'ratio':>7}")
     for n in sizes:
-        m = run_manoa(n, a.planner, a.coordination, a.max_time)
+        m = run_manoa(n, a.planner, a.coordination, a.max_time, a.resolution)
         o = run_orca(n, a.max_time)
         if "skipped" in o:
             orca, ratio = f"{'skipped':>19} {'':>7} {'':>4}", "   -"
