@@ -3,7 +3,9 @@
 //!
 //! For each pose `k ≥ 1` of a rollout, the *gap* is the distance from the robot's disc
 //! (radius `radius_m`) to the nearest static obstacle (blocked square or map border, exact:
-//! the border analytically, the blocked squares near the rollout by point-to-square distance) or moving-obstacle disc — where the obstacle is now (DWA's
+//! the border analytically, the blocked squares near the rollout by point-to-square distance,
+//! over the map's boundary rectangles [`crate::grid::DistanceField::boundary_rects`], each the
+//! minimum over its squares) or moving-obstacle disc — where the obstacle is now (DWA's
 //! snapshot) or predicted at constant velocity at the pose's time (IDWA). The score is the
 //! rollout's minimum gap, capped at `cap_m` (metres).
 //!
@@ -20,16 +22,27 @@
 //! current pose, e.g. an obstacle came close), the margin shrinks to `g0`: a rollout is then
 //! admissible only if it gets no closer than now — otherwise every candidate would be illegal
 //! and the robot could only brake, even away from the obstacle. A gap ≤ 0 is always illegal.
+//!
+//! **Cost** (the same verdicts, bit for bit, computed with less work; issue 11, item 7): the
+//! static gap comes from the map's blocked rectangles (a wall or a block is one at any
+//! resolution; see [`crate::grid::DistanceField::blocked_rects`]), its square root only at poses
+//! that can count; the discs' terms are pruned block by block by exact bounds
+//! ([`super::moving_gap`]); the extension past the rollout's end is computed once per yaw rate
+//! ([`super::extension`]); and a rollout that will be illegal for any contact stops at the first
+//! contact found. A term left out is never a pose's minimum below the rollout's minimum, never a
+//! contact and never a touch, so the score, the contact time and the tiers are unchanged.
 
+use super::extension::Extension;
+use super::moving_gap::{Discs, GapParams, PRUNE_SLACK_M, Scratch, lower_gaps, lt_min};
 use super::{Critic, Score};
 use crate::local::context::LocalContext;
-use crate::local::robot::RobotState;
 use crate::sim::obstacles::MovingObstacle;
 
-/// Boundary squares (blocked cells with a free 4-neighbour) in the window around the robot above
-/// which the static gap is looked up in the map's distance field rather than computed against
-/// the list of squares (a 1 m map has at most a few dozen there; a 0.1 m corridor a few
-/// hundred). Both give the exact distance; the list is faster while it is short.
+/// Boundary rectangles (runs of blocked cells with a free 4-neighbour, see
+/// [`crate::grid::DistanceField::boundary_rects`]) in the window around the robot above which the
+/// static gap is looked up in the map's distance field rather than computed against the list of
+/// rectangles (walls and blocks are a few rectangles at any resolution; a diagonal wall is one
+/// per cell). Both give the exact distance; the list is faster while it is short.
 pub const FIELD_CELLS: i64 = 1024;
 
 /// The clearance critic (see the module docs).
@@ -38,14 +51,20 @@ pub struct ClearanceCritic {
     /// Cap of the score, m (chosen: 2.0).
     pub cap_m: f64,
     near: Vec<usize>,
-    /// Lower-left corners (m) of the blocked cells within reach this cycle.
-    squares: Vec<[f64; 2]>,
-    rel_sq: Vec<[f64; 2]>,
+    /// The blocked rectangles ([`crate::grid::DistanceField::blocked_rects`]) within reach this
+    /// cycle: `[x_lo, y_lo, x_hi − res, y_hi − res]` (m; the lower-left corners of their
+    /// lower-left and upper-right squares). A pose outside every blocked square has its static
+    /// gap from them.
+    squares: Vec<[f64; 4]>,
+    /// The boundary rectangles within reach, the same way: the static gap of a pose inside a
+    /// blocked square (the distance to the nearest boundary square, as ever).
+    ring: Vec<[f64; 4]>,
+    rel_sq: Vec<[f64; 4]>,
     /// This cycle: the static gap comes from the map's distance field (one exact look-up per
-    /// pose) instead of the list of nearby boundary squares — when the window around the robot
-    /// holds more than [`FIELD_CELLS`] of them.
+    /// pose) instead of the list of nearby boundary rectangles — when the window around the
+    /// robot holds more than [`FIELD_CELLS`] of them.
     use_field: bool,
-    /// Boundary squares in the window above which the distance field is used (default
+    /// Boundary rectangles in the window above which the distance field is used (default
     /// [`FIELD_CELLS`]).
     pub field_cells: i64,
     margin_m: f64,
@@ -54,8 +73,13 @@ pub struct ClearanceCritic {
     near_box: Vec<([f64; 4], f64)>,
     /// Centres of the near obstacles at poses 1..poses (struct of arrays, `poses − 1` per
     /// obstacle): predicted at each pose's time, or now (snapshot). Shared by all rollouts.
-    near_x: Vec<f64>,
-    near_y: Vec<f64>,
+    discs: Discs,
+    /// The near obstacles' indices (into `near_box` and `discs`), nearest first.
+    order: Vec<usize>,
+    /// Their distances (the sort key of `order`), m.
+    order_key: Vec<f64>,
+    /// Every rollout's extension past its end (this cycle).
+    ext: Extension,
     /// If true, any contact within the whole prediction time makes a rollout illegal
     /// (PythonRobotics' rule); if false (default), only a contact the robot could not brake
     /// before (Fox et al. 1997's admissible velocities).
@@ -94,13 +118,16 @@ impl ClearanceCritic {
             cap_m,
             near: Vec::new(),
             squares: Vec::new(),
+            ring: Vec::new(),
             rel_sq: Vec::new(),
             use_field: false,
             field_cells: FIELD_CELLS,
             margin_m: 0.0,
             near_box: Vec::new(),
-            near_x: Vec::new(),
-            near_y: Vec::new(),
+            discs: Discs::default(),
+            order: Vec::new(),
+            order_key: Vec::new(),
+            ext: Extension::default(),
             full_horizon: true,
             tiered: false,
             tier_tolerance_s: 0.0,
@@ -109,12 +136,6 @@ impl ClearanceCritic {
             span_floor_m: 0.0,
             growth_mps: 0.0,
         }
-    }
-
-    /// The predicted obstacles' growth at pose `k + 1` (index `k` of the per-pose arrays), m.
-    #[inline]
-    fn growth_at(&self, k: usize, dt: f64) -> f64 {
-        self.growth_mps * (k + 1) as f64 * dt
     }
 
     /// Poses checked past the rollout's end (moving obstacles only).
@@ -155,7 +176,9 @@ impl Critic for ClearanceCritic {
         let horizon = ctx.rollouts.horizon_s() + ke as f64 * dt;
         let reach = ctx.rollouts.v_mps.iter().fold(0.0f64, |a, &v| a.max(v)) * horizon;
         self.near.clear();
-        let mut g0 = ctx.map.clearance_m(x0[0], x0[1]) - r;
+        // the static gap now matters only below the safety distance (the margin is at most that)
+        let g0_cap = r + ctx.limits.safety_distance_m + 1e-6;
+        let mut g0 = ctx.map.clearance_capped_m(x0[0], x0[1], g0_cap) - r;
         for (j, o) in ctx.obstacles.iter().enumerate() {
             let d = (o.x_m - x0[0]).hypot(o.y_m - x0[1]);
             g0 = g0.min(d - r - o.radius_m);
@@ -171,11 +194,10 @@ impl Critic for ClearanceCritic {
         self.margin_m = g0.min(ctx.limits.safety_distance_m).max(1e-9);
         let kk = ctx.rollouts.poses().saturating_sub(1) + ke;
         self.near_box.clear();
-        self.near_x.clear();
-        self.near_y.clear();
+        self.discs.clear(kk);
         for &j in &self.near {
             let o = &ctx.obstacles[j];
-            let start = self.near_x.len();
+            let start = self.discs.x_m.len();
             // a disc farther from every static obstacle than it can travel cannot reflect:
             // then the straight line is the simulator's motion
             let bounces = ctx.predict_obstacles
@@ -192,25 +214,42 @@ impl Critic for ClearanceCritic {
                 };
                 for _ in 1..=kk {
                     m.step(ctx.map, dt);
-                    self.near_x.push(m.x_m);
-                    self.near_y.push(m.y_m);
+                    self.discs.x_m.push(m.x_m);
+                    self.discs.y_m.push(m.y_m);
                 }
             } else {
                 for k in 1..=kk {
                     let p = o.at(k as f64 * dt, ctx.predict_obstacles);
-                    self.near_x.push(p[0]);
-                    self.near_y.push(p[1]);
+                    self.discs.x_m.push(p[0]);
+                    self.discs.y_m.push(p[1]);
                 }
             }
             let (mut b, pad) = ([o.x_m, o.x_m, o.y_m, o.y_m], r + o.radius_m + cap);
-            for (&x, &y) in self.near_x[start..].iter().zip(&self.near_y[start..]) {
+            for (&x, &y) in self.discs.x_m[start..].iter().zip(&self.discs.y_m[start..]) {
                 b = [b[0].min(x), b[1].max(x), b[2].min(y), b[3].max(y)];
             }
+            self.discs.finish(start, r + o.radius_m, [o.x_m, o.y_m]);
             self.near_box.push((
                 [b[0] - pad, b[1] + pad, b[2] - pad, b[3] + pad],
                 r + o.radius_m,
             ));
         }
+        // nearest first, so that the pruning's bound falls early (any order gives the same gaps)
+        self.ext.compute(ctx.rollouts, ke);
+        // only discs whose padded box meets the box of all rollouts
+        let all = self.ext.all_m;
+        self.order.clear();
+        self.order
+            .extend((0..self.near.len()).filter(|&k| meets(&self.near_box[k].0, &all)));
+        self.order_key.clear();
+        self.order_key.extend(self.near.iter().map(|&j| {
+            let o = &ctx.obstacles[j];
+            let (dx, dy) = (o.x_m - x0[0], o.y_m - x0[1]);
+            (dx * dx + dy * dy).sqrt() - o.radius_m
+        }));
+        let key = &self.order_key;
+        self.order
+            .sort_by(|&a, &b| key[a].total_cmp(&key[b]).then(a.cmp(&b)));
         // blocked cells (inside the map; the border is exact and analytic) within reach
         self.squares.clear();
         let res = ctx.map.resolution_m();
@@ -222,21 +261,19 @@ impl Critic for ClearanceCritic {
         let j1 = (((x0[1] + pad) / res).floor() as i64).min(h - 1);
         // only boundary squares (blocked, with a free 4-neighbour inside the map): the point of a
         // blocked region nearest to a free point lies on the region's boundary, so the minimum over
-        // them is the minimum over all (the same value, bit for bit)
-        let map = ctx.map;
-        let free = |i: i64, j: i64| i >= 0 && j >= 0 && i < w && j < h && !map.is_blocked(i, j);
-        for j in j0..=j1 {
-            for i in i0..=i1 {
-                if map.is_blocked(i, j)
-                    && (free(i - 1, j) || free(i + 1, j) || free(i, j - 1) || free(i, j + 1))
-                {
-                    self.squares.push([i as f64 * res, j as f64 * res]);
-                }
-            }
+        // them is the minimum over all (the same value, bit for bit); as the map's rectangles of
+        // them, each giving the minimum over its squares
+        self.ring.clear();
+        if i0 <= i1 && j0 <= j1 {
+            let window = [i0 as u32, j0 as u32, i1 as u32, j1 as u32];
+            let field = ctx.map.distance_field();
+            in_window(field.blocked_rects(), window, res, &mut self.squares);
+            in_window(field.boundary_rects(), window, res, &mut self.ring);
         }
         self.use_field = self.squares.len() as i64 > self.field_cells;
         if self.use_field {
             self.squares.clear();
+            self.ring.clear();
         }
     }
 
@@ -256,9 +293,22 @@ impl Critic for ClearanceCritic {
         let mut py = vec![0.0f64; kk];
         let mut rel: Vec<usize> = Vec::with_capacity(self.near_box.len());
         let mut rel_sq = self.rel_sq.clone();
-        // per pose k ≥ 1 of the current rollout: the gap, and the nearest obstacle's d²
+        // per pose k ≥ 1 of the current rollout: the gap
         let mut gap = vec![0.0f64; kk];
-        let mut d2o = vec![0.0f64; kk];
+        // per pose (scratch): the squared static distance
+        let mut sd2 = vec![0.0f64; k0];
+        let mut scratch = Scratch::default();
+        let mut group_rel: Vec<Option<Vec<usize>>> = vec![None; self.ext.groups.len()];
+        let gp = GapParams {
+            robot_step_m: 0.0,
+            floor_m: lt_max(margin, HIT_GAP_M),
+            growth_mps: self.growth_mps,
+            dt_s: dt,
+            bbox_m: [0.0; 4],
+            stop_below_m: f64::NEG_INFINITY,
+        };
+        // whether some rollout so far is free of contact
+        let mut any_free = false;
         // per rollout (tiered only): first contact time (∞ if none) and minimum gap
         let mut tiers: Vec<(f64, f64, f64)> =
             Vec::with_capacity(if self.tiered { out.len() } else { 0 });
@@ -266,40 +316,36 @@ impl Critic for ClearanceCritic {
             // obstacles whose (swept) disc can come within `cap` of this rollout's box
             px[..k0].copy_from_slice(&ro.xs(c)[1..]);
             py[..k0].copy_from_slice(&ro.ys(c)[1..]);
-            let mut bb = ro.bbox_m[c];
-            if ke > 0 {
-                let e = ro.end(c);
-                let mut st = RobotState {
-                    x_m: e[0],
-                    y_m: e[1],
-                    theta_rad: ro.theta_end_rad[c],
-                    v_mps: ro.v_mps[c],
-                    omega_rps: ro.omega_rps[c],
-                };
-                for k in k0..kk {
-                    st = st.advanced(st.v_mps, st.omega_rps, dt);
-                    px[k] = st.x_m;
-                    py[k] = st.y_m;
-                    bb = [
-                        bb[0].min(st.x_m),
-                        bb[1].min(st.y_m),
-                        bb[2].max(st.x_m),
-                        bb[3].max(st.y_m),
-                    ];
-                }
+            px[k0..].copy_from_slice(self.ext.xs(c));
+            py[k0..].copy_from_slice(self.ext.ys(c));
+            let bb = self.ext.bbox_m[c];
+            // the discs near this rollout's group (the same arc at other speeds), then near it
+            let g = self.ext.group_of[c];
+            if group_rel[g].is_none() {
+                let gb = self.ext.group_bbox_m[g];
+                group_rel[g] = Some(
+                    self.order
+                        .iter()
+                        .copied()
+                        .filter(|&j| meets(&self.near_box[j].0, &gb))
+                        .collect(),
+                );
             }
             rel.clear();
-            for (j, (b, _)) in self.near_box.iter().enumerate() {
-                if b[1] >= bb[0] && b[0] <= bb[2] && b[3] >= bb[1] && b[2] <= bb[3] {
-                    rel.push(j);
-                }
-            }
+            rel.extend(
+                group_rel[g]
+                    .as_deref()
+                    .unwrap_or_default()
+                    .iter()
+                    .copied()
+                    .filter(|&j| meets(&self.near_box[j].0, &bb)),
+            );
             rel_sq.clear();
             let pad = r + cap;
             for sq in &self.squares {
-                if sq[0] + res + pad >= bb[0]
+                if sq[2] + res + pad >= bb[0]
                     && sq[0] - pad <= bb[2]
-                    && sq[1] + res + pad >= bb[1]
+                    && sq[3] + res + pad >= bb[1]
                     && sq[1] - pad <= bb[3]
                 {
                     rel_sq.push(*sq);
@@ -315,6 +361,12 @@ impl Critic for ClearanceCritic {
                 for ((g, &x), &y) in gap.iter_mut().zip(xs).zip(ys) {
                     *g = lt_min(map.clearance_m(x, y), cap + r) - r;
                 }
+            } else if rel_sq.is_empty()
+                && lt_min(lt_min(bb[0], bb[1]), lt_min(wm - bb[2], hm - bb[3])) >= cap + r
+            {
+                // the box (so every pose) at least `cap + r` inside the border: the capped gap,
+                // the same value as below
+                gap[..k0].fill((cap + r) - r);
             } else if rel_sq.is_empty() {
                 // √(b²) = b exactly: the border alone needs no square root
                 for ((g, &x), &y) in gap.iter_mut().zip(xs).zip(ys) {
@@ -322,50 +374,56 @@ impl Critic for ClearanceCritic {
                     *g = lt_min(border, cap + r) - r;
                 }
             } else {
-                for ((g, &x), &y) in gap.iter_mut().zip(xs).zip(ys) {
+                // d² ≥ fl((cap + r)²) gives √d² ≥ cap + r (√fl(a²) = a, √ monotone): the capped
+                // value without the square root
+                let (far, far2) = (cap + r, (cap + r) * (cap + r));
+                for ((d, &x), &y) in sd2.iter_mut().zip(xs).zip(ys) {
                     let border = lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
-                    let mut d2 = border * border;
-                    for sq in &rel_sq {
-                        let dx = (sq[0] - x).max(0.0).max(x - sq[0] - res);
-                        let dy = (sq[1] - y).max(0.0).max(y - sq[1] - res);
-                        d2 = d2.min(dx * dx + dy * dy);
+                    *d = rect_d2(border * border, &rel_sq, x, y, res);
+                    if *d == 0.0 {
+                        // inside (or on) a blocked square: the boundary squares, as ever
+                        *d = rect_d2(border * border, &self.ring, x, y, res);
                     }
-                    *g = lt_min(d2.sqrt(), cap + r) - r;
+                }
+                // the exact gap where it can count: at or below the larger of the rollout's
+                // smallest static gap and the margin floor (the same argument as for the discs,
+                // `moving_gap`: a larger gap is never the minimum, a contact or a touch); the
+                // cap elsewhere (at least the exact gap, so it changes no verdict)
+                let capped = |d2: f64| if d2 >= far2 { far } else { lt_min(d2.sqrt(), far) } - r;
+                let low = sd2[..k0].iter().fold(f64::INFINITY, |a, &d| lt_min(a, d));
+                let lim = lt_max(capped(low), gp.floor_m) + r + PRUNE_SLACK_M;
+                let lim2 = lim * lim;
+                for (g, &d2) in gap.iter_mut().zip(&sd2[..k0]) {
+                    *g = if d2 > lim2 { far - r } else { capped(d2) };
                 }
             }
-            // moving obstacles: squared distances first, one square root per pose when the
-            // relevant discs share a radius (min of √ = √ of min), else one per pair
-            if let Some(&j0) = rel.first() {
-                let rr0 = self.near_box[j0].1;
-                if rel.iter().all(|&j| self.near_box[j].1 == rr0) {
-                    d2o.fill(f64::INFINITY);
-                    for &j in &rel {
-                        let ox = &self.near_x[j * kk..(j + 1) * kk];
-                        let oy = &self.near_y[j * kk..(j + 1) * kk];
-                        for ((((d, &x), &y), &px), &py) in
-                            d2o.iter_mut().zip(&px).zip(&py).zip(ox).zip(oy)
-                        {
-                            let (dx, dy) = (x - px, y - py);
-                            *d = lt_min(*d, dx * dx + dy * dy);
-                        }
-                    }
-                    for (k, (g, &d)) in gap.iter_mut().zip(&d2o).enumerate() {
-                        *g = lt_min(*g, d.sqrt() - rr0 - self.growth_at(k, dt));
-                    }
-                } else {
-                    for &j in &rel {
-                        let rr = self.near_box[j].1;
-                        let ox = &self.near_x[j * kk..(j + 1) * kk];
-                        let oy = &self.near_y[j * kk..(j + 1) * kk];
-                        for (k, ((((g, &x), &y), &px), &py)) in
-                            gap.iter_mut().zip(&px).zip(&py).zip(ox).zip(oy).enumerate()
-                        {
-                            let (dx, dy) = (x - px, y - py);
-                            *g =
-                                lt_min(*g, (dx * dx + dy * dy).sqrt() - rr - self.growth_at(k, dt));
-                        }
-                    }
+            // moving obstacles (exact, pruned: see `moving_gap`)
+            let step = GapParams {
+                robot_step_m: ro.v_mps[c].abs() * dt * (1.0 + 1e-12) + 1e-12,
+                bbox_m: bb,
+                ..gp
+            };
+            // a contact is all that counts of a rollout that will be illegal for it: always
+            // without tiers (any contact within Δt), and with tiers once some rollout is free
+            // of contact (then no tier is kept)
+            let early = self.full_horizon && (!self.tiered || any_free);
+            if early && gap[..k0].iter().any(|&g| g < margin) {
+                *out_c = Score::Illegal("collision");
+                if self.tiered {
+                    tiers.push((0.0, 0.0, 0.0));
                 }
+                continue;
+            }
+            let stop = GapParams {
+                stop_below_m: if early { margin } else { f64::NEG_INFINITY },
+                ..step
+            };
+            if lower_gaps(&mut gap, &px, &py, &self.discs, &rel, &stop, &mut scratch) {
+                *out_c = Score::Illegal("collision");
+                if self.tiered {
+                    tiers.push((0.0, 0.0, 0.0)); // a contact (finite): no tier is kept
+                }
+                continue;
             }
             // the first contact ends the scan (Fox et al.: can the robot stop before it?)
             let commit_s = if self.full_horizon {
@@ -394,6 +452,7 @@ impl Critic for ClearanceCritic {
                     .map_or(f64::INFINITY, |k| (k + 1) as f64 * dt);
                 tiers.push((contact, hit, deep));
             }
+            any_free |= contact.is_infinite();
             *out_c = if illegal {
                 Score::Illegal("collision")
             } else {
@@ -422,14 +481,45 @@ impl Critic for ClearanceCritic {
     }
 }
 
+/// Whether a padded disc box `[x_lo, x_hi, y_lo, y_hi]` meets a box `[x_min, y_min, x_max, y_max]`.
+#[inline]
+fn meets(b: &[f64; 4], bb: &[f64; 4]) -> bool {
+    b[1] >= bb[0] && b[0] <= bb[2] && b[3] >= bb[1] && b[2] <= bb[3]
+}
+
+/// `min(d2, squared distance from (x, y) to each rectangle)`; a rectangle
+/// `[x_lo, y_lo, x_hi − res, y_hi − res]` (m) gives the minimum over its squares, bit for bit.
+#[inline]
+fn rect_d2(mut d2: f64, rects: &[[f64; 4]], x: f64, y: f64, res: f64) -> f64 {
+    for sq in rects {
+        // (`lt_max` for `f64::max`: the same value up to the sign of a zero, squared away)
+        let dx = lt_max(lt_max(sq[0] - x, 0.0), x - sq[2] - res);
+        let dy = lt_max(lt_max(sq[1] - y, 0.0), y - sq[3] - res);
+        d2 = lt_min(d2, dx * dx + dy * dy);
+    }
+    d2
+}
+
+/// Appends to `out` every rectangle of `rects` (cell ranges, sorted by `j0`) that meets the cell
+/// window `[i0, j0, i1, j1]`, as `[x_lo, y_lo, x_hi − res, y_hi − res]` (m).
+fn in_window(rects: &[[u32; 4]], w: [u32; 4], res: f64, out: &mut Vec<[f64; 4]>) {
+    for q in rects {
+        if q[1] > w[3] {
+            break; // sorted by j0
+        }
+        if q[3] >= w[1] && q[2] >= w[0] && q[0] <= w[2] {
+            out.push([
+                q[0] as f64 * res,
+                q[1] as f64 * res,
+                q[2] as f64 * res,
+                q[3] as f64 * res,
+            ]);
+        }
+    }
+}
+
 /// A gap at or below this is a touch for the time-to-contact tiers, m.
 const HIT_GAP_M: f64 = 0.02;
-
-/// `a.min(b)` for non-NaN operands, as one `minsd`/`minpd`.
-#[inline(always)]
-fn lt_min(a: f64, b: f64) -> f64 {
-    if a < b { a } else { b }
-}
 
 /// `a.max(b)` for non-NaN operands, as one `maxsd`/`maxpd`.
 #[inline(always)]

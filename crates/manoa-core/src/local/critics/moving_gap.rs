@@ -1,0 +1,477 @@
+//! The moving obstacles' part of the clearance gate's per-pose gaps, with exact pruning.
+//!
+//! A rollout's verdict depends on its gaps `g_k` only through: the minimum over all poses, the
+//! first pose below the safety margin (and the gap there), and the first pose at or below the
+//! touch gap. So an obstacle's term `|p_k − o_k| − r − r_j − growth_k` at pose `k` can be left
+//! out whenever it is at least `t = max(U, floor)`, `U` being the smallest gap already known
+//! (from static obstacles and the obstacles done so far: an upper bound on the final minimum)
+//! and `floor` the larger of the margin and the touch gap: then it is never a pose's minimum
+//! below `U`, never below the margin and never a touch — every output is the same, bit for bit.
+//!
+//! The test runs per block of [`BLOCK_POSES`] poses on the middle pose: robot and obstacle each
+//! move at most one step length per pose (the robot `|v|·dt`, the obstacle its largest step of
+//! the prediction), so `|p_k − o_k| ≥ |p_mid − o_mid| − (step_robot + step_obstacle)·|k − mid|`;
+//! a block whose bound clears `t` (with [`PRUNE_SLACK_M`] for rounding) is skipped. Obstacles go
+//! nearest first (the caller's order), so `U` falls early.
+
+/// Poses per block of the pruning test.
+pub const BLOCK_POSES: usize = 5;
+
+/// Slack of the pruning test against rounding, m (a skipped term clears `t` by at least this).
+pub const PRUNE_SLACK_M: f64 = 1e-6;
+
+/// The discs near the robot this cycle: centres at poses `0..poses` (pose `k` at time
+/// `(k + 1)·dt`), struct of arrays, `poses` per disc.
+#[derive(Debug, Clone, Default)]
+pub struct Discs {
+    /// Poses per disc.
+    pub poses: usize,
+    /// Centre x per disc and pose, m.
+    pub x_m: Vec<f64>,
+    /// Centre y per disc and pose, m.
+    pub y_m: Vec<f64>,
+    /// Robot radius plus disc radius, per disc, m.
+    pub reach_m: Vec<f64>,
+    /// An upper bound on the distance between consecutive centres, per disc, m.
+    pub step_m: Vec<f64>,
+    /// Bounding box `[x_min, y_min, x_max, y_max]` of each disc's centres, m.
+    pub bbox_m: Vec<[f64; 4]>,
+    /// Centres at the middle pose of each block, per disc (`blocks` each), m.
+    mid_x: Vec<f64>,
+    mid_y: Vec<f64>,
+}
+
+impl Discs {
+    /// Removes every disc (`poses` per disc from now on).
+    pub fn clear(&mut self, poses: usize) {
+        self.poses = poses;
+        self.x_m.clear();
+        self.y_m.clear();
+        self.reach_m.clear();
+        self.step_m.clear();
+        self.bbox_m.clear();
+        self.mid_x.clear();
+        self.mid_y.clear();
+    }
+
+    /// Closes the disc whose centres were just pushed onto `x_m`, `y_m` (from `start`), with
+    /// radius sum `reach_m`, starting at `from` (the centre now); returns its index.
+    pub fn finish(&mut self, start: usize, reach_m: f64, from: [f64; 2]) -> usize {
+        let (mut px, mut py) = (from[0], from[1]);
+        let mut d2 = 0.0f64;
+        let mut b = [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ];
+        for (&x, &y) in self.x_m[start..].iter().zip(&self.y_m[start..]) {
+            d2 = d2.max((x - px) * (x - px) + (y - py) * (y - py));
+            (px, py) = (x, y);
+            b = [b[0].min(x), b[1].min(y), b[2].max(x), b[3].max(y)];
+        }
+        for m in Blocks::new(self.poses) {
+            self.mid_x.push(self.x_m[start + m.mid]);
+            self.mid_y.push(self.y_m[start + m.mid]);
+        }
+        self.bbox_m.push(b);
+        self.reach_m.push(reach_m);
+        self.step_m.push(d2.sqrt() * (1.0 + 1e-12) + 1e-12);
+        self.reach_m.len() - 1
+    }
+
+    fn path(&self, j: usize) -> (&[f64], &[f64]) {
+        let p = self.poses;
+        (&self.x_m[j * p..(j + 1) * p], &self.y_m[j * p..(j + 1) * p])
+    }
+
+    fn mids(&self, j: usize) -> (&[f64], &[f64]) {
+        let nb = self.poses.div_ceil(BLOCK_POSES);
+        (
+            &self.mid_x[j * nb..(j + 1) * nb],
+            &self.mid_y[j * nb..(j + 1) * nb],
+        )
+    }
+}
+
+/// One block of poses: `start..end`, its middle pose and the largest index distance from it.
+#[derive(Debug, Clone, Copy)]
+struct Block {
+    start: usize,
+    end: usize,
+    mid: usize,
+    half: f64,
+    /// The discs' growth at the block's last pose, m (set by [`lower_gaps`]).
+    grow: f64,
+}
+
+/// The blocks of `poses` poses, in order.
+struct Blocks {
+    poses: usize,
+    next: usize,
+}
+
+impl Blocks {
+    fn new(poses: usize) -> Self {
+        Blocks { poses, next: 0 }
+    }
+}
+
+impl Iterator for Blocks {
+    type Item = Block;
+    fn next(&mut self) -> Option<Block> {
+        let start = self.next;
+        if start >= self.poses {
+            return None;
+        }
+        let end = (start + BLOCK_POSES).min(self.poses);
+        self.next = end;
+        let mid = (start + end - 1) / 2;
+        Some(Block {
+            start,
+            end,
+            mid,
+            half: (mid - start).max(end - 1 - mid) as f64,
+            grow: 0.0,
+        })
+    }
+}
+
+/// Scratch of [`lower_gaps`], reused between rollouts.
+#[derive(Debug, Clone, Default)]
+pub struct Scratch {
+    d2: Vec<f64>,
+    touched: Vec<bool>,
+    blocks: Vec<Block>,
+    /// `(growth_mps, dt_s)` of `blocks`' growth.
+    grown: (f64, f64),
+    mid_x: Vec<f64>,
+    mid_y: Vec<f64>,
+    live: Vec<usize>,
+    dmid: Vec<f64>,
+    /// The disc and pose of the smallest term of the last call: the previous rollout's
+    /// nearest approach, a close neighbour of this one's, tried first for the bound.
+    seed: Option<(usize, usize)>,
+}
+
+/// What [`lower_gaps`] needs besides the poses and the gaps.
+#[derive(Debug, Clone, Copy)]
+pub struct GapParams {
+    /// The largest distance between consecutive robot poses, m.
+    pub robot_step_m: f64,
+    /// The larger of the safety margin and the touch gap, m.
+    pub floor_m: f64,
+    /// Growth of the predicted discs' radius, m/s.
+    pub growth_mps: f64,
+    /// Bounding box `[x_min, y_min, x_max, y_max]` of the robot poses, m.
+    pub bbox_m: [f64; 4],
+    /// Time between poses, s.
+    pub dt_s: f64,
+    /// Stop as soon as a term is found below this, m (`-∞`: never): the caller needs to know
+    /// only whether some pose is below it (see [`lower_gaps`]).
+    pub stop_below_m: f64,
+}
+
+impl GapParams {
+    #[inline]
+    fn growth(&self, k: usize) -> f64 {
+        self.growth_mps * (k + 1) as f64 * self.dt_s
+    }
+}
+
+/// Lowers each `gap[k]` (static part already in) to the gap to the discs `rel` (indices into
+/// `discs`, nearest first) at robot pose `(px[k], py[k])`, leaving out only terms that cannot
+/// change the verdict (see the module docs). When the discs share a radius, the squared
+/// distances are reduced first and one square root taken per pose (√ of the min = min of √).
+///
+/// Returns true, with `gap` unfinished, if it stopped because a term is below
+/// [`GapParams::stop_below_m`] (so some pose's gap is).
+pub fn lower_gaps(
+    gap: &mut [f64],
+    px: &[f64],
+    py: &[f64],
+    discs: &Discs,
+    rel: &[usize],
+    p: &GapParams,
+    scratch: &mut Scratch,
+) -> bool {
+    let Some(&first) = rel.first() else {
+        return false;
+    };
+    let kk = gap.len();
+    let rr0 = discs.reach_m[first];
+    let shared = rel.iter().all(|&j| discs.reach_m[j] == rr0);
+    let mut u = gap.iter().fold(f64::INFINITY, |a, &g| lt_min(a, g));
+    let Scratch {
+        d2: d2o,
+        touched,
+        blocks,
+        grown,
+        mid_x,
+        mid_y,
+        live,
+        dmid,
+        seed,
+    } = scratch;
+    if let Some((j, k)) = *seed
+        && j < discs.reach_m.len()
+        && k < kk
+    {
+        // an actual term of this rollout: a bound on its minimum from the start
+        let (ox, oy) = discs.path(j);
+        let (dx, dy) = (px[k] - ox[k], py[k] - oy[k]);
+        u = lt_min(
+            u,
+            (dx * dx + dy * dy).sqrt() - discs.reach_m[j] - p.growth(k),
+        );
+    }
+    let mut nearest = (f64::INFINITY, None);
+    if blocks.len() != kk.div_ceil(BLOCK_POSES)
+        || blocks.last().is_none_or(|b| b.end != kk)
+        || *grown != (p.growth_mps, p.dt_s)
+    {
+        blocks.clear();
+        blocks.extend(Blocks::new(kk).map(|b| Block {
+            grow: p.growth(b.end - 1),
+            ..b
+        }));
+        *grown = (p.growth_mps, p.dt_s);
+    }
+    let nb = blocks.len();
+    touched.clear();
+    touched.resize(nb, false);
+    mid_x.clear();
+    mid_y.clear();
+    mid_x.extend(blocks.iter().map(|b| px[b.mid]));
+    mid_y.extend(blocks.iter().map(|b| py[b.mid]));
+    if shared {
+        d2o.clear();
+        d2o.resize(kk, f64::INFINITY);
+    }
+    // pass 1: the middle pose of every block of every disc that can come within reach of the
+    // rollout's box: its squared distance, and its term (an actual gap, so a bound on the minimum)
+    let rb = p.bbox_m;
+    live.clear();
+    dmid.clear();
+    for &j in rel {
+        let ob = discs.bbox_m[j];
+        let bx = lt_max(lt_max(ob[0] - rb[2], rb[0] - ob[2]), 0.0);
+        let by = lt_max(lt_max(ob[1] - rb[3], rb[1] - ob[3]), 0.0);
+        let t = if u > p.floor_m { u } else { p.floor_m };
+        let reach = t + discs.reach_m[j] + p.growth(kk - 1) + PRUNE_SLACK_M;
+        if bx * bx + by * by > reach * reach {
+            continue;
+        }
+        live.push(j);
+        let (mx, my) = discs.mids(j);
+        let start = dmid.len();
+        dmid.extend(mid_x.iter().zip(mid_y.iter()).zip(mx.iter().zip(my)).map(
+            |((&ax, &ay), (&bx, &by))| {
+                let (dx, dy) = (ax - bx, ay - by);
+                dx * dx + dy * dy
+            },
+        ));
+        let d2 = dmid[start..]
+            .iter()
+            .fold(f64::INFINITY, |a, &d| lt_min(a, d));
+        // a term at a middle pose is at most this (growth ≥ 0)
+        let at_mid = d2.sqrt() - discs.reach_m[j];
+        if at_mid < p.stop_below_m {
+            return true;
+        }
+        u = lt_min(u, at_mid);
+    }
+    // pass 2: the poses of the blocks whose bound does not clear `t`
+    for (n, &j) in live.iter().enumerate() {
+        let rr = discs.reach_m[j];
+        let st = p.robot_step_m + discs.step_m[j];
+        let t = if u > p.floor_m { u } else { p.floor_m };
+        let (ox, oy) = discs.path(j);
+        let (mut low, mut low_at) = (f64::INFINITY, 0);
+        let base = t + rr + PRUNE_SLACK_M;
+        let d2s = &dmid[n * nb..(n + 1) * nb];
+        // the blocks to do, as bits (a branch-free pass), 64 blocks at a time
+        for chunk in (0..nb).step_by(64) {
+            let top = (chunk + 64).min(nb);
+            let mut mask = 0u64;
+            for (i, (b, &d2)) in blocks[chunk..top].iter().zip(&d2s[chunk..top]).enumerate() {
+                let reach = base + b.grow + st * b.half;
+                mask |= u64::from(d2 <= reach * reach) << i;
+            }
+            while mask != 0 {
+                let bi = chunk + mask.trailing_zeros() as usize;
+                mask &= mask - 1;
+                let b = &blocks[bi];
+                touched[bi] = true;
+                let r = b.start..b.end;
+                let poses = px[r.clone()].iter().zip(&py[r.clone()]);
+                let centres = ox[r.clone()].iter().zip(&oy[r.clone()]);
+                let mut blow = f64::INFINITY;
+                if shared {
+                    for ((d, (&x, &y)), (&cx, &cy)) in d2o[r].iter_mut().zip(poses).zip(centres) {
+                        let (dx, dy) = (x - cx, y - cy);
+                        let d2 = dx * dx + dy * dy;
+                        *d = lt_min(*d, d2);
+                        blow = lt_min(blow, d2);
+                    }
+                } else {
+                    for (k, ((&x, &y), (&cx, &cy))) in r.clone().zip(poses.zip(centres)) {
+                        let (dx, dy) = (x - cx, y - cy);
+                        let g = (dx * dx + dy * dy).sqrt() - rr - p.growth(k);
+                        gap[k] = lt_min(gap[k], g);
+                        blow = lt_min(blow, g);
+                    }
+                }
+                if blow < low {
+                    (low, low_at) = (blow, b.mid);
+                }
+                // the block's smallest term is at most this (growth ≥ 0)
+                let term = if shared { blow.sqrt() - rr } else { blow };
+                if term < p.stop_below_m {
+                    return true;
+                }
+            }
+        }
+        // an upper bound on the final minimum (growth ≥ 0 only lowers the terms)
+        let bound = if shared { low.sqrt() - rr } else { low };
+        u = lt_min(u, bound);
+        if bound < nearest.0 {
+            nearest = (bound, Some((j, low_at)));
+        }
+    }
+    if nearest.1.is_some() {
+        *seed = nearest.1;
+    }
+    if shared {
+        for (b, _) in blocks.iter().zip(touched.iter()).filter(|(_, t)| **t) {
+            for k in b.start..b.end {
+                gap[k] = lt_min(gap[k], d2o[k].sqrt() - rr0 - p.growth(k));
+            }
+        }
+    }
+    false
+}
+
+/// `a.max(b)` for non-NaN operands, as one `maxsd`/`maxpd`.
+#[inline(always)]
+pub fn lt_max(a: f64, b: f64) -> f64 {
+    if a > b { a } else { b }
+}
+
+/// `a.min(b)` for non-NaN operands, as one `minsd`/`minpd`.
+#[inline(always)]
+pub fn lt_min(a: f64, b: f64) -> f64 {
+    if a < b { a } else { b }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::RngExt;
+
+    /// What a rollout's verdict reads from its gaps: the minimum, the first pose below the
+    /// margin and its gap, the first pose at or below the touch gap.
+    fn verdict(gap: &[f64], margin: f64, hit: f64) -> (f64, Option<(usize, f64)>, Option<usize>) {
+        let low = gap.iter().fold(f64::INFINITY, |a, &g| lt_min(a, g));
+        let contact = gap.iter().position(|&g| g < margin).map(|k| (k, gap[k]));
+        (low, contact, gap.iter().position(|&g| g <= hit))
+    }
+
+    #[test]
+    fn pruned_gaps_give_the_verdict_of_every_term_bit_for_bit() {
+        let mut rng = crate::rng_from_seed(11);
+        let mut scratch = Scratch::default();
+        for trial in 0..400 {
+            let kk = rng.random_range(1..60);
+            let (margin, hit) = (0.2 - 1e-9, 0.02);
+            let growth = if trial % 3 == 0 { 0.05 } else { 0.0 };
+            // a robot arc and discs on straight lines around it
+            let (mut x, mut y, mut th) = (0.0f64, 0.0f64, rng.random_range(-3.0f64..3.0));
+            let (v, w) = (rng.random_range(0.0..0.5), rng.random_range(-0.7..0.7));
+            let (mut px, mut py) = (Vec::new(), Vec::new());
+            for _ in 0..kk {
+                x += v * 0.1 * th.cos();
+                y += v * 0.1 * th.sin();
+                th += w * 0.1;
+                px.push(x);
+                py.push(y);
+            }
+            let mut discs = Discs::default();
+            discs.clear(kk);
+            let n = rng.random_range(1..12);
+            let same = trial % 2 == 0;
+            for _ in 0..n {
+                let (ox, oy) = (rng.random_range(-3.0..3.0), rng.random_range(-3.0..3.0));
+                let (vx, vy) = (rng.random_range(-0.5..0.5), rng.random_range(-0.5..0.5));
+                let start = discs.x_m.len();
+                for k in 1..=kk {
+                    discs.x_m.push(ox + vx * 0.1 * k as f64);
+                    discs.y_m.push(oy + vy * 0.1 * k as f64);
+                }
+                let rr = if same {
+                    0.6
+                } else {
+                    rng.random_range(0.3..0.8)
+                };
+                discs.finish(start, rr, [ox, oy]);
+            }
+            let cap = 2.0;
+            let stat: Vec<f64> = (0..kk).map(|_| rng.random_range(-0.1..cap)).collect();
+            // every term, no pruning
+            let mut full = stat.clone();
+            for j in 0..n {
+                for k in 0..kk {
+                    let (dx, dy) = (px[k] - discs.x_m[j * kk + k], py[k] - discs.y_m[j * kk + k]);
+                    let g = (dx * dx + dy * dy).sqrt()
+                        - discs.reach_m[j]
+                        - growth * (k + 1) as f64 * 0.1;
+                    full[k] = lt_min(full[k], g);
+                }
+            }
+            let bb = px.iter().zip(&py).fold(
+                [
+                    f64::INFINITY,
+                    f64::INFINITY,
+                    f64::NEG_INFINITY,
+                    f64::NEG_INFINITY,
+                ],
+                |b, (&x, &y)| [b[0].min(x), b[1].min(y), b[2].max(x), b[3].max(y)],
+            );
+            let p = GapParams {
+                robot_step_m: v * 0.1 * (1.0 + 1e-12) + 1e-12,
+                floor_m: lt_max(margin, hit),
+                growth_mps: growth,
+                bbox_m: bb,
+                dt_s: 0.1,
+                stop_below_m: f64::NEG_INFINITY,
+            };
+            let rel: Vec<usize> = (0..n).collect();
+            let mut gap = stat.clone();
+            assert!(!lower_gaps(
+                &mut gap,
+                &px,
+                &py,
+                &discs,
+                &rel,
+                &p,
+                &mut scratch
+            ));
+            assert_eq!(
+                verdict(&gap, margin, hit),
+                verdict(&full, margin, hit),
+                "trial {trial}"
+            );
+            // stopping early: only when some pose is in contact
+            let mut gap = stat.clone();
+            let stop = GapParams {
+                stop_below_m: margin,
+                ..p
+            };
+            if lower_gaps(&mut gap, &px, &py, &discs, &rel, &stop, &mut scratch) {
+                assert!(full.iter().any(|&g| g < margin), "trial {trial}");
+            } else {
+                assert_eq!(verdict(&gap, margin, hit), verdict(&full, margin, hit));
+            }
+        }
+    }
+}
