@@ -28,6 +28,9 @@ pub struct GridMap {
     width: usize,
     height: usize,
     resolution_m: f64,
+    /// Where the map's lower-left corner lies in the user's map frame (a ROS map's `origin`
+    /// x, y), metres. Internal geometry never uses it: see [`GridMap::origin_m`].
+    origin_m: [f64; 2],
     /// `(width + 2) × (height + 2)`, bottom row first, `true` = blocked.
     padded: Vec<bool>,
     distance: OnceLock<DistanceField>,
@@ -38,6 +41,7 @@ impl PartialEq for GridMap {
         self.width == other.width
             && self.height == other.height
             && self.resolution_m == other.resolution_m
+            && self.origin_m == other.origin_m
             && self.padded == other.padded
     }
 }
@@ -65,6 +69,7 @@ impl GridMap {
             width,
             height,
             resolution_m,
+            origin_m: [0.0; 2],
             padded,
             distance: OnceLock::new(),
         })
@@ -122,6 +127,58 @@ impl GridMap {
             self.width as f64 * self.resolution_m,
             self.height as f64 * self.resolution_m,
         )
+    }
+
+    /// Where the map's lower-left corner lies in the **map frame** (a ROS map's `origin` x, y;
+    /// `[0, 0]` for Moving AI, ASCII and array maps unless given), metres.
+    ///
+    /// Everything inside manoa-core (cells, [`GridMap::to_grid`], planners, the simulator)
+    /// works in the map's own frame, whose origin is the lower-left corner. The map frame is
+    /// applied at the boundaries only, where a user's coordinate comes in or goes out
+    /// ([`GridMap::map_to_local`], [`GridMap::local_to_map`]).
+    pub fn origin_m(&self) -> [f64; 2] {
+        self.origin_m
+    }
+
+    /// Sets the map-frame origin (finite metres); the cells do not change.
+    pub fn set_origin_m(&mut self, origin_m: [f64; 2]) -> Result<()> {
+        for (k, v) in origin_m.iter().enumerate() {
+            if !v.is_finite() {
+                return Err(Error::param(
+                    format!("origin[{k}]"),
+                    v,
+                    "must be a finite number (metres)",
+                ));
+            }
+        }
+        self.origin_m = origin_m;
+        Ok(())
+    }
+
+    /// A map-frame point → the map's own lower-left frame (metres).
+    #[inline]
+    pub fn map_to_local(&self, x: f64, y: f64) -> (f64, f64) {
+        (x - self.origin_m[0], y - self.origin_m[1])
+    }
+
+    /// A point in the map's own lower-left frame → the map frame (metres).
+    #[inline]
+    pub fn local_to_map(&self, x: f64, y: f64) -> (f64, f64) {
+        (x + self.origin_m[0], y + self.origin_m[1])
+    }
+
+    /// The map's extent in the map frame: `([x_min, x_max], [y_min, y_max])`, metres.
+    pub fn bounds_m(&self) -> ([f64; 2], [f64; 2]) {
+        let (w, h) = self.size_m();
+        let [ox, oy] = self.origin_m;
+        ([ox, ox + w], [oy, oy + h])
+    }
+
+    /// The map-frame extent as text for messages: `"[x_min, x_max] × [y_min, y_max] m"`.
+    pub fn bounds_text(&self) -> String {
+        let ([x0, x1], [y0, y1]) = self.bounds_m();
+        let f = crate::error::fmt_num;
+        format!("[{}, {}] × [{}, {}] m", f(x0), f(x1), f(y0), f(y1))
     }
 
     /// Stride of the padded storage (`width + 2`).
@@ -315,7 +372,12 @@ impl GridMap {
 
     /// A copy in which every cell whose centre lies closer than `radius_m` to a blocked cell
     /// or the border is blocked (the configuration space of a disc robot of that radius, on
-    /// cell centres). `radius_m = 0` returns an identical map.
+    /// cell centres). `radius_m = 0` returns an identical map; the origin is kept.
+    ///
+    /// Linear in the cells (plus a small scan for the few cells whose answer the distance
+    /// transform alone leaves open): the transform gives each centre's distance `d` to the
+    /// nearest blocked cell **centre**, and the nearest blocked **square** is then within
+    /// `[d − √2/2, d − 1/2]`; only centres with `r` inside that band are checked exactly.
     pub fn inflate(&self, radius_m: f64) -> Result<GridMap> {
         if !(radius_m.is_finite() && radius_m >= 0.0) {
             return Err(Error::param(
@@ -326,9 +388,42 @@ impl GridMap {
         }
         let r = radius_m / self.resolution_m;
         let field = self.distance_field();
-        GridMap::from_fn(self.width, self.height, self.resolution_m, |i, j| {
+        let mut out = self.clone();
+        out.distance = OnceLock::new();
+        const EPS: f64 = 1e-9;
+        for j in 0..self.height {
+            let row = (j + 1) * self.stride() + 1;
+            for i in 0..self.width {
+                if self.padded[row + i] {
+                    continue;
+                }
+                let d = field.centre_distance(i, j);
+                let blocked = if d - 0.5 < r - EPS {
+                    true
+                } else if d - std::f64::consts::FRAC_1_SQRT_2 >= r + EPS {
+                    false
+                } else {
+                    // capped a little above r: the scan then surely covers squares at exactly r
+                    let (cx, cy) = (i as f64 + 0.5, j as f64 + 0.5);
+                    field.clearance_capped(self, cx, cy, r + 1e-6) < r
+                };
+                out.padded[row + i] = blocked;
+            }
+        }
+        Ok(out)
+    }
+
+    /// The inflation of [`GridMap::inflate`] by the direct definition: every free centre's
+    /// exact clearance compared with the radius (quadratic in the radius; for tests).
+    #[doc(hidden)]
+    pub fn inflate_reference(&self, radius_m: f64) -> Result<GridMap> {
+        let r = radius_m / self.resolution_m;
+        let field = self.distance_field();
+        let mut out = GridMap::from_fn(self.width, self.height, self.resolution_m, |i, j| {
             self.is_blocked(i as i64, j as i64)
                 || field.clearance(self, i as f64 + 0.5, j as f64 + 0.5) < r
-        })
+        })?;
+        out.origin_m = self.origin_m;
+        Ok(out)
     }
 }
