@@ -1,5 +1,6 @@
 //! 8-connected A* over cell centres (octile costs, no corner cutting: the Moving AI rule).
 
+use super::jps::jps_search;
 use super::search::{Mode, grid_search};
 use super::{GlobalPlanner, Plan, PlanRequest, validate_request};
 use crate::Rng;
@@ -10,6 +11,10 @@ use crate::path::Path;
 /// 8-connected A* on cell centres: steps of cost 1 and √2, a diagonal step needs both
 /// orthogonal neighbours free; with a clearance every step keeps it. Its lengths equal the
 /// Moving AI `.scen` optima.
+///
+/// Without a clearance it searches by jump points ([`super::jps`]): the same optimal
+/// lengths as [`PlainAStar`], the path through every cell centre, far fewer expansions
+/// (`expansions` counts jump points).
 #[derive(Debug, Clone, Default)]
 pub struct AStar;
 
@@ -19,13 +24,43 @@ impl GlobalPlanner for AStar {
     }
 
     fn plan(&self, map: &GridMap, req: &PlanRequest, _rng: &mut Rng) -> Result<Plan, Error> {
-        let t = std::time::Instant::now();
-        let ends = validate_request(map, req)?;
-        let found = grid_search(map, &ends, Mode::AStar);
-        let mut plan = finish(map, found.points, found.expansions, found.evaluations);
-        plan.wall_time_s = t.elapsed().as_secs_f64();
-        Ok(plan)
+        timed(map, req, |ends| {
+            if ends.d == 0.0 {
+                jps_search(map, ends)
+            } else {
+                grid_search(map, ends, Mode::AStar)
+            }
+        })
     }
+}
+
+/// The plain 8-connected A* over every cell (no jump points): the reference that
+/// [`AStar`]'s lengths are tested against, and a peer in the benchmarks. Not registered.
+#[derive(Debug, Clone, Default)]
+pub struct PlainAStar;
+
+impl GlobalPlanner for PlainAStar {
+    fn name(&self) -> &str {
+        "astar-plain"
+    }
+
+    fn plan(&self, map: &GridMap, req: &PlanRequest, _rng: &mut Rng) -> Result<Plan, Error> {
+        timed(map, req, |ends| grid_search(map, ends, Mode::AStar))
+    }
+}
+
+/// Validates `req`, runs `search` and times the whole call.
+fn timed(
+    map: &GridMap,
+    req: &PlanRequest,
+    search: impl FnOnce(&super::Endpoints) -> super::search::Found,
+) -> Result<Plan, Error> {
+    let t = std::time::Instant::now();
+    let ends = validate_request(map, req)?;
+    let found = search(&ends);
+    let mut plan = finish(map, found.points, found.expansions, found.evaluations);
+    plan.wall_time_s = t.elapsed().as_secs_f64();
+    Ok(plan)
 }
 
 /// A plan from a polyline in grid units (or none).

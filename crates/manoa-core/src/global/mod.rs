@@ -26,17 +26,21 @@
 
 mod astar;
 mod endpoints;
+mod frame;
+mod jps;
 pub mod meta;
 mod optimal;
 pub mod registry;
+mod scratch;
 mod search;
 mod shortcut;
 mod theta;
 mod theta_vertex;
 mod visibility;
 
-pub use astar::AStar;
+pub use astar::{AStar, PlainAStar};
 pub use endpoints::{Endpoints, validate_request};
+pub use frame::{check_inside, path_to_map_frame, plan_in_map_frame};
 pub use meta::{MetaConfig, MetaheuristicPlanner};
 pub use optimal::Optimal;
 pub use registry::{

@@ -2,6 +2,7 @@
 //! (the start point) and a virtual goal node (the goal point).
 
 use super::endpoints::Endpoints;
+use super::scratch::{NONE, Scratch, with_scratch};
 use crate::geom::{self, Point};
 use crate::grid::GridMap;
 use std::cmp::{Ordering, Reverse};
@@ -53,52 +54,26 @@ pub(crate) struct Found {
     pub evaluations: u64,
 }
 
-const NONE: u32 = u32::MAX;
-
-/// Per-node search state, valid only when `stamp` is the current generation's.
-#[derive(Debug, Clone, Copy, Default)]
-struct NodeState {
-    g: f64,
-    parent: u32,
-    /// `2·gen` = open (g, parent valid), `2·gen + 1` = closed, anything else = unseen.
-    stamp: u32,
-}
-
-/// Buffers reused between queries on one thread (no per-query allocation).
-#[derive(Debug, Default)]
-struct Scratch {
-    generation: u32,
-    nodes: Vec<NodeState>,
-    heap: Vec<Reverse<u128>>,
-}
-
-impl Scratch {
-    /// Starts a new query over `n` nodes; returns the generation's open stamp.
-    fn begin(&mut self, n: usize) -> u32 {
-        if self.nodes.len() < n {
-            self.nodes.resize(n, NodeState::default());
-        }
-        self.generation = self.generation.wrapping_add(1);
-        if self.generation == 0 || self.generation >= u32::MAX / 2 - 1 {
-            self.nodes.iter_mut().for_each(|s| s.stamp = 0);
-            self.generation = 1;
-        }
-        self.heap.clear();
-        2 * self.generation
-    }
-}
+/// The 8 neighbour offsets `(dx, dy)`: E, N, W, S, then NE, NW, SW, SE.
+pub(crate) const OFFSETS8: [(isize, isize); 8] = [
+    (1, 0),
+    (0, 1),
+    (-1, 0),
+    (0, -1),
+    (1, 1),
+    (-1, 1),
+    (-1, -1),
+    (1, -1),
+];
 
 thread_local! {
-    static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::new(Scratch::default());
+    static SCRATCH: std::cell::RefCell<Scratch<Reverse<u128>>> = std::cell::RefCell::new(Scratch::default());
 }
 
 /// Runs A* or Theta* from `ends.start` to `ends.goal`.
 pub(crate) fn grid_search(map: &GridMap, ends: &Endpoints, mode: Mode) -> Found {
     if mode == Mode::AStar && ends.d == 0.0 {
-        return SCRATCH.with(|cell| match cell.try_borrow_mut() {
-            Ok(mut sc) => astar_fast(map, ends, &mut sc),
-            Err(_) => astar_fast(map, ends, &mut Scratch::default()),
-        });
+        return with_scratch(&SCRATCH, |sc| astar_fast(map, ends, sc));
     }
     grid_search_general(map, ends, mode)
 }
@@ -114,15 +89,12 @@ fn key(f: f64, g: f64, node: u32) -> Reverse<u128> {
 /// 8-connected A* without clearance, on reused generation-stamped buffers indexed by the
 /// padded cell index (the blocked border ring makes every neighbour index valid). Same pops
 /// and relaxations as [`grid_search_general`] up to ties in `f` (so the same lengths).
-fn astar_fast(map: &GridMap, ends: &Endpoints, sc: &mut Scratch) -> Found {
+fn astar_fast(map: &GridMap, ends: &Endpoints, sc: &mut Scratch<Reverse<u128>>) -> Found {
     let stride = map.stride();
     let pad = map.padded();
     let n = pad.len();
     let (start, goal) = (n as u32, n as u32 + 1);
-    let open = sc.begin(n + 2);
-    let closed_st = open + 1;
-    let nodes = &mut sc.nodes[..n + 2];
-    let mut heap = BinaryHeap::from(std::mem::take(&mut sc.heap));
+    let mut q = sc.query(n + 2);
     let mut goal_link: Vec<(usize, f64)> = ends
         .goal_cells
         .iter()
@@ -157,17 +129,12 @@ fn astar_fast(map: &GridMap, ends: &Endpoints, sc: &mut Scratch) -> Found {
         }
     };
     let mut expansions = 0u64;
-    nodes[start as usize] = NodeState {
-        g: 0.0,
-        parent: NONE,
-        stamp: open,
-    };
     let hs = if goal_cells.is_empty() {
         f64::INFINITY
     } else {
         h(ends.start.0, ends.start.1)
     };
-    heap.push(key(hs, 0.0, start));
+    q.relax(start as usize, 0.0, NONE, |g| key(hs, g, start));
     let s = stride as isize;
     // orthogonal offsets E, N, W, S then diagonals NE, NW, SW, SE (the general order)
     let orth = [1isize, s, -1, -s];
@@ -176,34 +143,17 @@ fn astar_fast(map: &GridMap, ends: &Endpoints, sc: &mut Scratch) -> Found {
     macro_rules! relax {
         ($v:expr, $best:expr, $u:expr, $hv:expr) => {{
             let v = $v as usize;
-            let st = nodes[v];
-            if st.stamp != closed_st {
-                let best = $best;
-                if st.stamp != open || best < st.g {
-                    nodes[v] = NodeState {
-                        g: best,
-                        parent: $u,
-                        stamp: open,
-                    };
-                    heap.push(key(best + $hv, best, v as u32));
-                }
-            }
+            q.relax(v, $best, $u, |g| key(g + $hv, g, v as u32));
         }};
     }
-    while let Some(Reverse(it)) = heap.pop() {
-        let u = it as u32;
-        let su = nodes[u as usize];
-        if su.stamp == closed_st {
-            continue; // a stale entry: the node's best entry (never larger f) came first
-        }
-        nodes[u as usize].stamp = closed_st;
+    while let Some((u, su)) = q.pop(|e| e.0 as u32) {
         expansions += 1;
         if u == goal {
             let mut pts = Vec::new();
             let mut k = goal;
             while k != NONE {
                 pts.push(point(k));
-                k = nodes[k as usize].parent;
+                k = q.nodes[k as usize].parent;
             }
             pts.reverse();
             result = Some(pts);
@@ -260,9 +210,6 @@ fn astar_fast(map: &GridMap, ends: &Endpoints, sc: &mut Scratch) -> Found {
             }
         }
     }
-    let mut v = heap.into_vec();
-    v.clear();
-    sc.heap = v;
     Found {
         points: result,
         expansions,
@@ -332,16 +279,7 @@ fn grid_search_general(map: &GridMap, ends: &Endpoints, mode: Mode) -> Found {
         g: 0.0,
         node: start,
     });
-    let offs: [(isize, isize); 8] = [
-        (1, 0),
-        (0, 1),
-        (-1, 0),
-        (0, -1),
-        (1, 1),
-        (-1, 1),
-        (-1, -1),
-        (1, -1),
-    ];
+    let offs = OFFSETS8;
     let s = stride as isize;
     let los = |a: Point, b: Point, ev: &mut u64| -> bool {
         *ev += 1;

@@ -1,0 +1,107 @@
+//! The jump-point `astar` against the plain A* over every cell: same status, same optimal
+//! length, a valid path through cell centres, on seeded random maps and points anywhere in a
+//! cell (centres, edges, corners: several start and goal cells).
+
+use manoa_core::global::{AStar, GlobalPlanner, PlainAStar, PlanRequest, PlanStatus};
+use manoa_core::{GridMap, rng_from_seed};
+use rand::RngExt;
+
+fn random_map(seed: u64, w: usize, h: usize, coverage: f64) -> GridMap {
+    let mut rng = rng_from_seed(seed);
+    GridMap::from_fn(w, h, 1.0, |_, _| rng.random_range(0.0..1.0) < coverage).unwrap()
+}
+
+/// A free point of `map`: a cell centre, an edge midpoint or a corner, by `kind`.
+fn point(map: &GridMap, rng: &mut manoa_core::Rng, kind: u32) -> Option<(f64, f64)> {
+    for _ in 0..50 {
+        let (i, j) = (
+            rng.random_range(0..map.width()),
+            rng.random_range(0..map.height()),
+        );
+        if map.is_blocked(i as i64, j as i64) {
+            continue;
+        }
+        let (x, y) = (i as f64, j as f64);
+        return Some(match kind {
+            0 => (x + 0.5, y + 0.5),
+            1 => (x, y + 0.5),
+            2 => (x + 0.5, y),
+            3 => (x, y),
+            _ => (x + 0.25, y + 0.75),
+        });
+    }
+    None
+}
+
+#[test]
+fn jps_lengths_equal_plain_astar() {
+    let mut rng = rng_from_seed(7);
+    let mut compared = 0;
+    for seed in 0..60u64 {
+        let (w, h) = (5 + (seed as usize * 7) % 40, 4 + (seed as usize * 11) % 35);
+        let cov = [0.0, 0.1, 0.2, 0.3, 0.4][seed as usize % 5];
+        let map = random_map(seed, w, h, cov);
+        for q in 0..20u32 {
+            let (Some(s), Some(g)) = (
+                point(&map, &mut rng, q % 5),
+                point(&map, &mut rng, (q / 5) % 5),
+            ) else {
+                continue;
+            };
+            let req = PlanRequest::new(s, g, 0.0);
+            let Ok(a) = AStar.plan(&map, &req, &mut rng_from_seed(0)) else {
+                continue; // a point the request refuses (e.g. a corner between two blocked cells)
+            };
+            let b = PlainAStar.plan(&map, &req, &mut rng_from_seed(0)).unwrap();
+            assert_eq!(a.status, b.status, "seed {seed} query {q}: {s:?} → {g:?}");
+            if a.status == PlanStatus::Ok {
+                assert!(
+                    (a.length_m - b.length_m).abs() < 1e-9,
+                    "seed {seed} query {q}: {s:?} → {g:?}: jps {} vs plain {}",
+                    a.length_m,
+                    b.length_m
+                );
+                assert!(a.path.is_valid(&map, 0.0), "seed {seed} query {q}");
+                assert_eq!(a.path.points.first(), Some(&s));
+                assert_eq!(a.path.points.last(), Some(&g));
+                // every step between cell centres is one 8-connected step
+                let n = a.path.points.len();
+                let inner = &a.path.points[1.min(n)..n.saturating_sub(1).max(1.min(n))];
+                for w in inner.windows(2) {
+                    let (dx, dy) = ((w[1].0 - w[0].0).abs(), (w[1].1 - w[0].1).abs());
+                    assert!(
+                        dx <= 1.0 && dy <= 1.0 && dx + dy > 0.0,
+                        "seed {seed}: step {w:?}"
+                    );
+                }
+            }
+            compared += 1;
+        }
+    }
+    assert!(compared > 500, "compared {compared}");
+}
+
+#[test]
+fn jps_open_map_and_walls() {
+    // a long corridor with a gap: the jump scans cross the whole map
+    let mut rows = vec![".".repeat(300); 200];
+    rows[100] = format!("{}.{}", "#".repeat(150), "#".repeat(149));
+    let refs: Vec<&str> = rows.iter().map(|s| s.as_str()).collect();
+    let map = GridMap::from_ascii(&refs).unwrap();
+    for (s, g) in [
+        ((0.5, 0.5), (299.5, 199.5)),
+        ((10.0, 10.0), (250.0, 190.0)),
+        ((150.5, 50.5), (150.5, 150.5)),
+    ] {
+        let req = PlanRequest::new(s, g, 0.0);
+        let a = AStar.plan(&map, &req, &mut rng_from_seed(0)).unwrap();
+        let b = PlainAStar.plan(&map, &req, &mut rng_from_seed(0)).unwrap();
+        assert!((a.length_m - b.length_m).abs() < 1e-9, "{s:?} → {g:?}");
+        assert!(
+            a.expansions < b.expansions / 10,
+            "{} vs {}",
+            a.expansions,
+            b.expansions
+        );
+    }
+}
