@@ -17,6 +17,11 @@ pub struct TraceMap {
     pub resolution: f64,
     /// Rows, **top row first**, `.` free and `@` blocked.
     pub rows: Vec<String>,
+    /// The map-frame position of the map's lower-left corner, m (a ROS map's `origin`; absent
+    /// in older traces: `[0, 0]`). Every position in the trace is in the map's own
+    /// lower-left frame; add this to get map-frame coordinates.
+    #[serde(default)]
+    pub origin: [f64; 2],
 }
 
 impl TraceMap {
@@ -27,6 +32,7 @@ impl TraceMap {
             height: map.height(),
             resolution: map.resolution_m(),
             rows: map.to_ascii_rows(),
+            origin: map.origin_m(),
         }
     }
 }

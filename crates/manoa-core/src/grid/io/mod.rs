@@ -139,7 +139,7 @@ pub fn save(map: &GridMap, path: &Path) -> Result<()> {
                 .unwrap_or("map.pgm")
                 .to_string();
             write(&img_path, &image::to_pgm(&ros::map_to_image(map)))?;
-            write(path, ros::to_yaml(map, &name, [0.0; 3]).as_bytes())
+            write(path, ros::to_yaml(map, &name).as_bytes())
         }
     }
 }

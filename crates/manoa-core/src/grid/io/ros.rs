@@ -4,9 +4,12 @@
 //! Occupancy follows map_server's *trinary* reading: `p = (255 − grey)/255` (or `grey/255`
 //! with `negate: 1`); `p > occupied_thresh` is occupied, `p < free_thresh` free, anything in
 //! between unknown. manoa treats **unknown as blocked** (a robot should not plan through space
-//! it has not seen). The image's top row is the map's top row. manoa's world frame has its
-//! origin at the map's lower-left corner; the YAML `origin` is kept for reference and written
-//! back on save, but not applied to coordinates.
+//! it has not seen). The image's top row is the map's top row.
+//!
+//! The YAML `origin` `[x, y, yaw]` is the map frame: `x, y` (the lower-left pixel's corner in
+//! the map frame) become [`GridMap::origin_m`], applied wherever a coordinate comes in or goes
+//! out (planning, scenarios, traces, plots), and are written back on save. A rotated map frame
+//! (`yaw ≠ 0`) is refused, naming `origin`.
 
 use super::image::{self, GreyImage};
 use crate::error::{Error, Result};
@@ -19,7 +22,8 @@ pub struct RosMapMeta {
     pub image: String,
     /// Metres per pixel (> 0).
     pub resolution: f64,
-    /// `[x, y, yaw]` of the lower-left pixel in the ROS map frame (recorded, not applied).
+    /// `[x, y, yaw]` of the lower-left pixel in the ROS map frame (`x, y` applied as the
+    /// map's [`GridMap::origin_m`]; `yaw` must be 0).
     pub origin: [f64; 3],
     /// Whether white means occupied.
     pub negate: bool,
@@ -120,7 +124,17 @@ pub fn parse_yaml(text: &str, source: &str) -> Result<RosMapMeta> {
                         format!("`origin` must be [x, y, yaw], got {value:?}"),
                     ));
                 }
-                meta.origin = [parts[0], parts[1], parts[2]];
+                if parts[2] != 0.0 {
+                    return Err(Error::parse(
+                        source,
+                        Some(line),
+                        format!(
+                            "`origin` yaw {} is not supported (a rotated map frame): only [x, y, 0]",
+                            parts[2]
+                        ),
+                    ));
+                }
+                meta.origin = [parts[0], parts[1], 0.0];
             }
             "negate" => {
                 meta.negate = match value {
@@ -198,7 +212,9 @@ pub fn image_to_map(img: &GreyImage, meta: &RosMapMeta) -> Result<GridMap> {
             p >= meta.free_thresh // occupied (> occupied_thresh) or unknown: blocked
         })
         .collect();
-    GridMap::from_top_first_flags(img.width, img.height, meta.resolution, &flags)
+    let mut map = GridMap::from_top_first_flags(img.width, img.height, meta.resolution, &flags)?;
+    map.set_origin_m([meta.origin[0], meta.origin[1]])?;
+    Ok(map)
 }
 
 /// The map as a grey image: free 254, blocked 0 (map_server's own saver's levels).
@@ -215,14 +231,16 @@ pub fn map_to_image(map: &GridMap) -> GreyImage {
     }
 }
 
-/// The YAML text of a map_server map whose image is `image_name`.
-pub fn to_yaml(map: &GridMap, image_name: &str, origin: [f64; 3]) -> String {
+/// The YAML text of a map_server map whose image is `image_name` (origin: the map's
+/// [`GridMap::origin_m`], yaw 0).
+pub fn to_yaml(map: &GridMap, image_name: &str) -> String {
+    let origin = map.origin_m();
     format!(
         "image: {image_name}\nresolution: {}\norigin: [{}, {}, {}]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
         map.resolution_m(),
         origin[0],
         origin[1],
-        origin[2]
+        0.0
     )
 }
 
