@@ -1,5 +1,8 @@
 //! Criterion benchmarks of `astar`, `theta`, `shortcut` and `optimal` on seeded random-block
-//! maps (20/50/100 cells, 35% coverage, corner-to-corner queries).
+//! maps (20/50/100 cells, 35% coverage, corner-to-corner queries), and of `astar` (jump point
+//! search) on a warehouse-size map beside the plain A* and the `pathfinding` crate's A* with the
+//! same no-corner-cutting moves (`warehouse13/…`: Moving AI's warehouse-10-20-10-2-1 with every
+//! cell split into 13 × 13, 2093 × 819 = 1.7 M cells; skipped when `../shared/benchmarks` is absent).
 //!
 //! The maps come from a small local generator (not the project's official one): square blocks
 //! of 1–3 cells in seeded random order, skipping any block that would disconnect the start
@@ -158,9 +161,120 @@ fn bench_cells(c: &mut Criterion) {
     }
 }
 
+/// Moving AI's warehouse map with every cell split into `k × k` (None when it is absent).
+fn warehouse(k: usize) -> Option<GridMap> {
+    let p = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../../shared/benchmarks/movingai/warehouse-10-20-10-2-1.map");
+    let small = manoa_core::grid::io::load(&p).ok()?;
+    GridMap::from_fn(small.width() * k, small.height() * k, 0.03, |i, j| {
+        small.is_blocked((i / k) as i64, (j / k) as i64)
+    })
+    .ok()
+}
+
+/// The `pathfinding` crate's A* on the same 8-connected, no-corner-cutting grid (integer costs:
+/// 1000 per straight step, 1414 per diagonal step, so its optimum may differ from the exact
+/// octile one by the rounding).
+fn pathfinding_astar(m: &GridMap, s: (i64, i64), g: (i64, i64)) -> Option<u64> {
+    let free = |i: i64, j: i64| !m.is_blocked(i, j);
+    pathfinding::directed::astar::astar(
+        &s,
+        |&(i, j)| {
+            let mut out = Vec::with_capacity(8);
+            for (di, dj) in [(1, 0), (-1, 0), (0, 1), (0, -1)] {
+                if free(i + di, j + dj) {
+                    out.push(((i + di, j + dj), 1000u64));
+                }
+            }
+            for (di, dj) in [(1, 1), (-1, 1), (-1, -1), (1, -1)] {
+                if free(i + di, j + dj) && free(i + di, j) && free(i, j + dj) {
+                    out.push(((i + di, j + dj), 1414u64));
+                }
+            }
+            out
+        },
+        |&(i, j)| {
+            let (dx, dy) = ((i - g.0).unsigned_abs(), (j - g.1).unsigned_abs());
+            1000 * dx.max(dy) + 414 * dx.min(dy)
+        },
+        |&p| p == g,
+    )
+    .map(|(_, c)| c)
+}
+
+/// Long queries (35–45 m) on the warehouse-size map: manoa `astar` (JPS), the plain A* and the
+/// `pathfinding` crate's A*, each query timed separately.
+fn bench_large(c: &mut Criterion) {
+    let Some(m) = warehouse(13) else {
+        eprintln!("skipped warehouse13: ../shared/benchmarks/movingai is absent");
+        return;
+    };
+    // free cells far apart, in the same region (the plain A* says so)
+    let plain = manoa_core::global::PlainAStar;
+    let jps = manoa_core::global::AStar;
+    use manoa_core::global::GlobalPlanner;
+    let mut r = XorShift(12345);
+    let mut queries = Vec::new();
+    let mut rng = rng_from_seed(0);
+    while queries.len() < 3 {
+        let cell = |r: &mut XorShift| {
+            (
+                (r.next() as usize % m.width()) as i64,
+                (r.next() as usize % m.height()) as i64,
+            )
+        };
+        let (a, b) = (cell(&mut r), cell(&mut r));
+        let d_m = ((a.0 - b.0) as f64).hypot((a.1 - b.1) as f64) * 0.03;
+        if m.is_blocked(a.0, a.1) || m.is_blocked(b.0, b.1) || !(35.0..=45.0).contains(&d_m) {
+            continue;
+        }
+        let w = |c: (i64, i64)| ((c.0 as f64 + 0.5) * 0.03, (c.1 as f64 + 0.5) * 0.03);
+        let req = PlanRequest::new(w(a), w(b), 0.0);
+        let p = plain.plan(&m, &req, &mut rng).unwrap();
+        if p.status != manoa_core::global::PlanStatus::Ok {
+            continue;
+        }
+        let j = jps.plan(&m, &req, &mut rng).unwrap();
+        assert!((j.length_m - p.length_m).abs() < 1e-9, "jps vs plain");
+        eprintln!(
+            "warehouse13 q{}: {:.2} m, plain A* {} expansions, jps {} jump points",
+            queries.len(),
+            p.length_m,
+            p.expansions,
+            j.expansions
+        );
+        queries.push((a, b, req));
+    }
+    for (k, (a, b, req)) in queries.iter().enumerate() {
+        c.bench_function(&format!("warehouse13/q{k}/astar-jps"), |bch| {
+            bch.iter(|| black_box(jps.plan(&m, req, &mut rng).unwrap()))
+        });
+        c.bench_function(&format!("warehouse13/q{k}/astar-plain"), |bch| {
+            bch.iter(|| black_box(plain.plan(&m, req, &mut rng).unwrap()))
+        });
+        c.bench_function(&format!("warehouse13/q{k}/pathfinding-crate"), |bch| {
+            bch.iter(|| black_box(pathfinding_astar(&m, *a, *b)))
+        });
+    }
+    // a fresh map per iteration (no cached distance field): the transform is timed too
+    let fresh = || {
+        GridMap::from_fn(m.width(), m.height(), 0.03, |i, j| {
+            m.is_blocked(i as i64, j as i64)
+        })
+        .unwrap()
+    };
+    c.bench_function("warehouse13/inflate-0.35m", |bch| {
+        bch.iter_batched(
+            fresh,
+            |f| black_box(f.inflate(0.35).unwrap()),
+            criterion::BatchSize::LargeInput,
+        )
+    });
+}
+
 criterion_group! {
     name = benches;
     config = Criterion::default().sample_size(10).warm_up_time(std::time::Duration::from_millis(300)).measurement_time(std::time::Duration::from_secs(1));
-    targets = bench, bench_cells
+    targets = bench, bench_cells, bench_large
 }
 criterion_main!(benches);
