@@ -48,6 +48,11 @@ dot("● moving obstacles", "#888");
 const scale = document.createElement("span"), scaleBar = document.createElement("span");
 const scaleText = document.createElement("b");
 scale.id = "scalebar"; scale.appendChild(scaleBar); scale.appendChild(scaleText); legend.appendChild(scale);
+const O = M.origin || [0, 0], where = document.createElement("span");  // the map frame: origin + position
+where.id = "where"; where.textContent = O[0] || O[1] ? `origin (${O[0]}, ${O[1]}) m` : ""; legend.appendChild(where);
+cv.onmousemove = e => { const r = cv.getBoundingClientRect();
+  const x = O[0] + (e.clientX - r.left) / s, y = O[1] + (cv.height - (e.clientY - r.top)) / s;
+  where.textContent = `x ${x.toFixed(2)} m, y ${y.toFixed(2)} m`; };
 function box(e, fallback) { return e.getBoundingClientRect ? e.getBoundingClientRect() : fallback; }
 function layout() {
   const vw = window.innerWidth || 1000, vh = window.innerHeight || 800;

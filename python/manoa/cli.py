@@ -62,10 +62,12 @@ def _nonneg_float(text: str) -> float:
 
 
 def _add_plan(sub) -> None:
-    p = sub.add_parser("plan", help="plan one path on a map", description="Plan one path on a map (world metres).")
+    p = sub.add_parser("plan", help="plan one path on a map",
+                       description="Plan one path on a map, in metres in the map's frame (a ROS map's "
+                                   "origin applied; the lower-left corner for other formats).")
     p.add_argument("map", help="a Moving AI .map, a ROS .yaml, an image (.pgm/.png) or ASCII text")
-    p.add_argument("--start", nargs=2, type=_finite, metavar=("X", "Y"), required=True, help="start in metres")
-    p.add_argument("--goal", nargs=2, type=_finite, metavar=("X", "Y"), required=True, help="goal in metres")
+    p.add_argument("--start", nargs=2, type=_finite, metavar=("X", "Y"), required=True, help="start in map-frame metres")
+    p.add_argument("--goal", nargs=2, type=_finite, metavar=("X", "Y"), required=True, help="goal in map-frame metres")
     p.add_argument("--planner", default="astar", help="astar | theta | shortcut | optimal (default astar)")
     p.add_argument("--seed", type=_nonneg_int, default=0, help="seed of stochastic planners (default 0)")
     p.add_argument("--clearance", type=_nonneg_float, default=0.0, help="safety distance in metres (default 0)")
@@ -137,9 +139,11 @@ def cmd_scen(args) -> int:
         key = str(map_path)
         if key not in maps:
             maps[key] = load_map(map_path)
-        p = plan(maps[key], r["start"], r["goal"], planner=args.planner)
+        ox, oy = maps[key].origin  # the row's cells, in the map's frame
+        start, goal = (r["start"][0] + ox, r["start"][1] + oy), (r["goal"][0] + ox, r["goal"][1] + oy)
+        p = plan(maps[key], start, goal, planner=args.planner)
         opt = r["optimal_length"]
-        out.append({"line": r["line"], "bucket": r["bucket"], "start": r["start"], "goal": r["goal"],
+        out.append({"line": r["line"], "bucket": r["bucket"], "start": start, "goal": goal,
                     "status": p.status, "length_m": p.length_m if p.ok else None, "optimum_m": opt,
                     "ratio": (p.length_m / opt) if (p.ok and opt > 0) else None, "wall_ms": p.wall_ms})
     ok = [o for o in out if o["status"] == "ok"]

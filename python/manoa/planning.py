@@ -24,7 +24,7 @@ class Plan:
     ----------
     planner : the planner's name.
     status : ``"ok"`` or ``"no_path"``.
-    path : an ``(N, 2)`` float array of world points in metres, start first, goal last (``(0, 2)`` for no path).
+    path : an ``(N, 2)`` float array of map-frame points in metres, start first, goal last (``(0, 2)`` for no path).
     length_m : path length in metres (``nan`` for no path).
     nodes, turns : number of path points, and of interior points where the heading changes.
     smoothness : total absolute heading change per metre of path (rad/m).
@@ -102,12 +102,14 @@ def _point(name: str, p: Sequence[float]) -> Tuple[float, float]:
 
 def plan(map: MapLike, start: Sequence[float], goal: Sequence[float], planner: str = "astar",
          seed: int = 0, clearance: float = 0.0, **options: Any) -> Plan:
-    """Plans a path on ``map`` from ``start`` to ``goal`` (world metres).
+    """Plans a path on ``map`` from ``start`` to ``goal`` (metres in the map's frame).
 
     Parameters
     ----------
     map : a ``manoa.GridMap`` or the path of a map file (``.map``, ROS ``.yaml``, image, ASCII).
-    start, goal : ``(x, y)`` in metres (x right, y up, origin at the map's lower-left corner).
+    start, goal : ``(x, y)`` in metres in the map frame (x right, y up; the map's lower-left corner is at
+        ``map.origin``: a ROS map's YAML ``origin``, ``(0, 0)`` for other formats unless given). The path is in
+        the same frame; a point outside the map raises ``manoa.Error`` naming the map-frame bounds.
     planner : ``"astar"``, ``"theta"``, ``"shortcut"``, ``"optimal"`` (and the metaheuristic planners).
     seed : seed of stochastic planners.
     clearance : safety distance in metres the path keeps from obstacles (0: pure geometry).

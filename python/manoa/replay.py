@@ -25,6 +25,7 @@ from typing import Any, Dict, Iterable, List, Optional, Union
 
 from . import _native
 from ._atomic import atomic_path
+from ._frame import trace_origin
 from ._replay_page import render
 from .exceptions import Error
 
@@ -72,7 +73,8 @@ def _r(v: float) -> float:
 
 def replay_data(source: Union[str, os.PathLike, Iterable[str]]) -> Dict[str, Any]:
     """The compact form the page plays: header fields and per step ``[t, robots [[x, y, θ]], obstacles
-    [[x, y]], active]``. Raises :class:`manoa.Error` (naming the line) on a malformed trace."""
+    [[x, y]], active]``, positions in the map's own lower-left frame (``map.origin`` gives the map
+    frame; the page shows map-frame coordinates under the pointer). Raises :class:`manoa.Error` (naming the line) on a malformed trace."""
     lines = [x for x in _lines(source) if x.strip()]
     _native.verify_trace("\n".join(lines))  # the Rust reader: errors name the line
     head = json.loads(lines[0])
@@ -82,7 +84,8 @@ def replay_data(source: Union[str, os.PathLike, Iterable[str]]) -> Dict[str, Any
         steps.append([_r(s["t"]), [[_r(r[0]), _r(r[1]), _r(r[2])] for r in s["robots"]],
                       [[_r(o[0]), _r(o[1])] for o in s["obstacles"]], s.get("active")])
     m = head["map"]
-    return {"map": {"width": m["width"], "height": m["height"], "resolution": m["resolution"], "rows": m["rows"]},
+    return {"map": {"width": m["width"], "height": m["height"], "resolution": m["resolution"], "rows": m["rows"],
+                    "origin": list(trace_origin(head))},
             "robot_radius_m": head["robot_radius_m"], "obstacle_radius_m": head["obstacle_radius_m"],
             "dt_s": head["dt_s"], "planner": head.get("planner", ""), "seed": head.get("seed"),
             "goals": head.get("goals") or [], "guides": head.get("guides") or [],

@@ -11,7 +11,9 @@ use pyo3::prelude::*;
 
 use crate::errors::{ParameterError, to_pyerr};
 
-/// A 2-D occupancy grid (world metres, x right, y up, origin at the lower-left corner).
+/// A 2-D occupancy grid (metres, x right, y up) in its **map frame**: the map's lower-left
+/// corner lies at ``origin`` (a ROS map's YAML ``origin``; ``(0, 0)`` for Moving AI, ASCII and
+/// arrays unless given). Every coordinate the Python API takes or returns is in the map frame.
 ///
 /// Arrays use the image layout: shape ``(height, width)``, row 0 the **top** row, ``True`` blocked.
 #[pyclass(name = "GridMap", module = "manoa._native", frozen)]
@@ -39,23 +41,38 @@ impl PyGridMap {
         Ok(PyGridMap::new(m))
     }
 
-    /// A map from a 2-D boolean array (row 0 = top row, ``True`` = blocked).
+    /// A map from a 2-D boolean array (row 0 = top row, ``True`` = blocked); ``origin`` is the
+    /// map-frame position ``(x, y)`` of its lower-left corner in metres.
     #[staticmethod]
-    #[pyo3(signature = (array, resolution = 1.0))]
-    fn from_array(array: PyReadonlyArray2<'_, bool>, resolution: f64) -> PyResult<Self> {
+    #[pyo3(signature = (array, resolution = 1.0, origin = (0.0, 0.0)))]
+    fn from_array(
+        array: PyReadonlyArray2<'_, bool>,
+        resolution: f64,
+        origin: (f64, f64),
+    ) -> PyResult<Self> {
         let a = array.as_array();
         let (h, w) = a.dim();
         let flags: Vec<bool> = a.iter().copied().collect();
-        let m = GridMap::from_top_first_flags(w, h, resolution, &flags).map_err(to_pyerr)?;
+        let mut m = GridMap::from_top_first_flags(w, h, resolution, &flags).map_err(to_pyerr)?;
+        m.set_origin_m([origin.0, origin.1]).map_err(to_pyerr)?;
         Ok(PyGridMap::new(m))
     }
 
-    /// A map from ASCII text, top row first (``.`` free, ``#``/``@`` blocked).
+    /// A map from ASCII text, top row first (``.`` free, ``#``/``@`` blocked); ``origin`` as in
+    /// :meth:`from_array`.
     #[staticmethod]
-    #[pyo3(signature = (text, resolution = 1.0))]
-    fn from_ascii(text: &str, resolution: f64) -> PyResult<Self> {
+    #[pyo3(signature = (text, resolution = 1.0, origin = (0.0, 0.0)))]
+    fn from_ascii(text: &str, resolution: f64, origin: (f64, f64)) -> PyResult<Self> {
         let mut m = io::ascii::parse_text(text, "<text>").map_err(to_pyerr)?;
         m.set_resolution_m(resolution).map_err(to_pyerr)?;
+        m.set_origin_m([origin.0, origin.1]).map_err(to_pyerr)?;
+        Ok(PyGridMap::new(m))
+    }
+
+    /// A copy of this map with its lower-left corner at ``origin`` ``(x, y)`` in the map frame.
+    fn with_origin(&self, origin: (f64, f64)) -> PyResult<Self> {
+        let mut m = (*self.inner).clone();
+        m.set_origin_m([origin.0, origin.1]).map_err(to_pyerr)?;
         Ok(PyGridMap::new(m))
     }
 
@@ -131,29 +148,47 @@ impl PyGridMap {
         self.inner.resolution_m()
     }
 
+    /// Map-frame position ``(x, y)`` of the map's lower-left corner, metres.
+    #[getter]
+    fn origin(&self) -> (f64, f64) {
+        let [x, y] = self.inner.origin_m();
+        (x, y)
+    }
+
+    /// The map-frame extent ``((x_min, x_max), (y_min, y_max))`` in metres.
+    #[getter]
+    fn bounds(&self) -> ((f64, f64), (f64, f64)) {
+        let ([x0, x1], [y0, y1]) = self.inner.bounds_m();
+        ((x0, x1), (y0, y1))
+    }
+
     /// Fraction of blocked cells.
     #[getter]
     fn coverage(&self) -> f64 {
         self.inner.coverage()
     }
 
-    /// Whether the cell containing the world point ``(x, y)`` is blocked (outside: ``True``).
+    /// Whether the cell containing the map-frame point ``(x, y)`` is blocked (outside: ``True``).
     fn is_blocked(&self, x: f64, y: f64) -> bool {
+        let (x, y) = self.inner.map_to_local(x, y);
         match self.inner.world_to_cell(x, y) {
             Some((i, j)) => self.inner.is_blocked(i as i64, j as i64),
             None => true,
         }
     }
 
-    /// Distance in metres from the world point ``(x, y)`` to the nearest obstacle or border.
+    /// Distance in metres from the map-frame point ``(x, y)`` to the nearest obstacle or border.
     fn clearance(&self, x: f64, y: f64) -> f64 {
+        let (x, y) = self.inner.map_to_local(x, y);
         self.inner.clearance_m(x, y)
     }
 
-    /// A copy with every cell whose centre is closer than ``radius`` metres to an obstacle blocked.
-    fn inflate(&self, radius: f64) -> PyResult<Self> {
+    /// A copy with every cell whose centre is closer than ``radius`` metres to an obstacle blocked
+    /// (a linear-time distance transform; the origin is kept).
+    fn inflate(&self, py: Python<'_>, radius: f64) -> PyResult<Self> {
+        let m = self.inner.clone();
         Ok(PyGridMap::new(
-            self.inner.inflate(radius).map_err(to_pyerr)?,
+            py.detach(|| m.inflate(radius)).map_err(to_pyerr)?,
         ))
     }
 
@@ -162,8 +197,14 @@ impl PyGridMap {
     }
 
     fn __repr__(&self) -> String {
+        let [ox, oy] = self.inner.origin_m();
+        let origin = if ox == 0.0 && oy == 0.0 {
+            String::new()
+        } else {
+            format!(", origin=({ox}, {oy})")
+        };
         format!(
-            "GridMap(width={}, height={}, resolution={}, coverage={:.3})",
+            "GridMap(width={}, height={}, resolution={}{origin}, coverage={:.3})",
             self.inner.width(),
             self.inner.height(),
             self.inner.resolution_m(),

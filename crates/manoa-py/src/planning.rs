@@ -3,7 +3,7 @@
 use std::time::Instant;
 
 use manoa_core::global::{
-    OptionValue, PlanRequest, PlanStatus, PlannerOptions, planner_with_options,
+    OptionValue, PlanRequest, PlanStatus, PlannerOptions, plan_in_map_frame, planner_with_options,
 };
 use manoa_core::rng_from_seed;
 use pyo3::prelude::*;
@@ -12,7 +12,8 @@ use pyo3::types::{PyBool, PyDict};
 use crate::errors::{ParameterError, to_pyerr};
 use crate::map::PyGridMap;
 
-/// Plans a path; returns a dict (see ``manoa.planning.Plan`` for the keys).
+/// Plans a path (start, goal and path in the map frame); returns a dict (see
+/// ``manoa.planning.Plan`` for the keys).
 #[pyfunction]
 #[pyo3(signature = (map, start, goal, planner = "astar", seed = 0, clearance = 0.0, options = None))]
 #[allow(clippy::too_many_arguments)]
@@ -47,7 +48,7 @@ pub fn plan<'py>(
     let t0 = Instant::now();
     let result = py.detach(|| {
         let mut rng = rng_from_seed(seed);
-        p.plan(&m, &req, &mut rng)
+        plan_in_map_frame(p.as_ref(), &m, &req, &mut rng)
     });
     let wall_ms = t0.elapsed().as_secs_f64() * 1e3;
     let plan = result.map_err(to_pyerr)?;
@@ -95,27 +96,36 @@ pub fn planner_names() -> Vec<String> {
         .collect()
 }
 
-/// The convex obstacle corners of ``map`` in world metres (the nodes of the exact visibility graph).
+/// The convex obstacle corners of ``map`` in map-frame metres (the nodes of the exact visibility graph).
 #[pyfunction]
 pub fn convex_corners(map: &PyGridMap) -> Vec<(f64, f64)> {
     let m = &map.inner;
     manoa_core::global::convex_corners(m)
         .iter()
-        .map(|c| m.to_world(c.at.0, c.at.1))
+        .map(|c| {
+            let (x, y) = m.to_world(c.at.0, c.at.1);
+            m.local_to_map(x, y)
+        })
         .collect()
 }
 
-/// Whether the segment between two world points is valid under the no-squeezing rule and keeps
-/// ``clearance`` metres from every obstacle.
+/// A map-frame point in grid units.
+fn grid_of(m: &manoa_core::GridMap, p: (f64, f64)) -> (f64, f64) {
+    let (x, y) = m.map_to_local(p.0, p.1);
+    m.to_grid(x, y)
+}
+
+/// Whether the segment between two map-frame points is valid under the no-squeezing rule and
+/// keeps ``clearance`` metres from every obstacle.
 #[pyfunction]
 #[pyo3(signature = (map, p, q, clearance = 0.0))]
 pub fn segment_valid(map: &PyGridMap, p: (f64, f64), q: (f64, f64), clearance: f64) -> bool {
     let m = &map.inner;
-    let (a, b) = (m.to_grid(p.0, p.1), m.to_grid(q.0, q.1));
+    let (a, b) = (grid_of(m, p), grid_of(m, q));
     manoa_core::geom::segment_clear(m, a, b, clearance / m.resolution_m())
 }
 
-/// All index pairs ``(a, b)``, ``a < b``, of ``points`` (world metres) joined by a valid segment:
+/// All index pairs ``(a, b)``, ``a < b``, of ``points`` (map-frame metres) joined by a valid segment:
 /// the full visibility graph (O(n²) segment tests; for benchmarks against graph libraries).
 #[pyfunction]
 pub fn visibility_edges(
@@ -125,7 +135,7 @@ pub fn visibility_edges(
 ) -> Vec<(usize, usize)> {
     let m = map.inner.clone();
     py.detach(|| {
-        let g: Vec<(f64, f64)> = points.iter().map(|p| m.to_grid(p.0, p.1)).collect();
+        let g: Vec<(f64, f64)> = points.iter().map(|&p| grid_of(&m, p)).collect();
         let mut out = Vec::new();
         for a in 0..g.len() {
             for b in a + 1..g.len() {

@@ -30,7 +30,8 @@ pub fn load_scen<'py>(py: Python<'py>, path: PathBuf) -> PyResult<Vec<Bound<'py,
         .collect()
 }
 
-/// A seeded random query: ``(start, goal)`` cell centres in metres, at least ``min_distance`` metres apart.
+/// A seeded random query: ``(start, goal)`` cell centres in map-frame metres, at least
+/// ``min_distance`` metres apart.
 #[pyfunction]
 pub fn random_query(
     map: &PyGridMap,
@@ -40,7 +41,13 @@ pub fn random_query(
     let m = &map.inner;
     let res = m.resolution_m();
     match generate::random_query(m, seed, min_distance / res) {
-        Some((a, b)) => Ok((m.cell_centre(a.0, a.1), m.cell_centre(b.0, b.1))),
+        Some((a, b)) => {
+            let centre = |(i, j)| {
+                let (x, y) = m.cell_centre(i, j);
+                m.local_to_map(x, y)
+            };
+            Ok((centre(a), centre(b)))
+        }
         None => Err(ParameterError::new_err(format!(
             "min_distance = {min_distance}: no two free cells that far apart were found"
         ))),

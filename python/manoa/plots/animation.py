@@ -71,6 +71,9 @@ def animate_trace(trace: Union[Sequence[str], Sequence[Dict[str, Any]], str, os.
     else:
         items = list(trace)
         objs = [__import__("json").loads(x) if isinstance(x, str) else x for x in items]
+    from .._frame import trace_in_map_frame
+
+    objs = trace_in_map_frame(objs)  # drawn in the map frame (the header's origin applied)
     head, steps = objs[0], objs[1:]
     if not steps:
         raise ValueError("the trace has no steps")

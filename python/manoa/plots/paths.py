@@ -11,17 +11,21 @@ from . import pyplot
 
 
 def draw_map(ax, grid) -> None:
-    """Draws ``grid`` (a ``manoa.GridMap``) on ``ax`` in world metres: blocked cells black."""
+    """Draws ``grid`` (a ``manoa.GridMap``) on ``ax`` in map-frame metres (its ``origin`` applied):
+    blocked cells black."""
+    from .._frame import map_extent
+
     arr = grid.to_array()
     w, h, res = grid.width, grid.height, grid.resolution
-    ax.imshow(~arr, cmap="gray", vmin=0, vmax=1, origin="upper", extent=(0, w * res, 0, h * res),
+    x0, x1, y0, y1 = map_extent(w, h, res, grid.origin)
+    ax.imshow(~arr, cmap="gray", vmin=0, vmax=1, origin="upper", extent=(x0, x1, y0, y1),
               interpolation="nearest")
     if max(w, h) <= 60:
-        ax.set_xticks(np.arange(0, w * res + 1e-9, res), minor=True)
-        ax.set_yticks(np.arange(0, h * res + 1e-9, res), minor=True)
+        ax.set_xticks(x0 + np.arange(0, w * res + 1e-9, res), minor=True)
+        ax.set_yticks(y0 + np.arange(0, h * res + 1e-9, res), minor=True)
         ax.grid(which="minor", color="0.8", linewidth=0.3)
-    ax.set_xlim(0, w * res)
-    ax.set_ylim(0, h * res)
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
     ax.set_aspect("equal")
 
 

@@ -14,14 +14,18 @@ __all__ = ["draw_trace_map", "plot_trajectories"]
 
 
 def draw_trace_map(ax, header: Dict[str, Any]) -> None:
-    """Draws a trace header's raw map (rows top first, ``@`` blocked) on ``ax`` in world metres."""
+    """Draws a trace header's raw map (rows top first, ``@`` blocked) on ``ax`` in map-frame metres
+    (the header's ``map.origin`` applied)."""
+    from .._frame import map_extent, trace_origin
+
     mp = header["map"]
     w, h, res = mp["width"], mp["height"], mp["resolution"]
     arr = np.array([[c != "." for c in row] for row in mp["rows"]], dtype=bool).reshape(h, w)
-    ax.imshow(~arr, cmap="gray", vmin=0, vmax=1, origin="upper", extent=(0, w * res, 0, h * res),
+    x0, x1, y0, y1 = map_extent(w, h, res, trace_origin(header))
+    ax.imshow(~arr, cmap="gray", vmin=0, vmax=1, origin="upper", extent=(x0, x1, y0, y1),
               interpolation="nearest")
-    ax.set_xlim(0, w * res)
-    ax.set_ylim(0, h * res)
+    ax.set_xlim(x0, x1)
+    ax.set_ylim(y0, y1)
     ax.set_aspect("equal")
 
 
@@ -41,7 +45,10 @@ def plot_trajectories(traces: Dict[str, Sequence[Dict[str, Any]]], out: Union[st
     >>> from manoa.plots.trajectories import plot_trajectories
     >>> # plot_trajectories({"DWA": dwa_trace, "IDWA": idwa_trace}, "fig4-40.png")
     """
+    from .._frame import trace_in_map_frame
+
     plt = pyplot()
+    traces = {k: trace_in_map_frame(v) for k, v in traces.items()}
     labels = list(traces)
     first = traces[labels[0]]
     head = first[0]
