@@ -37,8 +37,16 @@ fn point(map: &GridMap, rng: &mut manoa_core::Rng, kind: u32) -> Option<(f64, f6
 fn jps_lengths_equal_plain_astar() {
     let mut rng = rng_from_seed(7);
     let mut compared = 0;
-    for seed in 0..60u64 {
-        let (w, h) = (5 + (seed as usize * 7) % 40, 4 + (seed as usize * 11) % 35);
+    for seed in 0..72u64 {
+        // small maps, then maps wider and taller than 64 cells (several bit words a line)
+        let (w, h) = if seed < 60 {
+            (5 + (seed as usize * 7) % 40, 4 + (seed as usize * 11) % 35)
+        } else {
+            (
+                60 + (seed as usize * 13) % 90,
+                62 + (seed as usize * 7) % 80,
+            )
+        };
         let cov = [0.0, 0.1, 0.2, 0.3, 0.4][seed as usize % 5];
         let map = random_map(seed, w, h, cov);
         for q in 0..20u32 {
@@ -78,7 +86,7 @@ fn jps_lengths_equal_plain_astar() {
             compared += 1;
         }
     }
-    assert!(compared > 500, "compared {compared}");
+    assert!(compared > 600, "compared {compared}");
 }
 
 #[test]

@@ -17,6 +17,7 @@ use super::scratch::{NONE, NodeState, Scratch, with_scratch};
 use super::search::{Found, OFFSETS8};
 use crate::geom::Point;
 use crate::grid::GridMap;
+use crate::grid::bits::{BitGrid, scan};
 use std::cmp::Reverse;
 
 const SQRT2: f64 = std::f64::consts::SQRT_2;
@@ -59,6 +60,34 @@ impl Goals {
         self.cells.iter().find(|c| c.0 == k).map(|c| c.1)
     }
 
+    /// The nearest goal cell on the line from padded cell `(x, y)` in direction `(dx, dy)`
+    /// (one of them 0), beyond `(x, y)`: its position along the line (`x` for a row, `y` for a
+    /// column).
+    #[inline(always)]
+    fn on_line(&self, x: usize, y: usize, dx: isize, dy: isize, stride: usize) -> Option<usize> {
+        let (along, at, lo, hi) = if dy == 0 {
+            (x, y, self.row.0, self.row.1)
+        } else {
+            (y, x, self.col.0, self.col.1)
+        };
+        if at < lo || at > hi {
+            return None;
+        }
+        let fwd = dx + dy > 0;
+        let mut best: Option<usize> = None;
+        for &(k, _) in &self.cells {
+            let (cx, cy) = (k % stride, k / stride);
+            let (p, q) = if dy == 0 { (cx, cy) } else { (cy, cx) };
+            if q == at && ((fwd && p > along) || (!fwd && p < along)) {
+                best = Some(match best {
+                    Some(b) if (fwd && b < p) || (!fwd && b > p) => b,
+                    _ => p,
+                });
+            }
+        }
+        best
+    }
+
     /// Octile distance from padded cell `(x, y)` to the goal point through its linked cells.
     #[inline]
     fn h(&self, x: usize, y: usize, stride: usize) -> f64 {
@@ -81,41 +110,41 @@ fn octile(dx: usize, dy: usize) -> f64 {
 /// The grid and the goal, for jumping.
 struct Jumper<'a> {
     pad: &'a [bool],
+    bits: &'a BitGrid,
     stride: usize,
     goals: &'a Goals,
 }
 
 impl Jumper<'_> {
-    /// Straight jump from `(x, y)` (index `k`) by `(dx, dy)` (one of them 0): the next jump
-    /// point, or `None` at a blocked cell.
+    /// Straight jump from `(x, y)` by `(dx, dy)` (one of them 0): the next jump point (a
+    /// forced neighbour or a goal cell), or `None` at a blocked cell. Scans 64 cells a step.
     #[inline(always)]
-    fn straight(
-        &self,
-        mut x: usize,
-        mut y: usize,
-        mut k: usize,
-        dx: isize,
-        dy: isize,
-    ) -> Option<(usize, usize, usize)> {
-        let o = dx + dy * self.stride as isize;
-        // the side offset: ±stride for a horizontal move, ±1 for a vertical one
-        let side = if dy == 0 { self.stride } else { 1 };
-        let pad = self.pad;
-        loop {
-            let prev = k;
-            k = (k as isize + o) as usize;
-            x = (x as isize + dx) as usize;
-            y = (y as isize + dy) as usize;
-            if pad[k] {
-                return None;
-            }
-            if self.goals.link(x, y, k).is_some()
-                || (!pad[k + side] && pad[prev + side])
-                || (!pad[k - side] && pad[prev - side])
-            {
-                return Some((x, y, k));
-            }
-        }
+    fn straight(&self, x: usize, y: usize, dx: isize, dy: isize) -> Option<(usize, usize, usize)> {
+        let b = self.bits;
+        let (r, fwd) = if dy == 0 {
+            (
+                scan(b.row(y), b.row(y + 1), b.row(y - 1), x, dx > 0),
+                dx > 0,
+            )
+        } else {
+            (
+                scan(b.col(x), b.col(x + 1), b.col(x - 1), y, dy > 0),
+                dy > 0,
+            )
+        };
+        let goal = self.goals.on_line(x, y, dx, dy, self.stride);
+        let before = |g: usize, p: usize| if fwd { g < p } else { g > p };
+        let p = match (r, goal) {
+            (Ok(p), Some(g)) if before(g, p) => g,
+            (Ok(p), _) => p,
+            (Err(p), Some(g)) if before(g, p) => g,
+            (Err(_), _) => return None,
+        };
+        Some(if dy == 0 {
+            (p, y, y * self.stride + p)
+        } else {
+            (x, p, p * self.stride + x)
+        })
     }
 
     /// Diagonal jump from `(x, y)` (index `k`) by `(dx, dy)`: the next cell from which a
@@ -141,8 +170,8 @@ impl Jumper<'_> {
             x = (x as isize + dx) as usize;
             y = (y as isize + dy) as usize;
             if self.goals.link(x, y, k).is_some()
-                || self.straight(x, y, k, dx, 0).is_some()
-                || self.straight(x, y, k, 0, dy).is_some()
+                || self.straight(x, y, dx, 0).is_some()
+                || self.straight(x, y, 0, dy).is_some()
             {
                 return Some((x, y, k));
             }
@@ -171,6 +200,7 @@ fn search(map: &GridMap, ends: &Endpoints, sc: &mut Scratch<Heap>) -> Found {
     let goals = Goals::new(map, ends);
     let jumper = Jumper {
         pad,
+        bits: map.bit_grid(),
         stride,
         goals: &goals,
     };
@@ -242,7 +272,7 @@ fn search(map: &GridMap, ends: &Endpoints, sc: &mut Scratch<Heap>) -> Found {
             let jp = if dx != 0 && dy != 0 {
                 jumper.diagonal(x, y, k, dx, dy)
             } else {
-                jumper.straight(x, y, k, dx, dy)
+                jumper.straight(x, y, dx, dy)
             };
             if let Some((vx, vy, v)) = jp {
                 let c = octile(vx.abs_diff(x), vy.abs_diff(y));

@@ -4,6 +4,7 @@ use crate::error::{Error, Result};
 use crate::limits;
 use std::sync::OnceLock;
 
+use super::bits::BitGrid;
 use super::distance::DistanceField;
 
 /// A cell index `(i, j)`: column `i` from the left, row `j` from the **bottom**.
@@ -12,7 +13,7 @@ pub type Cell = (usize, usize);
 /// A 2-D occupancy grid. Cells are free or blocked; everything outside the map is blocked.
 ///
 /// Storage is padded by one ring of blocked cells so that neighbour look-ups never branch on
-/// the border. The distance field is computed once, on first use, and shared by clones.
+/// the border. The distance field and the bit-packed copy are computed once, on first use.
 ///
 /// ```
 /// use manoa_core::GridMap;
@@ -34,6 +35,7 @@ pub struct GridMap {
     /// `(width + 2) × (height + 2)`, bottom row first, `true` = blocked.
     padded: Vec<bool>,
     distance: OnceLock<DistanceField>,
+    bits: OnceLock<BitGrid>,
 }
 
 impl PartialEq for GridMap {
@@ -72,6 +74,7 @@ impl GridMap {
             origin_m: [0.0; 2],
             padded,
             distance: OnceLock::new(),
+            bits: OnceLock::new(),
         })
     }
 
@@ -226,6 +229,7 @@ impl GridMap {
         let k = self.padded_index(i as i64, j as i64);
         self.padded[k] = blocked;
         self.distance = OnceLock::new();
+        self.bits = OnceLock::new();
     }
 
     /// Number of blocked cells inside the map.
@@ -349,6 +353,11 @@ impl GridMap {
         })
     }
 
+    /// The blocked cells packed into bits by rows and columns, built once on first use.
+    pub fn bit_grid(&self) -> &BitGrid {
+        self.bits.get_or_init(|| BitGrid::new(self))
+    }
+
     /// The Euclidean distance field of this map, computed once on first use.
     pub fn distance_field(&self) -> &DistanceField {
         self.distance.get_or_init(|| DistanceField::compute(self))
@@ -388,8 +397,13 @@ impl GridMap {
         }
         let r = radius_m / self.resolution_m;
         let field = self.distance_field();
-        let mut out = self.clone();
-        out.distance = OnceLock::new();
+        // a copy of the cells only (cloning the map would copy its distance field too)
+        let mut out = GridMap {
+            padded: self.padded.clone(),
+            distance: OnceLock::new(),
+            bits: OnceLock::new(),
+            ..*self
+        };
         const EPS: f64 = 1e-9;
         for j in 0..self.height {
             let row = (j + 1) * self.stride() + 1;

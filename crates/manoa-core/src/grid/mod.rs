@@ -1,5 +1,6 @@
 //! Grid maps: the occupancy grid, its file formats, random maps and the distance field.
 
+pub mod bits;
 pub mod distance;
 pub mod generate;
 pub mod io;
