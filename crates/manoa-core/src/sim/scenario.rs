@@ -558,7 +558,16 @@ impl Scenario {
     pub fn build_world(&self, map: &GridMap) -> Result<World> {
         self.validate()?;
         self.validate_on_map(map)?;
-        self.in_local_frame(map).build_world_local(map)
+        self.in_local_frame(map)
+            .build_world_local(map)
+            .map_err(|e| match e {
+                // a point the global planner refused: back to map-frame coordinates
+                Error::InvalidPoint { name, x, y, reason } => {
+                    let (x, y) = map.local_to_map(x, y);
+                    Error::InvalidPoint { name, x, y, reason }
+                }
+                other => other,
+            })
     }
 
     /// A copy with every robot's start, goal and guide moved from the map frame to the map's
