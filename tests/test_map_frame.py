@@ -141,7 +141,7 @@ def test_simulate_trace_and_replay_in_the_map_frame(ros_map, tmp_path):
     s = parse_scenario(scenario_text(ros_map, (-13.9, -23.9), (-12.4, -23.5)), base_dir=str(tmp_path))
     r = manoa.simulate(s, trace=True)
     assert r.robots[0].status == "reached"
-    trace = r.trace
+    trace = r.trace()
     assert trace[0]["map"]["origin"] == pytest.approx(list(ORIGIN))
     # positions in the trace are relative to the lower-left corner; origin + position is the map frame
     first = trace[1]["robots"][0]
