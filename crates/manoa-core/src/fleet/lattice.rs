@@ -31,17 +31,8 @@ pub struct Lattice {
     moves: Vec<u8>,
 }
 
-/// The 8 move directions `(di, dj)`.
-pub const DIRS: [(i64, i64); 8] = [
-    (1, 0),
-    (1, 1),
-    (0, 1),
-    (-1, 1),
-    (-1, 0),
-    (-1, -1),
-    (0, -1),
-    (1, -1),
-];
+/// The 8 move directions `(di, dj)`, counter-clockwise from east (the grid planners' own).
+pub const DIRS: [(i64, i64); 8] = crate::global::meta::cells::DIRS;
 
 /// The lattice step on a map of resolution `res_m` for the target step `target_m` (see the
 /// module docs).

@@ -326,13 +326,11 @@ mod tests {
         GridMap::new(20, 10, 0.5).unwrap()
     }
 
-    #[test]
-    fn without_reservations_the_path_is_straight_and_on_time() {
-        let map = open_map();
-        let lat = Lattice::new(&map, 0.15, 0.5);
-        let q = Query {
-            map: &map,
-            lattice: &lat,
+    /// From (1, 2.5) to (9, 2.5) at 0.5 m/s, clearance 0.5 m.
+    fn query<'a>(map: &'a GridMap, lat: &'a Lattice) -> Query<'a> {
+        Query {
+            map,
+            lattice: lat,
             clearance_m: 0.5,
             start: [1.0, 2.5],
             goal: [9.0, 2.5],
@@ -341,7 +339,14 @@ mod tests {
             max_expansions: 100_000,
             depart_after_s: 0.0,
             goal_radius_m: 0.0,
-        };
+        }
+    }
+
+    #[test]
+    fn without_reservations_the_path_is_straight_and_on_time() {
+        let map = open_map();
+        let lat = Lattice::new(&map, 0.15, 0.5);
+        let q = query(&map, &lat);
         let mut res = Reservations::new(10.0, 5.0, 1.0);
         let w = plan(&q, &mut res, &|_| 1.0).unwrap();
         let last = w.last().unwrap();
@@ -371,18 +376,7 @@ mod tests {
         for p in pieces {
             res.add(p);
         }
-        let q = Query {
-            map: &map,
-            lattice: &lat,
-            clearance_m: 0.5,
-            start: [1.0, 2.5],
-            goal: [9.0, 2.5],
-            speed_mps: 0.5,
-            max_time_s: 100.0,
-            max_expansions: 100_000,
-            depart_after_s: 0.0,
-            goal_radius_m: 0.0,
-        };
+        let q = query(&map, &lat);
         let w = plan(&q, &mut res, &|_| 1.0).unwrap();
         let tp = timed_path(&w);
         // sampled every 0.05 s, the two stay at least the gap apart

@@ -21,7 +21,7 @@
 //! assert!(!plan.convergence.is_empty());
 //! ```
 
-mod cells;
+pub(crate) mod cells;
 pub mod corridor;
 pub mod encoding;
 pub mod insertion;
