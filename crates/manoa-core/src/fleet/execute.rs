@@ -186,21 +186,10 @@ impl Executor {
     /// What holds robot `i`: its hold point, and the robot, waypoint and that robot's progress
     /// it waits for (`None` when it may drive to its goal); for diagnostics.
     pub fn blocking(&self, i: usize) -> Option<(usize, usize, usize, usize)> {
-        let t = self.tracks.get(i)?.as_ref()?;
-        for k in t.progress + 1..t.points.len() {
-            if k <= t.released {
-                continue;
-            }
-            for &(j, m) in &t.deps[k] {
-                let pj = self.tracks[j as usize]
-                    .as_ref()
-                    .map_or(usize::MAX, |o| o.progress);
-                if pj < m as usize {
-                    return Some((k - 1, j as usize, m as usize, pj));
-                }
-            }
-        }
-        None
+        self.tracks.get(i)?.as_ref()?;
+        let (k, j, m) = self.first_unmet(i, &|_| false)?;
+        let pj = self.tracks[j].as_ref().map_or(usize::MAX, |o| o.progress);
+        Some((k - 1, j, m, pj))
     }
 
     /// Robot `i`'s last reached waypoint.
@@ -208,28 +197,36 @@ impl Executor {
         self.tracks.get(i)?.as_ref().map(|t| t.progress)
     }
 
-    /// The hold point of robot `i` (see the module docs) and the robot it waits for there;
-    /// `stopped(j)`: robot `j` has stopped for good.
-    fn hold(&self, i: usize, stopped: &dyn Fn(usize) -> bool) -> (usize, Option<usize>) {
+    /// Robot `i`'s first waypoint ahead with an unmet dependency, the robot and the waypoint
+    /// it waits for; `stopped(j)`: robot `j` has stopped for good (its dependencies are met).
+    fn first_unmet(
+        &self,
+        i: usize,
+        stopped: &dyn Fn(usize) -> bool,
+    ) -> Option<(usize, usize, usize)> {
         let t = self.tracks[i].as_ref().expect("planned");
-        for k in t.progress + 1..t.points.len() {
-            if k <= t.released {
-                continue;
-            }
+        for k in (t.progress + 1).max(t.released + 1)..t.points.len() {
             for &(j, m) in &t.deps[k] {
-                let j = j as usize;
-                if stopped(j) {
-                    continue;
-                }
-                let done = self.tracks[j]
-                    .as_ref()
-                    .is_none_or(|o| o.progress >= m as usize);
+                let (j, m) = (j as usize, m as usize);
+                let done = stopped(j) || self.tracks[j].as_ref().is_none_or(|o| o.progress >= m);
                 if !done {
-                    return (k - 1, Some(j));
+                    return Some((k, j, m));
                 }
             }
         }
-        (t.points.len() - 1, None)
+        None
+    }
+
+    /// The hold point of robot `i` (see the module docs) and the robot it waits for there;
+    /// `stopped(j)`: robot `j` has stopped for good.
+    fn hold(&self, i: usize, stopped: &dyn Fn(usize) -> bool) -> (usize, Option<usize>) {
+        match self.first_unmet(i, stopped) {
+            Some((k, j, _)) => (k - 1, Some(j)),
+            None => (
+                self.tracks[i].as_ref().expect("planned").points.len() - 1,
+                None,
+            ),
+        }
     }
 
     /// Updates robot `i`'s progress from its position `pos` and returns its command
