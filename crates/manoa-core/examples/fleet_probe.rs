@@ -103,7 +103,7 @@ fn main() {
     for (i, r) in out.robots.iter().enumerate() {
         let p = world.robots[i].state.position();
         println!(
-            "robot {i}: {:?} at ({:.2}, {:.2}) t {:.1} progress {:?} holds {} wait {:.1} rec {}",
+            "robot {i}: {:?} at ({:.2}, {:.2}) t {:.1} progress {:?} holds {} wait {:.1} rec {} replans {}",
             r.status,
             p[0],
             p[1],
@@ -111,7 +111,8 @@ fn main() {
             world.executor.as_ref().and_then(|e| e.progress(i)),
             r.yields,
             r.wait_time_s,
-            r.recoveries
+            r.recoveries,
+            world.replanning.as_ref().map_or(0, |r| r.count)
         );
     }
 }

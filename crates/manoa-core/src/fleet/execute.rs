@@ -22,6 +22,18 @@ use std::collections::BTreeMap;
 /// then move together instead of one waypoint at a time.
 pub const LAG_M: f64 = 0.25;
 
+/// The distance from `p` to the segment `a`–`b`, m.
+fn point_segment_m(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (ux, uy) = (b[0] - a[0], b[1] - a[1]);
+    let l2 = ux * ux + uy * uy;
+    let t = if l2 > 0.0 {
+        (((p[0] - a[0]) * ux + (p[1] - a[1]) * uy) / l2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    dist(p, [a[0] + t * ux, a[1] + t * uy])
+}
+
 /// One robot's plan being followed.
 #[derive(Debug, Clone, PartialEq)]
 struct Track {
@@ -176,6 +188,19 @@ impl Executor {
     /// The plan's path of robot `i` (its waypoints' positions).
     pub fn path(&self, i: usize) -> Option<&[[f64; 2]]> {
         self.tracks.get(i)?.as_ref().map(|t| t.points.as_slice())
+    }
+
+    /// How far robot `i` at `pos` is off its plan's path near its progress (the segments from
+    /// two waypoints behind to four ahead), m; `None` without a plan.
+    pub fn deviation_m(&self, i: usize, pos: [f64; 2]) -> Option<f64> {
+        let t = self.tracks.get(i)?.as_ref()?;
+        let n = t.points.len();
+        let (a, b) = (t.progress.saturating_sub(2), (t.progress + 4).min(n - 1));
+        let mut d = dist(pos, t.points[a]);
+        for k in a..b {
+            d = d.min(point_segment_m(pos, t.points[k], t.points[k + 1]));
+        }
+        Some(d)
     }
 
     /// Robot `i`'s planned arrival at its goal, s.

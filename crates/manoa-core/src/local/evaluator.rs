@@ -63,6 +63,9 @@ pub struct Decision {
     pub omega_rps: f64,
     /// Whether no candidate was admissible and the robot brakes at maximum deceleration.
     pub braking: bool,
+    /// Whether no candidate of the window was free of contact over the horizon (before any
+    /// escape targets, [`crate::local::GateOptions::escape`]).
+    pub threatened: bool,
     /// Number of sampled candidates.
     pub candidates: usize,
     /// Number of admissible candidates.
@@ -110,6 +113,8 @@ pub struct Outcome {
     pub rejections: Vec<(&'static str, &'static str, usize)>,
     /// The table, when requested.
     pub evaluation: Option<Evaluation>,
+    /// Whether a gate critic found no candidate free of contact ([`super::critics::Critic::threatened`]).
+    pub threatened: bool,
 }
 
 impl Evaluator {
@@ -282,11 +287,15 @@ impl Evaluator {
                 .collect(),
             winner: best.map(|(r, _)| r),
         });
+        let threatened = active
+            .iter()
+            .any(|&k| self.critics[k].0.is_gate() && self.critics[k].0.threatened());
         Outcome {
             best: best.map(|(r, _)| self.admissible[r]),
             admissible: na,
             rejections,
             evaluation,
+            threatened,
         }
     }
 }

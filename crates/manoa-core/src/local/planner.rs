@@ -149,7 +149,17 @@ pub struct GateOptions {
     pub span_floor: f64,
     /// [`ClearanceCritic::growth_mps`], m/s.
     pub growth_mps: f64,
+    /// Escape (IDWA+, ours): when no candidate of the window is free of contact over the
+    /// horizon, the planner also scores speed *targets* across the robot's whole speed range
+    /// (every [`ESCAPE_V_STEP_MPS`]), each rolled out ramping to its target at the acceleration
+    /// limit ([`Rollouts::generate_ramped`]), and commands the first step toward the best. The
+    /// one-step window alone cannot see that a robot at rest escapes an approaching obstacle by
+    /// accelerating: its slow rollouts all meet it, and it stood still until hit.
+    pub escape: bool,
 }
+
+/// The speed step of the escape targets, m/s ([`GateOptions::escape`]).
+pub const ESCAPE_V_STEP_MPS: f64 = 0.05;
 
 impl GateOptions {
     /// The planner's defaults: no gate for DWA and IDWA (IDWA with the span floor of its
@@ -163,6 +173,7 @@ impl GateOptions {
                 reflect: false,
                 span_floor: 0.0,
                 growth_mps: 0.0,
+                escape: false,
             },
             // the span floor is our reading of the normalization of IDWA's clearance term (Eq. 47),
             // not a part of the gate: with plain min–max a robot at rest 1 m from a wall never
@@ -174,6 +185,7 @@ impl GateOptions {
                 reflect: false,
                 span_floor: 1.0,
                 growth_mps: 0.0,
+                escape: false,
             },
             PlannerKind::IdwaPlus => GateOptions {
                 tiered: true,
@@ -182,6 +194,7 @@ impl GateOptions {
                 reflect: false,
                 span_floor: 1.0,
                 growth_mps: 0.0,
+                escape: true,
             },
         }
     }
@@ -216,6 +229,9 @@ pub struct GateParams {
     pub span_floor: Option<f64>,
     /// [`GateOptions::growth_mps`]: growth of the predicted obstacles' radius, m/s (≥ 0).
     pub growth_mps: Option<f64>,
+    /// [`GateOptions::escape`]: when nothing in the window is free of contact, also score
+    /// ramped speed targets across the whole speed range.
+    pub escape: Option<bool>,
 }
 
 impl GateParams {
@@ -253,6 +269,7 @@ impl GateParams {
         }
         g.tiered = self.tiered.unwrap_or(g.tiered);
         g.reflect = self.reflect.unwrap_or(g.reflect);
+        g.escape = self.escape.unwrap_or(g.escape);
         Ok(g)
     }
 }
@@ -327,6 +344,8 @@ pub struct LocalPlanner {
     cmds: Vec<(f64, f64)>,
     rollouts: Rollouts,
     clearance_cap_m: f64,
+    /// [`GateOptions::escape`].
+    escape: bool,
 }
 
 impl LocalPlanner {
@@ -419,6 +438,7 @@ impl LocalPlanner {
             cmds: Vec::new(),
             rollouts: Rollouts::default(),
             clearance_cap_m: cap,
+            escape: gate.escape,
         })
     }
 
@@ -432,6 +452,12 @@ impl LocalPlanner {
             .map_or(0.0, |x| x.1);
         self.evaluator
             .replace(Box::new(gate.critic(self.clearance_cap_m)), w);
+        self.escape = gate.escape;
+    }
+
+    /// Whether the planner escapes when threatened ([`GateOptions::escape`]).
+    pub fn escapes(&self) -> bool {
+        self.escape
     }
 
     /// The planner family.
@@ -486,8 +512,59 @@ impl LocalPlanner {
             predict_obstacles: self.predict_obstacles,
             rollouts: &self.rollouts,
         };
-        let out = self.evaluator.evaluate(&ctx, record);
+        let mut out = self.evaluator.evaluate(&ctx, record);
+        let mut ramped = false;
+        let threatened = out.threatened;
+        if self.escape && out.threatened {
+            // escape: add ramped targets across the speed range (see GateOptions::escape)
+            let v_lo = self.limits.min_speed_mps.min(0.0);
+            let v_hi = self.limits.max_speed_mps;
+            let k0 = (v_lo / ESCAPE_V_STEP_MPS - 1e-9).ceil() as i64;
+            let k1 = (v_hi / ESCAPE_V_STEP_MPS + 1e-9).floor() as i64;
+            let mut ws: Vec<f64> = Vec::new();
+            for &(_, w) in &self.cmds {
+                if ws.last().is_none_or(|&l: &f64| l.to_bits() != w.to_bits()) && !ws.contains(&w) {
+                    ws.push(w);
+                }
+            }
+            let n0 = self.cmds.len();
+            for k in k0..=k1 {
+                let v = k as f64 * ESCAPE_V_STEP_MPS;
+                if v < win.v_min_mps - 1e-9 || v > win.v_max_mps + 1e-9 {
+                    for &w in &ws {
+                        self.cmds.push((v, w));
+                    }
+                }
+            }
+            if self.cmds.len() > n0 {
+                self.rollouts.generate_ramped(
+                    &obs.state,
+                    &self.cmds,
+                    self.window.steps(),
+                    dt,
+                    self.limits.max_accel_mps2,
+                );
+                let ctx = LocalContext {
+                    map: obs.map,
+                    state: obs.state,
+                    limits: self.limits,
+                    interim_start_m: obs.interim_start_m,
+                    interim_goal_m: obs.interim_goal_m,
+                    obstacles: obs.obstacles,
+                    predict_obstacles: self.predict_obstacles,
+                    rollouts: &self.rollouts,
+                };
+                out = self.evaluator.evaluate(&ctx, record);
+                ramped = true;
+            }
+        }
         let (v, w, braking) = match out.best {
+            // a ramped target: its first step (the window's nearest speed)
+            Some(c) if ramped => (
+                self.rollouts.v_mps[c].clamp(win.v_min_mps, win.v_max_mps),
+                self.rollouts.omega_rps[c],
+                false,
+            ),
             Some(c) => (self.rollouts.v_mps[c], self.rollouts.omega_rps[c], false),
             None => {
                 let (v, w) = self.limits.brake(&obs.state, dt);
@@ -498,6 +575,7 @@ impl LocalPlanner {
             v_mps: v,
             omega_rps: w,
             braking,
+            threatened,
             candidates: self.cmds.len(),
             admissible: out.admissible,
             rejections: out.rejections,

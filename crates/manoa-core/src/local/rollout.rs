@@ -17,6 +17,9 @@ pub struct Rollouts {
     pub v_mps: Vec<f64>,
     /// Yaw rate of each candidate, rad/s.
     pub omega_rps: Vec<f64>,
+    /// The largest `|speed|` along each rollout, m/s: `|v|` at constant command; a ramped
+    /// rollout ([`Rollouts::generate_ramped`]) starts at the robot's speed.
+    pub peak_speed_mps: Vec<f64>,
     /// x of every pose, m: candidate `c`'s pose `k` at `c · poses + k`.
     pub x_m: Vec<f64>,
     /// y of every pose, m (same layout as `x_m`).
@@ -55,6 +58,7 @@ impl Rollouts {
         self.dt_s = dt_s;
         self.v_mps.clear();
         self.omega_rps.clear();
+        self.peak_speed_mps.clear();
         self.theta_end_rad.clear();
         self.bbox_m.clear();
         self.x_m.resize(n * p, 0.0);
@@ -73,6 +77,7 @@ impl Rollouts {
         for (c, &(v, w)) in cmds.iter().enumerate() {
             self.v_mps.push(v);
             self.omega_rps.push(w);
+            self.peak_speed_mps.push(v.abs());
             self.theta_end_rad.push(state.theta_rad + w * t_total);
             let same = |k: usize| {
                 self.tab_w
@@ -131,6 +136,72 @@ impl Rollouts {
                 (i1, i0, j1, j0)
             };
             self.bbox_m.push([xs[i0], ys[j0], xs[i1], ys[j1]]);
+        }
+    }
+
+    /// Like [`Rollouts::generate`], but each candidate `(v, ω)` is a *target*: the speed ramps
+    /// from the robot's `state.v_mps` toward `v` by at most `accel_mps2 · dt_s` per step (the
+    /// robot's acceleration limit), the yaw rate is `ω` from the first step (a yaw acceleration
+    /// of ~200°/s² reaches any window's yaw rate within one or two steps). A target within one
+    /// step of the current speed is reached at the first step: the constant-command rollout.
+    /// Each pose is [`RobotState::advanced`]'s chord step at that step's speed.
+    ///
+    /// ```
+    /// use manoa_core::local::{Rollouts, RobotState};
+    /// let mut r = Rollouts::default();
+    /// r.generate_ramped(&RobotState::at_rest(0.0, 0.0, 0.0), &[(0.5, 0.0)], 30, 0.1, 0.5);
+    /// // 1 s of ramp (0.25 m) then 2 s at 0.5 m/s, less the first step's lag
+    /// assert!((r.end(0)[0] - 1.275).abs() < 1e-9);
+    /// ```
+    pub fn generate_ramped(
+        &mut self,
+        state: &RobotState,
+        cmds: &[(f64, f64)],
+        steps: usize,
+        dt_s: f64,
+        accel_mps2: f64,
+    ) {
+        let n = cmds.len();
+        let p = steps + 1;
+        self.poses = p;
+        self.dt_s = dt_s;
+        self.v_mps.clear();
+        self.omega_rps.clear();
+        self.peak_speed_mps.clear();
+        self.theta_end_rad.clear();
+        self.bbox_m.clear();
+        self.x_m.resize(n * p, 0.0);
+        self.y_m.resize(n * p, 0.0);
+        let t_total = steps as f64 * dt_s;
+        let dv = accel_mps2.max(0.0) * dt_s;
+        let v0 = state.v_mps;
+        for (c, &(v, w)) in cmds.iter().enumerate() {
+            self.v_mps.push(v);
+            self.omega_rps.push(w);
+            self.peak_speed_mps.push(v.abs().max(v0.abs()));
+            self.theta_end_rad.push(state.theta_rad + w * t_total);
+            let sc = sinc(0.5 * w * dt_s) * dt_s;
+            let (mut s, mut co) = (state.theta_rad + 0.5 * w * dt_s).sin_cos();
+            let (sr, cr) = (w * dt_s).sin_cos();
+            let (mut x, mut y) = (state.x_m, state.y_m);
+            let mut speed = v0;
+            let xs = &mut self.x_m[c * p..(c + 1) * p];
+            let ys = &mut self.y_m[c * p..(c + 1) * p];
+            xs[0] = x;
+            ys[0] = y;
+            let mut bb = [x, y, x, y];
+            for k in 1..p {
+                speed += (v - speed).clamp(-dv, dv);
+                x += speed * sc * co;
+                y += speed * sc * s;
+                xs[k] = x;
+                ys[k] = y;
+                bb = [bb[0].min(x), bb[1].min(y), bb[2].max(x), bb[3].max(y)];
+                let s2 = s * cr + co * sr;
+                co = co * cr - s * sr;
+                s = s2;
+            }
+            self.bbox_m.push(bb);
         }
     }
 

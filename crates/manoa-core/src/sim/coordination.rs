@@ -69,6 +69,13 @@ pub struct CoordinationParams {
     pub delay_step_s: f64,
     /// Prioritized: random restarts after the re-scheduling (32).
     pub random_restarts: usize,
+    /// Prioritized, ours: all robots plan again from where they are when one of them is this
+    /// far off its timed plan's path, m (0.5; 0: never). Escaping a moving obstacle takes a
+    /// robot off its plan, and the order of passage of the old plans then holds robots that no
+    /// longer conflict and lets others meet.
+    pub replan_deviation_m: f64,
+    /// Prioritized, ours: the shortest time between two such re-plannings, s (5).
+    pub replan_interval_s: f64,
     /// Robots share their state within this range, m (5.0: the sensing range).
     pub comm_range_m: f64,
     /// Extra gap between the two discs that defines the conflict zone, m (0.3).
@@ -97,6 +104,8 @@ impl Default for CoordinationParams {
             plan_speed_fraction: 0.8,
             delay_step_s: 5.0,
             random_restarts: 32,
+            replan_deviation_m: 0.5,
+            replan_interval_s: 5.0,
             comm_range_m: 5.0,
             margin_m: 0.3,
             horizon_s: 10.0,
@@ -120,6 +129,8 @@ impl CoordinationParams {
             ("lattice_m", self.lattice_m),
             ("plan_speed_fraction", self.plan_speed_fraction),
             ("delay_step_s", self.delay_step_s),
+            ("replan_deviation_m", self.replan_deviation_m),
+            ("replan_interval_s", self.replan_interval_s),
         ] {
             let strict = matches!(k, "horizon_s" | "lattice_m" | "plan_speed_fraction");
             if !(v.is_finite() && v >= 0.0) || (strict && v <= 0.0) {

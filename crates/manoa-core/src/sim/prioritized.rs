@@ -16,33 +16,103 @@ pub const MAX_EXPANSIONS: usize = 400_000;
 /// A timed path may end this much inside the arrival tolerance, m (chosen: 0.05).
 pub const GOAL_MARGIN_M: f64 = 0.05;
 
+/// The state of re-planning ([`CoordinationParams::replan_deviation_m`]): what a world needs
+/// to plan its robots again.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Replanning {
+    /// The coordination's parameters.
+    pub params: CoordinationParams,
+    /// Each robot's clearance from the static map, m.
+    pub clearances_m: Vec<f64>,
+    /// The priorities of the first planning (kept: a re-planning changes no priority).
+    pub rank: Vec<usize>,
+    /// When the robots were last planned, s.
+    pub last_s: f64,
+    /// Re-plannings so far.
+    pub count: usize,
+}
+
 /// Plans the running robots of `world` (each keeping `clearances_m[i]` from the static map)
 /// and installs the executor; a robot without a timed plan keeps its guide and drives
 /// reactively. Returns the number of robots with a timed plan.
 pub fn coordinate(world: &mut World, p: &CoordinationParams, clearances_m: &[f64]) -> usize {
-    let agents: Vec<Agent> = world
-        .robots
-        .iter()
-        .zip(clearances_m)
-        .map(|(r, &c)| Agent {
-            start: r.state.position(),
-            goal: r.guide.final_goal(),
-            radius_m: r.radius_m(),
-            clearance_m: c,
-            speed_mps: r.planner.limits.max_speed_mps * p.plan_speed_fraction,
-            goal_radius_m: (world.params.goal_tolerance_m - GOAL_MARGIN_M).max(0.0),
-        })
-        .collect();
     let lengths: Vec<f64> = world
         .robots
         .iter()
         .map(|r| guide_length_m(&r.guide))
         .collect();
     let rank = ranks_by_length(&lengths);
-    let mut order: Vec<usize> = (0..agents.len())
-        .filter(|&i| world.robots[i].status == RunStatus::Running)
+    world.replanning = Some(Replanning {
+        params: *p,
+        clearances_m: clearances_m.to_vec(),
+        rank: rank.clone(),
+        last_s: world.t_s,
+        count: 0,
+    });
+    plan_all(world, p, clearances_m, &rank)
+}
+
+/// Plans the robots of `world` again from where they are (see [`Replanning`]), if one of them
+/// is off its plan by [`CoordinationParams::replan_deviation_m`] and the last planning is at
+/// least [`CoordinationParams::replan_interval_s`] old. Returns whether it did.
+pub fn replan_if_off(world: &mut World) -> bool {
+    let Some(rp) = world.replanning.as_ref() else {
+        return false;
+    };
+    let p = rp.params;
+    if p.replan_deviation_m <= 0.0 || world.t_s - rp.last_s < p.replan_interval_s - 1e-9 {
+        return false;
+    }
+    let Some(ex) = world.executor.as_ref() else {
+        return false;
+    };
+    let off = world.robots.iter().enumerate().any(|(i, r)| {
+        r.status == RunStatus::Running
+            && ex
+                .deviation_m(i, r.state.position())
+                .is_some_and(|d| d > p.replan_deviation_m)
+    });
+    if !off {
+        return false;
+    }
+    let (clearances, rank) = (rp.clearances_m.clone(), rp.rank.clone());
+    plan_all(world, &p, &clearances, &rank);
+    let rp = world.replanning.as_mut().expect("checked");
+    rp.last_s = world.t_s;
+    rp.count += 1;
+    true
+}
+
+/// The planning itself: robots that have stopped (arrived, collided) are fixed discs where
+/// they stand, planned first; the running ones follow in `rank` order from where they are.
+fn plan_all(
+    world: &mut World,
+    p: &CoordinationParams,
+    clearances_m: &[f64],
+    rank: &[usize],
+) -> usize {
+    let agents: Vec<Agent> = world
+        .robots
+        .iter()
+        .zip(clearances_m)
+        .map(|(r, &c)| Agent {
+            start: r.state.position(),
+            goal: if r.status == RunStatus::Running {
+                r.guide.final_goal()
+            } else {
+                r.state.position()
+            },
+            radius_m: r.radius_m(),
+            clearance_m: c,
+            speed_mps: r.planner.limits.max_speed_mps * p.plan_speed_fraction,
+            goal_radius_m: (world.params.goal_tolerance_m - GOAL_MARGIN_M).max(0.0),
+        })
         .collect();
-    order.sort_by_key(|&i| rank[i]);
+    let running = |i: usize| world.robots[i].status == RunStatus::Running;
+    let mut order: Vec<usize> = (0..agents.len()).filter(|&i| !running(i)).collect();
+    let mut moving: Vec<usize> = (0..agents.len()).filter(|&i| running(i)).collect();
+    moving.sort_by_key(|&i| rank[i]);
+    order.extend(moving);
     let sp = ScheduleParams {
         margin_m: p.margin_m,
         start_reserve_s: p.start_reserve_s,
@@ -58,6 +128,9 @@ pub fn coordinate(world: &mut World, p: &CoordinationParams, clearances_m: &[f64
     let mut planned = 0;
     for (i, plan) in s.plans.iter().enumerate() {
         let Some(plan) = plan else { continue };
+        if world.robots[i].status != RunStatus::Running {
+            continue;
+        }
         let mut nodes: Vec<[f64; 2]> = plan.waypoints.iter().map(|w| w.position).collect();
         // the guide ends at the goal itself (arrival is judged there)
         nodes.push(agents[i].goal);
@@ -67,7 +140,13 @@ pub fn coordinate(world: &mut World, p: &CoordinationParams, clearances_m: &[f64
         }
     }
     let step = step_for(world.map.resolution_m(), p.lattice_m);
-    world.executor = Some(Executor::new(&s, step));
+    let mut ex = Executor::new(&s, step);
+    if let Some(old) = &world.executor {
+        // the counters run on across re-plannings
+        ex.holds.clone_from(&old.holds);
+        ex.wait_time_s.clone_from(&old.wait_time_s);
+    }
+    world.executor = Some(ex);
     planned
 }
 

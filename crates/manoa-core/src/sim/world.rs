@@ -180,6 +180,9 @@ pub struct World {
     /// Under prioritized coordination, the executor of the robots' timed plans (see
     /// [`crate::fleet::execute`]).
     pub executor: Option<Executor>,
+    /// Under prioritized coordination, what re-planning needs
+    /// ([`super::prioritized::replan_if_off`]).
+    pub replanning: Option<super::prioritized::Replanning>,
     /// This step's timed-plan command per robot (`None`: no plan, or not running).
     plan_cmds: Vec<Option<Command>>,
     /// Per robot, how long it has waited at a hold point for a robot that does not move, s.
@@ -213,6 +216,7 @@ impl World {
             clearance_after_step_m: Vec::new(),
             clearance_caps_m: Vec::new(),
             executor: None,
+            replanning: None,
             plan_cmds: Vec::new(),
             plan_stale_s: Vec::new(),
             plan_fresh: Vec::new(),
@@ -616,6 +620,13 @@ impl World {
         if let Some(c) = &mut self.coordination {
             c.decide(&shared, dt);
         }
+        if super::prioritized::replan_if_off(self) {
+            for robot in self.robots.iter_mut() {
+                if robot.status == RunStatus::Running {
+                    robot.guide.update(robot.state.position());
+                }
+            }
+        }
         self.update_plans();
         self.update_recovery(&shared);
         let (obstacle_index, max_obstacle_r) = self.obstacle_index();
@@ -637,6 +648,7 @@ impl World {
                     seen.push(o.view());
                 }
             }
+            let n_moving = seen.len();
             robot_index.near(p, range + max_robot_r, &mut near);
             for &j in &near {
                 let (s, r) = &snapshot[j];
@@ -693,6 +705,25 @@ impl World {
                 cmds.push(cmd);
                 continue;
             }
+            let obs = Observation {
+                map: &self.map,
+                state: robot.state,
+                interim_start_m: s_i,
+                interim_goal_m: g_i,
+                obstacles: &seen,
+            };
+            // a planner that escapes (IDWA+) leaves a hold, a speed cap or a turn in place when
+            // nothing it may do keeps clear of contact (GateOptions::escape) and a moving
+            // obstacle — not a robot, which keeps to the plans — would meet it where it stands
+            let escapes = robot.planner.escapes()
+                && seen[..n_moving].iter().any(|o| {
+                    meets_standing(
+                        &robot.state,
+                        robot.planner.limits.radius_m + robot.planner.limits.safety_distance_m,
+                        o,
+                        ESCAPE_LOOKAHEAD_S,
+                    )
+                });
             // a robot on a timed plan, allowed to move, whose interim goal lies far off its
             // heading turns in place first (a disc's turn in place touches nothing; the local
             // planner alone may stand still there)
@@ -712,17 +743,14 @@ impl World {
                     && let Some(cmd) =
                         spin_toward(&robot.state, &robot.planner.limits, c.interim_goal, dt)
                 {
-                    cmds.push(cmd);
+                    let d = escapes.then(|| robot.planner.command(&obs, false));
+                    match d {
+                        Some(d) if d.threatened => cmds.push((d.v_mps, d.omega_rps)),
+                        _ => cmds.push(cmd),
+                    }
                     continue;
                 }
             }
-            let obs = Observation {
-                map: &self.map,
-                state: robot.state,
-                interim_start_m: s_i,
-                interim_goal_m: g_i,
-                obstacles: &seen,
-            };
             // a timed plan's speed cap (never asking for more than the deceleration limit)
             let full = robot.planner.limits.max_speed_mps;
             let slowest = robot.state.v_mps - robot.planner.limits.max_accel_mps2 * dt;
@@ -735,14 +763,16 @@ impl World {
             robot.planner.limits.max_speed_mps = cap;
             let mut d = robot.planner.command(&obs, false);
             robot.planner.limits.max_speed_mps = full;
-            if cap < full {
+            if cap < full && escapes && d.threatened {
+                d = robot.planner.command(&obs, false);
+            } else if cap < full {
                 d.v_mps = d.v_mps.max(slowest.min(cap));
             }
             let holding = self
                 .coordination
                 .as_ref()
                 .is_some_and(|c| c.holding[i] && !c.params.keep_out);
-            if holding {
+            if holding && !(escapes && d.threatened) {
                 // secondary departure at the hold point: maximum braking, the planner's yaw rate
                 let dv = robot.planner.limits.max_accel_mps2 * dt;
                 cmds.push(((robot.state.v_mps - dv).max(0.0), d.omega_rps));
@@ -865,6 +895,24 @@ impl World {
         let static_cap = discs.min(cap).max(0.0) + r;
         discs.min(self.map.clearance_capped_m(p[0], p[1], static_cap) - r)
     }
+}
+
+/// How far ahead a robot on a timed plan (or held) looks for a moving obstacle that would meet
+/// it where it stands before it leaves its plan to escape, s (chosen: 5, the gate's horizon
+/// and extension).
+pub const ESCAPE_LOOKAHEAD_S: f64 = 5.0;
+
+/// Whether the disc `o`, at its velocity, comes within `reach_m` + its radius of a robot
+/// standing at `s` within `horizon_s`.
+fn meets_standing(s: &RobotState, reach_m: f64, o: &ObstacleView, horizon_s: f64) -> bool {
+    let (dx, dy) = (o.x_m - s.x_m, o.y_m - s.y_m);
+    let v2 = o.vx_mps * o.vx_mps + o.vy_mps * o.vy_mps;
+    let t = if v2 > 0.0 {
+        (-(dx * o.vx_mps + dy * o.vy_mps) / v2).clamp(0.0, horizon_s)
+    } else {
+        0.0
+    };
+    (dx + o.vx_mps * t).hypot(dy + o.vy_mps * t) < reach_m + o.radius_m
 }
 
 /// Heading error to the interim goal above which a robot on a timed plan turns in place,

@@ -37,6 +37,7 @@ use super::moving_gap::{Discs, GapParams, PRUNE_SLACK_M, Scratch, lower_gaps, lt
 use super::{Critic, Score};
 use crate::local::context::LocalContext;
 use crate::sim::obstacles::MovingObstacle;
+use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Boundary rectangles (runs of blocked cells with a free 4-neighbour, see
 /// [`crate::grid::DistanceField::boundary_rects`]) in the window around the robot above which the
@@ -44,6 +45,16 @@ use crate::sim::obstacles::MovingObstacle;
 /// rectangles (walls and blocks are a few rectangles at any resolution; a diagonal wall is one
 /// per cell). Both give the exact distance; the list is faster while it is short.
 pub const FIELD_CELLS: i64 = 1024;
+
+/// A flag a critic sets while scoring (`score` takes `&self`).
+#[derive(Debug, Default)]
+struct Flag(AtomicBool);
+
+impl Clone for Flag {
+    fn clone(&self) -> Self {
+        Flag(AtomicBool::new(self.0.load(Ordering::Relaxed)))
+    }
+}
 
 /// The clearance critic (see the module docs).
 #[derive(Debug, Clone)]
@@ -109,6 +120,9 @@ pub struct ClearanceCritic {
     /// tracker's constant-velocity prediction grows less certain with time, so the disc it
     /// predicts at time `t` is `r + growth·t`.
     pub growth_mps: f64,
+    /// After [`Critic::score`]: whether no rollout of the cycle was free of contact over the
+    /// horizon (and the extension) — the robot is threatened whatever it does in the window.
+    threatened: Flag,
 }
 
 impl ClearanceCritic {
@@ -135,6 +149,7 @@ impl ClearanceCritic {
             reflect: false,
             span_floor_m: 0.0,
             growth_mps: 0.0,
+            threatened: Flag::default(),
         }
     }
 
@@ -165,6 +180,10 @@ impl Critic for ClearanceCritic {
 
     fn min_span(&self) -> f64 {
         self.span_floor_m
+    }
+
+    fn threatened(&self) -> bool {
+        self.threatened.0.load(Ordering::Relaxed)
     }
 
     fn prepare(&mut self, ctx: &LocalContext<'_>) {
@@ -399,7 +418,7 @@ impl Critic for ClearanceCritic {
             }
             // moving obstacles (exact, pruned: see `moving_gap`)
             let step = GapParams {
-                robot_step_m: ro.v_mps[c].abs() * dt * (1.0 + 1e-12) + 1e-12,
+                robot_step_m: ro.peak_speed_mps[c] * dt * (1.0 + 1e-12) + 1e-12,
                 bbox_m: bb,
                 ..gp
             };
@@ -459,6 +478,9 @@ impl Critic for ClearanceCritic {
                 Score::Value(best.min(self.cap_m))
             };
         }
+        self.threatened
+            .0
+            .store(!out.is_empty() && !any_free, Ordering::Relaxed);
         if self.tiered && !tiers.is_empty() && tiers.iter().all(|t| t.0.is_finite()) {
             // no rollout keeps the margin: keep those that never touch (gap > HIT_GAP_M),
             // else those whose first touch comes latest, unless even that comes within the

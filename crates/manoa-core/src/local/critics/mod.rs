@@ -66,4 +66,10 @@ pub trait Critic: Send + Sync {
     fn min_span(&self) -> f64 {
         0.0
     }
+    /// After [`Critic::score`], for a gate: whether it found no candidate free of contact over
+    /// the whole horizon (default false). The planner may then widen its candidates (IDWA+'s
+    /// escape, [`crate::local::GateOptions::escape`]).
+    fn threatened(&self) -> bool {
+        false
+    }
 }
