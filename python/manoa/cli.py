@@ -175,9 +175,11 @@ def _add_experiment(sub) -> None:
                        description="Run (or resume) an experiment suite: " + ", ".join(
                            f"{n} ({s.description})" for n, s in SUITES.items()) + f"; {PAPER} runs "
                        + ", ".join(PAPER_SUITES) + " in turn and writes paper.md")
-    p.add_argument("name", help="suite: " + " | ".join([*SUITES, PAPER]))
+    p.add_argument("name", help="suite: " + " | ".join([*SUITES, PAPER]) + " | a suite file FILE.yaml (README "
+                                "\"Writing a suite\")")
     p.add_argument("--runs", type=_pos_int, default=None, help="trials per configuration (default: the suite's)")
-    p.add_argument("--seed", type=_nonneg_int, default=0, help="master seed (default 0)")
+    p.add_argument("--seed", type=_nonneg_int, default=None,
+                   help="master seed (default: a suite file's `seed`, else 0)")
     p.add_argument("--out", default="results", help="output folder (default ./results)")
     p.add_argument("--jobs", type=_pos_int, default=None, help="parallel trials (default: all cores)")
     p.add_argument("--fresh", action="store_true", help="discard an earlier run in the folder and start afresh")
@@ -195,8 +197,22 @@ def cmd_experiment(args) -> int:
     from .experiments import SUITES
     from .experiments.runner import run_suite
 
-    if args.name != PAPER and args.name not in SUITES:
-        raise BadInput(f"experiment: unknown suite {args.name!r} (known: {', '.join(SUITES)}, {PAPER})")
+    from .experiments.suite_file import is_suite_file, load_suite_file
+    from .experiments.user_suite import make_suite
+
+    suites = dict(SUITES)
+    seed = args.seed
+    if args.name not in SUITES and args.name != PAPER and is_suite_file(args.name):
+        if args.scenes:
+            raise BadInput("experiment: --scenes chooses among the fleet suite's scenes; a suite file says its "
+                           "scenes in `vary`")
+        spec = load_suite_file(args.name)
+        suites = {args.name: make_suite(spec)}
+        seed = spec.seed if seed is None else seed
+    elif args.name != PAPER and args.name not in SUITES:
+        raise BadInput(f"experiment: unknown suite {args.name!r} (known: {', '.join(SUITES)}, {PAPER}, or a suite "
+                       f"file FILE.yaml)")
+    seed = 0 if seed is None else seed
     names = PAPER_SUITES if args.name == PAPER else [args.name]
     for name in names:
         opts: Dict[str, Any] = {}
@@ -204,7 +220,7 @@ def cmd_experiment(args) -> int:
             opts["trace"] = True
         if args.scenes:
             opts["scenes"] = [x.strip() for x in args.scenes.split(",") if x.strip()]
-        summary = run_suite(SUITES[name], Path(args.out), runs=args.runs, seed=args.seed, jobs=args.jobs,
+        summary = run_suite(suites[name], Path(args.out), runs=args.runs, seed=seed, jobs=args.jobs,
                             fresh=args.fresh, progress=not args.no_progress, options=opts or None,
                             dask=args.dask)
         if summary["interrupted"]:

@@ -293,11 +293,17 @@ class Scenario:
         if not isinstance(m, dict):
             raise self.error(("map",), f"map = {json.dumps(m)}: expected a map file path or a mapping "
                                        f"{{width, height, coverage, seed}}")
-        known = {"width": int, "height": int, "coverage": float, "seed": int, "resolution_m": float}
+        known = {"width": int, "height": int, "coverage": float, "seed": int, "resolution_m": float,
+                 "max_block_cells": int, "keep_free": list}
         for k, v in m.items():
             if k not in known:
                 raise self.error(("map", k), f"map.{k}: unknown key (expected one of {', '.join(known)})")
             want = known[k]
+            if want is list:  # rectangles [x_min, y_min, x_max, y_max]: types and values checked in Rust
+                if not isinstance(v, list):
+                    raise self.error(("map", k), f"map.{k} = {json.dumps(v)}: expected a list of "
+                                                 f"[x_min, y_min, x_max, y_max] rectangles (m)")
+                continue
             ok = (isinstance(v, int) and not isinstance(v, bool) and v >= 0) if want is int else (
                 isinstance(v, (int, float)) and not isinstance(v, bool))
             if not ok:

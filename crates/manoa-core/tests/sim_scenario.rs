@@ -59,3 +59,41 @@ fn too_many_obstacles_is_an_error() {
     let e = s.build_world(&map).unwrap_err().to_string();
     assert!(e.starts_with("obstacles.count = 400"), "{e}");
 }
+
+/// Experiment 3's map (`sim::table4`: 11 × 11 cells of 2 m, 30 %, blocks of up to 2 cells,
+/// seed 4, free around both settings' ends) written as a scenario's generated map.
+#[test]
+fn a_generated_map_with_block_size_and_keep_free_areas_is_experiment_3s_map() {
+    let s = Scenario::from_json(
+        r#"{"map": {"width": 11, "height": 11, "coverage": 0.3, "seed": 4, "resolution_m": 2.0,
+                    "max_block_cells": 2, "keep_free": [[12.5, 12.5, 17.5, 17.5]]},
+            "robots": [{"start": [1, 1, 0.785398], "goal": [21, 21]}],
+            "obstacles": {"count": 20, "radius_m": 0.35, "speed_mps": [0.2, 0.5], "seed": 1},
+            "planner": {"name": "idwa"}}"#,
+    )
+    .unwrap();
+    let m = s.generated_map().unwrap().unwrap();
+    assert_eq!(m, manoa_core::sim::table4::table4_map().unwrap());
+    // without the keep-free area the near setting's goal may be blocked: a different map
+    let t = Scenario::from_json(&BASE.replace(
+        r#""maps/empty.map""#,
+        r#"{"width": 11, "height": 11, "coverage": 0.3, "seed": 4, "resolution_m": 2.0, "max_block_cells": 2}"#,
+    ))
+    .unwrap();
+    assert_ne!(t.generated_map().unwrap().unwrap(), m);
+}
+
+#[test]
+fn bad_block_sizes_and_keep_free_areas_name_the_key() {
+    let with_map = |extra: &str| {
+        BASE.replace(
+            r#""maps/empty.map""#,
+            &format!(r#"{{"width": 10, "height": 10, "coverage": 0.2, "seed": 1{extra}}}"#),
+        )
+    };
+    let e = err(&with_map(r#", "max_block_cells": 0"#));
+    assert!(e.starts_with("map.max_block_cells = 0: must be in 1..=10"), "{e}");
+    let e = err(&with_map(r#", "keep_free": [[3, 3, 1, 5]]"#));
+    assert!(e.starts_with("map.keep_free[0]"), "{e}");
+    assert!(Scenario::from_json(&with_map(r#", "max_block_cells": 4, "keep_free": [[0, 0, 2, 2]]"#)).is_ok());
+}

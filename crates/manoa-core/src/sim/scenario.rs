@@ -32,11 +32,29 @@ pub struct GeneratedMap {
     /// Metres per cell (default 1).
     #[serde(default = "one")]
     pub resolution_m: f64,
+    /// Largest side of a random block, cells: sides are drawn uniformly in
+    /// `1..=max_block_cells` (default 3; Experiments 3–4 use 2 cells of 2 m, see
+    /// `sim::table4`).
+    #[serde(default = "three")]
+    pub max_block_cells: usize,
+    /// Keep-free areas besides the robots' start and goal discs: rectangles
+    /// `[x_min, y_min, x_max, y_max]`, m, in the map frame; every cell that overlaps one
+    /// (boundary included) stays free (default none).
+    #[serde(default)]
+    pub keep_free: Vec<[f64; 4]>,
 }
 
 fn one() -> f64 {
     1.0
 }
+
+fn three() -> usize {
+    3
+}
+
+/// Most keep-free rectangles of a generated map (each is a few cells to mark; the cap bounds
+/// a hostile file's work).
+pub const MAX_KEEP_FREE_AREAS: usize = 10_000;
 
 /// The `map` key: a file path, or a generated-map spec.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -440,6 +458,31 @@ impl Scenario {
                 ));
             }
             limits::check_resolution("map.resolution_m", g.resolution_m)?;
+            if g.max_block_cells == 0 || g.max_block_cells > g.width.max(g.height) {
+                return Err(Error::param(
+                    "map.max_block_cells",
+                    g.max_block_cells,
+                    format!(
+                        "must be in 1..={} (the map's longer side, cells)",
+                        g.width.max(g.height)
+                    ),
+                ));
+            }
+            limits::check_count(
+                "map.keep_free",
+                g.keep_free.len(),
+                MAX_KEEP_FREE_AREAS,
+                "keep-free areas",
+            )?;
+            for (k, r) in g.keep_free.iter().enumerate() {
+                if !r.iter().all(|v| v.is_finite()) || r[0] > r[2] || r[1] > r[3] {
+                    return Err(Error::param(
+                        format!("map.keep_free[{k}]"),
+                        format!("{r:?}"),
+                        "expected finite [x_min, y_min, x_max, y_max] with x_min ≤ x_max, y_min ≤ y_max",
+                    ));
+                }
+            }
         }
         let extension_s = (self.planner.gate)
             .resolve(kind)
@@ -489,9 +532,9 @@ impl Scenario {
     }
 
     /// The generated map of a `map: {width, height, coverage, seed}` scenario (`None` for a
-    /// map file, which the caller loads): random blocks of 1–3 cells with connected free
-    /// space, the cells under every robot's start and goal disc (radius + safety distance)
-    /// kept free.
+    /// map file, which the caller loads): random blocks of 1–`max_block_cells` cells (default
+    /// 3) with connected free space, the cells under every robot's start and goal disc (radius
+    /// + safety distance) and under every `keep_free` rectangle kept free.
     ///
     /// ```
     /// use manoa_core::sim::scenario::Scenario;
@@ -531,6 +574,19 @@ impl Scenario {
                 }
             }
         }
+        for r in &g.keep_free {
+            // the cells the rectangle overlaps (boundary included), clamped to the map
+            let (lo_i, hi_i) = (r[0] / g.resolution_m, r[2] / g.resolution_m);
+            let (lo_j, hi_j) = (r[1] / g.resolution_m, r[3] / g.resolution_m);
+            if !(hi_i >= 0.0 && hi_j >= 0.0 && lo_i < g.width as f64 && lo_j < g.height as f64) {
+                continue; // the rectangle misses the map
+            }
+            let (i0, i1) = (clamp(lo_i.floor(), g.width), clamp(hi_i.floor(), g.width));
+            let (j0, j1) = (clamp(lo_j.floor(), g.height), clamp(hi_j.floor(), g.height));
+            for j in j0..=j1 {
+                kept[j * g.width + i0..=j * g.width + i1].fill(true);
+            }
+        }
         let keep: Vec<(usize, usize)> = (0..g.width * g.height)
             .filter(|&k| kept[k])
             .map(|k| (k % g.width, k / g.width))
@@ -539,7 +595,9 @@ impl Scenario {
             width: g.width,
             height: g.height,
             coverage: g.coverage,
-            style: ObstacleStyle::Blocks { max_side: 3 },
+            style: ObstacleStyle::Blocks {
+                max_side: g.max_block_cells,
+            },
             keep_free: keep,
             resolution_m: g.resolution_m,
             seed: g.seed,

@@ -1,0 +1,367 @@
+"""Suite files: a user's experiment as YAML — a scenario template, a grid of variations, trials, a seed rule.
+
+A suite file (README "Writing a suite", ``examples/suites/``)::
+
+    name: crowd-sweep                 # optional: the folder DIR/NAME (default: the file's stem)
+    description: DWA and IDWA among 10 and 20 moving obstacles
+    runs: 5                           # optional: trials per combination (default 10; --runs overrides)
+    seed: 0                           # optional: master seed (default 0; --seed overrides)
+    scenario:                         # the template: a scenario as `manoa simulate` reads it, or its file
+      map: {width: 22, height: 22, coverage: 0.1, seed: 5}
+      robots: [{start: [1.5, 1.5, 0.785], goal: [20.5, 20.5]}]
+      obstacles: {count: 10, radius_m: 0.3, speed_mps: [0.2, 0.4], seed: 0}
+      planner: {name: idwa}
+    vary:                             # the grid: every combination × trials; each name is a runs.csv column
+      planner:                        # labelled values: label → {key path: value}
+        DWA: {planner.name: dwa}
+        IDWA: {planner.name: idwa}
+      obstacles: {key: obstacles.count, values: [10, 20]}   # one key path, its values
+    seeds:                            # the seed rule
+      from: [obstacles]               # the variations the trial seed depends on, with the trial index
+      set: [obstacles.seed]           # key paths that take it (the first the seed itself)
+
+Loading checks the file's own keys and then builds and validates every combination's scenario (the
+Rust validation that ``manoa simulate`` uses, and the world built once), so a bad value anywhere fails
+before any trial runs. Every error is a :class:`SuiteFileError` naming the file, the line and the key.
+"""
+
+from __future__ import annotations
+
+import copy
+import itertools
+import json
+import re
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Dict, List, Optional, Tuple, Union
+
+from ..scenario import (MAX_SCENARIO_BYTES, PathKey, Scenario, ScenarioError, _check_json_values, _compose, _convert,
+                        _key_text, load_scenario)
+from .runner import ExperimentError
+
+#: Default trials per combination of a suite file without ``runs``.
+DEFAULT_RUNS = 10
+#: Most combinations of a suite's grid (each combination's scenario is validated when the file loads).
+MAX_COMBINATIONS = 10_000
+#: The columns every row of a suite file's ``runs.csv`` carries after its variation columns.
+RESULT_COLUMNS = ["trial", "seed", "status", "robot_count", "reached", "collision", "deadlock", "timeout", "no_path",
+                  "path_length_m", "moving_time_s", "smoothness", "min_clearance_m", "makespan_s", "yields",
+                  "wait_time_s", "recoveries", "robot_steps", "wall_ms"]
+
+_TOP_KEYS = ("name", "description", "runs", "seed", "scenario", "vary", "seeds")
+_NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._+-]*$")
+_COLUMN = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
+_PATH = re.compile(r"^[A-Za-z_][\w-]*(?:\[\d+\]|\.[A-Za-z_][\w-]*)*$")
+_PATH_TOKEN = re.compile(r"\[(\d+)\]|\.?([A-Za-z_][\w-]*)")
+
+
+class SuiteFileError(ExperimentError):
+    """A suite file that cannot be used; the message reads ``FILE:LINE: KEY: reason``."""
+
+
+@dataclass(frozen=True)
+class Variation:
+    """One axis of the grid: a ``runs.csv`` column and its labelled values, each a patch of the template."""
+
+    name: str
+    labels: List[str]
+    patches: List[Dict[PathKey, Any]]  # per label: key path → value (None: remove the key)
+    lines: List[int]  # per label: its line in the suite file
+
+
+@dataclass(frozen=True)
+class Combination:
+    """One cell of the grid: its label per variation and its scenario (validated, seeds from the template)."""
+
+    labels: Dict[str, str]
+    scenario: Scenario
+
+
+@dataclass(frozen=True)
+class SuiteFile:
+    """A loaded, validated suite file."""
+
+    path: Path
+    name: str
+    description: str
+    runs: int
+    seed: int
+    template: Dict[str, Any]
+    template_base: Path
+    variations: List[Variation]
+    seed_from: List[str]
+    seed_set: List[PathKey]
+    combinations: List[Combination]
+
+    def config(self) -> Dict[str, Any]:
+        """The resolved configuration, for the manifest (a changed file is a different run)."""
+        return {"scenario": self.template,
+                "vary": {v.name: {lab: {_key_text(k): val for k, val in p.items()} for lab, p in zip(v.labels, v.patches)}
+                         for v in self.variations},
+                "seeds": {"from": self.seed_from, "set": [_key_text(p) for p in self.seed_set]}}
+
+
+def parse_key_path(text: Any) -> Optional[PathKey]:
+    """``planner.gate.tiered`` → ``("planner", "gate", "tiered")``; ``robots[0].goal`` → ``("robots", 0, "goal")``;
+    ``None`` when ``text`` is not a key path."""
+    if not isinstance(text, str) or not _PATH.match(text):
+        return None
+    return tuple(int(m.group(1)) if m.group(1) is not None else m.group(2) for m in _PATH_TOKEN.finditer(text))
+
+
+def apply_patch(data: Dict[str, Any], path: PathKey, value: Any) -> Optional[str]:
+    """Sets ``path`` in ``data`` to a copy of ``value`` (``None`` removes the key), creating missing mappings on
+    the way; returns why it cannot (a list index past the end, a step into a number), else ``None``."""
+    cur: Any = data
+    for i, p in enumerate(path[:-1]):
+        nxt = path[i + 1]
+        if isinstance(p, int):
+            if not isinstance(cur, list) or p >= len(cur):
+                n = len(cur) if isinstance(cur, list) else 0
+                return f"{_key_text(path[:i + 1])}: the template has {n} entries there"
+            cur = cur[p]
+        else:
+            if not isinstance(cur, dict):
+                return f"{_key_text(path[:i])} is not a mapping in the template"
+            if cur.get(p) is None:
+                if isinstance(nxt, int):
+                    return f"{_key_text(path[:i + 1])}: not a list in the template"
+                cur[p] = {}
+            cur = cur[p]
+    last = path[-1]
+    if isinstance(last, int):
+        if not isinstance(cur, list) or last >= len(cur):
+            n = len(cur) if isinstance(cur, list) else 0
+            return f"{_key_text(path)}: the template has {n} entries there"
+        if value is None:
+            return f"{_key_text(path)}: a list entry cannot be removed (give the whole list)"
+        cur[last] = copy.deepcopy(value)
+        return None
+    if not isinstance(cur, dict):
+        return f"{_key_text(path[:-1])} is not a mapping in the template"
+    if value is None:
+        cur.pop(last, None)
+    else:
+        cur[last] = copy.deepcopy(value)
+    return None
+
+
+class _ComboScenario(Scenario):
+    """A combination's scenario: errors at a patched key name the suite file's line of that patch, others the
+    template's file and line."""
+
+    patched: Dict[PathKey, Tuple[str, int]] = {}
+    where: str = ""
+
+    def error(self, path: PathKey, message: str) -> ScenarioError:
+        p = tuple(path)
+        for k, (src, line) in self.patched.items():
+            if p[:len(k)] == k:
+                return ScenarioError(f"{src}:{line}: {message} (in {self.where})")
+        return ScenarioError(f"{self.source}:{self.line_of(path)}: {message} (in {self.where})")
+
+
+def _combo_scenario(data: Dict[str, Any], source: str, base: Path, lines: Dict[PathKey, int],
+                    patched: Dict[PathKey, Tuple[str, int]], where: str) -> Scenario:
+    s = _ComboScenario(data, source, base, lines)
+    s.patched = patched
+    s.where = where
+    return s
+
+
+class _Reader:
+    """The suite file's values and lines, and its error messages."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        self.source = str(path)
+        try:
+            size = path.stat().st_size
+            if size > MAX_SCENARIO_BYTES:
+                raise SuiteFileError(f"{path}: {size} bytes, more than the limit of {MAX_SCENARIO_BYTES} for a suite file")
+            text = path.read_text(encoding="utf-8")
+        except FileNotFoundError:
+            raise SuiteFileError(f"{path}: no such suite file") from None
+        except (OSError, UnicodeDecodeError) as e:
+            raise SuiteFileError(f"{path}: cannot read ({e})") from None
+        try:
+            loader, node = _compose(text, self.source)
+            self.lines: Dict[PathKey, int] = {}
+            self.data = _convert(loader, node, (), self.lines, {}, self.source)
+        except ScenarioError as e:
+            raise SuiteFileError(str(e).replace("empty scenario", "empty suite file")) from None
+        if not isinstance(self.data, dict):
+            raise SuiteFileError(f"{self.source}:1: expected a mapping of {', '.join(_TOP_KEYS)}")
+
+    def line(self, path: PathKey) -> int:
+        p = tuple(path)
+        while p and p not in self.lines:
+            p = p[:-1]
+        return self.lines.get(p, 1)
+
+    def fail(self, path: PathKey, message: str) -> SuiteFileError:
+        return SuiteFileError(f"{self.source}:{self.line(path)}: {_key_text(path) or 'suite'}: {message}")
+
+
+def _whole(r: _Reader, key: str, lo: int, hi: int, default: int) -> int:
+    v = r.data.get(key, default)
+    if not isinstance(v, int) or isinstance(v, bool) or not lo <= v <= hi:
+        raise r.fail((key,), f"{json.dumps(v)}: expected a whole number in [{lo}, {hi}]")
+    return v
+
+
+def _template(r: _Reader) -> Tuple[Dict[str, Any], str, Path, Dict[PathKey, int]]:
+    """The template's data, its source file, its base folder (for a relative map path) and its lines."""
+    if "scenario" not in r.data:
+        raise r.fail(("scenario",), "missing key (the scenario template, a mapping or a scenario file)")
+    t = r.data["scenario"]
+    if isinstance(t, str):
+        p = Path(t) if Path(t).is_absolute() else r.path.resolve().parent / t
+        if not p.is_file():
+            raise r.fail(("scenario",), f"{json.dumps(t)}: no such scenario file ({p})")
+        try:
+            s = load_scenario(p, check_world=False)
+        except ScenarioError as e:
+            raise SuiteFileError(f"{e} (the template of {r.source})") from None
+        return s.data, str(p), p.resolve().parent, s.lines
+    if not isinstance(t, dict):
+        raise r.fail(("scenario",), "expected a scenario (a mapping) or the path of a scenario file")
+    lines = {k[1:]: v for k, v in r.lines.items() if k[:1] == ("scenario",)}
+    return copy.deepcopy(t), r.source, r.path.resolve().parent, lines
+
+
+def _variations(r: _Reader) -> List[Variation]:
+    vary = r.data.get("vary", {})
+    if not isinstance(vary, dict):
+        raise r.fail(("vary",), "expected a mapping: column name → {key: PATH, values: [...]} or {LABEL: {PATH: value}}")
+    out = []
+    for name, spec in vary.items():
+        at = ("vary", name)
+        if not _COLUMN.match(name) or name in RESULT_COLUMNS:
+            raise r.fail(at, f"{json.dumps(name)} cannot name a column (letters, digits, _; not one of the result "
+                             f"columns {', '.join(RESULT_COLUMNS)})")
+        labels: List[str] = []
+        patches: List[Dict[PathKey, Any]] = []
+        lines: List[int] = []
+        if isinstance(spec, dict) and set(spec) == {"key", "values"}:
+            key = parse_key_path(spec["key"])
+            if key is None:
+                raise r.fail(at + ("key",), f"{json.dumps(spec['key'])}: expected a key path such as obstacles.count "
+                                            f"or robots[0].max_speed_mps")
+            values = spec["values"]
+            if not isinstance(values, list) or not values:
+                raise r.fail(at + ("values",), "expected a non-empty list of values")
+            for i, v in enumerate(values):
+                if isinstance(v, (dict, list)) or v is None:
+                    raise r.fail(at + ("values", i), f"{json.dumps(v)[:60]}: a listed value must be a number, a string "
+                                                     f"or a boolean (name a mapping or list with a label: "
+                                                     f"{{LABEL: {{{spec['key']}: ...}}}})")
+                labels.append(json.dumps(v) if isinstance(v, bool) else str(v))
+                patches.append({key: v})
+                lines.append(r.line(at + ("values", i)))
+        elif isinstance(spec, dict) and spec:
+            for label, patch in spec.items():
+                if not isinstance(patch, dict) or not patch:
+                    raise r.fail(at + (label,), "expected a mapping of key paths to values, e.g. {planner.name: dwa}")
+                one: Dict[PathKey, Any] = {}
+                for k, v in patch.items():
+                    key = parse_key_path(k)
+                    if key is None:
+                        raise r.fail(at + (label, k), "not a key path (such as planner.name or robots[0].goal)")
+                    one[key] = v
+                labels.append(str(label))
+                patches.append(one)
+                lines.append(r.line(at + (label,)))
+        else:
+            raise r.fail(at, "expected {key: PATH, values: [...]} or a mapping of labels to {PATH: value}")
+        if len(set(labels)) != len(labels):
+            raise r.fail(at, f"two values have the same label ({', '.join(labels)})")
+        out.append(Variation(name=name, labels=labels, patches=patches, lines=lines))
+    return out
+
+
+def _seed_rule(r: _Reader, variations: List[Variation]) -> Tuple[List[str], List[PathKey]]:
+    rule = r.data.get("seeds", {})
+    if not isinstance(rule, dict):
+        raise r.fail(("seeds",), "expected a mapping {from: [variations], set: [key paths]}")
+    for k in rule:
+        if k not in ("from", "set"):
+            raise r.fail(("seeds", k), "unknown key (expected from, set)")
+    names = [v.name for v in variations]
+    frm = rule.get("from", names)
+    if not isinstance(frm, list) or any(f not in names for f in frm):
+        raise r.fail(("seeds", "from"), f"{json.dumps(frm)}: expected a list of the variations ({', '.join(names)})")
+    if len(set(frm)) != len(frm):
+        raise r.fail(("seeds", "from"), "a variation is listed twice")
+    st = rule.get("set", ["obstacles.seed"])
+    if not isinstance(st, list) or not st:
+        raise r.fail(("seeds", "set"), "expected a non-empty list of key paths such as obstacles.seed, map.seed")
+    paths = []
+    for i, p in enumerate(st):
+        key = parse_key_path(p)
+        if key is None:
+            raise r.fail(("seeds", "set", i), f"{json.dumps(p)}: not a key path (such as obstacles.seed)")
+        paths.append(key)
+    return [n for n in names if n in frm], paths
+
+
+def load_suite_file(path: Union[str, Path], check_world: bool = True) -> SuiteFile:
+    """Loads and validates a suite file (every combination's scenario included); raises :class:`SuiteFileError`."""
+    p = Path(path)
+    r = _Reader(p)
+    for k in r.data:
+        if k not in _TOP_KEYS:
+            raise r.fail((k,), f"unknown key (expected one of {', '.join(_TOP_KEYS)})")
+    name = r.data.get("name", p.stem)
+    if not isinstance(name, str) or not _NAME.match(name):
+        raise r.fail(("name",), f"{json.dumps(name)}: expected a folder name (letters, digits, . _ + -)")
+    desc = r.data.get("description", f"suite file {p.name}")
+    if not isinstance(desc, str):
+        raise r.fail(("description",), "expected a string")
+    runs = _whole(r, "runs", 1, 10_000, DEFAULT_RUNS)
+    seed = _whole(r, "seed", 0, 2 ** 64 - 1, 0)
+    template, tsource, tbase, tlines = _template(r)
+    try:
+        _check_json_values(r.data, (), r.line, r.source)
+    except ScenarioError as e:
+        raise SuiteFileError(str(e)) from None
+    variations = _variations(r)
+    seed_from, seed_set = _seed_rule(r, variations)
+    count = 1
+    for v in variations:
+        count *= len(v.labels)
+    if count > MAX_COMBINATIONS:
+        raise r.fail(("vary",), f"{count} combinations: more than the limit of {MAX_COMBINATIONS}")
+    combos = []
+    for picks in itertools.product(*[range(len(v.labels)) for v in variations]):
+        labels = {v.name: v.labels[i] for v, i in zip(variations, picks)}
+        where = ", ".join(f"{k}={x}" for k, x in labels.items()) or "the template"
+        data = copy.deepcopy(template)
+        patched: Dict[PathKey, Tuple[str, int]] = {}
+        for v, i in zip(variations, picks):
+            for key, val in v.patches[i].items():
+                why = apply_patch(data, key, val)
+                if why is not None:
+                    raise SuiteFileError(f"{r.source}:{v.lines[i]}: vary.{v.name}.{v.labels[i]}: {why}")
+                patched[key] = (r.source, v.lines[i])
+        for k, key in enumerate(seed_set):
+            why = apply_patch(data, key, 0)
+            if why is not None:
+                raise r.fail(("seeds", "set", k), why)
+        s = _combo_scenario(data, tsource, tbase, tlines, patched, where)
+        try:
+            _check_json_values(data, (), s.line_of, tsource)
+            s.validate()
+            if check_world:
+                s.check_world()
+        except ScenarioError as e:
+            raise SuiteFileError(str(e)) from None
+        combos.append(Combination(labels=labels, scenario=s))
+    return SuiteFile(path=p, name=name, description=desc, runs=runs, seed=seed, template=template,
+                     template_base=tbase, variations=variations, seed_from=seed_from, seed_set=seed_set,
+                     combinations=combos)
+
+
+def is_suite_file(name: str) -> bool:
+    """Whether ``manoa experiment NAME`` names a suite file (``.yaml``/``.yml``, or an existing file)."""
+    return name.lower().endswith((".yaml", ".yml")) or Path(name).is_file()
