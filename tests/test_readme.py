@@ -2,7 +2,7 @@
 
 Python blocks run whole, in a fresh interpreter; a ``print(...)  # TEXT`` line promises that it prints
 TEXT (``...`` matches anything, as in doctest). Shell blocks: each ``manoa ...`` line without placeholders
-(``MAP``, ``X``, ``[--opt]``) runs and must exit 0. YAML blocks must be valid scenarios. Every snippet runs
+(``MAP``, ``X``, ``[--opt]``) runs and must exit 0. YAML blocks must be valid scenarios (or suite files). Every snippet runs
 in a folder that mirrors the repository root (a link to each of its entries), so files the snippets write
 (``run.jsonl``, ``curves.png``) do not land in the work tree.
 """
@@ -90,7 +90,16 @@ def test_scen_example_prints_the_total_shown(clone):
 
 
 @pytest.mark.parametrize("line, text", [pytest.param(*b, id=f"README.md:{b[0]}") for b in blocks("yaml")])
-def test_yaml_snippet_is_a_valid_scenario(line, text):
+def test_yaml_snippet_is_a_valid_scenario(line, text, tmp_path):
+    """A YAML block is a scenario, or a suite file (it has a ``scenario`` template) that loads as written."""
+    import yaml
+
     from manoa.scenario import parse_scenario
 
-    parse_scenario(text)
+    if "scenario" in (yaml.safe_load(text) or {}):
+        from manoa.experiments.suite_file import load_suite_file
+
+        (tmp_path / "suite.yaml").write_text(text, encoding="utf-8")
+        load_suite_file(tmp_path / "suite.yaml")
+    else:
+        parse_scenario(text)

@@ -71,19 +71,29 @@ def test_the_example_suite_runs_with_traces_and_checks_them(tmp_path, capsys):
     assert (folder / "table.csv").exists() and (folder / "manifest.json").exists()
 
 
-def test_the_row_replays_with_manoa_simulate(tmp_path):
-    """A row's seed is its scenario's obstacles.seed: the combination's scenario with that seed gives the row."""
-    import manoa
+def test_a_row_replays_with_manoa_simulate(tmp_path, capsys):
+    """A row's seed is its scenario's obstacles.seed: ``manoa simulate scenarios/{labels}.yaml --seed SEED`` gives
+    the row."""
+    import json
 
-    spec = load_suite_file(_write(tmp_path, SMALL))
-    suite = make_suite(spec)
+    suite = make_suite(load_suite_file(_write(tmp_path, SMALL)))
     run_suite(suite, tmp_path, runs=1, seed=3, jobs=1, progress=False, report=False)
     row = next(r for r in read_rows(tmp_path / "small" / "runs.csv", suite.columns)
                if (r["planner"], r["obstacles"]) == ("IDWA+", "6"))
-    combo = next(c for c in spec.combinations if c.labels == {"planner": "IDWA+", "obstacles": "6"})
-    res = manoa.simulate(combo.scenario, seed=int(row["seed"]))
-    assert res.robots[0].status == row["status"]
-    assert repr(res.robots[0].path_length_m) == row["path_length_m"]
+    scen = tmp_path / "small" / "scenarios" / "IDWA+-6.yaml"
+    assert len(list(scen.parent.glob("*.yaml"))) == 4
+    code = main(["simulate", str(scen), "--seed", row["seed"], "--json"])
+    out = json.loads(capsys.readouterr().out)
+    assert code == (0 if row["status"] == "reached" else 1)
+    assert out["robots"][0]["status"] == row["status"]
+    assert repr(out["robots"][0]["path_length_m"]) == row["path_length_m"]
+
+
+def test_labels_that_would_share_a_file_name_are_refused(tmp_path):
+    text = SMALL.replace("DWA: {planner.name: dwa}", "a b: {planner.name: dwa}").replace(
+        "IDWA+: {planner.name: idwa-plus}", "a_b: {planner.name: idwa-plus}")
+    with pytest.raises(SuiteFileError, match="share the file name 'a_b-2'"):
+        make_suite(load_suite_file(_write(tmp_path, text)))
 
 
 def test_an_interrupted_run_resumes_keeping_its_rows_and_a_larger_runs_grows_it(tmp_path, monkeypatch):
@@ -108,14 +118,15 @@ def test_an_interrupted_run_resumes_keeping_its_rows_and_a_larger_runs_grows_it(
     monkeypatch.setattr(sim, "simulate", interrupted)
     out = tmp_path / "out"
     s = run_suite(suite, out, runs=1, seed=4, jobs=1, progress=False)
-    assert s["interrupted"] and s["completed"] == 3
+    assert s["interrupted"] and 2 <= s["completed"] <= 3  # a trial finished beside the interrupted one may be lost
     kept = read_rows(out / "small" / "runs.csv", suite.columns)
+    assert len(kept) == s["completed"]
     with open(out / "small" / "runs.csv", "a", encoding="utf-8") as f:
         f.write("IDWA+,6,0,123,reach")  # a line cut short by a kill
     monkeypatch.setattr(sim, "simulate", real)
     s = run_suite(suite, out, runs=1, seed=4, jobs=2, progress=False)
-    assert s["ran_now"] == 1 and s["completed"] == 4 and not s["interrupted"]
-    assert read_rows(out / "small" / "runs.csv", suite.columns)[:3] == kept  # kept as they were
+    assert s["ran_now"] == 4 - len(kept) and s["completed"] == 4 and not s["interrupted"]
+    assert read_rows(out / "small" / "runs.csv", suite.columns)[:len(kept)] == kept  # kept as they were
     s = run_suite(suite, out, runs=2, seed=4, jobs=2, progress=False)  # grows: adds trial 1 of each
     assert s["ran_now"] == 4 and s["completed"] == 8
     assert _rows(out, suite) == want  # the rows of a fresh run of that size

@@ -27,20 +27,26 @@ from pathlib import Path
 from typing import Any, Dict, List, Optional
 
 from .. import _native
+from .._atomic import atomic_path
 from ..report import mean, write_table
 from ..scenario import Scenario, _key_text
 from .runner import Suite, Trial, numeric, trial_seed
-from .suite_file import RESULT_COLUMNS, SuiteFile, apply_patch, parse_key_path
+from .suite_file import RESULT_COLUMNS, SuiteFile, SuiteFileError, apply_patch, parse_key_path
 
 #: A row's ``status`` when some robot did not reach its goal: the first of these that some robot has.
 FAILURES = ["collision", "deadlock", "timeout", "no_path"]
 _UNSAFE = re.compile(r"[^A-Za-z0-9+._=-]")
 
 
+def file_stem(parts: List[Any]) -> str:
+    """``parts`` joined by ``-`` for a file name, other characters than letters, digits and ``+ . _ = -`` spelled
+    ``_`` (``*`` as ``star``); ``template`` for none."""
+    return "-".join(_UNSAFE.sub("_", str(x).replace("*", "star")) for x in parts) or "template"
+
+
 def trace_name(labels: List[str], trial: int) -> str:
-    """A trial's trace file: its labels and trial index joined by ``-``, other characters than letters, digits
-    and ``+ . _ = -`` spelled ``_`` (``*`` as ``star``), e.g. ``IDWA+-20-3.jsonl``."""
-    return "-".join(_UNSAFE.sub("_", str(x).replace("*", "star")) for x in [*labels, trial]) + ".jsonl"
+    """A trial's trace file: its labels and trial index, e.g. ``IDWA+-20-3.jsonl`` (see :func:`file_stem`)."""
+    return file_stem([*labels, trial]) + ".jsonl"
 
 
 def row_values(result: Any) -> Dict[str, Any]:
@@ -96,11 +102,20 @@ def make_suite(spec: SuiteFile) -> Suite:
     names = [v.name for v in spec.variations]
     seed_set = [_key_text(p) for p in spec.seed_set]
     combos = [(c.labels, c.scenario.to_json(), c.scenario.source, str(c.scenario.base_dir)) for c in spec.combinations]
+    stems: Dict[str, Dict[str, str]] = {}
+    for c in spec.combinations:
+        other = stems.setdefault(file_stem(list(c.labels.values())), c.labels)
+        if other is not c.labels:
+            raise SuiteFileError(f"{spec.path}: vary: the combinations {other} and {c.labels} would share the file "
+                                 f"name {file_stem(list(c.labels.values()))!r} (labels differ only in characters "
+                                 f"other than letters, digits and + . _ = -)")
 
     def make_trials(runs: int, master: int, trace: bool = False, folder: Optional[Path] = None) -> List[Trial]:
         tdir = Path(folder) / "traces" if (trace and folder is not None) else None
         if tdir is not None:
             tdir.mkdir(parents=True, exist_ok=True)
+        if folder is not None:
+            write_scenarios(Path(folder) / "scenarios", combos)
         trials = []
         for labels, text, source, base in combos:
             for t in range(runs):
@@ -117,6 +132,22 @@ def make_suite(spec: SuiteFile) -> Suite:
     return Suite(name=spec.name, description=spec.description, columns=[*names, *RESULT_COLUMNS],
                  key_columns=[*names, "trial"], make_trials=make_trials, config=lambda runs: spec.config(),
                  report=report, default_runs=spec.runs, options={"trace": False, "folder": None})
+
+
+def write_scenarios(sdir: Path, combos: List[tuple]) -> None:
+    """Each combination's scenario as ``sdir/{labels}.yaml`` (a map file by its absolute path), so that
+    ``manoa simulate sdir/{labels}.yaml --seed SEED`` replays a row (with the default seed rule)."""
+    import yaml
+
+    sdir.mkdir(parents=True, exist_ok=True)
+    for labels, text, _source, base in combos:
+        data = json.loads(text)
+        if isinstance(data.get("map"), str) and not Path(data["map"]).is_absolute():
+            data["map"] = str(Path(base) / data["map"])
+        body = yaml.safe_dump(data, sort_keys=False, default_flow_style=None, allow_unicode=True)
+        with atomic_path(sdir / (file_stem(list(labels.values())) + ".yaml")) as tmp:
+            Path(tmp).write_text(f"# {', '.join(f'{k}={v}' for k, v in labels.items()) or 'the template'}\n{body}",
+                           encoding="utf-8")
 
 
 #: The table's metric columns: (column of runs.csv, over which rows its mean is taken).
