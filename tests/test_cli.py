@@ -92,3 +92,14 @@ def test_experiment_paper_runs_the_four_experiments(cli, tmp_path):
     assert "What each row knows" in text and "An FE is one decode" in text
     again = cli("experiment", "paper", "--runs", "1", "--seed", "2", "--out", tmp_path, "--no-progress")
     assert again.returncode == 0 and "0 run now" in again.stdout  # resumed: nothing left to run
+
+
+def test_planner_help_lists_every_registry_planner(cli):
+    from manoa import _native
+
+    for command in ("plan", "scen"):
+        r = cli(command, "--help")
+        assert r.returncode == 0
+        text = " ".join(r.stdout.split()).replace("- ", "-")  # argparse wraps at hyphens
+        for name in _native.planner_names():
+            assert f" {name} " in text.replace("|", " "), (command, name, text)

@@ -17,7 +17,7 @@ def check_output(path: Union[str, os.PathLike], option: str, extensions: Sequenc
     """``path`` as a ``Path`` if it ends in one of ``extensions`` (any, when empty) and its directory exists
     and is writable; else raises the CLI's ``BadInput``: ``--plot x.xyz: unsupported extension '.xyz'
     (supported: .png, .pdf, …)``."""
-    from .cli import BadInput
+    from .cli._args import BadInput
 
     p = Path(path)
     ext = p.suffix.lower()
