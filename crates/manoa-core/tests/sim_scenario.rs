@@ -92,8 +92,16 @@ fn bad_block_sizes_and_keep_free_areas_name_the_key() {
         )
     };
     let e = err(&with_map(r#", "max_block_cells": 0"#));
-    assert!(e.starts_with("map.max_block_cells = 0: must be in 1..=10"), "{e}");
+    assert!(
+        e.starts_with("map.max_block_cells = 0: must be in 1..=10"),
+        "{e}"
+    );
     let e = err(&with_map(r#", "keep_free": [[3, 3, 1, 5]]"#));
     assert!(e.starts_with("map.keep_free[0]"), "{e}");
-    assert!(Scenario::from_json(&with_map(r#", "max_block_cells": 4, "keep_free": [[0, 0, 2, 2]]"#)).is_ok());
+    assert!(
+        Scenario::from_json(&with_map(
+            r#", "max_block_cells": 4, "keep_free": [[0, 0, 2, 2]]"#
+        ))
+        .is_ok()
+    );
 }
