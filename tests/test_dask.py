@@ -3,10 +3,6 @@ survive a lost worker (skipped when Dask distributed is not installed: ``pip ins
 
 from __future__ import annotations
 
-import os
-import threading
-import time
-
 import pytest
 
 distributed = pytest.importorskip("distributed", reason='Dask distributed not installed (pip install "manoa[dask]")')
@@ -39,26 +35,8 @@ def test_local_cluster_gives_the_rows_of_a_local_run(tmp_path, local_rows):
     assert again["ran_now"] == 0  # resumed: nothing left
 
 
-def test_a_lost_worker_loses_and_repeats_no_trial(tmp_path, local_rows):
-    from distributed import Client, LocalCluster
-
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
-        result = {}
-        t = threading.Thread(target=lambda: result.update(run_suite(
-            SUITE, tmp_path, runs=1, seed=21, jobs=2, progress=False, report=False, dask=cluster.scheduler_address)))
-        t.start()
-        path = tmp_path / "table3" / "runs.csv"
-        deadline = time.monotonic() + 120
-        while time.monotonic() < deadline and len(read_rows(path, SUITE.columns)) < 3:
-            time.sleep(0.2)
-        with Client(cluster.scheduler_address) as c:
-            victim = sorted(c.scheduler_info()["workers"])[0]
-            try:
-                c.run(os._exit, 1, workers=[victim])  # the worker process dies mid-run
-            except Exception:  # noqa: BLE001 - the dying worker cannot answer
-                pass
-        t.join(timeout=300)
-        assert not t.is_alive()
+def test_a_lost_worker_loses_and_repeats_no_trial(tmp_path, local_rows, lose_a_worker):
+    result, _ = lose_a_worker(SUITE, tmp_path, 3, runs=1, seed=21)
     assert result["completed"] == len(local_rows)
     rows = _rows(tmp_path)
     keys = [(r["planner"], r["obstacles"], r["trial"]) for r in rows]

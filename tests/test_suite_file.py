@@ -4,9 +4,6 @@ the rows of a local run, a lost worker loses and repeats no trial, and a bad fil
 from __future__ import annotations
 
 import importlib.util
-import os
-import threading
-import time
 from pathlib import Path
 
 import pytest
@@ -228,28 +225,9 @@ def test_a_local_cluster_gives_the_rows_of_a_local_run(tmp_path, dask_case):
 
 
 @needs_dask
-def test_a_lost_worker_loses_and_repeats_no_trial(tmp_path, dask_case):
-    from distributed import Client, LocalCluster
-
+def test_a_lost_worker_loses_and_repeats_no_trial(tmp_path, dask_case, lose_a_worker):
     suite, want = dask_case
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster:
-        result: dict = {}
-        t = threading.Thread(target=lambda: result.update(run_suite(
-            suite, tmp_path, runs=3, seed=11, jobs=2, progress=False, report=False, dask=cluster.scheduler_address)))
-        t.start()
-        path = tmp_path / suite.name / "runs.csv"
-        deadline = time.monotonic() + 120
-        while time.monotonic() < deadline and len(read_rows(path, suite.columns)) < 2:
-            time.sleep(0.05)
-        with Client(cluster.scheduler_address) as c:
-            written = len(read_rows(path, suite.columns))
-            victim = sorted(c.scheduler_info()["workers"])[0]
-            try:
-                c.run(os._exit, 1, workers=[victim])  # the worker process dies mid-run
-            except Exception:  # noqa: BLE001 - the dying worker cannot answer
-                pass
-        t.join(timeout=300)
-        assert not t.is_alive()
+    result, written = lose_a_worker(suite, tmp_path, 2, runs=3, seed=11)
     assert written < len(want)  # the worker died while trials were left
     rows = _rows(tmp_path, suite)
     keys = [tuple(r[k] for k in suite.key_columns) for r in rows]

@@ -418,13 +418,19 @@ def load_scenario(path: Union[str, os.PathLike], check_world: bool = True) -> Sc
     7
     """
     p = Path(path)
+    text = read_limited(p, ScenarioError, "scenario file", "no such file")
+    return parse_scenario(text, source=str(path), base_dir=p.resolve().parent, check_world=check_world)
+
+
+def read_limited(p: Path, error: type, kind: str, missing: str) -> str:
+    """The text of a YAML input file of at most :data:`MAX_SCENARIO_BYTES`; raises ``error`` (a ``manoa.Error``
+    class) naming the file: too large (``kind`` in the message), ``missing``, or unreadable."""
     try:
         size = p.stat().st_size
         if size > MAX_SCENARIO_BYTES:
-            raise ScenarioError(f"{p}: {size} bytes, more than the limit of {MAX_SCENARIO_BYTES} for a scenario file")
-        text = p.read_text(encoding="utf-8")
+            raise error(f"{p}: {size} bytes, more than the limit of {MAX_SCENARIO_BYTES} for a {kind}")
+        return p.read_text(encoding="utf-8")
     except FileNotFoundError:
-        raise ScenarioError(f"{p}: no such file") from None
+        raise error(f"{p}: {missing}") from None
     except (OSError, UnicodeDecodeError) as e:
-        raise ScenarioError(f"{p}: cannot read ({e})") from None
-    return parse_scenario(text, source=str(path), base_dir=p.resolve().parent, check_world=check_world)
+        raise error(f"{p}: cannot read ({e})") from None

@@ -35,8 +35,8 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Tuple, Union
 
-from ..scenario import (MAX_SCENARIO_BYTES, PathKey, Scenario, ScenarioError, _check_json_values, _compose, _convert,
-                        _key_text, load_scenario)
+from ..scenario import (PathKey, Scenario, ScenarioError, _check_json_values, _compose, _convert, _key_text,
+                        load_scenario, read_limited)
 from .runner import ExperimentError
 
 #: Default trials per combination of a suite file without ``runs``.
@@ -175,15 +175,7 @@ class _Reader:
     def __init__(self, path: Path) -> None:
         self.path = path
         self.source = str(path)
-        try:
-            size = path.stat().st_size
-            if size > MAX_SCENARIO_BYTES:
-                raise SuiteFileError(f"{path}: {size} bytes, more than the limit of {MAX_SCENARIO_BYTES} for a suite file")
-            text = path.read_text(encoding="utf-8")
-        except FileNotFoundError:
-            raise SuiteFileError(f"{path}: no such suite file") from None
-        except (OSError, UnicodeDecodeError) as e:
-            raise SuiteFileError(f"{path}: cannot read ({e})") from None
+        text = read_limited(path, SuiteFileError, "suite file", "no such suite file")
         try:
             loader, node = _compose(text, self.source)
             self.lines: Dict[PathKey, int] = {}
