@@ -242,10 +242,7 @@ class Scenario:
     # -- errors ----------------------------------------------------------------------------
     def line_of(self, path: PathKey) -> int:
         """The YAML line of a key path (or of its nearest recorded parent)."""
-        p = tuple(path)
-        while p and p not in self.lines:
-            p = p[:-1]
-        return self.lines.get(p, 1)
+        return line_at(self.lines, path)
 
     def error(self, path: PathKey, message: str) -> ScenarioError:
         """A :class:`ScenarioError` ``FILE:LINE: message`` at ``path``."""
@@ -353,6 +350,14 @@ class Scenario:
         except Error as e:
             raise self.remap(e, paths) from None
         return self
+
+
+def line_at(lines: Dict[PathKey, int], path: PathKey) -> int:
+    """The line recorded for ``path`` in ``lines``, or for its nearest recorded parent (1 without any)."""
+    p = tuple(path)
+    while p and p not in lines:
+        p = p[:-1]
+    return lines.get(p, 1)
 
 
 def _get(data: Any, path: PathKey) -> Any:

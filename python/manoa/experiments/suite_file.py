@@ -36,7 +36,7 @@ from pathlib import Path
 from typing import Any, Dict, List, Optional, Tuple, Union
 
 from ..scenario import (PathKey, Scenario, ScenarioError, _check_json_values, _compose, _convert, _key_text,
-                        load_scenario, read_limited)
+                        line_at, load_scenario, read_limited)
 from .runner import ExperimentError
 
 #: Default trials per combination of a suite file without ``runs``.
@@ -186,10 +186,7 @@ class _Reader:
             raise SuiteFileError(f"{self.source}:1: expected a mapping of {', '.join(_TOP_KEYS)}")
 
     def line(self, path: PathKey) -> int:
-        p = tuple(path)
-        while p and p not in self.lines:
-            p = p[:-1]
-        return self.lines.get(p, 1)
+        return line_at(self.lines, path)
 
     def fail(self, path: PathKey, message: str) -> SuiteFileError:
         return SuiteFileError(f"{self.source}:{self.line(path)}: {_key_text(path) or 'suite'}: {message}")
