@@ -66,6 +66,7 @@ def test_the_example_suite_runs_with_traces_and_checks_them(tmp_path, capsys):
     assert "12 traces checked" in check and "0 disagreements" in check
     assert (folder / "traces" / "IDWA+-15-crossing-0.jsonl").exists()
     assert (folder / "table.csv").exists() and (folder / "manifest.json").exists()
+    assert (folder / "paths-15-crossing.png").stat().st_size > 0  # the figure the file names
 
 
 def test_a_row_replays_with_manoa_simulate(tmp_path, capsys):
@@ -130,6 +131,15 @@ def test_an_interrupted_run_resumes_keeping_its_rows_and_a_larger_runs_grows_it(
     assert (out / "small" / "table.md").exists()
 
 
+def test_a_figure_without_a_compared_variation_draws_one_run(tmp_path):
+    text = SMALL + "figures: [{name: one, at: {planner: IDWA+, obstacles: 6}, trial: 1}]\n"
+    suite = make_suite(load_suite_file(_write(tmp_path, text)))
+    s = run_suite(suite, tmp_path, runs=1, seed=0, jobs=2, progress=False)
+    assert not (tmp_path / "small" / "one.png").exists()  # trial 1 has not run
+    s = run_suite(suite, tmp_path, runs=2, seed=0, jobs=2, progress=False)
+    assert str(tmp_path / "small" / "one.png") in s["outputs"]
+
+
 def test_a_changed_file_is_refused_unless_fresh(tmp_path):
     from manoa.experiments.runner import ExperimentError
 
@@ -178,6 +188,9 @@ BAD = [
     (SMALL.replace("coverage: 0.1,", "coverage: 0.1, max_block_cells: 0,").replace("max_block_cells: 2, ", ""),
      "suite.yaml:3: map.max_block_cells = 0"),
     ("runs: 0\n" + SMALL, "suite.yaml:1: runs: 0"),
+    (SMALL + "figures: [{name: f, compare: planner}]\n", "suite.yaml:14: figures[0].at: obstacles: missing"),
+    (SMALL + "figures: [{name: f, compare: planner, at: {obstacles: 3}}]\n",
+     "suite.yaml:14: figures[0].at.obstacles: 3: not a label of obstacles (2, 6)"),
     ("name: x\nvary: {}\n", "suite.yaml:1: scenario: missing key"),
     ("scenario: nowhere.yaml\n", "suite.yaml:1: scenario: \"nowhere.yaml\": no such scenario file"),
     ("scenario: {map: [\n", "suite.yaml:2: not valid YAML"),

@@ -1,6 +1,7 @@
 # A user's suite: three local planners × two crowd sizes × one or two robots, on one blocky map.
 # Run: manoa experiment examples/suites/crowds.yaml --runs 3 --out results
-# Writes results/crowds/: runs.csv (one row per trial), table.md / table.csv, manifest.json
+# Writes results/crowds/: runs.csv (one row per trial), table.md / table.csv, paths-15-crossing.png,
+# scenarios/*.yaml (each combination's scenario), manifest.json
 # (and with --trace: traces/*.jsonl and trace-check.md). See the README, "Writing a suite".
 name: crowds
 description: DWA, IDWA and IDWA+ among 5 and 15 moving obstacles, one robot or two crossing
@@ -31,3 +32,5 @@ vary:
 seeds:
   from: [obstacles, robots]            # not the planner: every planner of a trial meets the same obstacles
   set: [obstacles.seed]
+figures:                               # optional: the driven paths of one trial, one line per planner
+  - {name: paths-15-crossing, compare: planner, at: {obstacles: 15, robots: crossing}, trial: 0}

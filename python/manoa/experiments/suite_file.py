@@ -19,6 +19,8 @@ A suite file (README "Writing a suite", ``examples/suites/``)::
     seeds:                            # the seed rule
       from: [obstacles]               # the variations the trial seed depends on, with the trial index
       set: [obstacles.seed]           # key paths that take it (the first the seed itself)
+    figures:                          # optional: driven paths of one trial, one line per planner
+      - {name: paths-20, compare: planner, at: {obstacles: 20}, trial: 0}
 
 Loading checks the file's own keys and then builds and validates every combination's scenario (the
 Rust validation that ``manoa simulate`` uses, and the world built once), so a bad value anywhere fails
@@ -48,7 +50,7 @@ RESULT_COLUMNS = ["trial", "seed", "status", "robot_count", "reached", "collisio
                   "path_length_m", "moving_time_s", "smoothness", "min_clearance_m", "makespan_s", "yields",
                   "wait_time_s", "recoveries", "robot_steps", "wall_ms"]
 
-_TOP_KEYS = ("name", "description", "runs", "seed", "scenario", "vary", "seeds")
+_TOP_KEYS = ("name", "description", "runs", "seed", "scenario", "vary", "seeds", "figures")
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._+-]*$")
 _COLUMN = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 _PATH = re.compile(r"^[A-Za-z_][\w-]*(?:\[\d+\]|\.[A-Za-z_][\w-]*)*$")
@@ -78,6 +80,17 @@ class Combination:
 
 
 @dataclass(frozen=True)
+class Figure:
+    """A figure the suite names: the driven paths of one trial, one line per label of ``compare`` (or the robots of
+    one combination in their own colours), the other variations fixed at ``at``."""
+
+    name: str
+    compare: Optional[str]
+    at: Dict[str, str]
+    trial: int
+
+
+@dataclass(frozen=True)
 class SuiteFile:
     """A loaded, validated suite file."""
 
@@ -92,6 +105,7 @@ class SuiteFile:
     seed_from: List[str]
     seed_set: List[PathKey]
     combinations: List[Combination]
+    figures: List[Figure]
 
     def config(self) -> Dict[str, Any]:
         """The resolved configuration, for the manifest (a changed file is a different run)."""
@@ -294,6 +308,59 @@ def _seed_rule(r: _Reader, variations: List[Variation]) -> Tuple[List[str], List
     return [n for n in names if n in frm], paths
 
 
+def _figures(r: _Reader, variations: List[Variation]) -> List[Figure]:
+    figs = r.data.get("figures", [])
+    if not isinstance(figs, list):
+        raise r.fail(("figures",), "expected a list of {name, compare, at, trial}")
+    by_name = {v.name: v for v in variations}
+    out: List[Figure] = []
+    for i, f in enumerate(figs):
+        at_key = ("figures", i)
+        if not isinstance(f, dict):
+            raise r.fail(at_key, "expected a mapping {name, compare, at, trial}")
+        for k in f:
+            if k not in ("name", "compare", "at", "trial"):
+                raise r.fail(at_key + (k,), "unknown key (expected name, compare, at, trial)")
+        name = f.get("name")
+        if not isinstance(name, str) or not _NAME.match(name) or name in ("table", "runs", "manifest"):
+            raise r.fail(at_key + ("name",), f"{json.dumps(name)}: expected a file name (letters, digits, . _ + -; "
+                                             f"not table, runs, manifest)")
+        if any(g.name == name for g in out):
+            raise r.fail(at_key + ("name",), f"{json.dumps(name)}: two figures with this name")
+        compare = f.get("compare")
+        if compare is not None and compare not in by_name:
+            raise r.fail(at_key + ("compare",), f"{json.dumps(compare)}: expected one of the variations "
+                                                f"({', '.join(by_name)})")
+        at = f.get("at", {})
+        if not isinstance(at, dict):
+            raise r.fail(at_key + ("at",), "expected a mapping of the other variations to one of their labels")
+        fixed: Dict[str, str] = {}
+        for v in variations:
+            if v.name == compare:
+                if v.name in at:
+                    raise r.fail(at_key + ("at", v.name), "the compared variation cannot be fixed too")
+                continue
+            if v.name not in at and len(v.labels) == 1:
+                fixed[v.name] = v.labels[0]
+                continue
+            if v.name not in at:
+                raise r.fail(at_key + ("at",), f"{v.name}: missing (one of {', '.join(v.labels)})")
+            val = at[v.name]
+            label = json.dumps(val) if isinstance(val, bool) else str(val)
+            if label not in v.labels:
+                raise r.fail(at_key + ("at", v.name), f"{json.dumps(val)}: not a label of {v.name} "
+                                                      f"({', '.join(v.labels)})")
+            fixed[v.name] = label
+        for k in at:
+            if k not in by_name:
+                raise r.fail(at_key + ("at", k), f"not a variation ({', '.join(by_name) or 'none'})")
+        trial = f.get("trial", 0)
+        if not isinstance(trial, int) or isinstance(trial, bool) or trial < 0:
+            raise r.fail(at_key + ("trial",), f"{json.dumps(trial)}: expected a trial index ≥ 0")
+        out.append(Figure(name=name, compare=compare, at=fixed, trial=trial))
+    return out
+
+
 def load_suite_file(path: Union[str, Path], check_world: bool = True) -> SuiteFile:
     """Loads and validates a suite file (every combination's scenario included); raises :class:`SuiteFileError`."""
     p = Path(path)
@@ -316,6 +383,7 @@ def load_suite_file(path: Union[str, Path], check_world: bool = True) -> SuiteFi
         raise SuiteFileError(str(e)) from None
     variations = _variations(r)
     seed_from, seed_set = _seed_rule(r, variations)
+    figures = _figures(r, variations)
     count = 1
     for v in variations:
         count *= len(v.labels)
@@ -348,7 +416,7 @@ def load_suite_file(path: Union[str, Path], check_world: bool = True) -> SuiteFi
         combos.append(Combination(labels=labels, scenario=s))
     return SuiteFile(path=p, name=name, description=desc, runs=runs, seed=seed, template=template,
                      template_base=tbase, variations=variations, seed_from=seed_from, seed_set=seed_set,
-                     combinations=combos)
+                     combinations=combos, figures=figures)
 
 
 def is_suite_file(name: str) -> bool:

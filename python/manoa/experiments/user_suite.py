@@ -75,15 +75,22 @@ def _seeded(data: Dict[str, Any], seed_set: List[str], seed: int) -> Dict[str, A
     return data
 
 
+def _simulate(scenario_json: str, source: str, base_dir: str, seed_set: List[str], seed: int, trace: bool):
+    """The simulation of a combination's scenario with a trial's seed (see :func:`_seeded`)."""
+    from ..simulate import simulate
+
+    data = _seeded(json.loads(scenario_json), seed_set, seed)
+    return simulate(Scenario(data, source, Path(base_dir)), trace=trace)
+
+
 def run_trial(trial: Trial, scenario_json: str, source: str, base_dir: str, seed_set: List[str],
               trace_path: Optional[str]) -> Dict[str, Any]:
     """Runs one trial of a suite file (on this machine or a Dask worker): the combination's scenario with the
     trial's seeds; with ``trace_path``, writes the trace there atomically. Returns the row's result columns."""
-    from ..simulate import simulate, write_lines_atomic
+    from ..simulate import write_lines_atomic
 
-    data = _seeded(json.loads(scenario_json), seed_set, trial.seed)
     t0 = time.perf_counter()
-    result = simulate(Scenario(data, source, Path(base_dir)), trace=trace_path is not None)
+    result = _simulate(scenario_json, source, base_dir, seed_set, trial.seed, trace=trace_path is not None)
     wall_ms = (time.perf_counter() - t0) * 1e3
     if trace_path is not None and result.trace_lines is not None:
         write_lines_atomic(trace_path, result.trace_lines)
@@ -231,5 +238,43 @@ def write_report(spec: SuiteFile, folder: Path, rows: List[Dict[str, str]]) -> L
         p.write_text("\n".join(lines) + "\n", encoding="utf-8")
         outputs.append(p)
         notes.append(f"Trace check: {chk['checked']} traces, {len(chk['failures'])} disagreements (`trace-check.md`).")
+    outputs += write_figures(spec, folder, rows)
     return write_table(folder, header, table_rows(spec, rows), title=spec.name, notes="\n\n".join(notes),
                        digits=3) + outputs
+
+
+def write_figures(spec: SuiteFile, folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
+    """Each of the suite's ``figures`` as ``NAME.png``: the driven paths of its trial (read from ``traces/`` when
+    ``--trace`` wrote them, else the trials run again with their stored seeds), the map and moving obstacles of
+    the first line's run drawn. A figure whose trials have no rows yet is left out."""
+    from ..plots.trajectories import plot_trajectories
+    from ..simulate import read_trace
+
+    names = [v.name for v in spec.variations]
+    by_key = {tuple(r[n] for n in names) + (r["trial"],): r for r in rows}
+    out = []
+    for fig in spec.figures:
+        lines = ([{**fig.at, fig.compare: lab} for lab in next(v.labels for v in spec.variations
+                                                                if v.name == fig.compare)]
+                 if fig.compare is not None else [dict(fig.at)])
+        picked = [(labels, by_key.get(tuple(labels[n] for n in names) + (str(fig.trial),))) for labels in lines]
+        if any(r is None for _, r in picked):
+            continue
+        traces, statuses = {}, {}
+        for labels, r in picked:
+            assert r is not None
+            line = labels[fig.compare] if fig.compare is not None else spec.name
+            stored = folder / "traces" / trace_name([labels[n] for n in names], fig.trial)
+            if stored.exists():
+                traces[line] = read_trace(stored)
+            else:
+                combo = next(c for c in spec.combinations if c.labels == labels)
+                result = _simulate(combo.scenario.to_json(), combo.scenario.source, str(combo.scenario.base_dir),
+                                   [_key_text(p) for p in spec.seed_set], int(r["seed"]), trace=True)
+                traces[line] = [json.loads(x) for x in result.trace_lines]
+            statuses[line] = r["status"]
+        fixed = ", ".join(f"{k}={v}" for k, v in fig.at.items())
+        title = f"{spec.name}: trial {fig.trial}" + (f", {fixed}" if fixed else "")
+        out.append(plot_trajectories(traces, folder / f"{fig.name}.png", title=title, statuses=statuses,
+                                     guides=True, per_robot=fig.compare is None))
+    return out
