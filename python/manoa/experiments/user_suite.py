@@ -118,7 +118,8 @@ def make_suite(spec: SuiteFile) -> Suite:
                                  f"other than letters, digits and + . _ = -)")
 
     def make_trials(runs: int, master: int, trace: bool = False, folder: Optional[Path] = None) -> List[Trial]:
-        tdir = Path(folder) / "traces" if (trace and folder is not None) else None
+        # absolute: a Dask worker writes the trace wherever its working folder is
+        tdir = Path(folder).resolve() / "traces" if (trace and folder is not None) else None
         if tdir is not None:
             tdir.mkdir(parents=True, exist_ok=True)
         if folder is not None:
