@@ -242,10 +242,7 @@ class Scenario:
     # -- errors ----------------------------------------------------------------------------
     def line_of(self, path: PathKey) -> int:
         """The YAML line of a key path (or of its nearest recorded parent)."""
-        p = tuple(path)
-        while p and p not in self.lines:
-            p = p[:-1]
-        return self.lines.get(p, 1)
+        return line_at(self.lines, path)
 
     def error(self, path: PathKey, message: str) -> ScenarioError:
         """A :class:`ScenarioError` ``FILE:LINE: message`` at ``path``."""
@@ -293,11 +290,17 @@ class Scenario:
         if not isinstance(m, dict):
             raise self.error(("map",), f"map = {json.dumps(m)}: expected a map file path or a mapping "
                                        f"{{width, height, coverage, seed}}")
-        known = {"width": int, "height": int, "coverage": float, "seed": int, "resolution_m": float}
+        known = {"width": int, "height": int, "coverage": float, "seed": int, "resolution_m": float,
+                 "max_block_cells": int, "keep_free": list}
         for k, v in m.items():
             if k not in known:
                 raise self.error(("map", k), f"map.{k}: unknown key (expected one of {', '.join(known)})")
             want = known[k]
+            if want is list:  # rectangles [x_min, y_min, x_max, y_max]: types and values checked in Rust
+                if not isinstance(v, list):
+                    raise self.error(("map", k), f"map.{k} = {json.dumps(v)}: expected a list of "
+                                                 f"[x_min, y_min, x_max, y_max] rectangles (m)")
+                continue
             ok = (isinstance(v, int) and not isinstance(v, bool) and v >= 0) if want is int else (
                 isinstance(v, (int, float)) and not isinstance(v, bool))
             if not ok:
@@ -347,6 +350,14 @@ class Scenario:
         except Error as e:
             raise self.remap(e, paths) from None
         return self
+
+
+def line_at(lines: Dict[PathKey, int], path: PathKey) -> int:
+    """The line recorded for ``path`` in ``lines``, or for its nearest recorded parent (1 without any)."""
+    p = tuple(path)
+    while p and p not in lines:
+        p = p[:-1]
+    return lines.get(p, 1)
 
 
 def _get(data: Any, path: PathKey) -> Any:
@@ -412,13 +423,19 @@ def load_scenario(path: Union[str, os.PathLike], check_world: bool = True) -> Sc
     7
     """
     p = Path(path)
+    text = read_limited(p, ScenarioError, "scenario file", "no such file")
+    return parse_scenario(text, source=str(path), base_dir=p.resolve().parent, check_world=check_world)
+
+
+def read_limited(p: Path, error: type, kind: str, missing: str) -> str:
+    """The text of a YAML input file of at most :data:`MAX_SCENARIO_BYTES`; raises ``error`` (a ``manoa.Error``
+    class) naming the file: too large (``kind`` in the message), ``missing``, or unreadable."""
     try:
         size = p.stat().st_size
         if size > MAX_SCENARIO_BYTES:
-            raise ScenarioError(f"{p}: {size} bytes, more than the limit of {MAX_SCENARIO_BYTES} for a scenario file")
-        text = p.read_text(encoding="utf-8")
+            raise error(f"{p}: {size} bytes, more than the limit of {MAX_SCENARIO_BYTES} for a {kind}")
+        return p.read_text(encoding="utf-8")
     except FileNotFoundError:
-        raise ScenarioError(f"{p}: no such file") from None
+        raise error(f"{p}: {missing}") from None
     except (OSError, UnicodeDecodeError) as e:
-        raise ScenarioError(f"{p}: cannot read ({e})") from None
-    return parse_scenario(text, source=str(path), base_dir=p.resolve().parent, check_world=check_world)
+        raise error(f"{p}: cannot read ({e})") from None
