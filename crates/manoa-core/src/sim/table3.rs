@@ -97,7 +97,7 @@ pub fn table3_test_seed(k: u64) -> u64 {
 
 /// Table 3's rows: the paper's two planners, the controls between them and ours, and the
 /// ablation of IDWA+'s parts and of IDWA's span floor (see [`table3_variant`]).
-pub const TABLE3_PLANNERS: [&str; 8] = [
+pub const TABLE3_PLANNERS: [&str; 9] = [
     "DWA",
     "DWA+pred",
     "IDWA",
@@ -105,6 +105,7 @@ pub const TABLE3_PLANNERS: [&str; 8] = [
     "IDWA+reflect",
     "IDWA+-tiers",
     "IDWA+-extension",
+    "IDWA+-escape",
     "IDWA-floor",
 ];
 
@@ -119,6 +120,7 @@ pub const TABLE3_PLANNERS: [&str; 8] = [
 /// | `IDWA+reflect` | idwa-plus | IDWA+ predicting reflections off the map (an oracle) |
 /// | `IDWA+-tiers` | idwa-plus | IDWA+ without the time-to-contact tiers |
 /// | `IDWA+-extension` | idwa-plus | IDWA+ without the 2 s extension |
+/// | `IDWA+-escape` | idwa-plus | IDWA+ without the escape (ramped speed targets when threatened) |
 /// | `IDWA-floor` | idwa | IDWA with plain min–max normalization (no span floor) |
 ///
 /// The plain names `dwa`, `idwa`, `idwa-plus` (any case) are accepted too.
@@ -139,6 +141,10 @@ pub fn table3_variant(label: &str) -> Result<(PlannerKind, PlannerParams)> {
         }
         "IDWA+-extension" => {
             p.gate.extension_s = Some(0.0);
+            PlannerKind::IdwaPlus
+        }
+        "IDWA+-escape" => {
+            p.gate.escape = Some(false);
             PlannerKind::IdwaPlus
         }
         "IDWA-floor" => {
