@@ -75,6 +75,10 @@ pub fn plan<'py>(
     d.set_item("exact", plan.exact)?;
     d.set_item("searches", plan.searches)?;
     d.set_item("repairs", plan.repairs)?;
+    if plan.coarse_factor > 0 || plan.fallback {
+        d.set_item("coarse_factor", plan.coarse_factor)?;
+        d.set_item("fallback", plan.fallback)?;
+    }
     if !plan.convergence.is_empty() {
         let conv: Vec<(f64, f64)> = plan
             .convergence

@@ -117,6 +117,13 @@ pub struct Plan {
     /// Metaheuristic planners: joins of consecutive must-pass cells computed by the Table-1
     /// insertion (each a repair of the decoded path; cached joins are not counted again).
     pub repairs: u64,
+    /// Metaheuristic planners: the side, in map cells, of the cells the optimizer ran on — 1 on
+    /// the map itself (the paper's method), `k > 1` on a grid coarsened `k × k`
+    /// ([`meta::coarse`]); 0 for graph searches.
+    pub coarse_factor: u32,
+    /// Metaheuristic planners: no coarse grid had a path, so the path is the grid A* path,
+    /// simplified (and polished as configured): not the optimizer's ([`meta::coarse`]).
+    pub fallback: bool,
 }
 
 impl Plan {
@@ -133,6 +140,8 @@ impl Plan {
             convergence: Vec::new(),
             searches: 0,
             repairs: 0,
+            coarse_factor: 0,
+            fallback: false,
         }
     }
 
@@ -149,6 +158,8 @@ impl Plan {
             convergence: Vec::new(),
             searches: 0,
             repairs: 0,
+            coarse_factor: 0,
+            fallback: false,
         }
     }
 }

@@ -22,6 +22,7 @@
 //! ```
 
 pub(crate) mod cells;
+pub mod coarse;
 pub mod corridor;
 pub mod encoding;
 pub mod insertion;

@@ -2,6 +2,7 @@
 //! initializer + an FE budget, then (optionally) our corner refinement.
 
 use super::cells::Cell;
+use super::coarse;
 use super::corridor::corridor;
 use super::insertion::GridInsertion;
 use super::problem::{FitnessWeights, PathProblem};
@@ -9,7 +10,7 @@ use super::refine::{CornerIndex, refine};
 use crate::Rng;
 use crate::error::Error;
 use crate::geom::Point;
-use crate::global::{GlobalPlanner, Plan, PlanRequest, validate_request};
+use crate::global::{Endpoints, GlobalPlanner, Plan, PlanRequest, simplify_grid, validate_request};
 use crate::grid::GridMap;
 use crate::path::Path;
 use manoa_optim::{Initializer, Termination, UniformInit, minimize, registry};
@@ -57,6 +58,10 @@ pub struct MetaConfig {
     /// Ours: one individual of the initial population is the A* path between the start and
     /// goal cells (its cell in each lane); the rest come from the initializer.
     pub seed_astar: bool,
+    /// Ours: the longest map side, cells, the optimizer works on directly; a larger map is
+    /// planned on a coarse grid ([`super::coarse`]); 0 = never coarsen (the paper's method at
+    /// any size, and its run time).
+    pub coarse_side: usize,
     /// Fitness weights.
     pub weights: FitnessWeights,
 }
@@ -77,6 +82,7 @@ impl MetaConfig {
             corridor: 0,
             candidates: 1,
             seed_astar: false,
+            coarse_side: super::coarse::DEFAULT_COARSE_SIDE,
             weights: FitnessWeights::default(),
         }
     }
@@ -115,20 +121,37 @@ fn pick(cells: &[((usize, usize), f64)], keep: impl Fn(Cell) -> bool) -> Option<
         .map(|(c, _)| c)
 }
 
-impl GlobalPlanner for MetaheuristicPlanner {
-    fn name(&self) -> &str {
-        &self.config.name
-    }
+/// What the optimizer produced on one (possibly coarse) map, before the polishing.
+struct Optimized {
+    /// The optimizer's best decoded path (grid units of the map it ran on), `None` for no path.
+    best: Option<Vec<Point>>,
+    /// The archive's paths (MANOA+'s candidates), best first.
+    archive: Vec<Vec<Point>>,
+    nfev: u64,
+    convergence: Vec<(u64, f64)>,
+    searches: u64,
+    joins: u64,
+}
 
-    fn plan(&self, map: &GridMap, req: &PlanRequest, rng: &mut Rng) -> Result<Plan, Error> {
-        let t = std::time::Instant::now();
+impl Optimized {
+    fn none(nfev: u64) -> Optimized {
+        Optimized {
+            best: None,
+            archive: Vec::new(),
+            nfev,
+            convergence: Vec::new(),
+            searches: 0,
+            joins: 0,
+        }
+    }
+}
+
+impl MetaheuristicPlanner {
+    /// The optimizer on `map` for the validated `ends` (grid units of `map`).
+    fn optimize(&self, map: &GridMap, ends: &Endpoints, seed: u64) -> Result<Optimized, Error> {
         let cfg = &self.config;
-        let ends = validate_request(map, req)?;
-        let seed: u64 = rng.random();
         let Some(start_cell) = pick(&ends.start_cells, |_| true) else {
-            let mut p = Plan::no_path(0, 0);
-            p.wall_time_s = t.elapsed().as_secs_f64();
-            return Ok(p);
+            return Ok(Optimized::none(0));
         };
         let graph = super::cells::CellGraph::new(map, ends.d, start_cell);
         let goal_cell = pick(&ends.goal_cells, |c| graph.reachable(c));
@@ -145,9 +168,7 @@ impl GlobalPlanner for MetaheuristicPlanner {
             )
         });
         let Some(mut problem) = problem else {
-            let mut p = Plan::no_path(0, 0);
-            p.wall_time_s = t.elapsed().as_secs_f64();
-            return Ok(p);
+            return Ok(Optimized::none(0));
         };
         problem.weights = cfg.weights;
         let polish = cfg.refine || cfg.corridor > 0;
@@ -177,50 +198,169 @@ impl GlobalPlanner for MetaheuristicPlanner {
         )
         .map_err(|e| Error::param("optimizer", cfg.optimizer_name(), e.to_string()))?;
         let decoded = problem.decode(&run.best_x);
-        let mut pts: Vec<Point> = decoded.points;
         let (joins, astar_joins) = problem.join_work();
-        let mut searches = astar_joins + u64::from(seeded.first.is_some());
-        if decoded.unjoined > 0 {
-            let mut p = Plan::no_path(0, run.nfev);
-            p.wall_time_s = t.elapsed().as_secs_f64();
-            p.convergence = run.history.curve();
-            (p.searches, p.repairs) = (searches, joins);
-            return Ok(p);
+        Ok(Optimized {
+            best: (decoded.unjoined == 0).then_some(decoded.points),
+            archive: problem.archive().into_iter().map(|c| c.1).collect(),
+            nfev: run.nfev,
+            convergence: run.history.curve(),
+            searches: astar_joins + u64::from(seeded.first.is_some()),
+            joins,
+        })
+    }
+
+    /// Our polishing of the optimizer's best path `pts` and its archive `cands` (grid units of
+    /// `map`): the corner refinement and the corridor step, the shortest result kept. Returns
+    /// the path and the (searches, expansions) spent.
+    fn polish(
+        &self,
+        map: &GridMap,
+        ends: &Endpoints,
+        pts: Vec<Point>,
+        mut cands: Vec<Vec<Point>>,
+    ) -> (Vec<Point>, u64, u64) {
+        let cfg = &self.config;
+        let (mut searches, mut expansions) = (0, 0);
+        if !(cfg.refine || cfg.corridor > 0) {
+            return (pts, searches, expansions);
         }
-        let mut expansions = 0;
-        if polish {
-            let index = cfg.refine.then(|| CornerIndex::new(map, ends.d));
-            let mut cands: Vec<Vec<Point>> = problem.archive().into_iter().map(|c| c.1).collect();
-            if !cands.contains(&pts) {
-                cands.insert(0, pts.clone());
-            }
-            let mut best: Option<(f64, Vec<Point>)> = None;
-            for c in cands {
-                let mut q = c;
-                if let Some(index) = &index {
-                    let r = refine(map, index, &q, ends.d, 2, 50);
-                    if crate::geom::polyline_clear(map, &r, ends.d) {
-                        q = r;
-                    }
-                }
-                if cfg.corridor > 0 {
-                    let (r, work) = corridor(map, &ends, &q, cfg.corridor, CORRIDOR_ROUNDS);
-                    searches += work.searches;
-                    expansions += work.expansions;
+        let index = cfg.refine.then(|| CornerIndex::new(map, ends.d));
+        if !cands.contains(&pts) {
+            cands.insert(0, pts.clone());
+        }
+        let mut best: Option<(f64, Vec<Point>)> = None;
+        for c in cands {
+            let mut q = c;
+            if let Some(index) = &index {
+                let r = refine(map, index, &q, ends.d, 2, 50);
+                if crate::geom::polyline_clear(map, &r, ends.d) {
                     q = r;
                 }
-                let l = polyline_length(&q);
-                if best.as_ref().is_none_or(|b| l < b.0 - 1e-12) {
-                    best = Some((l, q));
-                }
             }
-            if let Some((_, q)) = best {
-                pts = q;
+            if cfg.corridor > 0 {
+                let (r, work) = corridor(map, ends, &q, cfg.corridor, CORRIDOR_ROUNDS);
+                searches += work.searches;
+                expansions += work.expansions;
+                q = r;
+            }
+            let l = polyline_length(&q);
+            if best.as_ref().is_none_or(|b| l < b.0 - 1e-12) {
+                best = Some((l, q));
             }
         }
-        let mut plan = Plan::found(Path::from_grid(map, &pts), expansions, run.nfev);
-        plan.convergence = run.history.curve();
-        (plan.searches, plan.repairs) = (searches, joins);
+        (best.map_or(pts, |b| b.1), searches, expansions)
+    }
+
+    /// The plan on `map` itself (the paper's method, plus our polishing when configured).
+    fn plan_direct(&self, map: &GridMap, ends: &Endpoints, seed: u64) -> Result<Plan, Error> {
+        let o = self.optimize(map, ends, seed)?;
+        let Some(best) = o.best else {
+            return Ok(o.into_no_path());
+        };
+        let (pts, s, e) = self.polish(map, ends, best, o.archive);
+        let mut plan = Plan::found(Path::from_grid(map, &pts), e, o.nfev);
+        plan.convergence = o.convergence;
+        (plan.searches, plan.repairs) = (o.searches + s, o.joins);
+        plan.coarse_factor = 1;
+        Ok(plan)
+    }
+
+    /// The plan on a coarse grid of `k × k` blocks (see [`super::coarse`]), then `⌈k / 2⌉`,
+    /// then the A* fallback.
+    fn plan_coarse(
+        &self,
+        map: &GridMap,
+        req: &PlanRequest,
+        ends: &Endpoints,
+        seed: u64,
+        mut k: usize,
+    ) -> Result<Plan, Error> {
+        let cfg = &self.config;
+        let mut spent = Optimized::none(0);
+        while k > 1 {
+            let cmap = coarse::coarsen(map, k)?;
+            let kf = k as f64;
+            let cends = Endpoints {
+                start: (ends.start.0 / kf, ends.start.1 / kf),
+                goal: (ends.goal.0 / kf, ends.goal.1 / kf),
+                d: ends.d / kf,
+                start_cells: coarse::anchors(map, &cmap, k, ends.start, ends.d),
+                goal_cells: coarse::anchors(map, &cmap, k, ends.goal, ends.d),
+            };
+            let o = self.optimize(&cmap, &cends, seed)?;
+            spent.nfev += o.nfev;
+            spent.searches += o.searches;
+            spent.joins += o.joins;
+            if let Some(best) = &o.best {
+                let fine = |p: &[Point]| {
+                    let mut q = coarse::to_fine(p, k, ends.start, ends.goal);
+                    if cfg.simplify {
+                        q = simplify_grid(map, &q, ends.d);
+                    }
+                    q
+                };
+                let pts = fine(best);
+                if crate::geom::polyline_clear(map, &pts, ends.d) {
+                    let cands = o
+                        .archive
+                        .iter()
+                        .map(|c| fine(c))
+                        .filter(|c| crate::geom::polyline_clear(map, c, ends.d))
+                        .collect();
+                    let (pts, s, e) = self.polish(map, ends, pts, cands);
+                    let mut plan = Plan::found(Path::from_grid(map, &pts), e, spent.nfev);
+                    plan.convergence = o.convergence;
+                    (plan.searches, plan.repairs) = (spent.searches + s, spent.joins);
+                    plan.coarse_factor = k as u32;
+                    return Ok(plan);
+                }
+            }
+            k = if k > 2 { k.div_ceil(2) } else { 1 };
+        }
+        // no coarse path: the grid A* path, simplified (and polished), marked as a fallback
+        let a = crate::global::AStar.plan(map, req, &mut crate::rng_from_seed(seed))?;
+        if a.status != crate::global::PlanStatus::Ok {
+            let mut p = spent.into_no_path();
+            p.expansions = a.expansions;
+            p.fallback = true;
+            return Ok(p);
+        }
+        let mut pts = simplify_grid(map, &a.path.to_grid(map), ends.d);
+        let (q, s, e) = self.polish(map, ends, pts, Vec::new());
+        pts = q;
+        let mut plan = Plan::found(Path::from_grid(map, &pts), a.expansions + e, spent.nfev);
+        (plan.searches, plan.repairs) = (spent.searches + s + 1, spent.joins);
+        plan.coarse_factor = 1;
+        plan.fallback = true;
+        Ok(plan)
+    }
+}
+
+impl Optimized {
+    fn into_no_path(self) -> Plan {
+        let mut p = Plan::no_path(0, self.nfev);
+        p.convergence = self.convergence;
+        (p.searches, p.repairs) = (self.searches, self.joins);
+        p.coarse_factor = 1;
+        p
+    }
+}
+
+impl GlobalPlanner for MetaheuristicPlanner {
+    fn name(&self) -> &str {
+        &self.config.name
+    }
+
+    fn plan(&self, map: &GridMap, req: &PlanRequest, rng: &mut Rng) -> Result<Plan, Error> {
+        let t = std::time::Instant::now();
+        let ends = validate_request(map, req)?;
+        let seed: u64 = rng.random();
+        let k = coarse::factor(map, self.config.coarse_side);
+        let mut plan = if k == 1 {
+            self.plan_direct(map, &ends, seed)?
+        } else {
+            self.plan_coarse(map, req, &ends, seed, k)?
+        };
         plan.wall_time_s = t.elapsed().as_secs_f64();
         Ok(plan)
     }

@@ -131,6 +131,14 @@ const fn candidates(d: usize) -> OptionSpec {
         "best distinct paths polished by refine/corridor, the shortest kept (ours)",
     )
 }
+/// `coarse_side`: the same default for every metaheuristic planner.
+const COARSE: OptionSpec = num(
+    "coarse_side",
+    super::coarse::DEFAULT_COARSE_SIDE as f64,
+    0.0,
+    crate::limits::MAX_SIDE_CELLS as f64,
+    "longest map side in cells planned on directly; larger maps run on a coarse grid, 0 = never (ours)",
+);
 const fn seed_astar(d: bool) -> OptionSpec {
     switch(
         "seed_astar",
@@ -148,6 +156,7 @@ const MANOA_OPTIONS: &[OptionSpec] = &[
     refine(false),
     seed_astar(false),
     corridor(0),
+    COARSE,
 ];
 const MANOA_PLUS_OPTIONS: &[OptionSpec] = &[
     POP,
@@ -159,6 +168,7 @@ const MANOA_PLUS_OPTIONS: &[OptionSpec] = &[
     seed_astar(true),
     corridor(MANOA_PLUS_CORRIDOR),
     candidates(MANOA_PLUS_CANDIDATES),
+    COARSE,
 ];
 const NOA_OPTIONS: &[OptionSpec] = &[
     POP,
@@ -169,6 +179,7 @@ const NOA_OPTIONS: &[OptionSpec] = &[
     refine(false),
     seed_astar(false),
     corridor(0),
+    COARSE,
 ];
 /// The comparison optimizers have no inertia weight to switch.
 const OTHER_OPTIONS: &[OptionSpec] = &[
@@ -179,6 +190,7 @@ const OTHER_OPTIONS: &[OptionSpec] = &[
     refine(false),
     seed_astar(false),
     corridor(0),
+    COARSE,
 ];
 
 /// `base` with the options applied (already validated against the entry's specs).
@@ -192,6 +204,7 @@ pub fn configure(mut base: MetaConfig, o: &PlannerOptions) -> MetaConfig {
     base.seed_astar = o.bool_or("seed_astar", base.seed_astar);
     base.corridor = o.f64_or("corridor", base.corridor as f64) as usize;
     base.candidates = o.f64_or("candidates", base.candidates as f64) as usize;
+    base.coarse_side = o.f64_or("coarse_side", base.coarse_side as f64) as usize;
     base
 }
 
