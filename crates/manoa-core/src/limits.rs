@@ -11,13 +11,87 @@
 
 use crate::error::{Error, Result};
 
-/// Largest number of cells in a map (`width × height`): 2²⁴ ≈ 16.8 M cells (4096 × 4096).
-///
-/// From memory: a map costs 1 byte per cell for the occupancy, 16 for the distance field
-/// (two `f64`), and a planner adds about 16–24 more (costs, parents, open/closed marks), so
-/// 16.8 M cells take about 0.6–0.7 GB — the most a planning call may take. Ten times Nav2's
-/// warehouse map (1.7 M cells).
+/// Working memory of planning on a map, bytes per cell: the occupancy (1 B, plus its bit-packed
+/// copy), the distance field (two `f64`: 16 B, built for clearances, `inflate` and the local
+/// planners), the distance transform's row buffer while it is built (8 B) and a planner's
+/// per-cell arrays (costs, parents, open/closed stamps: 16–24 B; the metaheuristics' cell graph,
+/// loop-erasure index and join A* about the same). 48 B rounds that sum up.
+pub const PLANNING_BYTES_PER_CELL: u64 = 48;
+
+/// Default largest number of cells in a map (`width × height`): 2²⁴ ≈ 16.8 M cells (4096 × 4096),
+/// so planning takes at most 2²⁴ × [`PLANNING_BYTES_PER_CELL`] = 0.75 GiB, ten times Nav2's
+/// warehouse map (1.7 M cells). The environment variable `MANOA_MAX_CELLS` changes it
+/// ([`max_cells`]).
 pub const MAX_CELLS: usize = 1 << 24;
+
+/// The most `MANOA_MAX_CELLS` may allow: 2³⁰ cells (48 GiB to plan on; [`MAX_SIDE_CELLS`]²),
+/// which keeps every cell index within `u32` arithmetic.
+pub const MAX_CELLS_CEILING: usize = 1 << 30;
+
+/// The environment variable that changes [`MAX_CELLS`].
+pub const MAX_CELLS_ENV: &str = "MANOA_MAX_CELLS";
+
+/// The cell limit a value of `MANOA_MAX_CELLS` gives: [`MAX_CELLS`] when unset (`None`) or
+/// empty, else a whole number in `[1, MAX_CELLS_CEILING]` (`_` separators allowed).
+///
+/// ```
+/// use manoa_core::limits::{max_cells_from, MAX_CELLS};
+/// assert_eq!(max_cells_from(None).unwrap(), MAX_CELLS);
+/// assert_eq!(max_cells_from(Some("50_000_000")).unwrap(), 50_000_000);
+/// let e = max_cells_from(Some("lots")).unwrap_err().to_string();
+/// assert!(e.starts_with("MANOA_MAX_CELLS = lots: "), "{e}");
+/// assert!(max_cells_from(Some("0")).is_err());
+/// ```
+pub fn max_cells_from(value: Option<&str>) -> Result<usize> {
+    let Some(v) = value.map(str::trim).filter(|v| !v.is_empty()) else {
+        return Ok(MAX_CELLS);
+    };
+    match v.replace('_', "").parse::<usize>() {
+        Ok(n) if (1..=MAX_CELLS_CEILING).contains(&n) => Ok(n),
+        _ => Err(Error::param(
+            MAX_CELLS_ENV,
+            v,
+            format!(
+                "the environment variable must be a whole number of cells in [1, {MAX_CELLS_CEILING}]"
+            ),
+        )),
+    }
+}
+
+/// The cell limit in force: [`MAX_CELLS`], or the value of the environment variable
+/// `MANOA_MAX_CELLS` (read on every call; see [`max_cells_from`]).
+pub fn max_cells() -> Result<usize> {
+    max_cells_from(std::env::var(MAX_CELLS_ENV).ok().as_deref())
+}
+
+/// Largest map or `.scen` file manoa reads: [`MAX_FILE_BYTES`], or 16 bytes per cell of the
+/// cell limit in force when `MANOA_MAX_CELLS` raises it.
+pub fn max_file_bytes() -> u64 {
+    let cells = max_cells().unwrap_or(MAX_CELLS) as u64;
+    MAX_FILE_BYTES.max(cells * 16)
+}
+
+/// `bytes` in GiB for a message: at most 3 significant digits.
+fn gib(bytes: f64) -> String {
+    crate::error::fmt_num(
+        format!("{:.2e}", bytes / (1u64 << 30) as f64)
+            .parse()
+            .unwrap_or(0.0),
+    )
+}
+
+/// A cell count for a message: `400 M` (`≥ 10⁶`), else the number.
+fn count_text(n: u128) -> String {
+    if n >= 1_000_000 {
+        let m = n as f64 / 1e6;
+        format!(
+            "{} M",
+            crate::error::fmt_num(format!("{m:.2e}").parse().unwrap_or(m))
+        )
+    } else {
+        n.to_string()
+    }
+}
 
 /// Largest side of a map in cells: 2¹⁵ = 32768 (a long thin map within [`MAX_CELLS`]; keeps
 /// every cell index and `side²` well inside `usize`/`u32` arithmetic).
@@ -155,14 +229,17 @@ pub const MAX_GENERATOR_PROPOSALS: usize = 10_000_000;
 /// scan millions of cells per proposal for [`MAX_GENERATOR_PROPOSALS`] proposals.
 pub const MAX_GENERATOR_CELL_TESTS: usize = 200_000_000;
 
-/// Checks a map size against [`MAX_SIDE_CELLS`] and [`MAX_CELLS`]; `key` names the input
-/// (`width`, `map.width`, …) in the error.
+/// Checks a map size against [`MAX_SIDE_CELLS`] and the cell limit in force ([`max_cells`]:
+/// [`MAX_CELLS`] unless `MANOA_MAX_CELLS` changes it), before anything of that size is allocated;
+/// `key` names the input (`width`, `map.width`, …) in the error, which also gives the memory
+/// planning would need at [`PLANNING_BYTES_PER_CELL`] bytes per cell.
 ///
 /// ```
 /// use manoa_core::limits::check_cells;
 /// assert!(check_cells("map", 4096, 4096).is_ok());
 /// let e = check_cells("map", 20000, 20000).unwrap_err().to_string();
-/// assert!(e.starts_with("map = 20000×20000 cells: more than the limit of 16777216 cells"), "{e}");
+/// assert!(e.starts_with("map = 20000×20000 cells: 400 M cells need about 17.9 GiB to plan on"), "{e}");
+/// assert!(e.contains("more than the limit of 16777216 cells (0.75 GiB; set MANOA_MAX_CELLS"), "{e}");
 /// ```
 pub fn check_cells(key: &str, width: usize, height: usize) -> Result<()> {
     if width > MAX_SIDE_CELLS || height > MAX_SIDE_CELLS {
@@ -172,13 +249,20 @@ pub fn check_cells(key: &str, width: usize, height: usize) -> Result<()> {
             format!("a side is longer than the limit of {MAX_SIDE_CELLS} cells"),
         ));
     }
-    if width.saturating_mul(height) > MAX_CELLS {
+    let limit = max_cells()?;
+    let cells = width as u128 * height as u128;
+    if cells > limit as u128 {
+        let b = PLANNING_BYTES_PER_CELL as f64;
         return Err(Error::param(
             key,
             format!("{width}×{height} cells"),
             format!(
-                "more than the limit of {MAX_CELLS} cells (about 0.7 GB to plan on; \
-                 crop or coarsen the map)"
+                "{} cells need about {} GiB to plan on ({PLANNING_BYTES_PER_CELL} B per cell), \
+                 more than the limit of {limit} cells ({} GiB; set {MAX_CELLS_ENV} to change it, \
+                 or crop or coarsen the map)",
+                count_text(cells),
+                gib(cells as f64 * b),
+                gib(limit as f64 * b),
             ),
         ));
     }
@@ -244,6 +328,9 @@ mod tests {
         assert!(e.starts_with("map.width = 1048576×2 cells"), "{e}");
         assert!(e.contains("32768"), "{e}");
         assert!(check_cells("m", MAX_SIDE_CELLS, MAX_CELLS / MAX_SIDE_CELLS).is_ok());
+        assert_eq!(count_text(400_000_000), "400 M");
+        assert_eq!(count_text(1_234_567), "1.23 M");
+        assert_eq!(gib(16_777_216.0 * 48.0), "0.75");
         assert!(check_cells("m", MAX_SIDE_CELLS, MAX_CELLS / MAX_SIDE_CELLS + 1).is_err());
         assert!(check_cells("m", usize::MAX, usize::MAX).is_err());
         for r in [0.0, -1.0, f64::NAN, f64::INFINITY, 1e-300, 1e-5, 1e5] {

@@ -52,6 +52,8 @@ impl PyGridMap {
     ) -> PyResult<Self> {
         let a = array.as_array();
         let (h, w) = a.dim();
+        // before the copy: a 20000 × 20000 array is refused without another 400 MB
+        manoa_core::limits::check_cells("array", w, h).map_err(to_pyerr)?;
         let flags: Vec<bool> = a.iter().copied().collect();
         let mut m = GridMap::from_top_first_flags(w, h, resolution, &flags).map_err(to_pyerr)?;
         m.set_origin_m([origin.0, origin.1]).map_err(to_pyerr)?;

@@ -35,6 +35,9 @@ pub fn plan_in_map_frame(
     req: &PlanRequest,
     rng: &mut Rng,
 ) -> Result<Plan> {
+    // every planner's working memory scales with the cells: checked against the limit in force
+    // now (a map built under a larger `MANOA_MAX_CELLS` is refused here, before any allocation)
+    crate::limits::check_cells("map", map.width(), map.height())?;
     for (name, p) in [("start", req.start), ("goal", req.goal)] {
         check_inside(map, name, p)?;
     }

@@ -395,6 +395,8 @@ impl GridMap {
                 "must be a finite number ≥ 0 (metres)",
             ));
         }
+        // the distance field and the copy scale with the cells: the limit in force now
+        limits::check_cells("map", self.width, self.height)?;
         let r = radius_m / self.resolution_m;
         let field = self.distance_field();
         // a copy of the cells only (cloning the map would copy its distance field too)

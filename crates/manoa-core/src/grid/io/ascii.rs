@@ -25,6 +25,8 @@ pub fn parse_rows_at<'a>(
     source: &str,
     first_line: usize,
 ) -> Result<GridMap> {
+    let max_cells =
+        crate::limits::max_cells().map_err(|e| Error::parse(source, None, e.to_string()))?;
     let mut flags: Vec<bool> = Vec::new();
     let mut width: Option<usize> = None;
     let mut height = 0usize;
@@ -47,7 +49,7 @@ pub fn parse_rows_at<'a>(
                 }
             }
             n += 1;
-            if n > crate::limits::MAX_SIDE_CELLS || flags.len() > crate::limits::MAX_CELLS {
+            if n > crate::limits::MAX_SIDE_CELLS || flags.len() > max_cells {
                 // Stop reading before the flags outgrow the largest map manoa builds.
                 let e = crate::limits::check_cells("map size", n, height + 1)
                     .err()

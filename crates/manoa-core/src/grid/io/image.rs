@@ -119,9 +119,9 @@ fn read_pgm(bytes: &[u8], source: &str) -> Result<GreyImage> {
 
 fn read_png(bytes: &[u8], source: &str) -> Result<GreyImage> {
     let bad = |e: png::DecodingError| Error::parse(source, None, format!("unreadable PNG: {e}"));
-    // Room for the largest image of [`crate::limits::MAX_CELLS`] pixels at 16-bit RGBA.
+    // Room for the largest image of [`crate::limits::max_cells`] pixels at 16-bit RGBA.
     let limits = png::Limits {
-        bytes: crate::limits::MAX_CELLS * 8,
+        bytes: crate::limits::max_cells().unwrap_or(crate::limits::MAX_CELLS) * 8,
     };
     let mut decoder = png::Decoder::new_with_limits(std::io::Cursor::new(bytes), limits);
     decoder.set_transformations(png::Transformations::EXPAND | png::Transformations::STRIP_16);

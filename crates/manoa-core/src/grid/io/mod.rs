@@ -46,12 +46,13 @@ fn read_bytes(path: &Path) -> Result<Vec<u8>> {
         message: io_message(&e),
     };
     let len = std::fs::metadata(path).map_err(io)?.len();
-    if len > crate::limits::MAX_FILE_BYTES {
+    let limit = crate::limits::max_file_bytes();
+    if len > limit {
         return Err(Error::Io {
             path: path.display().to_string(),
             message: format!(
                 "file of {len} bytes is larger than the limit of {} bytes for a map or scenario file",
-                crate::limits::MAX_FILE_BYTES
+                limit
             ),
         });
     }
