@@ -9,7 +9,7 @@ Maps (read from ``../shared/benchmarks``, skipped with a note when absent):
 - ``depot``: Nav2's depot SLAM map, 604 × 307 cells at 0.05 m (unknown space blocked);
 - ``depot×3``: the same with every cell split into 3 × 3 (1812 × 921 = 1.7 M cells at 0.0167 m, the
   size of Nav2's warehouse map).
-Maps whose longer side exceeds a planner's ``coarse_side`` (default 128 cells) are planned on a coarse
+Maps whose longer side exceeds a planner's ``coarse_side`` (default 100 cells) are planned on a coarse
 grid of k × k blocks (``crates/manoa-core/src/global/meta/coarse.rs``); the plan's ``coarse_factor``
 is that k and ``fallback`` says the coarse grids had no path (the result is then A*'s path, simplified).
 Queries: seeded free cell centres at least ``--min-distance`` metres apart in the largest free region

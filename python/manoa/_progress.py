@@ -9,9 +9,12 @@ from __future__ import annotations
 import contextlib
 import sys
 import threading
-from typing import Any, Iterator
+from typing import Any, Iterator, Optional
 
-__all__ = ["enabled", "bar", "busy"]
+__all__ = ["enabled", "bar", "busy", "AFTER_S"]
+
+#: Seconds a call runs before ``busy`` shows it (and ``bar(..., delay=AFTER_S)`` appears).
+AFTER_S = 1.0
 
 
 def enabled() -> bool:
@@ -41,20 +44,24 @@ class _Silent:
         return None
 
 
-def bar(total: int, desc: str, unit: str = "it") -> Any:
+def bar(total: int, desc: str, unit: str = "it", delay: float = 0.0) -> Any:
     """A tqdm bar of ``total`` units on stderr when it is a terminal, else a silent stand-in with the
-    same ``update`` / ``set_postfix_str`` / ``close`` methods (and usable as a context manager)."""
+    same ``update`` / ``set_postfix_str`` / ``close`` methods (and usable as a context manager). With
+    ``delay`` the bar appears only once it has run that many seconds."""
     if not enabled():
         return _Silent()
     from tqdm import tqdm
 
-    return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=False, dynamic_ncols=True)
+    return tqdm(total=total, desc=desc, unit=unit, file=sys.stderr, leave=False, dynamic_ncols=True, delay=delay)
 
 
 @contextlib.contextmanager
-def busy(desc: str, after_s: float = 1.0) -> Iterator[None]:
+def busy(desc: str, after_s: Optional[float] = None) -> Iterator[None]:
     """While the body runs, shows ``desc: <elapsed>`` on a terminal once it has run longer than
-    ``after_s`` seconds (the body must release the GIL for the clock to tick, as manoa's native calls do)."""
+    ``after_s`` seconds (default :data:`AFTER_S`; the body must release the GIL for the clock to tick, as
+    manoa's native calls do)."""
+    if after_s is None:
+        after_s = AFTER_S
     if not enabled():
         yield
         return

@@ -85,7 +85,8 @@ def cmd_plan(args) -> int:
 
     if args.plot:
         check_output(args.plot, "--plot", FIGURE_EXTENSIONS)
-    m = load_map(args.map)
+    with busy(f"loading {Path(args.map).name}"):
+        m = load_map(args.map)
     options = {}
     if args.population is not None:
         options["population"] = args.population
@@ -124,6 +125,7 @@ def _add_scen(sub) -> None:
 
 def cmd_scen(args) -> int:
     from . import _native
+    from ._progress import AFTER_S, bar, busy
     from .planning import load_map, plan
 
     rows = _native.load_scen(args.scen)
@@ -134,11 +136,14 @@ def cmd_scen(args) -> int:
     scen_dir = Path(args.scen).resolve().parent
     maps = {}
     out = []
+    progress = bar(len(rows), f"{Path(args.scen).name} ({args.planner})", unit="row", delay=AFTER_S)
     for r in rows:
+        progress.update(1)
         map_path = Path(args.map) if args.map else scen_dir / Path(r["map"]).name
         key = str(map_path)
         if key not in maps:
-            maps[key] = load_map(map_path)
+            with busy(f"loading {map_path.name}"):
+                maps[key] = load_map(map_path)
         ox, oy = maps[key].origin  # the row's cells, in the map's frame
         start, goal = (r["start"][0] + ox, r["start"][1] + oy), (r["goal"][0] + ox, r["goal"][1] + oy)
         p = plan(maps[key], start, goal, planner=args.planner)
@@ -146,6 +151,7 @@ def cmd_scen(args) -> int:
         out.append({"line": r["line"], "bucket": r["bucket"], "start": start, "goal": goal,
                     "status": p.status, "length_m": p.length_m if p.ok else None, "optimum_m": opt,
                     "ratio": (p.length_m / opt) if (p.ok and opt > 0) else None, "wall_ms": p.wall_ms})
+    progress.close()
     ok = [o for o in out if o["status"] == "ok"]
     ratios = [o["ratio"] for o in ok if o["ratio"] is not None]
     total = {"rows": len(out), "ok": len(ok), "planner": args.planner,

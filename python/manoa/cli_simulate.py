@@ -46,7 +46,8 @@ def cmd_simulate(args) -> int:
         check_output(args.html, "--html", (".html", ".htm"))
     if args.trace:
         check_output(args.trace, "--trace")
-    scenario = load_scenario(args.scenario)
+    with busy(f"loading {Path(args.scenario).name}"):
+        scenario = load_scenario(args.scenario)
     with busy(f"simulating {Path(args.scenario).name}"):
         res = simulate(scenario, seed=args.seed, trace=bool(args.trace or args.gif or args.html))
     outputs = []

@@ -29,9 +29,12 @@ use crate::geom::{self, Point};
 use crate::grid::GridMap;
 
 /// Default `coarse_side`: the longest map side, in cells, the optimizer works on directly
-/// (the paper's maps are 20–40 cells, Moving AI's `*-32-32-*` 32: all below it, so their
-/// plans are exactly the paper's method).
-pub const DEFAULT_COARSE_SIDE: usize = 128;
+/// (the paper's maps are 20–40 cells, Moving AI's `*-32-32-*` 32 and `bench/bench_manoa.py`'s
+/// 100: all within it, so their plans are exactly the paper's method). On Nav2's depot
+/// (604 × 307) it gives `k = 7`: an 87 × 44 coarse grid, 0.2–0.7 s per plan with MANOA at the
+/// default budget (1.5–2 s at 128, 0.1–0.4 s at 64; lengths within a few per cent of each other,
+/// `bench/README.md`).
+pub const DEFAULT_COARSE_SIDE: usize = 100;
 
 /// How far (Chebyshev, in coarse cells) the start and goal look for a coarse cell to link to.
 pub const ANCHOR_RADIUS: i64 = 3;
@@ -41,8 +44,8 @@ pub const ANCHOR_RADIUS: i64 = 3;
 ///
 /// ```
 /// use manoa_core::{GridMap, global::meta::coarse::factor};
-/// assert_eq!(factor(&GridMap::new(40, 40, 1.0).unwrap(), 128), 1);
-/// assert_eq!(factor(&GridMap::new(604, 307, 0.05).unwrap(), 128), 5);
+/// assert_eq!(factor(&GridMap::new(100, 100, 1.0).unwrap(), 100), 1);
+/// assert_eq!(factor(&GridMap::new(604, 307, 0.05).unwrap(), 100), 7);
 /// assert_eq!(factor(&GridMap::new(604, 307, 0.05).unwrap(), 0), 1);
 /// ```
 pub fn factor(map: &GridMap, coarse_side: usize) -> usize {
