@@ -71,13 +71,16 @@ pub fn max_file_bytes() -> u64 {
     MAX_FILE_BYTES.max(cells * 16)
 }
 
-/// `bytes` in GiB for a message: at most 3 significant digits.
-fn gib(bytes: f64) -> String {
-    crate::error::fmt_num(
-        format!("{:.2e}", bytes / (1u64 << 30) as f64)
-            .parse()
-            .unwrap_or(0.0),
-    )
+/// `bytes` for a message, in B, KiB, MiB or GiB (the largest unit it reaches half of), at most
+/// 3 significant digits: `17.9 GiB`, `0.75 GiB`, `192 B`.
+fn mem_text(bytes: f64) -> String {
+    let units = [("GiB", 30), ("MiB", 20), ("KiB", 10)];
+    let (unit, v) = units
+        .iter()
+        .find(|&&(_, s)| bytes >= 0.5 * (1u64 << s) as f64)
+        .map_or(("B", bytes), |&(u, s)| (u, bytes / (1u64 << s) as f64));
+    let v: f64 = format!("{v:.2e}").parse().unwrap_or(v);
+    format!("{} {unit}", crate::error::fmt_num(v))
 }
 
 /// A cell count for a message: `400 M` (`≥ 10⁶`), else the number.
@@ -257,12 +260,12 @@ pub fn check_cells(key: &str, width: usize, height: usize) -> Result<()> {
             key,
             format!("{width}×{height} cells"),
             format!(
-                "{} cells need about {} GiB to plan on ({PLANNING_BYTES_PER_CELL} B per cell), \
-                 more than the limit of {limit} cells ({} GiB; set {MAX_CELLS_ENV} to change it, \
+                "{} cells need about {} to plan on ({PLANNING_BYTES_PER_CELL} B per cell), \
+                 more than the limit of {limit} cells ({}; set {MAX_CELLS_ENV} to change it, \
                  or crop or coarsen the map)",
                 count_text(cells),
-                gib(cells as f64 * b),
-                gib(limit as f64 * b),
+                mem_text(cells as f64 * b),
+                mem_text(limit as f64 * b),
             ),
         ));
     }
@@ -330,7 +333,10 @@ mod tests {
         assert!(check_cells("m", MAX_SIDE_CELLS, MAX_CELLS / MAX_SIDE_CELLS).is_ok());
         assert_eq!(count_text(400_000_000), "400 M");
         assert_eq!(count_text(1_234_567), "1.23 M");
-        assert_eq!(gib(16_777_216.0 * 48.0), "0.75");
+        assert_eq!(mem_text(16_777_216.0 * 48.0), "0.75 GiB");
+        assert_eq!(mem_text(400e6 * 48.0), "17.9 GiB");
+        assert_eq!(mem_text(4.0 * 48.0), "192 B");
+        assert_eq!(mem_text(1.5 * 1048576.0), "1.5 MiB");
         assert!(check_cells("m", MAX_SIDE_CELLS, MAX_CELLS / MAX_SIDE_CELLS + 1).is_err());
         assert!(check_cells("m", usize::MAX, usize::MAX).is_err());
         for r in [0.0, -1.0, f64::NAN, f64::INFINITY, 1e-300, 1e-5, 1e5] {
