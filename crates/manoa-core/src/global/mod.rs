@@ -121,8 +121,9 @@ pub struct Plan {
     /// the map itself (the paper's method), `k > 1` on a grid coarsened `k × k`
     /// ([`meta::coarse`]); 0 for graph searches.
     pub coarse_factor: u32,
-    /// Metaheuristic planners: no coarse grid had a path, so the path is the grid A* path,
-    /// simplified (and polished as configured): not the optimizer's ([`meta::coarse`]).
+    /// Metaheuristic planners: the coarse grid (of `coarse_factor`) had no path, so the path is
+    /// the grid A* path, simplified (and polished as configured) — not the optimizer's
+    /// ([`meta::coarse`]); with `NoPath`, A* found none either.
     pub fallback: bool,
 }
 

@@ -19,9 +19,10 @@
 //! simplified again on the map itself, and MANOA+'s refinement and corridor step run on the map.
 //!
 //! What is lost: a passage narrower than about `2k − 1` cells (plus twice the clearance) may be
-//! closed on the coarse grid. Then the planner tries `⌈k / 2⌉`, and when that fails too (or `k`
-//! reaches 1 on a map still above the limit) it returns the grid A* path, simplified, with
-//! `fallback` set on the plan: never a silent `no_path` for a reachable goal, never minutes.
+//! closed on the coarse grid. Then the planner returns the grid A* path, simplified (and polished
+//! as configured), with `fallback` set on the plan: never a silent `no_path` for a reachable goal,
+//! never minutes. (A second, finer coarse grid was tried and dropped: on the depot `k = 4` took
+//! 2–4 s, beyond the 2 s target.)
 
 use super::cells::Cell;
 use crate::error::Result;

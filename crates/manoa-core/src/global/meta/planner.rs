@@ -265,72 +265,65 @@ impl MetaheuristicPlanner {
         Ok(plan)
     }
 
-    /// The plan on a coarse grid of `k × k` blocks (see [`super::coarse`]), then `⌈k / 2⌉`,
-    /// then the A* fallback.
+    /// The plan on a coarse grid of `k × k` blocks (see [`super::coarse`]), else the A*
+    /// fallback.
     fn plan_coarse(
         &self,
         map: &GridMap,
         req: &PlanRequest,
         ends: &Endpoints,
         seed: u64,
-        mut k: usize,
+        k: usize,
     ) -> Result<Plan, Error> {
         let cfg = &self.config;
-        let mut spent = Optimized::none(0);
-        while k > 1 {
-            let cmap = coarse::coarsen(map, k)?;
-            let kf = k as f64;
-            let cends = Endpoints {
-                start: (ends.start.0 / kf, ends.start.1 / kf),
-                goal: (ends.goal.0 / kf, ends.goal.1 / kf),
-                d: ends.d / kf,
-                start_cells: coarse::anchors(map, &cmap, k, ends.start, ends.d),
-                goal_cells: coarse::anchors(map, &cmap, k, ends.goal, ends.d),
-            };
-            let o = self.optimize(&cmap, &cends, seed)?;
-            spent.nfev += o.nfev;
-            spent.searches += o.searches;
-            spent.joins += o.joins;
-            if let Some(best) = &o.best {
-                let fine = |p: &[Point]| {
-                    let mut q = coarse::to_fine(p, k, ends.start, ends.goal);
-                    if cfg.simplify {
-                        q = simplify_grid(map, &q, ends.d);
-                    }
-                    q
-                };
-                let pts = fine(best);
-                if crate::geom::polyline_clear(map, &pts, ends.d) {
-                    let cands = o
-                        .archive
-                        .iter()
-                        .map(|c| fine(c))
-                        .filter(|c| crate::geom::polyline_clear(map, c, ends.d))
-                        .collect();
-                    let (pts, s, e) = self.polish(map, ends, pts, cands);
-                    let mut plan = Plan::found(Path::from_grid(map, &pts), e, spent.nfev);
-                    plan.convergence = o.convergence;
-                    (plan.searches, plan.repairs) = (spent.searches + s, spent.joins);
-                    plan.coarse_factor = k as u32;
-                    return Ok(plan);
-                }
+        let cmap = coarse::coarsen(map, k)?;
+        let kf = k as f64;
+        let cends = Endpoints {
+            start: (ends.start.0 / kf, ends.start.1 / kf),
+            goal: (ends.goal.0 / kf, ends.goal.1 / kf),
+            d: ends.d / kf,
+            start_cells: coarse::anchors(map, &cmap, k, ends.start, ends.d),
+            goal_cells: coarse::anchors(map, &cmap, k, ends.goal, ends.d),
+        };
+        let o = self.optimize(&cmap, &cends, seed)?;
+        let fine = |p: &[Point]| {
+            let mut q = coarse::to_fine(p, k, ends.start, ends.goal);
+            if cfg.simplify {
+                q = simplify_grid(map, &q, ends.d);
             }
-            k = if k > 2 { k.div_ceil(2) } else { 1 };
+            q
+        };
+        let pts = o.best.as_deref().map(fine);
+        if let Some(pts) = pts.filter(|p| crate::geom::polyline_clear(map, p, ends.d)) {
+            let cands = o
+                .archive
+                .iter()
+                .map(|c| fine(c))
+                .filter(|c| crate::geom::polyline_clear(map, c, ends.d))
+                .collect();
+            let (pts, s, e) = self.polish(map, ends, pts, cands);
+            let mut plan = Plan::found(Path::from_grid(map, &pts), e, o.nfev);
+            plan.convergence = o.convergence;
+            (plan.searches, plan.repairs) = (o.searches + s, o.joins);
+            plan.coarse_factor = k as u32;
+            return Ok(plan);
         }
         // no coarse path: the grid A* path, simplified (and polished), marked as a fallback
         let a = crate::global::AStar.plan(map, req, &mut crate::rng_from_seed(seed))?;
-        if a.status != crate::global::PlanStatus::Ok {
-            let mut p = spent.into_no_path();
-            p.expansions = a.expansions;
-            p.fallback = true;
-            return Ok(p);
-        }
-        let mut pts = simplify_grid(map, &a.path.to_grid(map), ends.d);
-        let (q, s, e) = self.polish(map, ends, pts, Vec::new());
-        pts = q;
-        let mut plan = Plan::found(Path::from_grid(map, &pts), a.expansions + e, spent.nfev);
-        (plan.searches, plan.repairs) = (spent.searches + s + 1, spent.joins);
-        plan.coarse_factor = 1;
+        let mut plan = if a.status == crate::global::PlanStatus::Ok {
+            let pts = simplify_grid(map, &a.path.to_grid(map), ends.d);
+            let (pts, s, e) = self.polish(map, ends, pts, Vec::new());
+            let mut p = Plan::found(Path::from_grid(map, &pts), a.expansions + e, o.nfev);
+            p.searches = o.searches + s + 1;
+            p
+        } else {
+            let mut p = Plan::no_path(a.expansions, o.nfev);
+            p.searches = o.searches + 1;
+            p
+        };
+        plan.convergence = o.convergence;
+        plan.repairs = o.joins;
+        plan.coarse_factor = k as u32;
         plan.fallback = true;
         Ok(plan)
     }
