@@ -83,27 +83,17 @@ fn a_passage_the_coarse_grid_closes_falls_back_visibly() {
 fn maps_within_coarse_side_are_planned_on_the_map_itself() {
     let m = blocks(60, 60, 5);
     let (s, g) = ((0.5, 0.5), (59.5, 59.5));
+    let with_side = |side: f64| {
+        let o = PlannerOptions::new().with_f64("coarse_side", side);
+        plan("manoa", &m, s, g, 0.0, o)
+    };
     let default = plan("manoa", &m, s, g, 0.0, PlannerOptions::new());
-    let off = plan(
-        "manoa",
-        &m,
-        s,
-        g,
-        0.0,
-        PlannerOptions::new().with_f64("coarse_side", 0.0),
-    );
+    let off = with_side(0.0);
     assert_eq!(default.coarse_factor, 1);
     assert!(!default.fallback);
     assert_eq!(default.path, off.path);
     // a lower coarse_side coarsens the same map
-    let coarse = plan(
-        "manoa",
-        &m,
-        s,
-        g,
-        0.0,
-        PlannerOptions::new().with_f64("coarse_side", 30.0),
-    );
+    let coarse = with_side(30.0);
     assert_eq!(coarse.coarse_factor, 2);
     assert!(coarse.path.is_valid(&m, 0.0));
 }
