@@ -76,9 +76,16 @@ def test_manoa_on_the_depot_runs_on_a_coarse_grid(cli):
             timeout=120)
     assert r.returncode == 0, r.stderr
     d = json.loads(r.stdout)
-    assert d["coarse_factor"] == 7 and d["fallback"] is False
+    assert d["coarse_factor"] == 7 and d["fallback"] is False and d["evaluations"] == 2000
     assert d["path"][0] == [14, 1.5] and d["path"][-1] == [28.5, 10.5]
     m = manoa.GridMap.load(str(ROS / "depot.yaml"))
     theta = manoa.plan(m, (14, 1.5), (28.5, 10.5), planner="theta")
     assert theta.length_m <= d["length_m"] < 1.2 * theta.length_m
     assert math.isclose(d["length_m"], float(np.sum(np.linalg.norm(np.diff(np.array(d["path"]), axis=0), axis=1))))
+
+
+@pytest.mark.skipif(not (ROS / "depot.yaml").is_file(), reason="the ROS benchmark folder is absent")
+def test_the_papers_method_at_full_size_on_the_depot_is_refused_not_ground():
+    m = manoa.GridMap.load(str(ROS / "depot.yaml"))
+    with pytest.raises(manoa.ParameterError, match=r"fe_budget = 2000: on a grid of 604 cells a side"):
+        manoa.plan(m, (14, 1.5), (28.5, 10.5), planner="manoa", coarse_side=0)

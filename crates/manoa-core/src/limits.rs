@@ -218,6 +218,50 @@ pub fn check_window_work(
     Ok(())
 }
 
+/// Most work one metaheuristic plan may ask for: `fe_budget × side³ ≤ 3 × 10¹⁰`, `side` the
+/// longer side (cells) of the grid the optimizer runs on (the map's, or its coarse grid's).
+///
+/// From time: each evaluation decodes one must-pass cell per lane (up to `side` lanes) and joins
+/// consecutive ones by insertion or A* (up to `side²` cells), and the measured cost follows
+/// `side³` per FE: MANOA at 2000 FEs, corner to corner on 35 % random block maps, ran at
+/// 0.44–0.53 × 10⁹ units a second on 40, 70 and 100-cell maps (0.28, 1.3 and 4.5 s; open SLAM maps
+/// are ~10× faster). The limit is ≈ 60 s at that rate. It admits the largest FE budget (200 000)
+/// on the paper's 40-cell maps (≈ 28 s) and 2000 FEs on a 100-cell map or a coarse grid of the
+/// default `coarse_side`; it refuses the paper's method at full size on Nav2's depot
+/// (`coarse_side = 0`: 2000 × 604³ = 4.4 × 10¹¹, measured 92 s to over 5 minutes).
+pub const MAX_META_WORK: f64 = 3e10;
+
+/// Checks a metaheuristic plan's work (see [`MAX_META_WORK`]) before anything is allocated.
+///
+/// ```
+/// use manoa_core::limits::check_meta_work;
+/// assert!(check_meta_work(2000, 40, 604, 1).is_ok());
+/// assert!(check_meta_work(2000, 87, 604, 7).is_ok());
+/// let e = check_meta_work(2000, 604, 604, 1).unwrap_err().to_string();
+/// assert!(e.starts_with("fe_budget = 2000: "), "{e}");
+/// ```
+pub fn check_meta_work(fe_budget: u64, side: usize, map_side: usize, k: usize) -> Result<()> {
+    let work = fe_budget as f64 * (side as f64).powi(3);
+    if work > MAX_META_WORK {
+        let grid = if k > 1 {
+            format!(
+                "a coarse grid of {side} cells a side ({k} × {k} blocks of the map's {map_side})"
+            )
+        } else {
+            format!("a grid of {side} cells a side")
+        };
+        return Err(Error::param(
+            "fe_budget",
+            fe_budget,
+            format!(
+                "on {grid}, fe_budget × side³ = {work:.2e}, more than the limit of {MAX_META_WORK:.0e} \
+                 (about a minute of planning): lower fe_budget or coarse_side"
+            ),
+        ));
+    }
+    Ok(())
+}
+
 /// Most obstacles the random-map generator proposes for one map: 10⁷ (a few seconds at a few
 /// hundred nanoseconds per proposal and its connectivity test). Maps up to 200 000 cells never
 /// reach it (blocks: `50 × cells` proposals; single cells: at most 4 passes over the cells, up

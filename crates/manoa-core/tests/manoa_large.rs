@@ -97,3 +97,27 @@ fn maps_within_coarse_side_are_planned_on_the_map_itself() {
     assert_eq!(coarse.coarse_factor, 2);
     assert!(coarse.path.is_valid(&m, 0.0));
 }
+
+#[test]
+fn the_papers_method_at_full_size_on_a_large_map_is_refused_before_it_starts() {
+    let m = GridMap::new(700, 20, 1.0).unwrap();
+    let req = PlanRequest::new((0.5, 10.5), (699.5, 10.5), 0.0);
+    let off = PlannerOptions::new().with_f64("coarse_side", 0.0);
+    let t = std::time::Instant::now();
+    let e = planner_with_options("manoa", &off)
+        .unwrap()
+        .plan(&m, &req, &mut rng_from_seed(0))
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.starts_with("fe_budget = 2000: on a grid of 700 cells a side"),
+        "{e}"
+    );
+    assert!(t.elapsed().as_secs_f64() < 0.5);
+    // the default coarse grid (7 × 7 blocks, 100 cells a side) plans it
+    let p = planner_with_options("manoa", &PlannerOptions::new())
+        .unwrap()
+        .plan(&m, &req, &mut rng_from_seed(0))
+        .unwrap();
+    assert_eq!((p.status, p.coarse_factor), (PlanStatus::Ok, 7));
+}

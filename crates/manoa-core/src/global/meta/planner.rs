@@ -60,7 +60,7 @@ pub struct MetaConfig {
     pub seed_astar: bool,
     /// Ours: the longest map side, cells, the optimizer works on directly; a larger map is
     /// planned on a coarse grid ([`super::coarse`]); 0 = never coarsen (the paper's method at
-    /// any size, and its run time).
+    /// any size, within [`crate::limits::MAX_META_WORK`]).
     pub coarse_side: usize,
     /// Fitness weights.
     pub weights: FitnessWeights,
@@ -349,6 +349,8 @@ impl GlobalPlanner for MetaheuristicPlanner {
         let ends = validate_request(map, req)?;
         let seed: u64 = rng.random();
         let k = coarse::factor(map, self.config.coarse_side);
+        let map_side = map.width().max(map.height());
+        crate::limits::check_meta_work(self.config.fe_budget, map_side.div_ceil(k), map_side, k)?;
         let mut plan = if k == 1 {
             self.plan_direct(map, &ends, seed)?
         } else {
