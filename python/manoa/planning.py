@@ -37,6 +37,10 @@ class Plan:
         the corridor step's visibility searches); 0 for graph searches.
     repairs : metaheuristic planners: joins of consecutive must-pass cells computed by the Table-1 insertion
         (cached joins counted once); 0 for graph searches.
+    extra : further keys of the native result, also in ``to_dict()``. Metaheuristic planners add
+        ``coarse_factor`` (k: the optimizer ran on a grid of k × k blocks of the map; 1 = the map itself, as on
+        every map within the planner's ``coarse_side``) and ``fallback`` (True when that coarse grid had no path
+        and the path is the grid A* path, simplified, instead of the optimizer's).
     """
 
     planner: str
