@@ -89,3 +89,15 @@ def test_the_papers_method_at_full_size_on_the_depot_is_refused_not_ground():
     m = manoa.GridMap.load(str(ROS / "depot.yaml"))
     with pytest.raises(manoa.ParameterError, match=r"fe_budget = 2000: on a grid of 604 cells a side"):
         manoa.plan(m, (14, 1.5), (28.5, 10.5), planner="manoa", coarse_side=0)
+
+
+def test_scen_progress_on_a_terminal_keeps_json_clean(capsys, monkeypatch):
+    from conftest import ROOT
+
+    monkeypatch.setattr(_progress, "enabled", lambda: True)
+    monkeypatch.setattr(_progress, "AFTER_S", 0.0)
+    code = manoa_cli.main(["scen", str(ROOT / "examples/maps/maze-32.scen"), "--limit", "3", "--json"])
+    out = capsys.readouterr()
+    assert code == 0
+    assert json.loads(out.out)["total"]["rows"] == 3
+    assert "maze-32.scen (astar)" in out.err and "loading maze-32.map" in out.err, out.err
