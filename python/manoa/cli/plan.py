@@ -41,7 +41,8 @@ def cmd_plan(args) -> int:
 
     if args.plot:
         check_output(args.plot, "--plot", FIGURE_EXTENSIONS)
-    m = load_map(args.map)
+    with busy(f"loading {Path(args.map).name}"):
+        m = load_map(args.map)
     options = {}
     if args.population is not None:
         options["population"] = args.population
