@@ -717,12 +717,9 @@ impl World {
             // obstacle — not a robot, which keeps to the plans — would meet it where it stands
             let escapes = robot.planner.escapes()
                 && seen[..n_moving].iter().any(|o| {
-                    meets_standing(
-                        &robot.state,
-                        robot.planner.limits.radius_m + robot.planner.limits.safety_distance_m,
-                        o,
-                        ESCAPE_LOOKAHEAD_S,
-                    )
+                    let reach =
+                        robot.planner.limits.radius_m + robot.planner.limits.safety_distance_m;
+                    meets_standing(&robot.state, reach, o, ESCAPE_LOOKAHEAD_S)
                 });
             // a robot on a timed plan, allowed to move, whose interim goal lies far off its
             // heading turns in place first (a disc's turn in place touches nothing; the local
