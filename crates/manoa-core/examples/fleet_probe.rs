@@ -4,21 +4,14 @@
 //!
 //! `cargo run --release -p manoa-core --example fleet_probe -- SCENARIO.json`
 
-use manoa_core::grid::io::load;
-use manoa_core::sim::Scenario;
+#[path = "common/scenario_file.rs"]
+mod scenario_file;
+
 use manoa_core::sim::episode::run_episode;
-use std::path::Path;
 
 fn main() {
     let path = std::env::args().nth(1).expect("a scenario JSON file");
-    let text = std::fs::read_to_string(&path).expect("readable");
-    let s = Scenario::from_json(&text).expect("a scenario");
-    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
-    let map_name = v["map"].as_str().expect("a map file");
-    let dir = Path::new(&path).parent().unwrap();
-    let map = load(&dir.join("maps").join(map_name))
-        .or_else(|_| load(&dir.join(map_name)))
-        .expect("the map");
+    let (s, map) = scenario_file::load_scenario(&path);
     let t0 = std::time::Instant::now();
     let mut world = s.build_world(&map).expect("a world");
     println!(

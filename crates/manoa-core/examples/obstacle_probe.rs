@@ -3,21 +3,15 @@
 //!
 //! `cargo run --release -p manoa-core --example obstacle_probe -- SCENARIO.json ROBOT`
 
-use manoa_core::grid::io::load;
-use manoa_core::sim::{RunStatus, Scenario};
-use std::path::Path;
+#[path = "common/scenario_file.rs"]
+mod scenario_file;
+
+use manoa_core::sim::RunStatus;
 
 fn main() {
     let path = std::env::args().nth(1).expect("a scenario JSON file");
     let i: usize = std::env::args().nth(2).expect("a robot").parse().unwrap();
-    let text = std::fs::read_to_string(&path).expect("readable");
-    let s = Scenario::from_json(&text).expect("a scenario");
-    let v: serde_json::Value = serde_json::from_str(&text).unwrap();
-    let map_name = v["map"].as_str().expect("a map file");
-    let dir = Path::new(&path).parent().unwrap();
-    let map = load(&dir.join("maps").join(map_name))
-        .or_else(|_| load(&dir.join(map_name)))
-        .expect("the map");
+    let (s, map) = scenario_file::load_scenario(&path);
     let mut w = s.build_world(&map).expect("a world");
     let mut log: Vec<String> = Vec::new();
     let at: Vec<f64> = std::env::var("AT")

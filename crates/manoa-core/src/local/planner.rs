@@ -502,16 +502,7 @@ impl LocalPlanner {
         );
         self.rollouts
             .generate(&obs.state, &self.cmds, self.window.steps(), dt);
-        let ctx = LocalContext {
-            map: obs.map,
-            state: obs.state,
-            limits: self.limits,
-            interim_start_m: obs.interim_start_m,
-            interim_goal_m: obs.interim_goal_m,
-            obstacles: obs.obstacles,
-            predict_obstacles: self.predict_obstacles,
-            rollouts: &self.rollouts,
-        };
+        let ctx = context(obs, self.limits, self.predict_obstacles, &self.rollouts);
         let mut out = self.evaluator.evaluate(&ctx, record);
         let mut ramped = false;
         let threatened = out.threatened;
@@ -544,16 +535,7 @@ impl LocalPlanner {
                     dt,
                     self.limits.max_accel_mps2,
                 );
-                let ctx = LocalContext {
-                    map: obs.map,
-                    state: obs.state,
-                    limits: self.limits,
-                    interim_start_m: obs.interim_start_m,
-                    interim_goal_m: obs.interim_goal_m,
-                    obstacles: obs.obstacles,
-                    predict_obstacles: self.predict_obstacles,
-                    rollouts: &self.rollouts,
-                };
+                let ctx = context(obs, self.limits, self.predict_obstacles, &self.rollouts);
                 out = self.evaluator.evaluate(&ctx, record);
                 ramped = true;
             }
@@ -581,6 +563,25 @@ impl LocalPlanner {
             rejections: out.rejections,
             evaluation: out.evaluation,
         }
+    }
+}
+
+/// What the critics read in one cycle: the observation, the robot's limits, the rollouts.
+fn context<'a>(
+    obs: &Observation<'a>,
+    limits: RobotLimits,
+    predict_obstacles: bool,
+    rollouts: &'a Rollouts,
+) -> LocalContext<'a> {
+    LocalContext {
+        map: obs.map,
+        state: obs.state,
+        limits,
+        interim_start_m: obs.interim_start_m,
+        interim_goal_m: obs.interim_goal_m,
+        obstacles: obs.obstacles,
+        predict_obstacles,
+        rollouts,
     }
 }
 

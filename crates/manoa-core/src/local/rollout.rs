@@ -52,17 +52,7 @@ impl Rollouts {
     /// assert!((r.end(0)[0] - 3.0).abs() < 1e-12);
     /// ```
     pub fn generate(&mut self, state: &RobotState, cmds: &[(f64, f64)], steps: usize, dt_s: f64) {
-        let n = cmds.len();
-        let p = steps + 1;
-        self.poses = p;
-        self.dt_s = dt_s;
-        self.v_mps.clear();
-        self.omega_rps.clear();
-        self.peak_speed_mps.clear();
-        self.theta_end_rad.clear();
-        self.bbox_m.clear();
-        self.x_m.resize(n * p, 0.0);
-        self.y_m.resize(n * p, 0.0);
+        let p = self.reset(cmds.len(), steps, dt_s);
         let t_total = steps as f64 * dt_s;
         // The headings along an arc depend on ω only, so every candidate sharing ω (the
         // window is v outer, ω inner) reuses the same prefix sums of chord directions:
@@ -161,17 +151,7 @@ impl Rollouts {
         dt_s: f64,
         accel_mps2: f64,
     ) {
-        let n = cmds.len();
-        let p = steps + 1;
-        self.poses = p;
-        self.dt_s = dt_s;
-        self.v_mps.clear();
-        self.omega_rps.clear();
-        self.peak_speed_mps.clear();
-        self.theta_end_rad.clear();
-        self.bbox_m.clear();
-        self.x_m.resize(n * p, 0.0);
-        self.y_m.resize(n * p, 0.0);
+        let p = self.reset(cmds.len(), steps, dt_s);
         let t_total = steps as f64 * dt_s;
         let dv = accel_mps2.max(0.0) * dt_s;
         let v0 = state.v_mps;
@@ -203,6 +183,22 @@ impl Rollouts {
             }
             self.bbox_m.push(bb);
         }
+    }
+
+    /// Empties the per-candidate buffers and sizes the poses for `n` candidates of `steps`
+    /// steps of `dt_s`; returns the poses per rollout.
+    fn reset(&mut self, n: usize, steps: usize, dt_s: f64) -> usize {
+        let p = steps + 1;
+        self.poses = p;
+        self.dt_s = dt_s;
+        self.v_mps.clear();
+        self.omega_rps.clear();
+        self.peak_speed_mps.clear();
+        self.theta_end_rad.clear();
+        self.bbox_m.clear();
+        self.x_m.resize(n * p, 0.0);
+        self.y_m.resize(n * p, 0.0);
+        p
     }
 
     /// Number of candidates.
