@@ -255,7 +255,8 @@ def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
                               median(numeric(ran, "us_per_robot_step")), ""])
     notes = ["Arms: **coordinated** — ours: IDWA+ with prioritized planning in space–time (timed plans on a "
              "lattice, priorities by Theta* path length, start reservation, re-scheduling; the plans' order of "
-             "passage kept); **reactive** — IDWA+ on Theta* guides with the paper's priority and secondary "
+             "passage kept; all plan again from where they are when one is pushed 0.5 m off its plan); IDWA+ "
+             "escapes a moving obstacle that would meet it where it stands (ramped speed targets); **reactive** — IDWA+ on Theta* guides with the paper's priority and secondary "
              "departures step by step; "
              "**uncoordinated** — the same without coordination; **orca** — ORCA (RVO2 via `pyrvo`) towards the "
              "next node of the same Theta* guide, with the same static map (polygons) and the same moving "
