@@ -724,7 +724,6 @@ impl World {
             // a robot on a timed plan, allowed to move, whose interim goal lies far off its
             // heading turns in place first (a disc's turn in place touches nothing; the local
             // planner alone may stand still there)
-
             if let Some(c) = plan
                 && self.recovery[i].mode == Mode::Normal
             {
