@@ -2,6 +2,7 @@
 //! corners, with an upper bound from A* + shortcut and vertex Theta*, ellipse, taut and tangent
 //! pruning.
 
+use super::anyangle::mesh_search;
 use super::astar::finish;
 use super::search::Item;
 use super::shortcut::Shortcut;
@@ -26,15 +27,24 @@ use std::collections::BinaryHeap;
 /// With a clearance `d > 0` polygonal paths cannot be exact (true optima contain arcs): the
 /// nodes are the corners moved outward along their diagonal by `d·√2`, edges keep the
 /// clearance, and the result is the better of that and A* + shortcut; [`Plan::exact`] is false.
+///
+/// With clearance 0 (and [`Optimal::mesh`], the default) the search runs instead on the map's
+/// rectangle mesh ([`super::anyangle`]: Polyanya's interval search, no visibility graph and no
+/// upper bound needed); the visibility-graph search stays as the reference it is tested against.
 #[derive(Debug, Clone)]
 pub struct Optimal {
     /// Apply the taut/tangent pruning (on by default; off only for testing).
     pub prune: bool,
+    /// Clearance 0: search the rectangle mesh (on by default; off = the visibility graph).
+    pub mesh: bool,
 }
 
 impl Default for Optimal {
     fn default() -> Self {
-        Optimal { prune: true }
+        Optimal {
+            prune: true,
+            mesh: true,
+        }
     }
 }
 
@@ -46,6 +56,13 @@ impl GlobalPlanner for Optimal {
     fn plan(&self, map: &GridMap, req: &PlanRequest, _rng: &mut Rng) -> Result<Plan, Error> {
         let t = std::time::Instant::now();
         let ends = validate_request(map, req)?;
+        if ends.d == 0.0 && self.mesh {
+            let found = mesh_search(map, &ends);
+            let mut plan = finish(map, found.points, found.expansions, found.generated);
+            plan.exact = plan.status == super::PlanStatus::Ok;
+            plan.wall_time_s = t.elapsed().as_secs_f64();
+            return Ok(plan);
+        }
         let (upper, mut e0, mut v0) = Shortcut::solve(map, &ends);
         let Some(mut upper) = upper else {
             let mut p = Plan::no_path(e0, v0);

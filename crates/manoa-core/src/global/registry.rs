@@ -235,14 +235,24 @@ const THETA_OPTIONS: &[OptionSpec] = &[OptionSpec {
     help: "search over cell centres instead of grid vertices (always so with a clearance)",
 }];
 
-const OPTIMAL_OPTIONS: &[OptionSpec] = &[OptionSpec {
-    name: "prune",
-    default: OptionValue::Bool(true),
-    min: 0.0,
-    max: 0.0,
-    integer: false,
-    help: "taut/tangent pruning of the visibility graph (exact either way; off is slower)",
-}];
+const OPTIMAL_OPTIONS: &[OptionSpec] = &[
+    OptionSpec {
+        name: "prune",
+        default: OptionValue::Bool(true),
+        min: 0.0,
+        max: 0.0,
+        integer: false,
+        help: "taut/tangent pruning of the visibility graph (exact either way; off is slower)",
+    },
+    OptionSpec {
+        name: "mesh",
+        default: OptionValue::Bool(true),
+        min: 0.0,
+        max: 0.0,
+        integer: false,
+        help: "clearance 0: interval search on the rectangle mesh (off: the visibility graph)",
+    },
+];
 
 /// The built-in planners: `astar`, `theta`, `shortcut`, `optimal`, and the metaheuristic
 /// planners `manoa`, `noa`, `hho`, `woabat`, `fho`, `so` ([`super::meta::presets::entries`]).
@@ -277,6 +287,7 @@ pub fn builtin_entries() -> Vec<PlannerEntry> {
             factory: |o| {
                 Ok(Box::new(Optimal {
                     prune: o.bool_or("prune", true),
+                    mesh: o.bool_or("mesh", true),
                 }))
             },
         },

@@ -6,6 +6,7 @@ use std::sync::OnceLock;
 
 use super::bits::BitGrid;
 use super::distance::DistanceField;
+use super::mesh::RectMesh;
 
 /// A cell index `(i, j)`: column `i` from the left, row `j` from the **bottom**.
 pub type Cell = (usize, usize);
@@ -36,6 +37,7 @@ pub struct GridMap {
     padded: Vec<bool>,
     distance: OnceLock<DistanceField>,
     bits: OnceLock<BitGrid>,
+    mesh: OnceLock<RectMesh>,
 }
 
 impl PartialEq for GridMap {
@@ -75,6 +77,7 @@ impl GridMap {
             padded,
             distance: OnceLock::new(),
             bits: OnceLock::new(),
+            mesh: OnceLock::new(),
         })
     }
 
@@ -230,6 +233,7 @@ impl GridMap {
         self.padded[k] = blocked;
         self.distance = OnceLock::new();
         self.bits = OnceLock::new();
+        self.mesh = OnceLock::new();
     }
 
     /// Number of blocked cells inside the map.
@@ -358,6 +362,11 @@ impl GridMap {
         self.bits.get_or_init(|| BitGrid::new(self))
     }
 
+    /// The free space as a mesh of rectangles ([`RectMesh`]), built once on first use.
+    pub fn rect_mesh(&self) -> &RectMesh {
+        self.mesh.get_or_init(|| RectMesh::new(self))
+    }
+
     /// The Euclidean distance field of this map, computed once on first use.
     pub fn distance_field(&self) -> &DistanceField {
         self.distance.get_or_init(|| DistanceField::compute(self))
@@ -402,6 +411,7 @@ impl GridMap {
             padded: self.padded.clone(),
             distance: OnceLock::new(),
             bits: OnceLock::new(),
+            mesh: OnceLock::new(),
             ..*self
         };
         const EPS: f64 = 1e-9;

@@ -5,6 +5,7 @@ pub mod distance;
 pub mod generate;
 pub mod io;
 mod map;
+pub mod mesh;
 
 pub use distance::DistanceField;
 pub use map::{Cell, GridMap};

@@ -1,0 +1,129 @@
+//! Times `astar`, `theta` and `optimal` on the Nav2-size maps of `bench/bench_realmaps.py`
+//! (warehouse×13, depot×3; skipped when `../shared/benchmarks` is absent), in Rust alone:
+//! `cargo run --release -p manoa-core --example realmap_timing -- [queries] [clearance_m] [planners]`.
+//! Each query is timed 3 times per planner (median); the first `optimal` call on each map is
+//! printed separately (it builds the map's cached corner data).
+use manoa_core::global::{GlobalPlanner, PlainAStar, PlanRequest, PlanStatus, planner_by_name};
+use manoa_core::{GridMap, rng_from_seed};
+use std::time::Instant;
+
+fn shared(rel: &str) -> std::path::PathBuf {
+    std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("../../../shared/benchmarks")
+        .join(rel)
+}
+
+fn upscale(small: &GridMap, k: usize) -> GridMap {
+    GridMap::from_fn(small.width() * k, small.height() * k, 0.03, |i, j| {
+        small.is_blocked((i / k) as i64, (j / k) as i64)
+    })
+    .expect("map")
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().collect();
+    let nq: usize = args.get(1).and_then(|s| s.parse().ok()).unwrap_or(10);
+    let clearance: f64 = args.get(2).and_then(|s| s.parse().ok()).unwrap_or(0.0);
+    let names: Vec<String> = args
+        .get(3)
+        .map(|s| s.split(',').map(str::to_string).collect())
+        .unwrap_or_else(|| vec!["astar".into(), "theta".into(), "optimal".into()]);
+    for (label, rel, k) in [
+        ("warehouse×13", "movingai/warehouse-10-20-10-2-1.map", 13),
+        ("depot×3", "ros/depot.yaml", 3),
+    ] {
+        let Ok(small) = manoa_core::grid::io::load(&shared(rel)) else {
+            println!("skipped {label}: {rel} is absent");
+            continue;
+        };
+        let m = upscale(&small, k);
+        let mut state = 12345u64;
+        let mut next = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state
+        };
+        let mut rng = rng_from_seed(0);
+        let mut qs = Vec::new();
+        while qs.len() < nq {
+            let a = (
+                (next() as usize % m.width()) as i64,
+                (next() as usize % m.height()) as i64,
+            );
+            let b = (
+                (next() as usize % m.width()) as i64,
+                (next() as usize % m.height()) as i64,
+            );
+            let d_m = ((a.0 - b.0) as f64).hypot((a.1 - b.1) as f64) * 0.03;
+            if m.is_blocked(a.0, a.1) || m.is_blocked(b.0, b.1) || d_m < 35.0 {
+                continue;
+            }
+            let w = |c: (i64, i64)| ((c.0 as f64 + 0.5) * 0.03, (c.1 as f64 + 0.5) * 0.03);
+            let req = PlanRequest::new(w(a), w(b), clearance);
+            match PlainAStar.plan(&m, &req, &mut rng) {
+                Ok(p) if p.status == PlanStatus::Ok => qs.push(req),
+                _ => {}
+            }
+        }
+        println!(
+            "== {label}: {} × {}, {} queries, clearance {clearance} m",
+            m.width(),
+            m.height(),
+            nq
+        );
+        let planners: Vec<_> = names
+            .iter()
+            .map(|n| planner_by_name(n).expect("planner"))
+            .collect();
+        let t = Instant::now();
+        let first = planners.last().unwrap().plan(&m, &qs[0], &mut rng).unwrap();
+        println!(
+            "first {} call (q0): {:.2} ms",
+            names.last().unwrap(),
+            t.elapsed().as_secs_f64() * 1e3
+        );
+        let _ = first;
+        let mut sums = vec![Vec::new(); planners.len()];
+        for (qi, req) in qs.iter().enumerate() {
+            let mut line = format!("q{qi}:");
+            let mut base = f64::NAN;
+            for (pi, p) in planners.iter().enumerate() {
+                let mut ts = Vec::new();
+                let mut plan = None;
+                for _ in 0..3 {
+                    let t = Instant::now();
+                    plan = Some(p.plan(&m, req, &mut rng).unwrap());
+                    ts.push(t.elapsed().as_secs_f64() * 1e3);
+                }
+                ts.sort_by(f64::total_cmp);
+                let r = plan.unwrap();
+                if pi == 0 {
+                    base = ts[1];
+                }
+                sums[pi].push(ts[1] / base);
+                line += &format!(
+                    " {} {:.3} ms {:.3} m{} ({:.2}×, exp {} gen {})",
+                    names[pi],
+                    ts[1],
+                    r.length_m,
+                    if r.exact { " exact" } else { "" },
+                    ts[1] / base,
+                    r.expansions,
+                    r.evaluations
+                );
+            }
+            println!("{line}");
+        }
+        for (pi, s) in sums.iter_mut().enumerate() {
+            s.sort_by(f64::total_cmp);
+            println!(
+                "{}: median ratio to {} {:.2}×, max {:.2}×",
+                names[pi],
+                names[0],
+                s[s.len() / 2],
+                s[s.len() - 1]
+            );
+        }
+    }
+}

@@ -1,0 +1,216 @@
+//! The free space as a mesh of rectangles (row runs of free cells merged down columns), the
+//! navigation mesh of the exact any-angle search ([`crate::global`]'s `optimal`).
+//!
+//! Every rectangle is a maximal run of free cells in each of its rows, so its left and right
+//! sides are obstacle (or border) walls and rectangles meet only along horizontal lines. The
+//! passable part of each rectangle's top and bottom side is a sorted list of [`Piece`]s, each
+//! shared with exactly one neighbour. Rectangles that touch only at a point (a diagonal pinch)
+//! are not neighbours, which is the no-squeezing rule of [`crate::geom::segment_valid`]. Built
+//! once per map on first use (linear in the cells) and cached on the map.
+
+use super::GridMap;
+
+/// A rectangle of free cells: columns `x0..x1`, rows `y0..y1` (its closure is
+/// `[x0, x1] × [y0, y1]` in grid units).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Rect {
+    /// First column.
+    pub x0: u32,
+    /// One past the last column.
+    pub x1: u32,
+    /// First row.
+    pub y0: u32,
+    /// One past the last row.
+    pub y1: u32,
+}
+
+/// A passable stretch `[x0, x1]` of a rectangle's top or bottom side, shared with rectangle
+/// `next` on the other side.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Piece {
+    /// Left end (grid units).
+    pub x0: u32,
+    /// Right end (grid units), `> x0`.
+    pub x1: u32,
+    /// The neighbouring rectangle across the piece.
+    pub next: u32,
+}
+
+/// The rectangle mesh of a map's free space.
+#[derive(Debug, Clone, Default)]
+pub struct RectMesh {
+    /// The rectangles, bottom rows first.
+    pub rects: Vec<Rect>,
+    /// `top[top_at[r]..top_at[r + 1]]` = rectangle `r`'s top pieces, left to right.
+    top_at: Vec<u32>,
+    top: Vec<Piece>,
+    /// The same for the bottom sides.
+    bottom_at: Vec<u32>,
+    bottom: Vec<Piece>,
+    /// The rectangle of each cell (`u32::MAX` for a blocked cell), row-major from the bottom.
+    cell_rect: Vec<u32>,
+    width: usize,
+    /// The convex obstacle corners (grid vertices with exactly one blocked cell among their
+    /// four), as sorted keys `y · (width + 1) + x`.
+    corners: Vec<u64>,
+}
+
+impl RectMesh {
+    /// The mesh of `map`'s free cells.
+    ///
+    /// ```
+    /// use manoa_core::GridMap;
+    /// use manoa_core::grid::mesh::RectMesh;
+    /// let m = GridMap::from_ascii(&["...", ".#.", "..."]).unwrap();
+    /// let mesh = RectMesh::new(&m);
+    /// // bottom row, the two side cells of the middle row, the top row
+    /// assert_eq!(mesh.rects.len(), 4);
+    /// assert_eq!(mesh.top(0).len(), 2);
+    /// ```
+    pub fn new(map: &GridMap) -> RectMesh {
+        let (w, h) = (map.width(), map.height());
+        let mut rects: Vec<Rect> = Vec::new();
+        let mut cell_rect = vec![u32::MAX; w * h];
+        let mut tops: Vec<Vec<Piece>> = Vec::new();
+        let mut bottoms: Vec<Vec<Piece>> = Vec::new();
+        // runs of the previous row: (x0, x1, rect)
+        let mut prev: Vec<(u32, u32, u32)> = Vec::new();
+        let mut cur: Vec<(u32, u32, u32)> = Vec::new();
+        let pad = map.padded();
+        for y in 0..h {
+            cur.clear();
+            let row = map.padded_index(0, y as i64);
+            let mut x = 0usize;
+            let mut k = 0usize; // cursor into prev
+            while x < w {
+                if pad[row + x] {
+                    x += 1;
+                    continue;
+                }
+                let x0 = x;
+                while x < w && !pad[row + x] {
+                    x += 1;
+                }
+                let (a, b) = (x0 as u32, x as u32);
+                while k < prev.len() && prev[k].1 <= a {
+                    k += 1;
+                }
+                let id = if k < prev.len() && prev[k].0 == a && prev[k].1 == b {
+                    let id = prev[k].2;
+                    rects[id as usize].y1 = y as u32 + 1;
+                    id
+                } else {
+                    rects.push(Rect {
+                        x0: a,
+                        x1: b,
+                        y0: y as u32,
+                        y1: y as u32 + 1,
+                    });
+                    tops.push(Vec::new());
+                    bottoms.push(Vec::new());
+                    (rects.len() - 1) as u32
+                };
+                cell_rect[y * w + x0..y * w + x].fill(id);
+                cur.push((a, b, id));
+            }
+            // pieces on the line between row y - 1 and row y (merge walk of the two run lists)
+            let (mut i, mut j) = (0, 0);
+            while i < prev.len() && j < cur.len() {
+                let (p, c) = (prev[i], cur[j]);
+                let (lo, hi) = (p.0.max(c.0), p.1.min(c.1));
+                if lo < hi && p.2 != c.2 {
+                    tops[p.2 as usize].push(Piece {
+                        x0: lo,
+                        x1: hi,
+                        next: c.2,
+                    });
+                    bottoms[c.2 as usize].push(Piece {
+                        x0: lo,
+                        x1: hi,
+                        next: p.2,
+                    });
+                }
+                if p.1 < c.1 {
+                    i += 1;
+                } else {
+                    j += 1;
+                }
+            }
+            std::mem::swap(&mut prev, &mut cur);
+        }
+        let flatten = |lists: Vec<Vec<Piece>>| -> (Vec<u32>, Vec<Piece>) {
+            let mut at = Vec::with_capacity(lists.len() + 1);
+            let mut all = Vec::new();
+            at.push(0);
+            for l in lists {
+                all.extend(l);
+                at.push(all.len() as u32);
+            }
+            (at, all)
+        };
+        let (top_at, top) = flatten(tops);
+        let (bottom_at, bottom) = flatten(bottoms);
+        let mut corners = Vec::new();
+        let s = map.stride();
+        for y in 1..h {
+            for x in 1..w {
+                // the four cells around vertex (x, y): padded indices of (x - 1, y - 1) and up
+                let k = (y) * s + x;
+                let n = pad[k] as u8 + pad[k + 1] as u8 + pad[k + s] as u8 + pad[k + s + 1] as u8;
+                if n == 1 {
+                    corners.push((y * (w + 1) + x) as u64);
+                }
+            }
+        }
+        RectMesh {
+            corners,
+            rects,
+            top_at,
+            top,
+            bottom_at,
+            bottom,
+            cell_rect,
+            width: w,
+        }
+    }
+
+    /// Rectangle `r`'s top pieces, left to right.
+    #[inline]
+    pub fn top(&self, r: u32) -> &[Piece] {
+        &self.top[self.top_at[r as usize] as usize..self.top_at[r as usize + 1] as usize]
+    }
+
+    /// Rectangle `r`'s bottom pieces, left to right.
+    #[inline]
+    pub fn bottom(&self, r: u32) -> &[Piece] {
+        &self.bottom[self.bottom_at[r as usize] as usize..self.bottom_at[r as usize + 1] as usize]
+    }
+
+    /// The index of the convex corner at grid vertex `(x, y)` (in [`RectMesh::corner_count`]'s
+    /// range), or `None` when that vertex is not a convex corner.
+    #[inline]
+    pub fn corner_id(&self, x: u32, y: u32) -> Option<u32> {
+        let key = y as u64 * (self.width as u64 + 1) + x as u64;
+        self.corners.binary_search(&key).ok().map(|i| i as u32)
+    }
+
+    /// The grid vertex of convex corner `id`.
+    #[inline]
+    pub fn corner_at(&self, id: u32) -> (u32, u32) {
+        let key = self.corners[id as usize];
+        let w1 = self.width as u64 + 1;
+        ((key % w1) as u32, (key / w1) as u32)
+    }
+
+    /// Number of convex corners.
+    pub fn corner_count(&self) -> usize {
+        self.corners.len()
+    }
+
+    /// The rectangle holding free cell `(i, j)`, or `None` for a blocked cell.
+    #[inline]
+    pub fn rect_of(&self, i: usize, j: usize) -> Option<u32> {
+        let r = self.cell_rect[j * self.width + i];
+        (r != u32::MAX).then_some(r)
+    }
+}
