@@ -1,8 +1,9 @@
-"""Benchmark: manoa's ``astar`` (jump point search) and ``GridMap.inflate`` on Nav2-size maps, beside
-``pyastar2d`` (a C++ A* on a weight grid, PyPI; bench-only) in the same run.
+"""Benchmark: manoa's ``astar`` (jump point search), ``theta``, ``optimal`` and ``GridMap.inflate`` on
+Nav2-size maps, beside ``pyastar2d`` (a C++ A* on a weight grid, PyPI; bench-only) in the same run.
 
     pip install pyastar2d            # bench-only, never a manoa dependency
     python bench/bench_realmaps.py [--queries 20] [--repeat 3] [--min-distance 35]
+                                   [--planners theta,optimal] [--clearance 0]
 
 Maps (~1.7 M cells at 0.03 m, the size of Nav2's warehouse map: 1006 × 1674 cells):
 - ``warehouse×13``: Moving AI's warehouse-10-20-10-2-1 (161 × 63) with every cell split into 13 × 13;
@@ -108,6 +109,9 @@ def main() -> None:
     ap.add_argument("--queries", type=int, default=20)
     ap.add_argument("--repeat", type=int, default=3)
     ap.add_argument("--min-distance", type=float, default=35.0, help="metres between start and goal")
+    ap.add_argument("--planners", default="theta,optimal",
+                    help="manoa planners timed beside astar (comma-separated; ratios to astar per query)")
+    ap.add_argument("--clearance", type=float, default=0.0, help="clearance (m) of every manoa planner")
     args = ap.parse_args()
     try:
         import pyastar2d
@@ -128,11 +132,22 @@ def main() -> None:
         print(f"inflate(0.35 m): median {statistics.median(t_inf) * 1e3:.1f} ms (distance transform included)")
         weights = np.where(grid.to_array(), np.inf, 1.0).astype(np.float32)
         qs = queries(grid, args.queries, args.min_distance)
+        others = [p for p in args.planners.split(",") if p and p != "astar"]
+        if "optimal" in others:
+            # the first query on a fresh map builds (and caches) the map's mesh: timed alone
+            fresh = make()
+            t0 = time.perf_counter()
+            manoa.plan(fresh, qs[0][0], qs[0][1], planner="optimal", clearance=args.clearance)
+            print(f"optimal, first query on a fresh map (mesh built and cached): {(time.perf_counter() - t0) * 1e3:.1f} ms")
+            del fresh
         manoa.plan(grid, qs[0][0], qs[0][1])  # warm the per-thread buffers
         rows = []
         for s, g, sc, gc in qs:
-            tm, p = median_s(lambda: manoa.plan(grid, s, g, planner="astar"), args.repeat)
+            tm, p = median_s(lambda: manoa.plan(grid, s, g, planner="astar", clearance=args.clearance), args.repeat)
             row = {"manoa_ms": tm * 1e3, "manoa_len": p.length_m, "exp": p.evaluations}
+            for name in others:
+                to, po = median_s(lambda: manoa.plan(grid, s, g, planner=name, clearance=args.clearance), args.repeat)
+                row[name + "_ms"], row[name + "_len"], row[name + "_exact"] = to * 1e3, po.length_m, po.exact
             if pyastar2d is not None:
                 tp, path = median_s(lambda: pyastar2d.astar_path(weights, sc, gc, allow_diagonal=True), args.repeat)
                 plen = float(np.sum(np.linalg.norm(np.diff(path.astype(float), axis=0), axis=1))) * grid.resolution \
@@ -143,6 +158,15 @@ def main() -> None:
         print(f"{len(rows)} queries ≥ {args.min_distance} m: manoa astar median {med('manoa_ms'):.2f} ms "
               f"(min {min(r['manoa_ms'] for r in rows):.2f}, max {max(r['manoa_ms'] for r in rows):.2f}), "
               f"median length {med('manoa_len'):.2f} m")
+        for name in others:
+            ratios = [r[name + "_ms"] / r["manoa_ms"] for r in rows]
+            print(f"manoa {name}: median {med(name + '_ms'):.2f} ms (min {min(r[name + '_ms'] for r in rows):.2f}, "
+                  f"max {max(r[name + '_ms'] for r in rows):.2f}); ratio {name} / astar: median "
+                  f"{statistics.median(ratios):.2f}×, max {max(ratios):.2f}×; median length {med(name + '_len'):.2f} m, "
+                  f"exact on {sum(r[name + '_exact'] for r in rows)}/{len(rows)}")
+        if "optimal" in others and "theta" in others:
+            ok = sum(r["optimal_len"] <= r["theta_len"] + 1e-9 <= r["manoa_len"] + 2e-9 for r in rows)
+            print(f"lengths optimal ≤ theta ≤ astar on {ok}/{len(rows)} queries")
         if pyastar2d is not None:
             ratios = [r["py_ms"] / r["manoa_ms"] for r in rows]
             print(f"pyastar2d median {med('py_ms'):.2f} ms (min {min(r['py_ms'] for r in rows):.2f}, "

@@ -35,6 +35,7 @@ pub mod registry;
 mod scratch;
 mod search;
 mod shortcut;
+mod tangent;
 mod theta;
 mod theta_vertex;
 mod visibility;

@@ -3,6 +3,7 @@
 //! pruning.
 
 use super::anyangle::mesh_search;
+use super::tangent::tangent_search;
 use super::astar::finish;
 use super::search::Item;
 use super::shortcut::Shortcut;
@@ -70,6 +71,9 @@ impl GlobalPlanner for Optimal {
             return Ok(p);
         };
         let mut ulen = len(&upper);
+        if ends.d > 0.0 && self.mesh {
+            return Ok(self.with_clearance(map, &ends, &upper, ulen, e0, v0, t));
+        }
         if ends.d == 0.0 {
             // Theta* over grid vertices is typically within 0.3 % of the optimum: a bound that
             // tight confines the search to a thin ellipse around the answer.
@@ -94,6 +98,55 @@ impl GlobalPlanner for Optimal {
         plan.exact = exact;
         plan.wall_time_s = t.elapsed().as_secs_f64();
         Ok(plan)
+    }
+}
+
+/// Largest distance (metres) of the returned arc polygon from the exact arcs (≤ 1 mm).
+const SAGITTA_M: f64 = 0.0009;
+
+impl Optimal {
+    /// Clearance `d > 0`: the tangent visibility graph ([`super::tangent`]), bounded by the
+    /// A* + shortcut path `upper` (length `ulen`, grid units). The plan's length is the exact
+    /// length of the arcs and segments; its path gives each arc as the polygon of tangent lines
+    /// outside it (at most [`SAGITTA_M`] away). Should that polygon come closer than `d` to
+    /// another obstacle (an arc grazing a second obstacle's clearance boundary), the search is
+    /// repeated with the clearance plus the sagitta and the plan is not marked exact.
+    #[allow(clippy::too_many_arguments)]
+    fn with_clearance(
+        &self,
+        map: &GridMap,
+        ends: &Endpoints,
+        upper: &[Point],
+        ulen: f64,
+        e0: u64,
+        v0: u64,
+        t: std::time::Instant,
+    ) -> Plan {
+        let sag = SAGITTA_M / map.resolution_m();
+        let mut found = tangent_search(map, ends, ulen, sag);
+        let mut exact = true;
+        if let Some(p) = &found.points
+            && !geom::polyline_clear(map, p, ends.d)
+        {
+            let mut wider = ends.clone();
+            wider.d += sag;
+            found = tangent_search(map, &wider, f64::INFINITY.min(ulen * 1.01 + 1.0), sag);
+            exact = false;
+        }
+        let (e, v) = (e0 + found.expansions, v0 + found.evaluations);
+        let mut plan = match found.points {
+            Some(p) if geom::polyline_clear(map, &p, ends.d) => {
+                let mut plan = finish(map, Some(p), e, v);
+                if exact {
+                    plan.length_m = found.length * map.resolution_m();
+                }
+                plan.exact = exact;
+                plan
+            }
+            _ => finish(map, Some(upper.to_vec()), e, v),
+        };
+        plan.wall_time_s = t.elapsed().as_secs_f64();
+        plan
     }
 }
 

@@ -1,0 +1,406 @@
+//! The exact shortest path keeping a clearance `d > 0`: A* over the tangent visibility graph
+//! of circles of radius `d` round the convex obstacle corners.
+//!
+//! With clearance `d` the robot's centre moves in the free space minus the `d`-neighbourhood
+//! of the blocked squares (and the border). That region's boundary is made of straight pieces
+//! (the squares' sides moved out by `d`) and circular arcs of radius `d` round the convex
+//! corners (grid vertices with exactly one blocked cell of four), each arc limited to the
+//! corner's exterior quadrant (beyond it a side of the square is nearer than the corner). A
+//! shortest path is made of segments tangent to those circles (or through the start and goal)
+//! and arcs along them (the classical tangent visibility graph; e.g. de Berg et al.,
+//! *Computational Geometry*, ch. 15, for discs; Liu & Arimoto 1992).
+//!
+//! A search state is a corner circle, a turning sense (counter-clockwise = the obstacle on the
+//! left) and the arrival point on it; an expansion follows the arc (inside the exterior
+//! quadrant, checked against every blocked square nearby) to a tangent towards another circle
+//! or the goal, whose segment is checked exactly with [`geom::segment_clear`]. A state is
+//! dropped when an expanded state on the same circle and sense reaches it along the arc at no
+//! greater cost. The Euclidean distance to the goal is admissible, so the first goal state
+//! popped is optimal. Candidates are limited to the ellipse of an upper bound (A* + shortcut
+//! at the same clearance, when it finds a path).
+//!
+//! Circles get the radius `d·(1 + 1e-12)` so that rounded tangent points never come closer
+//! than `d` to their own corner.
+
+use super::endpoints::Endpoints;
+use super::visibility::{Corner, convex_corners};
+use crate::geom::{self, Point};
+use crate::grid::GridMap;
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+
+/// An angle normalised into `[0, 2π)`.
+#[inline]
+fn norm(a: f64) -> f64 {
+    let r = a.rem_euclid(TAU);
+    if r >= TAU { 0.0 } else { r }
+}
+
+#[inline]
+fn dist(a: Point, b: Point) -> f64 {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    (dx * dx + dy * dy).sqrt()
+}
+
+/// Squared distance from `p` to the square `[i, i + 1] × [j, j + 1]`.
+#[inline]
+fn square_d2(p: Point, i: f64, j: f64) -> f64 {
+    let dx = (i - p.0).max(p.0 - (i + 1.0)).max(0.0);
+    let dy = (j - p.1).max(p.1 - (j + 1.0)).max(0.0);
+    dx * dx + dy * dy
+}
+
+/// Whether the arc of radius `r` round `c` from angle `a0` counter-clockwise over `span`
+/// (≤ π) keeps the distance `d` from every blocked square and the map border. Exact up to
+/// rounding: the distance from a circle point to a square is, between the angles where the
+/// circle crosses the square's side lines, either the distance to one corner (least towards
+/// that corner) or to one side line (least at an axis angle), so its minimum over the arc is
+/// attained at the arc's ends, an axis angle, a corner's angle or a crossing angle.
+pub(crate) fn arc_clear(map: &GridMap, c: Point, r: f64, a0: f64, span: f64, d: f64) -> bool {
+    let inside = |phi: f64| -> Option<f64> {
+        let t = norm(phi - a0);
+        (t <= span).then_some(a0 + t)
+    };
+    // the arc's bounding box: its ends and the axis angles it passes
+    let mut angles: Vec<f64> = vec![a0, a0 + span];
+    for k in 0..4 {
+        if let Some(a) = inside(k as f64 * FRAC_PI_2) {
+            angles.push(a);
+        }
+    }
+    let at = |a: f64| (c.0 + r * a.cos(), c.1 + r * a.sin());
+    let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+    for &a in &angles {
+        let p = at(a);
+        x0 = x0.min(p.0);
+        x1 = x1.max(p.0);
+        y0 = y0.min(p.1);
+        y1 = y1.max(p.1);
+    }
+    let (w, h) = (map.width() as f64, map.height() as f64);
+    if x0 < d || y0 < d || x1 > w - d || y1 > h - d {
+        return false;
+    }
+    let d2 = d * d;
+    let i0 = (x0 - d).floor().max(0.0) as i64;
+    let i1 = ((x1 + d).ceil() as i64 - 1).min(map.width() as i64 - 1);
+    let j0 = (y0 - d).floor().max(0.0) as i64;
+    let j1 = ((y1 + d).ceil() as i64 - 1).min(map.height() as i64 - 1);
+    let mut cand: Vec<f64> = Vec::with_capacity(24);
+    for j in j0..=j1 {
+        for i in i0..=i1 {
+            if !map.is_blocked(i, j) {
+                continue;
+            }
+            let (fi, fj) = (i as f64, j as f64);
+            cand.clear();
+            cand.extend_from_slice(&angles);
+            for (qx, qy) in [(fi, fj), (fi + 1.0, fj), (fi, fj + 1.0), (fi + 1.0, fj + 1.0)] {
+                cand.extend(inside((qy - c.1).atan2(qx - c.0)));
+            }
+            for x in [fi, fi + 1.0] {
+                let u = (x - c.0) / r;
+                if u.abs() <= 1.0 {
+                    let a = u.acos();
+                    cand.extend(inside(a));
+                    cand.extend(inside(-a));
+                }
+            }
+            for y in [fj, fj + 1.0] {
+                let u = (y - c.1) / r;
+                if u.abs() <= 1.0 {
+                    let a = u.asin();
+                    cand.extend(inside(a));
+                    cand.extend(inside(PI - a));
+                }
+            }
+            if cand.iter().any(|&a| square_d2(at(a), fi, fj) < d2) {
+                return false;
+            }
+        }
+    }
+    true
+}
+
+/// A corner circle of the search.
+struct Circle {
+    c: Point,
+    /// Start angle of the exterior quadrant (the arc's allowed range is `[w0, w0 + π/2]`).
+    w0: f64,
+    /// 0 = not yet checked, 1 = the whole quadrant arc is clear, 2 = it is not.
+    whole: u8,
+}
+
+#[derive(Clone, Copy)]
+struct State {
+    f: f64,
+    g: f64,
+    /// Circle index (`usize::MAX` for the start, `GOAL` for the goal).
+    k: usize,
+    /// +1 counter-clockwise, −1 clockwise.
+    s: f64,
+    /// Arrival angle, relative to the circle's quadrant start (`[0, π/2]`).
+    psi: f64,
+    /// Arrival point.
+    p: Point,
+    /// Index of the previous state in the arena (`usize::MAX` for the start).
+    prev: usize,
+    /// Departure angle on the previous circle (relative to its quadrant start).
+    dep: f64,
+    id: usize,
+}
+
+const START: usize = usize::MAX;
+const GOAL: usize = usize::MAX - 1;
+
+#[derive(Clone, Copy)]
+struct Entry(f64, f64, usize);
+impl PartialEq for Entry {
+    fn eq(&self, o: &Self) -> bool {
+        self.cmp(o) == Ordering::Equal
+    }
+}
+impl Eq for Entry {}
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, o: &Self) -> Option<Ordering> {
+        Some(self.cmp(o))
+    }
+}
+impl Ord for Entry {
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.0.total_cmp(&self.0).then(self.1.total_cmp(&o.1)).then(o.2.cmp(&self.2))
+    }
+}
+
+/// The exact path: the polyline (grid units, arcs as points with a sagitta ≤ `sagitta`
+/// outside the circle), its exact length (grid units), and the expansions and segment tests.
+pub(crate) struct TangentFound {
+    pub points: Option<Vec<Point>>,
+    pub length: f64,
+    pub expansions: u64,
+    pub evaluations: u64,
+}
+
+/// The unit normal `n` of the line tangent to circle `(a, ra·sa)` and circle `(b, rb·sb)`
+/// travelled from `a` to `b`, with each circle on the left of the travel direction when its
+/// sense is +1; `None` when there is no such tangent. Tangent points: `a − sa·ra·n`,
+/// `b − sb·rb·n` (the travel direction is `(n.y, −n.x)`).
+#[inline]
+fn tangent_normal(a: Point, sa: f64, ra: f64, b: Point, sb: f64, rb: f64) -> Option<Point> {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let dd = dx * dx + dy * dy;
+    let m = sb * rb - sa * ra;
+    if dd <= m * m || dd == 0.0 {
+        return None;
+    }
+    let dl = dd.sqrt();
+    let (al, be) = (m / dd, (1.0 - m * m / dd).sqrt() / dl);
+    // n = (m/D²)Δ + √(1 − m²/D²)·perp(Δ)/D, perp(Δ) = (−Δy, Δx)
+    Some((al * dx - be * dy, al * dy + be * dx))
+}
+
+/// The exact shortest path from `ends.start` to `ends.goal` keeping `ends.d > 0`, through the
+/// corners inside the ellipse of `upper` (grid units; infinity for none). `sagitta` (grid
+/// units) bounds the distance of the returned arc points' polygon from the arcs.
+pub(crate) fn tangent_search(map: &GridMap, ends: &Endpoints, upper: f64, sagitta: f64) -> TangentFound {
+    let (s0, t) = (ends.start, ends.goal);
+    let d = ends.d;
+    let r = d * (1.0 + 1e-12);
+    let bound = upper * (1.0 + 1e-12) + 1e-9;
+    let mut circles: Vec<Circle> = Vec::new();
+    for Corner { at, quadrant } in convex_corners(map) {
+        if dist(s0, at) + dist(at, t) - 2.0 * r > bound {
+            continue;
+        }
+        // the exterior quadrant is opposite the blocked cell (0 NE, 1 NW, 2 SW, 3 SE)
+        let w0 = [PI, 1.5 * PI, 0.0, FRAC_PI_2][quadrant as usize];
+        circles.push(Circle { c: at, w0, whole: 0 });
+    }
+    let mut arena: Vec<State> = Vec::new();
+    let mut heap = BinaryHeap::new();
+    // expanded (psi, g) per circle and sense
+    let mut done: Vec<[Vec<(f64, f64)>; 2]> = (0..circles.len()).map(|_| [Vec::new(), Vec::new()]).collect();
+    let (mut expansions, mut evaluations) = (0u64, 0u64);
+    let push = |arena: &mut Vec<State>, heap: &mut BinaryHeap<Entry>, mut st: State| {
+        st.id = arena.len();
+        heap.push(Entry(st.f, st.g, st.id));
+        arena.push(st);
+    };
+    push(
+        &mut arena,
+        &mut heap,
+        State { f: dist(s0, t), g: 0.0, k: START, s: 1.0, psi: 0.0, p: s0, prev: START, dep: 0.0, id: 0 },
+    );
+    let tol = 1e-9;
+    while let Some(Entry(_, _, id)) = heap.pop() {
+        let st = arena[id];
+        if st.k == GOAL {
+            expansions += 1;
+            let pts = unwind(&arena, &circles, id, r + sagitta.max(0.0), sagitta, s0, t);
+            return TangentFound { points: Some(pts), length: st.g, expansions, evaluations };
+        }
+        if st.k != START {
+            let side = if st.s > 0.0 { 0 } else { 1 };
+            let dominated = done[st.k][side].iter().any(|&(psi1, g1)| {
+                let ahead = st.s * (st.psi - psi1);
+                ahead >= -tol && g1 + r * ahead.max(0.0) <= st.g + 1e-9 && {
+                    let (lo, hi) = if psi1 <= st.psi { (psi1, st.psi) } else { (st.psi, psi1) };
+                    whole_clear(map, &mut circles, st.k, r, d)
+                        || arc_clear(map, circles[st.k].c, r, circles[st.k].w0 + lo, hi - lo, d)
+                }
+            });
+            if dominated {
+                continue;
+            }
+            done[st.k][side].push((st.psi, st.g));
+        }
+        expansions += 1;
+        let (pc, sa, ra) = if st.k == START { (s0, 1.0, 0.0) } else { (circles[st.k].c, st.s, r) };
+        // the departure: along the arc from the arrival, in the sense, inside the quadrant
+        let leave = |arena: &mut Vec<State>,
+                         heap: &mut BinaryHeap<Entry>,
+                         circles: &mut Vec<Circle>,
+                         k2: usize,
+                         b: Point,
+                         sb: f64,
+                         rb: f64|
+         -> u64 {
+            let Some(n) = tangent_normal(pc, sa, ra, b, sb, rb) else {
+                return 0;
+            };
+            let pa = (pc.0 - sa * ra * n.0, pc.1 - sa * ra * n.1);
+            let pb = (b.0 - sb * rb * n.0, b.1 - sb * rb * n.1);
+            let mut g = st.g;
+            let mut dep = 0.0;
+            if st.k != START {
+                let circ = &circles[st.k];
+                let ang = norm((-sa * n.1).atan2(-sa * n.0) - circ.w0);
+                let ang = if ang > TAU - 1e-9 { ang - TAU } else { ang };
+                if ang < -tol || ang > FRAC_PI_2 + tol {
+                    return 0;
+                }
+                let ang = ang.clamp(0.0, FRAC_PI_2);
+                let turn = sa * (ang - st.psi);
+                if turn < -tol {
+                    return 0;
+                }
+                g += r * turn.max(0.0);
+                dep = ang;
+            }
+            let psi_b = if k2 < GOAL {
+                let circ = &circles[k2];
+                let ang = norm((-sb * n.1).atan2(-sb * n.0) - circ.w0);
+                let ang = if ang > TAU - 1e-9 { ang - TAU } else { ang };
+                if ang < -tol || ang > FRAC_PI_2 + tol {
+                    return 0;
+                }
+                ang.clamp(0.0, FRAC_PI_2)
+            } else {
+                0.0
+            };
+            let seg = dist(pa, pb);
+            let g2 = g + seg;
+            let h = dist(pb, t);
+            if g2 + h > bound {
+                return 0;
+            }
+            // the arc on the current circle, then the segment
+            if st.k != START && dep != st.psi {
+                let (lo, hi) = if dep < st.psi { (dep, st.psi) } else { (st.psi, dep) };
+                let ok = whole_clear(map, circles, st.k, r, d)
+                    || arc_clear(map, circles[st.k].c, r, circles[st.k].w0 + lo, hi - lo, d);
+                if !ok {
+                    return 0;
+                }
+            }
+            if k2 < GOAL && !whole_clear_point(map, circles, k2, r, d, psi_b) {
+                return 0;
+            }
+            if !geom::segment_clear(map, pa, pb, d) {
+                return 1;
+            }
+            push(
+                arena,
+                heap,
+                State { f: g2 + h, g: g2, k: k2, s: sb, psi: psi_b, p: pb, prev: st.id, dep, id: 0 },
+            );
+            1
+        };
+        evaluations += leave(&mut arena, &mut heap, &mut circles, GOAL, t, 1.0, 0.0);
+        let rem = bound - st.g;
+        for k2 in 0..circles.len() {
+            if k2 == st.k {
+                continue;
+            }
+            let c2 = circles[k2].c;
+            if dist(st.p, c2) - r + dist(c2, t) - r > rem {
+                continue;
+            }
+            for sb in [1.0, -1.0] {
+                evaluations += leave(&mut arena, &mut heap, &mut circles, k2, c2, sb, r);
+            }
+        }
+    }
+    TangentFound { points: None, length: f64::INFINITY, expansions, evaluations }
+}
+
+/// Whether circle `k`'s whole quadrant arc is clear (cached).
+fn whole_clear(map: &GridMap, circles: &mut [Circle], k: usize, r: f64, d: f64) -> bool {
+    if circles[k].whole == 0 {
+        let ok = arc_clear(map, circles[k].c, r, circles[k].w0, FRAC_PI_2, d);
+        circles[k].whole = if ok { 1 } else { 2 };
+    }
+    circles[k].whole == 1
+}
+
+/// Whether the arrival point at relative angle `psi` on circle `k` is clear.
+fn whole_clear_point(map: &GridMap, circles: &mut [Circle], k: usize, r: f64, d: f64, psi: f64) -> bool {
+    whole_clear(map, circles, k, r, d) || arc_clear(map, circles[k].c, r, circles[k].w0 + psi, 0.0, d)
+}
+
+/// The polyline of the path ending in state `id`: each arc as the polygon of its tangent lines
+/// at steps of at most `δ` (the polygon lies outside the circle by at most `sagitta`).
+fn unwind(
+    arena: &[State],
+    circles: &[Circle],
+    id: usize,
+    _r_out: f64,
+    sagitta: f64,
+    s0: Point,
+    t: Point,
+) -> Vec<Point> {
+    let mut chain = Vec::new();
+    let mut k = id;
+    while k != START {
+        chain.push(k);
+        k = arena[k].prev;
+    }
+    chain.reverse(); // start state, …, goal state
+    let mut pts = vec![s0];
+    for w in chain.windows(2) {
+        let (a, b) = (&arena[w[0]], &arena[w[1]]);
+        if a.k != START {
+            let circ = &circles[a.k];
+            let r = dist(a.p, circ.c);
+            let (p0, p1) = (a.psi, b.dep);
+            let span = (p1 - p0).abs();
+            let step = 2.0 * (r / (r + sagitta)).clamp(-1.0, 1.0).acos();
+            let n = if step > 0.0 { (span / step).ceil() as usize } else { 0 };
+            pts.push(a.p);
+            if n > 0 && span > 0.0 {
+                let dl = (p1 - p0) / n as f64;
+                let ro = r / (0.5 * dl).cos();
+                for i in 0..n {
+                    let ang = circ.w0 + p0 + (i as f64 + 0.5) * dl;
+                    pts.push((circ.c.0 + ro * ang.cos(), circ.c.1 + ro * ang.sin()));
+                }
+            }
+            let ang = circ.w0 + p1;
+            pts.push((circ.c.0 + r * ang.cos(), circ.c.1 + r * ang.sin()));
+        }
+    }
+    pts.push(t);
+    pts.dedup();
+    pts
+}

@@ -1,0 +1,168 @@
+//! `optimal` with a clearance d > 0 (the tangent visibility graph): on seeded random maps it is
+//! marked exact, never longer than `theta` or `astar` at the same clearance (and `theta` never
+//! longer than `astar`), and its path keeps the clearance — checked every 5 mm along the path
+//! against every blocked cell and the border.
+
+use manoa_core::global::{AStar, GlobalPlanner, Optimal, PlanRequest, PlanStatus, ThetaStar};
+use manoa_core::{GridMap, rng_from_seed};
+use rand::RngExt;
+
+fn random_map(seed: u64, w: usize, h: usize, coverage: f64, block: usize) -> GridMap {
+    let mut rng = rng_from_seed(seed);
+    let cells: Vec<bool> = (0..(w / block + 1) * (h / block + 1))
+        .map(|_| rng.random_range(0.0..1.0) < coverage)
+        .collect();
+    GridMap::from_fn(w, h, 1.0, |i, j| cells[(j / block) * (w / block + 1) + i / block]).unwrap()
+}
+
+/// Smallest distance (grid units = metres here) from `p` to a blocked cell or the border.
+fn clearance(map: &GridMap, p: (f64, f64)) -> f64 {
+    let (w, h) = (map.width() as f64, map.height() as f64);
+    let mut best = p.0.min(p.1).min(w - p.0).min(h - p.1);
+    for j in 0..map.height() {
+        for i in 0..map.width() {
+            if map.is_blocked(i as i64, j as i64) {
+                let dx = (i as f64 - p.0).max(p.0 - (i as f64 + 1.0)).max(0.0);
+                let dy = (j as f64 - p.1).max(p.1 - (j as f64 + 1.0)).max(0.0);
+                best = best.min(dx.hypot(dy));
+            }
+        }
+    }
+    best
+}
+
+#[test]
+fn clearance_optimal_is_shortest_and_keeps_clearance() {
+    let mut rng = rng_from_seed(5);
+    let (mut compared, mut shorter) = (0, 0);
+    for seed in 0..40u64 {
+        let (w, h) = (8 + (seed as usize * 7) % 17, 7 + (seed as usize * 5) % 15);
+        let cov = [0.05, 0.1, 0.15, 0.2][seed as usize % 4];
+        let block = 1 + (seed as usize / 4) % 3;
+        let map = random_map(seed, w, h, cov, block);
+        let d = [0.3, 0.45, 0.25, 0.6][(seed as usize / 2) % 4];
+        for _ in 0..4 {
+            let p = |rng: &mut manoa_core::Rng| {
+                (rng.random_range(0.0..w as f64), rng.random_range(0.0..h as f64))
+            };
+            let (s, g) = (p(&mut rng), p(&mut rng));
+            let req = PlanRequest::new(s, g, d);
+            let Ok(o) = Optimal::default().plan(&map, &req, &mut rng_from_seed(0)) else {
+                continue; // a point too close to an obstacle
+            };
+            let a = AStar.plan(&map, &req, &mut rng_from_seed(0)).unwrap();
+            let th = ThetaStar::default().plan(&map, &req, &mut rng_from_seed(0)).unwrap();
+            assert_eq!(o.status, a.status, "seed {seed}: {s:?} → {g:?}");
+            if o.status != PlanStatus::Ok {
+                continue;
+            }
+            assert!(o.exact, "seed {seed}: {s:?} → {g:?}");
+            assert!(
+                o.length_m <= th.length_m + 1e-9 && th.length_m <= a.length_m + 1e-9,
+                "seed {seed}: {s:?} → {g:?}: optimal {} theta {} astar {}",
+                o.length_m,
+                th.length_m,
+                a.length_m
+            );
+            if o.length_m < th.length_m - 1e-6 {
+                shorter += 1;
+            }
+            // the polygon of the arcs is at most 1 mm longer than the arcs
+            let poly = o.path.length();
+            assert!(poly >= o.length_m - 1e-9 && poly <= o.length_m + 0.01, "{poly} vs {}", o.length_m);
+            let pts = &o.path.points;
+            assert_eq!((pts[0], pts[pts.len() - 1]), (s, g));
+            for seg in pts.windows(2) {
+                let (a, b) = (seg[0], seg[1]);
+                let n = ((b.0 - a.0).hypot(b.1 - a.1) / 0.005).ceil().max(1.0) as usize;
+                for k in 0..=n {
+                    let t = k as f64 / n as f64;
+                    let q = (a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1));
+                    let c = clearance(&map, q);
+                    assert!(c >= d, "seed {seed}: {s:?} → {g:?}: clearance {c} < {d} at {q:?}");
+                }
+            }
+            compared += 1;
+        }
+    }
+    eprintln!("compared {compared}, shorter than theta {shorter}");
+    assert!(compared > 60, "compared {compared}");
+    assert!(shorter > compared / 3, "shorter than theta on {shorter} of {compared}");
+}
+
+/// A reference that converges to the exact optimum from above: Dijkstra over points sampled
+/// every 0.5° on each convex corner's exterior quadrant at radius d / cos(0.25°) (so the chords
+/// between neighbouring samples stay outside the circle), edges checked with the exact
+/// segment clearance. Every reference path is valid, so the exact optimum is never longer,
+/// and the reference is within a fraction of a millimetre of it.
+fn sampled_reference(map: &GridMap, s: (f64, f64), g: (f64, f64), d: f64) -> f64 {
+    use manoa_core::geom::{point_clear, segment_clear};
+    let step = 0.5f64.to_radians();
+    let ro = d / (0.5 * step).cos() * (1.0 + 1e-9);
+    let mut nodes = vec![s, g];
+    for c in manoa_core::global::convex_corners(map) {
+        let w0 = [180.0f64, 270.0, 0.0, 90.0][c.quadrant as usize].to_radians();
+        for k in 0..=180 {
+            let a = w0 + k as f64 * step;
+            let p = (c.at.0 + ro * a.cos(), c.at.1 + ro * a.sin());
+            if point_clear(map, p, d) {
+                nodes.push(p);
+            }
+        }
+    }
+    let n = nodes.len();
+    let mut dist = vec![f64::INFINITY; n];
+    let mut done = vec![false; n];
+    dist[0] = 0.0;
+    for _ in 0..n {
+        let mut u = usize::MAX;
+        for v in 0..n {
+            if !done[v] && dist[v].is_finite() && (u == usize::MAX || dist[v] < dist[u]) {
+                u = v;
+            }
+        }
+        if u == usize::MAX || u == 1 {
+            break;
+        }
+        done[u] = true;
+        for v in 0..n {
+            if done[v] {
+                continue;
+            }
+            let l = dist[u] + (nodes[v].0 - nodes[u].0).hypot(nodes[v].1 - nodes[u].1);
+            if l < dist[v] && segment_clear(map, nodes[u], nodes[v], d) {
+                dist[v] = l;
+            }
+        }
+    }
+    dist[1]
+}
+
+#[test]
+fn clearance_optimal_matches_a_sampled_reference() {
+    let mut rng = rng_from_seed(9);
+    let mut compared = 0;
+    for seed in 0..8u64 {
+        let map = random_map(100 + seed, 9, 8, 0.12, 1 + seed as usize % 2);
+        let d = [0.3, 0.45][seed as usize % 2];
+        for _ in 0..3 {
+            let p = |rng: &mut manoa_core::Rng| (rng.random_range(0.0..9.0), rng.random_range(0.0..8.0));
+            let (s, g) = (p(&mut rng), p(&mut rng));
+            let req = PlanRequest::new(s, g, d);
+            let Ok(o) = Optimal::default().plan(&map, &req, &mut rng_from_seed(0)) else {
+                continue;
+            };
+            if o.status != PlanStatus::Ok {
+                continue;
+            }
+            let r = sampled_reference(&map, s, g, d);
+            assert!(
+                o.length_m <= r + 1e-9 && r <= o.length_m + 2e-3,
+                "seed {seed}: {s:?} → {g:?} d {d}: exact {} vs sampled {r}",
+                o.length_m
+            );
+            compared += 1;
+        }
+    }
+    assert!(compared >= 10, "compared {compared}");
+}
