@@ -3,7 +3,7 @@
 //! `cargo run --release -p manoa-core --example realmap_timing -- [queries] [clearance_m] [planners]`.
 //! Each query is timed 3 times per planner (median); the first `optimal` call on each map is
 //! printed separately (it builds the map's cached corner data).
-use manoa_core::global::{GlobalPlanner, PlainAStar, PlanRequest, PlanStatus, planner_by_name};
+use manoa_core::global::{AStar, GlobalPlanner, PlanRequest, PlanStatus, planner_by_name};
 use manoa_core::{GridMap, rng_from_seed};
 use std::time::Instant;
 
@@ -61,7 +61,12 @@ fn main() {
             }
             let w = |c: (i64, i64)| ((c.0 as f64 + 0.5) * 0.03, (c.1 as f64 + 0.5) * 0.03);
             let req = PlanRequest::new(w(a), w(b), clearance);
-            match PlainAStar.plan(&m, &req, &mut rng) {
+            let (sa, sb) = (w(a), w(b));
+            if m.clearance_m(sa.0, sa.1) < clearance || m.clearance_m(sb.0, sb.1) < clearance {
+                continue;
+            }
+            // reachable without clearance (JPS): a cheap pre-filter of the query
+            match AStar.plan(&m, &PlanRequest::new(sa, sb, 0.0), &mut rng) {
                 Ok(p) if p.status == PlanStatus::Ok => qs.push(req),
                 _ => {}
             }
@@ -84,6 +89,10 @@ fn main() {
             t.elapsed().as_secs_f64() * 1e3
         );
         let _ = first;
+        let repeat: usize = std::env::var("REPEAT")
+            .ok()
+            .and_then(|s| s.parse().ok())
+            .unwrap_or(3);
         let mut sums = vec![Vec::new(); planners.len()];
         for (qi, req) in qs.iter().enumerate() {
             let mut line = format!("q{qi}:");
@@ -91,7 +100,7 @@ fn main() {
             for (pi, p) in planners.iter().enumerate() {
                 let mut ts = Vec::new();
                 let mut plan = None;
-                for _ in 0..3 {
+                for _ in 0..repeat {
                     let t = Instant::now();
                     plan = Some(p.plan(&m, req, &mut rng).unwrap());
                     ts.push(t.elapsed().as_secs_f64() * 1e3);
@@ -99,16 +108,17 @@ fn main() {
                 ts.sort_by(f64::total_cmp);
                 let r = plan.unwrap();
                 if pi == 0 {
-                    base = ts[1];
+                    base = ts[ts.len() / 2];
                 }
-                sums[pi].push(ts[1] / base);
+                let med = ts[ts.len() / 2];
+                sums[pi].push(med / base);
                 line += &format!(
                     " {} {:.3} ms {:.3} m{} ({:.2}×, exp {} gen {})",
                     names[pi],
-                    ts[1],
+                    med,
                     r.length_m,
                     if r.exact { " exact" } else { "" },
-                    ts[1] / base,
+                    med / base,
                     r.expansions,
                     r.evaluations
                 );

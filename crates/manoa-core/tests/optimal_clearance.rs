@@ -12,7 +12,10 @@ fn random_map(seed: u64, w: usize, h: usize, coverage: f64, block: usize) -> Gri
     let cells: Vec<bool> = (0..(w / block + 1) * (h / block + 1))
         .map(|_| rng.random_range(0.0..1.0) < coverage)
         .collect();
-    GridMap::from_fn(w, h, 1.0, |i, j| cells[(j / block) * (w / block + 1) + i / block]).unwrap()
+    GridMap::from_fn(w, h, 1.0, |i, j| {
+        cells[(j / block) * (w / block + 1) + i / block]
+    })
+    .unwrap()
 }
 
 /// Smallest distance (grid units = metres here) from `p` to a blocked cell or the border.
@@ -43,7 +46,10 @@ fn clearance_optimal_is_shortest_and_keeps_clearance() {
         let d = [0.3, 0.45, 0.25, 0.6][(seed as usize / 2) % 4];
         for _ in 0..4 {
             let p = |rng: &mut manoa_core::Rng| {
-                (rng.random_range(0.0..w as f64), rng.random_range(0.0..h as f64))
+                (
+                    rng.random_range(0.0..w as f64),
+                    rng.random_range(0.0..h as f64),
+                )
             };
             let (s, g) = (p(&mut rng), p(&mut rng));
             let req = PlanRequest::new(s, g, d);
@@ -51,7 +57,9 @@ fn clearance_optimal_is_shortest_and_keeps_clearance() {
                 continue; // a point too close to an obstacle
             };
             let a = AStar.plan(&map, &req, &mut rng_from_seed(0)).unwrap();
-            let th = ThetaStar::default().plan(&map, &req, &mut rng_from_seed(0)).unwrap();
+            let th = ThetaStar::default()
+                .plan(&map, &req, &mut rng_from_seed(0))
+                .unwrap();
             assert_eq!(o.status, a.status, "seed {seed}: {s:?} → {g:?}");
             if o.status != PlanStatus::Ok {
                 continue;
@@ -69,7 +77,11 @@ fn clearance_optimal_is_shortest_and_keeps_clearance() {
             }
             // the polygon of the arcs is at most 1 mm longer than the arcs
             let poly = o.path.length();
-            assert!(poly >= o.length_m - 1e-9 && poly <= o.length_m + 0.01, "{poly} vs {}", o.length_m);
+            assert!(
+                poly >= o.length_m - 1e-9 && poly <= o.length_m + 0.01,
+                "{poly} vs {}",
+                o.length_m
+            );
             let pts = &o.path.points;
             assert_eq!((pts[0], pts[pts.len() - 1]), (s, g));
             for seg in pts.windows(2) {
@@ -79,7 +91,10 @@ fn clearance_optimal_is_shortest_and_keeps_clearance() {
                     let t = k as f64 / n as f64;
                     let q = (a.0 + t * (b.0 - a.0), a.1 + t * (b.1 - a.1));
                     let c = clearance(&map, q);
-                    assert!(c >= d, "seed {seed}: {s:?} → {g:?}: clearance {c} < {d} at {q:?}");
+                    assert!(
+                        c >= d,
+                        "seed {seed}: {s:?} → {g:?}: clearance {c} < {d} at {q:?}"
+                    );
                 }
             }
             compared += 1;
@@ -87,7 +102,10 @@ fn clearance_optimal_is_shortest_and_keeps_clearance() {
     }
     eprintln!("compared {compared}, shorter than theta {shorter}");
     assert!(compared > 60, "compared {compared}");
-    assert!(shorter > compared / 3, "shorter than theta on {shorter} of {compared}");
+    assert!(
+        shorter > compared / 3,
+        "shorter than theta on {shorter} of {compared}"
+    );
 }
 
 /// A reference that converges to the exact optimum from above: Dijkstra over points sampled
@@ -146,7 +164,9 @@ fn clearance_optimal_matches_a_sampled_reference() {
         let map = random_map(100 + seed, 9, 8, 0.12, 1 + seed as usize % 2);
         let d = [0.3, 0.45][seed as usize % 2];
         for _ in 0..3 {
-            let p = |rng: &mut manoa_core::Rng| (rng.random_range(0.0..9.0), rng.random_range(0.0..8.0));
+            let p = |rng: &mut manoa_core::Rng| {
+                (rng.random_range(0.0..9.0), rng.random_range(0.0..8.0))
+            };
             let (s, g) = (p(&mut rng), p(&mut rng));
             let req = PlanRequest::new(s, g, d);
             let Ok(o) = Optimal::default().plan(&map, &req, &mut rng_from_seed(0)) else {

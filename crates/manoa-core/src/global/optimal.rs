@@ -3,10 +3,10 @@
 //! pruning.
 
 use super::anyangle::mesh_search;
-use super::tangent::tangent_search;
 use super::astar::finish;
 use super::search::Item;
 use super::shortcut::Shortcut;
+use super::tangent::tangent_search;
 use super::theta_vertex::theta_vertices;
 use super::visibility::{Corner, convex_corners, tangent, taut};
 use super::{Endpoints, GlobalPlanner, Plan, PlanRequest, validate_request};

@@ -70,7 +70,12 @@ pub(crate) fn arc_clear(map: &GridMap, c: Point, r: f64, a0: f64, span: f64, d: 
         }
     }
     let at = |a: f64| (c.0 + r * a.cos(), c.1 + r * a.sin());
-    let (mut x0, mut x1, mut y0, mut y1) = (f64::INFINITY, f64::NEG_INFINITY, f64::INFINITY, f64::NEG_INFINITY);
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
     for &a in &angles {
         let p = at(a);
         x0 = x0.min(p.0);
@@ -96,7 +101,12 @@ pub(crate) fn arc_clear(map: &GridMap, c: Point, r: f64, a0: f64, span: f64, d: 
             let (fi, fj) = (i as f64, j as f64);
             cand.clear();
             cand.extend_from_slice(&angles);
-            for (qx, qy) in [(fi, fj), (fi + 1.0, fj), (fi, fj + 1.0), (fi + 1.0, fj + 1.0)] {
+            for (qx, qy) in [
+                (fi, fj),
+                (fi + 1.0, fj),
+                (fi, fj + 1.0),
+                (fi + 1.0, fj + 1.0),
+            ] {
                 cand.extend(inside((qy - c.1).atan2(qx - c.0)));
             }
             for x in [fi, fi + 1.0] {
@@ -148,6 +158,8 @@ struct State {
     prev: usize,
     /// Departure angle on the previous circle (relative to its quadrant start).
     dep: f64,
+    /// Departure point on the previous circle (the segment is `q → p`).
+    q: Point,
     id: usize,
 }
 
@@ -169,7 +181,9 @@ impl PartialOrd for Entry {
 }
 impl Ord for Entry {
     fn cmp(&self, o: &Self) -> Ordering {
-        o.0.total_cmp(&self.0).then(self.1.total_cmp(&o.1)).then(o.2.cmp(&self.2))
+        o.0.total_cmp(&self.0)
+            .then(self.1.total_cmp(&o.1))
+            .then(o.2.cmp(&self.2))
     }
 }
 
@@ -203,7 +217,12 @@ fn tangent_normal(a: Point, sa: f64, ra: f64, b: Point, sb: f64, rb: f64) -> Opt
 /// The exact shortest path from `ends.start` to `ends.goal` keeping `ends.d > 0`, through the
 /// corners inside the ellipse of `upper` (grid units; infinity for none). `sagitta` (grid
 /// units) bounds the distance of the returned arc points' polygon from the arcs.
-pub(crate) fn tangent_search(map: &GridMap, ends: &Endpoints, upper: f64, sagitta: f64) -> TangentFound {
+pub(crate) fn tangent_search(
+    map: &GridMap,
+    ends: &Endpoints,
+    upper: f64,
+    sagitta: f64,
+) -> TangentFound {
     let (s0, t) = (ends.start, ends.goal);
     let d = ends.d;
     let r = d * (1.0 + 1e-12);
@@ -215,12 +234,18 @@ pub(crate) fn tangent_search(map: &GridMap, ends: &Endpoints, upper: f64, sagitt
         }
         // the exterior quadrant is opposite the blocked cell (0 NE, 1 NW, 2 SW, 3 SE)
         let w0 = [PI, 1.5 * PI, 0.0, FRAC_PI_2][quadrant as usize];
-        circles.push(Circle { c: at, w0, whole: 0 });
+        circles.push(Circle {
+            c: at,
+            w0,
+            whole: 0,
+        });
     }
     let mut arena: Vec<State> = Vec::new();
     let mut heap = BinaryHeap::new();
     // expanded (psi, g) per circle and sense
-    let mut done: Vec<[Vec<(f64, f64)>; 2]> = (0..circles.len()).map(|_| [Vec::new(), Vec::new()]).collect();
+    let mut done: Vec<[Vec<(f64, f64)>; 2]> = (0..circles.len())
+        .map(|_| [Vec::new(), Vec::new()])
+        .collect();
     let (mut expansions, mut evaluations) = (0u64, 0u64);
     let push = |arena: &mut Vec<State>, heap: &mut BinaryHeap<Entry>, mut st: State| {
         st.id = arena.len();
@@ -230,44 +255,95 @@ pub(crate) fn tangent_search(map: &GridMap, ends: &Endpoints, upper: f64, sagitt
     push(
         &mut arena,
         &mut heap,
-        State { f: dist(s0, t), g: 0.0, k: START, s: 1.0, psi: 0.0, p: s0, prev: START, dep: 0.0, id: 0 },
+        State {
+            f: dist(s0, t),
+            g: 0.0,
+            k: START,
+            s: 1.0,
+            psi: 0.0,
+            p: s0,
+            prev: START,
+            dep: 0.0,
+            q: s0,
+            id: 0,
+        },
     );
     let tol = 1e-9;
     while let Some(Entry(_, _, id)) = heap.pop() {
         let st = arena[id];
+        // lazy edge evaluation: the arc before the segment, the arrival point and the segment
+        // are checked when the state is popped (most pushed states never are)
+        let valid = |circles: &mut Vec<Circle>, evaluations: &mut u64| -> bool {
+            if st.prev == START {
+                return true;
+            }
+            let pr = arena[st.prev];
+            if pr.k != START && pr.k < GOAL && st.dep != pr.psi {
+                let (lo, hi) = if st.dep < pr.psi {
+                    (st.dep, pr.psi)
+                } else {
+                    (pr.psi, st.dep)
+                };
+                let ok = whole_clear(map, circles, pr.k, r, d)
+                    || arc_clear(map, circles[pr.k].c, r, circles[pr.k].w0 + lo, hi - lo, d);
+                if !ok {
+                    return false;
+                }
+            }
+            if st.k < GOAL && !whole_clear_point(map, circles, st.k, r, d, st.psi) {
+                return false;
+            }
+            *evaluations += 1;
+            geom::segment_clear(map, st.q, st.p, d)
+        };
         if st.k == GOAL {
+            if !valid(&mut circles, &mut evaluations) {
+                continue;
+            }
             expansions += 1;
             let pts = unwind(&arena, &circles, id, r + sagitta.max(0.0), sagitta, s0, t);
-            return TangentFound { points: Some(pts), length: st.g, expansions, evaluations };
+            return TangentFound {
+                points: Some(pts),
+                length: st.g,
+                expansions,
+                evaluations,
+            };
         }
         if st.k != START {
             let side = if st.s > 0.0 { 0 } else { 1 };
             let dominated = done[st.k][side].iter().any(|&(psi1, g1)| {
                 let ahead = st.s * (st.psi - psi1);
                 ahead >= -tol && g1 + r * ahead.max(0.0) <= st.g + 1e-9 && {
-                    let (lo, hi) = if psi1 <= st.psi { (psi1, st.psi) } else { (st.psi, psi1) };
+                    let (lo, hi) = if psi1 <= st.psi {
+                        (psi1, st.psi)
+                    } else {
+                        (st.psi, psi1)
+                    };
                     whole_clear(map, &mut circles, st.k, r, d)
                         || arc_clear(map, circles[st.k].c, r, circles[st.k].w0 + lo, hi - lo, d)
                 }
             });
-            if dominated {
+            if dominated || !valid(&mut circles, &mut evaluations) {
                 continue;
             }
             done[st.k][side].push((st.psi, st.g));
         }
         expansions += 1;
-        let (pc, sa, ra) = if st.k == START { (s0, 1.0, 0.0) } else { (circles[st.k].c, st.s, r) };
+        let (pc, sa, ra) = if st.k == START {
+            (s0, 1.0, 0.0)
+        } else {
+            (circles[st.k].c, st.s, r)
+        };
         // the departure: along the arc from the arrival, in the sense, inside the quadrant
         let leave = |arena: &mut Vec<State>,
-                         heap: &mut BinaryHeap<Entry>,
-                         circles: &mut Vec<Circle>,
-                         k2: usize,
-                         b: Point,
-                         sb: f64,
-                         rb: f64|
-         -> u64 {
+                     heap: &mut BinaryHeap<Entry>,
+                     circles: &[Circle],
+                     k2: usize,
+                     b: Point,
+                     sb: f64,
+                     rb: f64| {
             let Some(n) = tangent_normal(pc, sa, ra, b, sb, rb) else {
-                return 0;
+                return;
             };
             let pa = (pc.0 - sa * ra * n.0, pc.1 - sa * ra * n.1);
             let pb = (b.0 - sb * rb * n.0, b.1 - sb * rb * n.1);
@@ -278,12 +354,12 @@ pub(crate) fn tangent_search(map: &GridMap, ends: &Endpoints, upper: f64, sagitt
                 let ang = norm((-sa * n.1).atan2(-sa * n.0) - circ.w0);
                 let ang = if ang > TAU - 1e-9 { ang - TAU } else { ang };
                 if ang < -tol || ang > FRAC_PI_2 + tol {
-                    return 0;
+                    return;
                 }
                 let ang = ang.clamp(0.0, FRAC_PI_2);
                 let turn = sa * (ang - st.psi);
                 if turn < -tol {
-                    return 0;
+                    return;
                 }
                 g += r * turn.max(0.0);
                 dep = ang;
@@ -293,7 +369,7 @@ pub(crate) fn tangent_search(map: &GridMap, ends: &Endpoints, upper: f64, sagitt
                 let ang = norm((-sb * n.1).atan2(-sb * n.0) - circ.w0);
                 let ang = if ang > TAU - 1e-9 { ang - TAU } else { ang };
                 if ang < -tol || ang > FRAC_PI_2 + tol {
-                    return 0;
+                    return;
                 }
                 ang.clamp(0.0, FRAC_PI_2)
             } else {
@@ -303,31 +379,26 @@ pub(crate) fn tangent_search(map: &GridMap, ends: &Endpoints, upper: f64, sagitt
             let g2 = g + seg;
             let h = dist(pb, t);
             if g2 + h > bound {
-                return 0;
-            }
-            // the arc on the current circle, then the segment
-            if st.k != START && dep != st.psi {
-                let (lo, hi) = if dep < st.psi { (dep, st.psi) } else { (st.psi, dep) };
-                let ok = whole_clear(map, circles, st.k, r, d)
-                    || arc_clear(map, circles[st.k].c, r, circles[st.k].w0 + lo, hi - lo, d);
-                if !ok {
-                    return 0;
-                }
-            }
-            if k2 < GOAL && !whole_clear_point(map, circles, k2, r, d, psi_b) {
-                return 0;
-            }
-            if !geom::segment_clear(map, pa, pb, d) {
-                return 1;
+                return;
             }
             push(
                 arena,
                 heap,
-                State { f: g2 + h, g: g2, k: k2, s: sb, psi: psi_b, p: pb, prev: st.id, dep, id: 0 },
+                State {
+                    f: g2 + h,
+                    g: g2,
+                    k: k2,
+                    s: sb,
+                    psi: psi_b,
+                    p: pb,
+                    prev: st.id,
+                    dep,
+                    q: pa,
+                    id: 0,
+                },
             );
-            1
         };
-        evaluations += leave(&mut arena, &mut heap, &mut circles, GOAL, t, 1.0, 0.0);
+        leave(&mut arena, &mut heap, &circles, GOAL, t, 1.0, 0.0);
         let rem = bound - st.g;
         for k2 in 0..circles.len() {
             if k2 == st.k {
@@ -338,11 +409,16 @@ pub(crate) fn tangent_search(map: &GridMap, ends: &Endpoints, upper: f64, sagitt
                 continue;
             }
             for sb in [1.0, -1.0] {
-                evaluations += leave(&mut arena, &mut heap, &mut circles, k2, c2, sb, r);
+                leave(&mut arena, &mut heap, &circles, k2, c2, sb, r);
             }
         }
     }
-    TangentFound { points: None, length: f64::INFINITY, expansions, evaluations }
+    TangentFound {
+        points: None,
+        length: f64::INFINITY,
+        expansions,
+        evaluations,
+    }
 }
 
 /// Whether circle `k`'s whole quadrant arc is clear (cached).
@@ -355,8 +431,16 @@ fn whole_clear(map: &GridMap, circles: &mut [Circle], k: usize, r: f64, d: f64) 
 }
 
 /// Whether the arrival point at relative angle `psi` on circle `k` is clear.
-fn whole_clear_point(map: &GridMap, circles: &mut [Circle], k: usize, r: f64, d: f64, psi: f64) -> bool {
-    whole_clear(map, circles, k, r, d) || arc_clear(map, circles[k].c, r, circles[k].w0 + psi, 0.0, d)
+fn whole_clear_point(
+    map: &GridMap,
+    circles: &mut [Circle],
+    k: usize,
+    r: f64,
+    d: f64,
+    psi: f64,
+) -> bool {
+    whole_clear(map, circles, k, r, d)
+        || arc_clear(map, circles[k].c, r, circles[k].w0 + psi, 0.0, d)
 }
 
 /// The polyline of the path ending in state `id`: each arc as the polygon of its tangent lines
@@ -386,7 +470,11 @@ fn unwind(
             let (p0, p1) = (a.psi, b.dep);
             let span = (p1 - p0).abs();
             let step = 2.0 * (r / (r + sagitta)).clamp(-1.0, 1.0).acos();
-            let n = if step > 0.0 { (span / step).ceil() as usize } else { 0 };
+            let n = if step > 0.0 {
+                (span / step).ceil() as usize
+            } else {
+                0
+            };
             pts.push(a.p);
             if n > 0 && span > 0.0 {
                 let dl = (p1 - p0) / n as f64;
