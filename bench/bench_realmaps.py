@@ -133,12 +133,13 @@ def main() -> None:
         weights = np.where(grid.to_array(), np.inf, 1.0).astype(np.float32)
         qs = queries(grid, args.queries, args.min_distance)
         others = [p for p in args.planners.split(",") if p and p != "astar"]
-        if "optimal" in others:
-            # the first query on a fresh map builds (and caches) the map's mesh: timed alone
+        # the first query on a fresh map builds what the planner caches on the map (astar: the
+        # bit-packed grid; optimal: the rectangle mesh and its corners): timed alone
+        for name in ["astar"] + others:
             fresh = make()
             t0 = time.perf_counter()
-            manoa.plan(fresh, qs[0][0], qs[0][1], planner="optimal", clearance=args.clearance)
-            print(f"optimal, first query on a fresh map (mesh built and cached): {(time.perf_counter() - t0) * 1e3:.1f} ms")
+            manoa.plan(fresh, qs[0][0], qs[0][1], planner=name, clearance=args.clearance)
+            print(f"{name}, first query on a fresh map (its cached data built): {(time.perf_counter() - t0) * 1e3:.1f} ms")
             del fresh
         manoa.plan(grid, qs[0][0], qs[0][1])  # warm the per-thread buffers
         rows = []

@@ -212,6 +212,9 @@ fn bench_large(c: &mut Criterion) {
     // free cells far apart, in the same region (the plain A* says so)
     let plain = manoa_core::global::PlainAStar;
     let jps = manoa_core::global::AStar;
+    // the exact any-angle optimum (clearance 0; the map's rectangle mesh is built on the first
+    // call and cached on the map, so criterion's warm-up absorbs it)
+    let optimal = manoa_core::global::Optimal::default();
     use manoa_core::global::GlobalPlanner;
     let mut r = XorShift(12345);
     let mut queries = Vec::new();
@@ -251,6 +254,9 @@ fn bench_large(c: &mut Criterion) {
         });
         c.bench_function(&format!("warehouse13/q{k}/astar-plain"), |bch| {
             bch.iter(|| black_box(plain.plan(&m, req, &mut rng).unwrap()))
+        });
+        c.bench_function(&format!("warehouse13/q{k}/optimal"), |bch| {
+            bch.iter(|| black_box(optimal.plan(&m, req, &mut rng).unwrap()))
         });
         c.bench_function(&format!("warehouse13/q{k}/pathfinding-crate"), |bch| {
             bch.iter(|| black_box(pathfinding_astar(&m, *a, *b)))

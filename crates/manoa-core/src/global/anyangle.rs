@@ -309,13 +309,20 @@ impl Search<'_> {
                         self.reach_corner(c, root, pv, g);
                     }
                 }
-                for &Piece { x0, x1, next } in pieces {
+                for &Piece {
+                    x0,
+                    x1,
+                    next,
+                    c0,
+                    c1,
+                } in pieces
+                {
                     let (a, b) = (x0 as f64, x1 as f64);
-                    for x in [a, b] {
-                        if x != rect.x0 as f64
+                    for (x, c) in [(a, c0), (b, c1)] {
+                        if c != NONE
+                            && x != rect.x0 as f64
                             && x != rect.x1 as f64
                             && (x, line) != pv
-                            && let Some(c) = self.corner(x, line)
                             && keep((x, line))
                         {
                             self.reach_corner(c, root, pv, g);
@@ -369,17 +376,21 @@ impl Search<'_> {
         };
         // the first piece that can overlap [lo, hi]
         let first = pieces.partition_point(|p| (p.x1 as f64) < lo);
-        for &Piece { x0, x1, next } in &pieces[first..] {
+        for &Piece {
+            x0,
+            x1,
+            next,
+            c0,
+            c1,
+        } in &pieces[first..]
+        {
             let (p0, p1) = (x0 as f64, x1 as f64);
             if p0 > hi {
                 break;
             }
             let (a, b) = (lo.max(p0), hi.min(p1));
-            for x in [p0, p1] {
-                if x >= a
-                    && x <= b
-                    && let Some(c) = self.corner(x, y2)
-                {
+            for (x, c) in [(p0, c0), (p1, c1)] {
+                if c != NONE && x >= a && x <= b {
                     self.reach_corner(c, n.root, pr, n.g);
                 }
             }

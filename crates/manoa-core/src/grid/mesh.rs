@@ -34,6 +34,10 @@ pub struct Piece {
     pub x1: u32,
     /// The neighbouring rectangle across the piece.
     pub next: u32,
+    /// The convex corner at the left end (its [`RectMesh::corner_id`]), or `u32::MAX`.
+    pub c0: u32,
+    /// The convex corner at the right end, or `u32::MAX`.
+    pub c1: u32,
 }
 
 /// The rectangle mesh of a map's free space.
@@ -119,16 +123,15 @@ impl RectMesh {
                 let (p, c) = (prev[i], cur[j]);
                 let (lo, hi) = (p.0.max(c.0), p.1.min(c.1));
                 if lo < hi && p.2 != c.2 {
-                    tops[p.2 as usize].push(Piece {
+                    let piece = |next| Piece {
                         x0: lo,
                         x1: hi,
-                        next: c.2,
-                    });
-                    bottoms[c.2 as usize].push(Piece {
-                        x0: lo,
-                        x1: hi,
-                        next: p.2,
-                    });
+                        next,
+                        c0: u32::MAX,
+                        c1: u32::MAX,
+                    };
+                    tops[p.2 as usize].push(piece(c.2));
+                    bottoms[c.2 as usize].push(piece(p.2));
                 }
                 if p.1 < c.1 {
                     i += 1;
@@ -162,7 +165,7 @@ impl RectMesh {
                 }
             }
         }
-        RectMesh {
+        let mut mesh = RectMesh {
             corners,
             rects,
             top_at,
@@ -171,7 +174,35 @@ impl RectMesh {
             bottom,
             cell_rect,
             width: w,
+        };
+        // the corners at the pieces' ends, looked up once here instead of in every search
+        for r in 0..mesh.rects.len() {
+            let rect = mesh.rects[r];
+            for (at, y) in [(&mesh.top_at, rect.y1), (&mesh.bottom_at, rect.y0)] {
+                let (a, b) = (at[r] as usize, at[r + 1] as usize);
+                let ids: Vec<(u32, u32)> = (a..b)
+                    .map(|k| {
+                        let p = if y == rect.y1 {
+                            mesh.top[k]
+                        } else {
+                            mesh.bottom[k]
+                        };
+                        let id = |x| mesh.corner_id(x, y).unwrap_or(u32::MAX);
+                        (id(p.x0), id(p.x1))
+                    })
+                    .collect();
+                let list = if y == rect.y1 {
+                    &mut mesh.top
+                } else {
+                    &mut mesh.bottom
+                };
+                for (k, (c0, c1)) in (a..b).zip(ids) {
+                    list[k].c0 = c0;
+                    list[k].c1 = c1;
+                }
+            }
         }
+        mesh
     }
 
     /// Rectangle `r`'s top pieces, left to right.
