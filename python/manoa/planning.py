@@ -32,7 +32,9 @@ class Plan:
     seed : the seed used (deterministic planners ignore it).
     convergence : ``(K, 2)`` array of (FEs used, best fitness) for metaheuristic planners, else empty.
     evaluations : fitness evaluations (metaheuristics) or node expansions (graph search).
-    exact : whether the planner's guarantee holds exactly (``optimal`` with clearance > 0 is approximate).
+    exact : whether the planner's guarantee holds exactly (``optimal``: ``length_m`` is the proven optimum, with
+        a clearance the exact length of its segments and arcs; the path draws each arc as a polygon ≤ 1 mm
+        outside it).
     searches : metaheuristic planners: graph searches beyond the FEs (the A* individual, A* repairs of joins,
         the corridor step's visibility searches); 0 for graph searches.
     repairs : metaheuristic planners: joins of consecutive must-pass cells computed by the Table-1 insertion

@@ -106,7 +106,8 @@ pub struct Plan {
     /// Wall-clock time of the `plan` call, seconds.
     pub wall_time_s: f64,
     /// Whether `length_m` is the proven optimum of the any-angle problem (only the `optimal`
-    /// planner with clearance 0 sets this).
+    /// planner sets this: with clearance 0, and with a clearance, where `length_m` is the exact
+    /// length of the segments and arcs and the path a polygon within 1 mm outside the arcs).
     pub exact: bool,
     /// Convergence history of metaheuristic planners: `(FEs used, best fitness)` after each
     /// pass of the optimizer; empty for graph searches.

@@ -25,9 +25,14 @@ use std::collections::BinaryHeap;
 /// at a corner only if it arrived along a line tangent to the corner's blocked cell and leaves
 /// wrapping round it (taut paths); line of sight is tested last, after the cheap rejections.
 ///
-/// With a clearance `d > 0` polygonal paths cannot be exact (true optima contain arcs): the
-/// nodes are the corners moved outward along their diagonal by `d·√2`, edges keep the
-/// clearance, and the result is the better of that and A* + shortcut; [`Plan::exact`] is false.
+/// With a clearance `d > 0` polygonal paths cannot be exact (true optima contain arcs), so the
+/// default searches the tangent visibility graph of circles of radius `d` round the convex
+/// corners ([`super::tangent`]): the plan's `length_m` is the exact length of its segments and
+/// arcs and [`Plan::exact`] is true; the path gives each arc as a polygon of tangent lines at
+/// most 0.9 mm outside it. (With `mesh = false` the older polygonal search runs instead: the
+/// corners moved outward along their diagonal by `d·√2`, the better of that and A* + shortcut,
+/// not exact.) The upper bound is A* + shortcut at the same clearance; when it finds no path
+/// the plan is `NoPath` (a passage that no cell-centre path can pass is not searched).
 ///
 /// With clearance 0 (and [`Optimal::mesh`], the default) the search runs instead on the map's
 /// rectangle mesh ([`super::anyangle`]: Polyanya's interval search, no visibility graph and no
@@ -36,7 +41,8 @@ use std::collections::BinaryHeap;
 pub struct Optimal {
     /// Apply the taut/tangent pruning (on by default; off only for testing).
     pub prune: bool,
-    /// Clearance 0: search the rectangle mesh (on by default; off = the visibility graph).
+    /// Search the rectangle mesh (clearance 0) and the tangent visibility graph (clearance > 0);
+    /// on by default, off = the older visibility-graph searches (kept as the tests' reference).
     pub mesh: bool,
 }
 

@@ -250,7 +250,7 @@ const OPTIMAL_OPTIONS: &[OptionSpec] = &[
         min: 0.0,
         max: 0.0,
         integer: false,
-        help: "clearance 0: interval search on the rectangle mesh (off: the visibility graph)",
+        help: "the rectangle mesh (clearance 0) and the tangent graph (clearance > 0); off: the older visibility-graph searches",
     },
 ];
 
@@ -282,7 +282,7 @@ pub fn builtin_entries() -> Vec<PlannerEntry> {
         },
         PlannerEntry {
             name: "optimal",
-            description: "exact any-angle optimum: A* over the convex-corner visibility graph",
+            description: "exact any-angle optimum: interval search on the free-space rectangle mesh (clearance 0), tangent visibility graph of the corner circles (clearance > 0)",
             options: OPTIMAL_OPTIONS,
             factory: |o| {
                 Ok(Box::new(Optimal {
