@@ -186,3 +186,14 @@ fn clearance_optimal_matches_a_sampled_reference() {
     }
     assert!(compared >= 10, "compared {compared}");
 }
+
+#[test]
+fn clearance_start_equal_to_goal_is_an_exact_zero() {
+    let map = GridMap::from_ascii(&[".#.", "...", "..#"]).unwrap();
+    let req = PlanRequest::new((1.5, 1.5), (1.5, 1.5), 0.05);
+    let o = Optimal::default()
+        .plan(&map, &req, &mut rng_from_seed(0))
+        .unwrap();
+    assert_eq!(o.status, PlanStatus::Ok);
+    assert!(o.exact && o.length_m == 0.0);
+}

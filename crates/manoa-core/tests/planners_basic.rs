@@ -88,7 +88,8 @@ fn clearance_paths_keep_it() {
         let p = plan(n, &m, (0.5, 2.5), (5.5, 2.5), 0.3);
         assert_eq!(p.status, PlanStatus::Ok, "{n}");
         assert!(p.path.is_valid(&m, 0.3), "{n} {:?}", p.path);
-        assert!(!p.exact);
+        // only `optimal` proves its length, with a clearance too (the tangent graph)
+        assert_eq!(p.exact, n == "optimal", "{n}");
     }
 }
 

@@ -228,7 +228,8 @@ proptest! {
         for (name, p) in [("shortcut", &sc), ("optimal", &o), ("astar", &run("astar", &m, s, g, d)), ("theta", &run("theta", &m, s, g, d))] {
             if p.status == PlanStatus::Ok {
                 prop_assert!(p.path.is_valid(&m, d), "{} {:?}", name, p.path);
-                prop_assert!(!p.exact);
+                // only `optimal` proves its length (the tangent graph's segments and arcs)
+                prop_assert_eq!(p.exact, name == "optimal", "{}", name);
             }
         }
         if sc.status == PlanStatus::Ok {

@@ -225,6 +225,14 @@ pub(crate) fn tangent_search(
 ) -> TangentFound {
     let (s0, t) = (ends.start, ends.goal);
     let d = ends.d;
+    if s0 == t {
+        return TangentFound {
+            points: Some(vec![s0, t]),
+            length: 0.0,
+            expansions: 0,
+            evaluations: 0,
+        };
+    }
     let r = d * (1.0 + 1e-12);
     let bound = upper * (1.0 + 1e-12) + 1e-9;
     let mut circles: Vec<Circle> = Vec::new();
