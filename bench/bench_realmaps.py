@@ -139,7 +139,8 @@ def main() -> None:
             fresh = make()
             t0 = time.perf_counter()
             manoa.plan(fresh, qs[0][0], qs[0][1], planner=name, clearance=args.clearance)
-            print(f"{name}, first query on a fresh map (its cached data built): {(time.perf_counter() - t0) * 1e3:.1f} ms")
+            ms = (time.perf_counter() - t0) * 1e3
+            print(f"{name}, first query on a fresh map (its cached data built): {ms:.1f} ms")
             del fresh
         manoa.plan(grid, qs[0][0], qs[0][1])  # warm the per-thread buffers
         rows = []
@@ -163,7 +164,8 @@ def main() -> None:
             ratios = [r[name + "_ms"] / r["manoa_ms"] for r in rows]
             print(f"manoa {name}: median {med(name + '_ms'):.2f} ms (min {min(r[name + '_ms'] for r in rows):.2f}, "
                   f"max {max(r[name + '_ms'] for r in rows):.2f}); ratio {name} / astar: median "
-                  f"{statistics.median(ratios):.2f}×, max {max(ratios):.2f}×; median length {med(name + '_len'):.2f} m, "
+                  f"{statistics.median(ratios):.2f}×, max {max(ratios):.2f}×; "
+                  f"median length {med(name + '_len'):.2f} m, "
                   f"exact on {sum(r[name + '_exact'] for r in rows)}/{len(rows)}")
         if "optimal" in others and "theta" in others:
             ok = sum(r["optimal_len"] <= r["theta_len"] + 1e-9 <= r["manoa_len"] + 2e-9 for r in rows)
