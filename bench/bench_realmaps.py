@@ -142,7 +142,8 @@ def main() -> None:
             ms = (time.perf_counter() - t0) * 1e3
             print(f"{name}, first query on a fresh map (its cached data built): {ms:.1f} ms")
             del fresh
-        manoa.plan(grid, qs[0][0], qs[0][1])  # warm the per-thread buffers
+        for name in ["astar"] + others:  # warm the per-thread buffers and the map's cached data
+            manoa.plan(grid, qs[0][0], qs[0][1], planner=name, clearance=args.clearance)
         rows = []
         for s, g, sc, gc in qs:
             tm, p = median_s(lambda: manoa.plan(grid, s, g, planner="astar", clearance=args.clearance), args.repeat)
