@@ -2,9 +2,11 @@
 //! corners, with an upper bound from A* + shortcut and vertex Theta*, ellipse, taut and tangent
 //! pruning.
 
+use super::anyangle::mesh_search;
 use super::astar::finish;
 use super::search::Item;
 use super::shortcut::Shortcut;
+use super::tangent::tangent_search;
 use super::theta_vertex::theta_vertices;
 use super::visibility::{Corner, convex_corners, tangent, taut};
 use super::{Endpoints, GlobalPlanner, Plan, PlanRequest, validate_request};
@@ -23,18 +25,33 @@ use std::collections::BinaryHeap;
 /// at a corner only if it arrived along a line tangent to the corner's blocked cell and leaves
 /// wrapping round it (taut paths); line of sight is tested last, after the cheap rejections.
 ///
-/// With a clearance `d > 0` polygonal paths cannot be exact (true optima contain arcs): the
-/// nodes are the corners moved outward along their diagonal by `d·√2`, edges keep the
-/// clearance, and the result is the better of that and A* + shortcut; [`Plan::exact`] is false.
+/// With a clearance `d > 0` polygonal paths cannot be exact (true optima contain arcs), so the
+/// default searches the tangent visibility graph of circles of radius `d` round the convex
+/// corners ([`super::tangent`]): the plan's `length_m` is the exact length of its segments and
+/// arcs and [`Plan::exact`] is true; the path gives each arc as a polygon of tangent lines at
+/// most 0.9 mm outside it. (With `mesh = false` the older polygonal search runs instead: the
+/// corners moved outward along their diagonal by `d·√2`, the better of that and A* + shortcut,
+/// not exact.) The upper bound is A* + shortcut at the same clearance; when it finds no path
+/// the plan is `NoPath` (a passage that no cell-centre path can pass is not searched).
+///
+/// With clearance 0 (and [`Optimal::mesh`], the default) the search runs instead on the map's
+/// rectangle mesh ([`super::anyangle`]: Polyanya's interval search, no visibility graph and no
+/// upper bound needed); the visibility-graph search stays as the reference it is tested against.
 #[derive(Debug, Clone)]
 pub struct Optimal {
     /// Apply the taut/tangent pruning (on by default; off only for testing).
     pub prune: bool,
+    /// Search the rectangle mesh (clearance 0) and the tangent visibility graph (clearance > 0);
+    /// on by default, off = the older visibility-graph searches (kept as the tests' reference).
+    pub mesh: bool,
 }
 
 impl Default for Optimal {
     fn default() -> Self {
-        Optimal { prune: true }
+        Optimal {
+            prune: true,
+            mesh: true,
+        }
     }
 }
 
@@ -46,6 +63,13 @@ impl GlobalPlanner for Optimal {
     fn plan(&self, map: &GridMap, req: &PlanRequest, _rng: &mut Rng) -> Result<Plan, Error> {
         let t = std::time::Instant::now();
         let ends = validate_request(map, req)?;
+        if ends.d == 0.0 && self.mesh {
+            let found = mesh_search(map, &ends);
+            let mut plan = finish(map, found.points, found.expansions, found.generated);
+            plan.exact = plan.status == super::PlanStatus::Ok;
+            plan.wall_time_s = t.elapsed().as_secs_f64();
+            return Ok(plan);
+        }
         let (upper, mut e0, mut v0) = Shortcut::solve(map, &ends);
         let Some(mut upper) = upper else {
             let mut p = Plan::no_path(e0, v0);
@@ -53,6 +77,9 @@ impl GlobalPlanner for Optimal {
             return Ok(p);
         };
         let mut ulen = len(&upper);
+        if ends.d > 0.0 && self.mesh {
+            return Ok(self.with_clearance(map, &ends, &upper, ulen, e0, v0, t));
+        }
         if ends.d == 0.0 {
             // Theta* over grid vertices is typically within 0.3 % of the optimum: a bound that
             // tight confines the search to a thin ellipse around the answer.
@@ -77,6 +104,55 @@ impl GlobalPlanner for Optimal {
         plan.exact = exact;
         plan.wall_time_s = t.elapsed().as_secs_f64();
         Ok(plan)
+    }
+}
+
+/// Largest distance (metres) of the returned arc polygon from the exact arcs (≤ 1 mm).
+const SAGITTA_M: f64 = 0.0009;
+
+impl Optimal {
+    /// Clearance `d > 0`: the tangent visibility graph ([`super::tangent`]), bounded by the
+    /// A* + shortcut path `upper` (length `ulen`, grid units). The plan's length is the exact
+    /// length of the arcs and segments; its path gives each arc as the polygon of tangent lines
+    /// outside it (at most [`SAGITTA_M`] away). Should that polygon come closer than `d` to
+    /// another obstacle (an arc grazing a second obstacle's clearance boundary), the search is
+    /// repeated with the clearance plus the sagitta and the plan is not marked exact.
+    #[allow(clippy::too_many_arguments)]
+    fn with_clearance(
+        &self,
+        map: &GridMap,
+        ends: &Endpoints,
+        upper: &[Point],
+        ulen: f64,
+        e0: u64,
+        v0: u64,
+        t: std::time::Instant,
+    ) -> Plan {
+        let sag = SAGITTA_M / map.resolution_m();
+        let mut found = tangent_search(map, ends, ulen, sag);
+        let mut exact = true;
+        if let Some(p) = &found.points
+            && !geom::polyline_clear(map, p, ends.d)
+        {
+            let mut wider = ends.clone();
+            wider.d += sag;
+            found = tangent_search(map, &wider, f64::INFINITY.min(ulen * 1.01 + 1.0), sag);
+            exact = false;
+        }
+        let (e, v) = (e0 + found.expansions, v0 + found.evaluations);
+        let mut plan = match found.points {
+            Some(p) if geom::polyline_clear(map, &p, ends.d) => {
+                let mut plan = finish(map, Some(p), e, v);
+                if exact {
+                    plan.length_m = found.length * map.resolution_m();
+                }
+                plan.exact = exact;
+                plan
+            }
+            _ => finish(map, Some(upper.to_vec()), e, v),
+        };
+        plan.wall_time_s = t.elapsed().as_secs_f64();
+        plan
     }
 }
 

@@ -235,14 +235,24 @@ const THETA_OPTIONS: &[OptionSpec] = &[OptionSpec {
     help: "search over cell centres instead of grid vertices (always so with a clearance)",
 }];
 
-const OPTIMAL_OPTIONS: &[OptionSpec] = &[OptionSpec {
-    name: "prune",
-    default: OptionValue::Bool(true),
-    min: 0.0,
-    max: 0.0,
-    integer: false,
-    help: "taut/tangent pruning of the visibility graph (exact either way; off is slower)",
-}];
+const OPTIMAL_OPTIONS: &[OptionSpec] = &[
+    OptionSpec {
+        name: "prune",
+        default: OptionValue::Bool(true),
+        min: 0.0,
+        max: 0.0,
+        integer: false,
+        help: "taut/tangent pruning of the visibility graph (exact either way; off is slower)",
+    },
+    OptionSpec {
+        name: "mesh",
+        default: OptionValue::Bool(true),
+        min: 0.0,
+        max: 0.0,
+        integer: false,
+        help: "the rectangle mesh (clearance 0) and the tangent graph (clearance > 0); off: the older visibility-graph searches",
+    },
+];
 
 /// The built-in planners: `astar`, `theta`, `shortcut`, `optimal`, and the metaheuristic
 /// planners `manoa`, `noa`, `hho`, `woabat`, `fho`, `so` ([`super::meta::presets::entries`]).
@@ -272,11 +282,12 @@ pub fn builtin_entries() -> Vec<PlannerEntry> {
         },
         PlannerEntry {
             name: "optimal",
-            description: "exact any-angle optimum: A* over the convex-corner visibility graph",
+            description: "exact any-angle optimum: interval search on the free-space rectangle mesh (clearance 0), tangent visibility graph of the corner circles (clearance > 0)",
             options: OPTIMAL_OPTIONS,
             factory: |o| {
                 Ok(Box::new(Optimal {
                     prune: o.bool_or("prune", true),
+                    mesh: o.bool_or("mesh", true),
                 }))
             },
         },
