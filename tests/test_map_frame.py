@@ -81,7 +81,12 @@ def test_plan_in_the_map_frame(ros_map, planner, clearance):
     p = manoa.plan(m, s, g, planner=planner, clearance=clearance)
     assert p.ok
     assert tuple(p.path[0]) == s and tuple(p.path[-1]) == g
-    assert abs(np.sum(np.linalg.norm(np.diff(p.path, axis=0), axis=1)) - p.length_m) < 1e-9
+    drawn = np.sum(np.linalg.norm(np.diff(p.path, axis=0), axis=1))
+    if planner == "optimal" and clearance > 0:
+        # the exact length of segments and arcs; the arcs are drawn as tangent polygons just outside them
+        assert p.exact and p.length_m - 1e-9 <= drawn <= p.length_m + 1e-3
+    else:
+        assert abs(drawn - p.length_m) < 1e-9
     check_clear(m, p.path, clearance)
 
 
