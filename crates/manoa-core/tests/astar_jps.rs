@@ -6,31 +6,12 @@ use manoa_core::global::{AStar, GlobalPlanner, PlainAStar, PlanRequest, PlanStat
 use manoa_core::{GridMap, rng_from_seed};
 use rand::RngExt;
 
+mod planner_common;
+use planner_common::point;
+
 fn random_map(seed: u64, w: usize, h: usize, coverage: f64) -> GridMap {
     let mut rng = rng_from_seed(seed);
     GridMap::from_fn(w, h, 1.0, |_, _| rng.random_range(0.0..1.0) < coverage).unwrap()
-}
-
-/// A free point of `map`: a cell centre, an edge midpoint or a corner, by `kind`.
-fn point(map: &GridMap, rng: &mut manoa_core::Rng, kind: u32) -> Option<(f64, f64)> {
-    for _ in 0..50 {
-        let (i, j) = (
-            rng.random_range(0..map.width()),
-            rng.random_range(0..map.height()),
-        );
-        if map.is_blocked(i as i64, j as i64) {
-            continue;
-        }
-        let (x, y) = (i as f64, j as f64);
-        return Some(match kind {
-            0 => (x + 0.5, y + 0.5),
-            1 => (x, y + 0.5),
-            2 => (x + 0.5, y),
-            3 => (x, y),
-            _ => (x + 0.25, y + 0.75),
-        });
-    }
-    None
 }
 
 #[test]

@@ -7,16 +7,8 @@ use manoa_core::global::{AStar, GlobalPlanner, Optimal, PlanRequest, PlanStatus,
 use manoa_core::{GridMap, rng_from_seed};
 use rand::RngExt;
 
-fn random_map(seed: u64, w: usize, h: usize, coverage: f64, block: usize) -> GridMap {
-    let mut rng = rng_from_seed(seed);
-    let cells: Vec<bool> = (0..(w / block + 1) * (h / block + 1))
-        .map(|_| rng.random_range(0.0..1.0) < coverage)
-        .collect();
-    GridMap::from_fn(w, h, 1.0, |i, j| {
-        cells[(j / block) * (w / block + 1) + i / block]
-    })
-    .unwrap()
-}
+mod planner_common;
+use planner_common::random_block_map as random_map;
 
 /// Smallest distance (grid units = metres here) from `p` to a blocked cell or the border.
 fn clearance(map: &GridMap, p: (f64, f64)) -> f64 {

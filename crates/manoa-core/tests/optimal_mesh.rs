@@ -4,41 +4,10 @@
 //! single cells and of blocks, with points anywhere in a cell (centres, edges, corners).
 
 use manoa_core::global::{GlobalPlanner, Optimal, PlanRequest, PlanStatus, ThetaStar};
-use manoa_core::{GridMap, rng_from_seed};
-use rand::RngExt;
+use manoa_core::rng_from_seed;
 
-fn random_map(seed: u64, w: usize, h: usize, coverage: f64, block: usize) -> GridMap {
-    let mut rng = rng_from_seed(seed);
-    let cells: Vec<bool> = (0..(w / block + 1) * (h / block + 1))
-        .map(|_| rng.random_range(0.0..1.0) < coverage)
-        .collect();
-    GridMap::from_fn(w, h, 1.0, |i, j| {
-        cells[(j / block) * (w / block + 1) + i / block]
-    })
-    .unwrap()
-}
-
-/// A free point of `map`: a cell centre, an edge midpoint, a corner or an odd point, by `kind`.
-fn point(map: &GridMap, rng: &mut manoa_core::Rng, kind: u32) -> Option<(f64, f64)> {
-    for _ in 0..50 {
-        let (i, j) = (
-            rng.random_range(0..map.width()),
-            rng.random_range(0..map.height()),
-        );
-        if map.is_blocked(i as i64, j as i64) {
-            continue;
-        }
-        let (x, y) = (i as f64, j as f64);
-        return Some(match kind {
-            0 => (x + 0.5, y + 0.5),
-            1 => (x, y + 0.5),
-            2 => (x + 0.5, y),
-            3 => (x, y),
-            _ => (x + 0.25, y + 0.75),
-        });
-    }
-    None
-}
+mod planner_common;
+use planner_common::{point, random_block_map as random_map};
 
 #[test]
 fn mesh_lengths_equal_visibility_graph() {
