@@ -302,3 +302,14 @@ def test_gate_options_from_yaml_change_the_planner(tmp_path):
     explicit = manoa.simulate(load_scenario(write(tmp_path, same, "c.yaml")), trace=True)
     assert explicit.trace_lines == default.trace_lines  # the defaults spelled out: the same run
     assert plain.trace_lines != default.trace_lines
+
+
+def test_obstacles_block_is_optional(tmp_path):
+    """Without `obstacles` a scenario has no moving obstacles; `{count: 0}` alone is enough too."""
+    import manoa
+    from manoa.scenario import load_scenario
+
+    text = BASE.replace("obstacles: {count: 3, radius_m: 0.3, speed_mps: 0.3, seed: 4}\n", "")
+    for t in (text, text + "obstacles: {count: 0}\n"):
+        r = manoa.simulate(load_scenario(write(tmp_path, t)))
+        assert [x.status for x in r.robots] == ["reached"]

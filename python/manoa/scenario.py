@@ -218,7 +218,7 @@ class Scenario:
     @property
     def seed(self) -> int:
         """The obstacles' seed (``--seed`` overrides it)."""
-        return int(self.data["obstacles"]["seed"])
+        return int(self.data.get("obstacles", {}).get("seed", 0))
 
     @property
     def map(self) -> GridMap:
@@ -236,7 +236,7 @@ class Scenario:
         if not isinstance(seed, int) or isinstance(seed, bool) or seed < 0 or seed >= 2 ** 64:
             raise ScenarioError(f"seed = {seed!r}: expected a whole number in [0, 2⁶⁴)")
         data = json.loads(json.dumps(self.data))
-        data["obstacles"]["seed"] = seed
+        data.setdefault("obstacles", {"count": 0})["seed"] = seed
         return Scenario(data, self.source, self.base_dir, self.lines, self.ends, self._map)
 
     # -- errors ----------------------------------------------------------------------------
@@ -397,7 +397,7 @@ def parse_scenario(text: str, source: str = "scenario", base_dir: Optional[Union
     ends: Dict[PathKey, int] = {}
     data = _convert(loader, node, (), lines, ends, source)
     if not isinstance(data, dict):
-        raise ScenarioError(f"{source}:1: expected a mapping of map, robots, obstacles, planner (and sim)")
+        raise ScenarioError(f"{source}:1: expected a mapping of map, robots, planner (and obstacles, sim, ...)")
     s = Scenario(data, source, Path(base_dir) if base_dir is not None else Path.cwd(), lines, ends)
     _check_json_values(data, (), s.line_of, source)
     s.validate()

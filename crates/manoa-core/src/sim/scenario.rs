@@ -137,17 +137,21 @@ impl SpeedSpec {
     }
 }
 
-/// The moving obstacles.
+/// The moving obstacles (the whole block may be left out: no moving obstacles; every key but
+/// `count` has a default, so `{count: 0}` is enough).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct ObstacleSpec {
     /// Number of obstacles.
     pub count: usize,
-    /// Disc radius, m.
+    /// Disc radius, m (default 0.3, the paper's Experiment 2).
+    #[serde(default = "default_obstacle_radius_m")]
     pub radius_m: f64,
-    /// Speed, m/s (a number or `[lo, hi]`).
+    /// Speed, m/s (a number or `[lo, hi]`; default 0.3).
+    #[serde(default = "default_obstacle_speed")]
     pub speed_mps: SpeedSpec,
-    /// Seed of their placement, headings and speeds.
+    /// Seed of their placement, headings and speeds (default 0).
+    #[serde(default)]
     pub seed: u64,
     /// Minimum distance of a spawn from every start and goal, m (default 2).
     #[serde(default = "two")]
@@ -156,6 +160,27 @@ pub struct ObstacleSpec {
 
 fn two() -> f64 {
     2.0
+}
+
+fn default_obstacle_radius_m() -> f64 {
+    0.3
+}
+
+fn default_obstacle_speed() -> SpeedSpec {
+    SpeedSpec::Fixed(0.3)
+}
+
+impl Default for ObstacleSpec {
+    /// No moving obstacles.
+    fn default() -> ObstacleSpec {
+        ObstacleSpec {
+            count: 0,
+            radius_m: default_obstacle_radius_m(),
+            speed_mps: default_obstacle_speed(),
+            seed: 0,
+            min_spawn_distance_m: two(),
+        }
+    }
 }
 
 /// The `planner` block: the name and the parameters.
@@ -268,7 +293,8 @@ pub struct Scenario {
     pub map: MapSpec,
     /// The robots (at least one).
     pub robots: Vec<RobotSpec>,
-    /// The moving obstacles.
+    /// The moving obstacles (default: none).
+    #[serde(default)]
     pub obstacles: ObstacleSpec,
     /// The local planner of every robot.
     pub planner: PlannerSpec,
