@@ -19,13 +19,14 @@ def _save(tmp_path, name, blocked, res):
     return p
 
 
-def _run(tmp_path, name, blocked, res, robots, max_time_s):
+def _run(tmp_path, name, blocked, res, robots, max_time_s, planner="idwa-plus", obstacles=True):
     mp = _save(tmp_path, name, blocked, res)
     rows = "\n".join(f"  - {{start: [{s[0]}, {s[1]}, {s[2]}], goal: [{g[0]}, {g[1]}], radius_m: 0.3}}"
                      for s, g in robots)
-    text = (f"map: {mp.name}\nrobots:\n{rows}\nplanner: {{name: idwa-plus}}\n"
-            f"obstacles: {{count: 0, radius_m: 0.25, speed_mps: [0.2, 0.4], seed: 1}}\nglobal_planner: {{name: theta}}\ncoordination: {{}}\n"
-            f"sim: {{max_time_s: {max_time_s}}}\n")
+    # without `obstacles` the scenario has none (the block is optional)
+    text = (f"map: {mp.name}\nrobots:\n{rows}\nplanner: {{name: {planner}}}\n"
+            + ("obstacles: {count: 0, radius_m: 0.25, speed_mps: [0.2, 0.4], seed: 1}\n" if obstacles else "")
+            + f"global_planner: {{name: theta}}\ncoordination: {{}}\nsim: {{max_time_s: {max_time_s}}}\n")
     r = manoa.simulate(parse_scenario(text, source=name, base_dir=tmp_path))
     return [x.status for x in r.robots], [x.min_clearance_m for x in r.robots]
 
@@ -42,6 +43,23 @@ def test_doorway_three_and_three_swap(tmp_path):
     ys = [2.0, 3.5, 5.0]
     robots = [((1.5, y, 0.0), (8.5, y)) for y in ys] + [((8.5, y, math.pi), (1.5, y)) for y in ys]
     statuses, clear = _run(tmp_path, "door", a, res, robots, 200)
+    assert statuses == ["reached"] * 6, statuses
+    assert min(clear) > 0
+
+
+@pytest.mark.parametrize("planner", ["idwa", "idwa-plus"])
+def test_a_wide_room_door_swap_breaks_a_cycle_of_holds(tmp_path, planner):
+    """Robots that hold for each other in a cycle (each waits for one that stands still, holding in turn) are
+    released: such a hold is no named reason. Without that, all six stood by the door to the time limit."""
+    res = 0.1
+    a = _room(14.0, 8.0, res)
+    a[:, 69:71] = True  # a 0.2 m wall at x = 6.9 … 7.1
+    a[80 - 49:80 - 35, 69:71] = False  # a 1.4 m door, y = 3.5 … 4.9
+    starts = [2.5, 4.0, 5.5]
+    goals = [(2.746513, 4.130049, 5.519964), (2.473826, 3.805043, 5.610981)]
+    robots = ([((1.5, y, 0.0), (12.5, g)) for y, g in zip(starts, goals[0])]
+              + [((12.5, y, math.pi), (1.5, g)) for y, g in zip(starts, goals[1])])
+    statuses, clear = _run(tmp_path, "wide-door", a, res, robots, 170, planner=planner, obstacles=False)
     assert statuses == ["reached"] * 6, statuses
     assert min(clear) > 0
 

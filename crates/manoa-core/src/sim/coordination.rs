@@ -69,6 +69,11 @@ pub struct CoordinationParams {
     pub delay_step_s: f64,
     /// Prioritized: random restarts after the re-scheduling (32).
     pub random_restarts: usize,
+    /// Prioritized: the extra gap the timed plans keep between two robots' discs, m (0.45,
+    /// chosen on training scenes: 0.3 let the local planner's safety distance and its corner
+    /// cutting bring robots that hold for each other closer than it admits, near doors; 0.6 left
+    /// no room in a 1.2 m bay).
+    pub plan_margin_m: f64,
     /// Prioritized, ours: all robots plan again from where they are when one of them is this
     /// far off its timed plan's path, m (0.5; 0: never). Escaping a moving obstacle takes a
     /// robot off its plan, and the order of passage of the old plans then holds robots that no
@@ -78,7 +83,7 @@ pub struct CoordinationParams {
     pub replan_interval_s: f64,
     /// Robots share their state within this range, m (5.0: the sensing range).
     pub comm_range_m: f64,
-    /// Extra gap between the two discs that defines the conflict zone, m (0.3).
+    /// Reactive: extra gap between the two discs that defines the conflict zone, m (0.3).
     pub margin_m: f64,
     /// How far ahead the paths are compared, s (10).
     pub horizon_s: f64,
@@ -104,6 +109,7 @@ impl Default for CoordinationParams {
             plan_speed_fraction: 0.8,
             delay_step_s: 5.0,
             random_restarts: 32,
+            plan_margin_m: 0.45,
             replan_deviation_m: 0.5,
             replan_interval_s: 5.0,
             comm_range_m: 5.0,
@@ -122,6 +128,7 @@ impl CoordinationParams {
         for (k, v) in [
             ("comm_range_m", self.comm_range_m),
             ("margin_m", self.margin_m),
+            ("plan_margin_m", self.plan_margin_m),
             ("horizon_s", self.horizon_s),
             ("tau_s", self.tau_s),
             ("hold_buffer_m", self.hold_buffer_m),

@@ -114,7 +114,7 @@ fn plan_all(
     moving.sort_by_key(|&i| rank[i]);
     order.extend(moving);
     let sp = ScheduleParams {
-        margin_m: p.margin_m,
+        margin_m: p.plan_margin_m,
         start_reserve_s: p.start_reserve_s,
         max_reschedules: p.max_reschedules,
         lattice_m: p.lattice_m,

@@ -112,6 +112,8 @@ pub enum Mode {
 #[derive(Debug, Clone)]
 pub struct Recovery {
     history: VecDeque<[f64; 2]>,
+    /// The same positions, kept through holds (whether the robot really moved).
+    motion: VecDeque<[f64; 2]>,
     /// The current mode.
     pub mode: Mode,
     /// Recoveries started (escapes and re-plans).
@@ -126,6 +128,7 @@ impl Default for Recovery {
     fn default() -> Self {
         Recovery {
             history: VecDeque::new(),
+            motion: VecDeque::new(),
             mode: Mode::Normal,
             count: 0,
             quiet_until_s: 0.0,
@@ -145,6 +148,19 @@ impl Recovery {
         while self.history.len() > len {
             self.history.pop_front();
         }
+        self.motion.push_back(p);
+        while self.motion.len() > len {
+            self.motion.pop_front();
+        }
+    }
+
+    /// Whether the robot stood within `min_motion_m` over the last `len` positions, holds
+    /// included (a robot that holds for a robot that holds in turn does not move).
+    pub fn is_still(&self, len: usize, min_motion_m: f64) -> bool {
+        let Some(&now) = self.motion.back() else {
+            return false;
+        };
+        self.motion.len() >= len && self.motion.iter().all(|&q| dist(q, now) < min_motion_m)
     }
 
     /// Whether the history covers `len` positions all within `min_motion_m` of the newest.

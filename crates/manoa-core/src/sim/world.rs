@@ -299,7 +299,7 @@ impl World {
                     && self
                         .recovery
                         .get(j)
-                        .is_none_or(|r| !r.is_stuck(len, self.recovery_params.min_motion_m))
+                        .is_none_or(|r| !r.is_still(len, self.recovery_params.min_motion_m))
             })
             .collect();
         // fixpoint: a wait is fresh if the robot waited for moves or has a fresh wait itself
