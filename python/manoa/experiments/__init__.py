@@ -11,6 +11,7 @@ from . import table3 as _table3
 from . import table4 as _table4
 from . import fig6 as _fig6
 from . import fleet as _fleet
+from . import fig6_conflict as _fig6_conflict
 
 SUITES: Dict[str, Suite] = {
     _planners.SUITE.name: _planners.SUITE,
@@ -19,6 +20,7 @@ SUITES: Dict[str, Suite] = {
     _table3.SUITE.name: _table3.SUITE,
     _table4.SUITE.name: _table4.SUITE,
     _fig6.SUITE.name: _fig6.SUITE,
+    _fig6_conflict.SUITE.name: _fig6_conflict.SUITE,
     _fleet.SUITE.name: _fleet.SUITE,
 }
 

@@ -27,6 +27,7 @@ obstacles). ``--scenes a,b`` runs a subset (a later run without it adds the rest
 
 from __future__ import annotations
 
+import hashlib
 import json
 import math
 import tempfile
@@ -34,6 +35,8 @@ import threading
 import time
 from pathlib import Path
 from typing import Any, Dict, List, Optional
+
+import numpy as np
 
 from .. import _native
 from ..report import mean, median, write_table
@@ -67,8 +70,11 @@ _map_lock = threading.Lock()
 
 
 def map_file(scene: fleet_scenes.Scene, folder: Optional[Path]) -> Path:
-    """The scene's map as a ROS ``map_server`` YAML + PGM in the suite's ``maps/`` folder (written once)."""
-    p = _maps_dir(folder) / f"{scene.name}.yaml"
+    """The scene's map as a ROS ``map_server`` YAML + PGM in the suite's ``maps/`` folder (written once; the name
+    carries a digest of the cells, so a changed scene never reads an old file)."""
+    digest = hashlib.sha256(np.packbits(scene.blocked).tobytes() + repr((scene.blocked.shape, scene.resolution_m))
+                            .encode()).hexdigest()[:10]
+    p = _maps_dir(folder) / f"{scene.name}-{digest}.yaml"
     with _map_lock:
         if not p.exists():
             _native.GridMap.from_array(scene.blocked, resolution=scene.resolution_m).save(str(p))

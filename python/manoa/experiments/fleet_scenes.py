@@ -9,6 +9,10 @@ blocked, at a resolution) and robots (start ``[x, y, θ]``, goal ``[x, y]``, wor
 - ``corridor-2bays``: a 1.4 m corridor, 18 m long, with two bays at a third and two thirds; 2 + 2 head-on.
 - ``crossing``: two 2 m corridors crossing in a 16 m × 16 m plus; 4 robots, one at each arm's end, to the
   opposite end.
+- ``rooms-N`` (Experiment 4's conflict scene, suite ``fig6-conflict``; not in the ``fleet`` suite): a 22 m × 22 m
+  map split by a 0.4 m cross wall into four rooms, each wall arm with a 1.4 m door half way; N = 4 robots, one
+  in each room's outer corner, or N = 8, two, each to the diagonally opposite room, so every path goes through
+  two doors and every door is shared by robots going both ways.
 - ``warehouse-N``: the Moving AI map ``warehouse-10-20-10-2-1`` (1 m cells, read from
   ``../shared/benchmarks/movingai``), N robots from the first rows of its ``even`` scenario file whose
   starts and goals are distinct; its 1 m aisles leave 0.2 m beside a robot, so its robots keep a safety
@@ -137,6 +141,33 @@ def crossing() -> Scene:
     return Scene("crossing", a, res, robots, "two 2 m corridors crossing")
 
 
+#: ``rooms-N``: the cross wall's thickness, m (a passage is a corridor this long).
+WALL_M = 2.0
+#: ``rooms-N``: a passage's width, m (two robots of r = 0.3 m cannot pass each other in it).
+PASSAGE_M = 1.2
+
+
+def rooms(n: int) -> Scene:
+    """``rooms-N``: N = 4 or 8 robots across four rooms joined by 1.4 m doors (see the module docs)."""
+    if n not in (4, 8):
+        raise ValueError(f"rooms-{n}: 4 or 8 robots")
+    res, side, c = 0.2, 22.0, 11.0
+    a = _empty(side, side, res)
+    half, door = WALL_M / 2, PASSAGE_M
+    _block(a, res, c - half, 0.0, c + half, side)
+    _block(a, res, 0.0, c - half, side, c + half)
+    for mid in (c / 2, c + c / 2):  # a passage half way along each wall arm
+        lo = mid - door / 2
+        _block(a, res, c - half, lo, c + half, lo + door, value=False)
+        _block(a, res, lo, c - half, lo + door, c + half, value=False)
+    corners = [(2.0, 2.0), (side - 2.0, 2.0), (side - 2.0, side - 2.0), (2.0, side - 2.0)]
+    robots = [_robot(p, corners[(k + 2) % 4]) for k, p in enumerate(corners)]
+    if n == 8:  # a second robot in each room, 3 m along its wall from the first
+        seconds = [(5.0, 2.0), (side - 2.0, 5.0), (side - 5.0, side - 2.0), (2.0, side - 5.0)]
+        robots += [_robot(p, seconds[(k + 2) % 4]) for k, p in enumerate(seconds)]
+    return Scene(f"rooms-{n}", a, res, robots, "four rooms joined by 1.4 m doors")
+
+
 def movingai_dir() -> Path:
     """The Moving AI benchmark folder (``MANOA_MOVINGAI`` or ``../shared/benchmarks/movingai``)."""
     from .table2 import movingai_dir as d
@@ -184,6 +215,8 @@ def scene(name: str) -> Optional[Scene]:
     """The scene called ``name`` (``None`` for a benchmark scene whose files are absent)."""
     if name.startswith("circle-"):
         return circle(int(name.split("-")[1]))
+    if name in ("rooms-4", "rooms-8"):
+        return rooms(int(name.split("-")[1]))
     if name.startswith("warehouse-"):
         return warehouse(int(name.split("-")[1]))
     return {"doorway": doorway, "corridor-bay": corridor_bay, "corridor-2bays": corridor_two_bays,

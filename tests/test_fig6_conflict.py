@@ -1,0 +1,66 @@
+"""Suite ``fig6-conflict``: Experiment 4's conflict scene (four rooms joined by 1.2 m passages), its table and
+the all-home rate's interval."""
+
+from __future__ import annotations
+
+import csv
+
+import numpy as np
+import pytest
+
+from manoa import _native
+from manoa.experiments import SUITES, fig6_conflict, fleet_scenes
+from manoa.experiments.runner import run_suite
+
+
+def test_rooms_have_the_documented_geometry():
+    for n in (4, 8):
+        s = fleet_scenes.rooms(n)
+        g = _native.GridMap.from_array(s.blocked, resolution=s.resolution_m)
+        assert s.size_m == pytest.approx((22.0, 22.0)) and len(s.robots) == n
+        # the wall: 2 m thick, blocked between the passages
+        assert g.is_blocked(11.0, 1.0) and g.is_blocked(10.1, 8.0) and g.is_blocked(11.9, 8.0)
+        assert not g.is_blocked(9.9, 1.0) and not g.is_blocked(12.1, 1.0)
+        # a passage half way along each wall arm, 1.2 m wide (x = 4.9 … 6.1 through the horizontal arm)
+        for x, y in [(11.0, 5.5), (11.0, 16.5), (5.5, 11.0), (16.5, 11.0)]:
+            assert not g.is_blocked(x, y)
+        assert not g.is_blocked(5.0, 11.0) and not g.is_blocked(6.0, 11.0)
+        assert g.is_blocked(4.8, 11.0) and g.is_blocked(6.2, 11.0)
+        for st, goal in s.robots:  # every robot crosses to the diagonally opposite room
+            assert (st[0] < 11) != (goal[0] < 11) and (st[1] < 11) != (goal[1] < 11)
+            for p in (st[:2], goal):
+                assert g.clearance(p[0], p[1]) >= 0.5
+    with pytest.raises(ValueError):
+        fleet_scenes.rooms(5)
+
+
+def test_wilson_interval():
+    lo, hi = fig6_conflict.wilson_interval(0, 10)
+    assert lo == 0.0 and 0.2 < hi < 0.35
+    lo, hi = fig6_conflict.wilson_interval(10, 10)
+    assert hi == 1.0 and 0.65 < lo < 0.8
+    assert all(np.isnan(fig6_conflict.wilson_interval(0, 0)))
+
+
+def test_table_rows_count_runs_and_spread():
+    base = {"scene": "rooms-8", "obstacles": "20", "arm": "coordinated", "robots": "8", "collision_robot": "0",
+            "collision_obstacle": "1", "collision_static": "0", "deadlocks": "0", "timeouts": "0", "makespan_s": "nan"}
+    rows = [dict(base, status="all_home", home="8", collision_obstacle="0", makespan_s="100"),
+            dict(base, status="failed", home="6")]
+    (row,) = fig6_conflict.table_rows(rows)
+    assert row[:6] == ["rooms-8", 20, "coordinated", 2, "1/2", 0.5]
+    assert row[7] == "7.00 ± 1.41 of 8" and row[9] == 1 and row[13] == 100.0
+
+
+def test_smoke_run(tmp_path, monkeypatch):
+    monkeypatch.setattr(fig6_conflict, "SCENES", ["rooms-4"])
+    monkeypatch.setattr(fig6_conflict, "SETTINGS", [0])
+    s = run_suite(SUITES["fig6-conflict"], tmp_path, runs=1, seed=2, jobs=2, progress=False,
+                  options={"trace": True})
+    assert s["completed"] == s["trials"] == len(fig6_conflict.ARMS)
+    folder = tmp_path / "fig6-conflict"
+    with open(folder / "runs.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert {r["arm"] for r in rows} == set(fig6_conflict.ARMS) and len({r["seed"] for r in rows}) == 1
+    assert "0 disagreements" in (folder / "trace-check.md").read_text()
+    assert "95 % interval" in (folder / "table.md").read_text()
