@@ -22,6 +22,9 @@
 //!   prefers them.
 //! * *Blocked by robots it outranks*: it keeps its guide (it **hands nothing over**: they
 //!   yield to it).
+//! * *Blocked by a robot that holds for it* (prioritized coordination: the plans' order of
+//!   passage gives it the way, but the holding robot stands in it): that robot **backs off**
+//!   by a robot's diameter beyond their gap and waits there until it has passed.
 //! * *Blocked by nothing that moves* (a local minimum of the local planner among static
 //!   obstacles): it **re-plans around** — it drives along the grid route to the reachable cell
 //!   nearest its interim goal, then resumes its guide.

@@ -447,9 +447,8 @@ impl World {
     /// recovery started (its own, or the back-off of a robot that blocks its escape).
     fn start_recovery(&mut self, i: usize, shared: &[Option<SharedState>]) -> bool {
         let p = self.recovery_params;
-        let me = &self.robots[i];
-        let pos = me.state.position();
-        let r = me.radius_m();
+        let pos = self.robots[i].state.position();
+        let r = self.robots[i].radius_m();
         let near = |q: [f64; 2], rq: f64| dist(pos, q) - r - rq < p.blocker_gap_m;
         let mut robots = Vec::new();
         let mut yield_to = Vec::new();
@@ -475,9 +474,29 @@ impl World {
             });
         }
         let parked = yield_to.iter().all(|&j| self.recovery[j].is_waiting());
+        // prioritized: a robot that holds for `i` (the plans' order of passage gives `i` the way)
+        // but stands in its way backs off
+        let holders: Vec<usize> = yield_to
+            .iter()
+            .copied()
+            .filter(|&j| {
+                self.recovery[j].mode == Mode::Normal
+                    && self.plan_command(j).and_then(|c| c.waiting_for) == Some(i)
+            })
+            .collect();
+        if !holders.is_empty() {
+            let mut any = false;
+            for j in holders {
+                any |= self.back_off(j, i);
+            }
+            if any {
+                return true;
+            }
+        }
         if !yield_to.is_empty() && !outranked && !parked {
             return true; // the robots that block it are making room for it
         }
+        let me = &self.robots[i];
         let mut blockers = robots.clone();
         // robots that stopped for good (arrived, collided, without a path) are still discs: the
         // escape route keeps clear of them, though nobody waits for them
@@ -526,26 +545,34 @@ impl World {
             if self.recovery[j].mode != Mode::Normal || !self.outranks(j, i) {
                 continue;
             }
-            let rj = self.robots[j].radius_m();
-            let pj = self.robots[j].state.position();
-            let me_disc = [Blocker {
-                position: pos,
-                radius_m: r,
-                path: None,
-            }];
-            let gap = dist(pj, pos) - r - rj;
-            let q = EscapeQuery {
-                position: pj,
-                radius_m: rj,
-                safety_m: self.robots[j].planner.limits.safety_distance_m,
-                avoid: &me_disc,
-                aim: Aim::Retreat(gap + 2.0 * r),
-            };
-            if let Some(route) = escape_route(&self.map, &q, &p) {
-                any |= self.begin_escape(j, route, vec![i], true);
-            }
+            any |= self.back_off(j, i);
         }
         any
+    }
+
+    /// Robot `j` backs off from robot `i` (by a robot's diameter beyond their gap), then waits
+    /// until `i` has passed; returns whether a route was found.
+    fn back_off(&mut self, j: usize, i: usize) -> bool {
+        let (pos, r) = (self.robots[i].state.position(), self.robots[i].radius_m());
+        let rj = self.robots[j].radius_m();
+        let pj = self.robots[j].state.position();
+        let me_disc = [Blocker {
+            position: pos,
+            radius_m: r,
+            path: None,
+        }];
+        let gap = dist(pj, pos) - r - rj;
+        let q = EscapeQuery {
+            position: pj,
+            radius_m: rj,
+            safety_m: self.robots[j].planner.limits.safety_distance_m,
+            avoid: &me_disc,
+            aim: Aim::Retreat(gap + 2.0 * r),
+        };
+        match escape_route(&self.map, &q, &self.recovery_params) {
+            Some(route) => self.begin_escape(j, route, vec![i], true),
+            None => false,
+        }
     }
 
     /// Puts robot `i` on an escape route.
