@@ -37,6 +37,8 @@ mod search;
 mod shortcut;
 mod tangent;
 mod theta;
+mod theta_mesh;
+mod theta_sight;
 mod theta_vertex;
 mod visibility;
 

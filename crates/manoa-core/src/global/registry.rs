@@ -226,14 +226,24 @@ impl PlannerRegistry {
     }
 }
 
-const THETA_OPTIONS: &[OptionSpec] = &[OptionSpec {
-    name: "centres",
-    default: OptionValue::Bool(false),
-    min: 0.0,
-    max: 0.0,
-    integer: false,
-    help: "search over cell centres instead of grid vertices (always so with a clearance)",
-}];
+const THETA_OPTIONS: &[OptionSpec] = &[
+    OptionSpec {
+        name: "centres",
+        default: OptionValue::Bool(false),
+        min: 0.0,
+        max: 0.0,
+        integer: false,
+        help: "search over cell centres instead of grid vertices (always so with a clearance)",
+    },
+    OptionSpec {
+        name: "mesh",
+        default: OptionValue::Bool(true),
+        min: 0.0,
+        max: 0.0,
+        integer: false,
+        help: "clearance 0: Lazy Theta* over the rectangle mesh's vertices; off: Theta* over every grid vertex (the older, slow form)",
+    },
+];
 
 const OPTIMAL_OPTIONS: &[OptionSpec] = &[
     OptionSpec {
@@ -266,11 +276,12 @@ pub fn builtin_entries() -> Vec<PlannerEntry> {
         },
         PlannerEntry {
             name: "theta",
-            description: "Theta* over grid vertices (or cell centres) with the exact line of sight",
+            description: "Lazy Theta* over the rectangle mesh's vertices (or Theta* over all grid vertices, or cell centres) with the exact line of sight",
             options: THETA_OPTIONS,
             factory: |o| {
                 Ok(Box::new(ThetaStar {
                     centres: o.bool_or("centres", false),
+                    mesh: o.bool_or("mesh", true),
                 }))
             },
         },

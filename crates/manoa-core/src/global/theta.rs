@@ -1,8 +1,10 @@
-//! Theta* with the exact line of sight: over grid vertices (Nash et al.'s form, the default)
-//! or over cell centres (option `centres`, and always when a clearance is asked for).
+//! Theta* with the exact line of sight: Lazy Theta* over the vertices of the rectangle mesh
+//! (the default), Theta* over all grid vertices (option `mesh = false`, Nash et al.'s original
+//! form), or over cell centres (option `centres`, and always when a clearance is asked for).
 
 use super::astar::finish;
 use super::search::{Mode, grid_search};
+use super::theta_mesh::theta_mesh;
 use super::theta_vertex::theta_vertices;
 use super::{GlobalPlanner, Plan, PlanRequest, validate_request};
 use crate::Rng;
@@ -13,13 +15,32 @@ use crate::grid::GridMap;
 /// segment test ([`crate::geom::segment_clear`]) allows it; the start and goal points take part
 /// in the line-of-sight tests.
 ///
-/// With clearance 0 and `centres == false` (the default) the nodes are the grid vertices, as in
-/// the original Theta*; otherwise the nodes are cell centres with A*'s neighbours (vertices touch
-/// obstacles, so they cannot keep a clearance).
-#[derive(Debug, Clone, Default)]
+/// With clearance 0 and `centres == false`:
+/// - `mesh == true` (the default): Lazy Theta* (Nash, Koenig & Tovey 2010, one line-of-sight
+///   test per expansion) over the vertices of the map's cached rectangle mesh — the
+///   rectangles' corners and the ends of the pieces they share ([`super::theta_mesh`]);
+/// - `mesh == false`: Theta* over every grid vertex, as in the original Theta* (slow on large
+///   maps: one exact segment test per neighbour of every expanded vertex).
+///
+/// Otherwise (a clearance > 0, or `centres`) the nodes are cell centres with A*'s neighbours
+/// (vertices touch obstacles, so they cannot keep a clearance); this is the slow form on
+/// large maps.
+#[derive(Debug, Clone)]
 pub struct ThetaStar {
     /// Search over cell centres instead of grid vertices.
     pub centres: bool,
+    /// With clearance 0: Lazy Theta* over the rectangle mesh's vertices (default) instead of
+    /// Theta* over every grid vertex.
+    pub mesh: bool,
+}
+
+impl Default for ThetaStar {
+    fn default() -> Self {
+        ThetaStar {
+            centres: false,
+            mesh: true,
+        }
+    }
 }
 
 impl GlobalPlanner for ThetaStar {
@@ -34,7 +55,11 @@ impl GlobalPlanner for ThetaStar {
             let found = grid_search(map, &ends, Mode::Theta);
             finish(map, found.points, found.expansions, found.evaluations)
         } else {
-            let found = theta_vertices(map, &ends);
+            let found = if self.mesh {
+                theta_mesh(map, &ends)
+            } else {
+                theta_vertices(map, &ends)
+            };
             finish(map, found.points, found.expansions, found.evaluations)
         };
         plan.wall_time_s = t.elapsed().as_secs_f64();
