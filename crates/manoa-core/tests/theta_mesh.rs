@@ -51,11 +51,23 @@ fn mesh_theta_paths_are_valid_and_not_below_the_optimum() {
                 assert!(segment_valid(&map, seg[0], seg[1]), "{at}: {seg:?}");
             }
             assert!(polyline_valid(&map, &pts), "{at}: {pts:?}");
-            assert!(t.length_m >= o.length_m - 1e-9, "{at}: theta {} optimal {}", t.length_m, o.length_m);
-            assert_eq!(t.evaluations, t.expansions - 1, "{at}: one sight test per expansion");
+            assert!(
+                t.length_m >= o.length_m - 1e-9,
+                "{at}: theta {} optimal {}",
+                t.length_m,
+                o.length_m
+            );
+            assert_eq!(
+                t.evaluations,
+                t.expansions - 1,
+                "{at}: one sight test per expansion"
+            );
         }
     }
-    assert!(compared > 600 && found > 400, "compared {compared}, found {found}");
+    assert!(
+        compared > 600 && found > 400,
+        "compared {compared}, found {found}"
+    );
 }
 
 /// A goal in a walled-off room: `NoPath` from the mesh search and from the vertex search.
@@ -107,5 +119,10 @@ fn vertex_theta_stays_reachable() {
         assert!(p.length_m > 8.0, "goes round the wall: {}", p.length_m);
     }
     // the vertex search tests a segment per neighbour, the mesh search one per expansion
-    assert!(old.evaluations > new.evaluations, "{} vs {}", old.evaluations, new.evaluations);
+    assert!(
+        old.evaluations > new.evaluations,
+        "{} vs {}",
+        old.evaluations,
+        new.evaluations
+    );
 }

@@ -41,7 +41,7 @@ use std::collections::BinaryHeap;
 use super::endpoints::Endpoints;
 use super::theta_sight::mesh_sight;
 use super::theta_vertex::VertexFound;
-use crate::geom::{self, Point};
+use crate::geom::Point;
 use crate::grid::GridMap;
 use crate::grid::mesh::RectMesh;
 
