@@ -274,8 +274,10 @@ fn run(map: &GridMap, ends: &Endpoints, sc: &mut Scratch) -> VertexFound {
     let mesh = map.rect_mesh();
     let w1 = map.width() as u32 + 1;
     let nv = w1 as usize * (map.height() + 1);
-    if sc.slot.len() < nv {
-        sc.slot.resize(nv, 0);
+    // grown to the largest map seen; let go of most of it on a map 4× smaller
+    if sc.slot.len() < nv || sc.slot.len() > 4 * nv.max(1 << 16) {
+        sc.slot = vec![0; nv];
+        sc.generation = 0;
     }
     sc.generation = sc.generation.wrapping_add(1);
     if sc.generation == 0 {
