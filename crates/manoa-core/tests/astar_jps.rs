@@ -7,7 +7,7 @@ use manoa_core::{GridMap, rng_from_seed};
 use rand::RngExt;
 
 mod planner_common;
-use planner_common::point;
+use planner_common::queries;
 
 fn random_map(seed: u64, w: usize, h: usize, coverage: f64) -> GridMap {
     let mut rng = rng_from_seed(seed);
@@ -30,13 +30,7 @@ fn jps_lengths_equal_plain_astar() {
         };
         let cov = [0.0, 0.1, 0.2, 0.3, 0.4][seed as usize % 5];
         let map = random_map(seed, w, h, cov);
-        for q in 0..20u32 {
-            let (Some(s), Some(g)) = (
-                point(&map, &mut rng, q % 5),
-                point(&map, &mut rng, (q / 5) % 5),
-            ) else {
-                continue;
-            };
+        for (q, s, g) in queries(&map, &mut rng, 20) {
             let req = PlanRequest::new(s, g, 0.0);
             let Ok(a) = AStar.plan(&map, &req, &mut rng_from_seed(0)) else {
                 continue; // a point the request refuses (e.g. a corner between two blocked cells)

@@ -7,7 +7,7 @@ use manoa_core::global::{GlobalPlanner, Optimal, PlanRequest, PlanStatus, ThetaS
 use manoa_core::rng_from_seed;
 
 mod planner_common;
-use planner_common::{point, random_block_map as random_map};
+use planner_common::{queries, random_block_map as random_map};
 
 #[test]
 fn mesh_lengths_equal_visibility_graph() {
@@ -23,13 +23,7 @@ fn mesh_lengths_equal_visibility_graph() {
         let cov = [0.0, 0.1, 0.2, 0.3, 0.4][seed as usize % 5];
         let block = 1 + (seed as usize / 5) % 3;
         let map = random_map(seed, w, h, cov, block);
-        for q in 0..12u32 {
-            let (Some(s), Some(g)) = (
-                point(&map, &mut rng, q % 5),
-                point(&map, &mut rng, (q / 5) % 5),
-            ) else {
-                continue;
-            };
+        for (q, s, g) in queries(&map, &mut rng, 12) {
             let req = PlanRequest::new(s, g, 0.0);
             let Ok(a) = mesh.plan(&map, &req, &mut rng_from_seed(0)) else {
                 continue; // a point the request refuses

@@ -12,7 +12,7 @@ use manoa_core::global::{
 use manoa_core::{GridMap, rng_from_seed};
 
 mod planner_common;
-use planner_common::{point, random_block_map as random_map};
+use planner_common::{queries, random_block_map as random_map};
 
 #[test]
 fn mesh_theta_paths_are_valid_and_not_below_the_optimum() {
@@ -25,13 +25,7 @@ fn mesh_theta_paths_are_valid_and_not_below_the_optimum() {
         let cov = [0.0, 0.1, 0.2, 0.3, 0.45][seed as usize % 5];
         let block = 1 + (seed as usize / 5) % 4;
         let map = random_map(seed, w, h, cov, block);
-        for q in 0..12u32 {
-            let (Some(s), Some(g)) = (
-                point(&map, &mut rng, q % 5),
-                point(&map, &mut rng, (q / 5) % 5),
-            ) else {
-                continue;
-            };
+        for (q, s, g) in queries(&map, &mut rng, 12) {
             let req = PlanRequest::new(s, g, 0.0);
             let Ok(o) = optimal.plan(&map, &req, &mut rng_from_seed(0)) else {
                 continue; // a point the request refuses

@@ -34,7 +34,7 @@ from typing import Any, Dict, List, Optional
 
 from ..report import mean, write_table
 from . import fleet
-from .runner import Suite, Trial, numeric, trial_seed
+from .runner import Suite, Trial, numeric
 
 NAME = "fig6-conflict"
 SCENES = ["rooms-4", "rooms-8"]
@@ -58,22 +58,7 @@ def wilson_interval(successes: int, n: int, z: float = 1.96) -> tuple:
 
 
 def _make_trials(runs: int, master: int, trace: bool = False, folder: Optional[Path] = None) -> List[Trial]:
-    tdir = Path(folder) / "traces" if (trace and folder is not None) else None
-    if tdir is not None:
-        tdir.mkdir(parents=True, exist_ok=True)
-    out = []
-    for name in SCENES:
-        for setting in SETTINGS:
-            for t in range(runs):
-                seed = trial_seed(master, NAME, name, setting, t)
-                for arm in ARMS:
-                    def run(tr: Trial, name=name, setting=setting, arm=arm, t=t) -> Dict[str, Any]:
-                        p = tdir / fleet.trace_name(name, setting, arm, t) if tdir is not None else None
-                        return fleet.run_one(name, setting, arm, tr.seed, trace_path=p, folder=folder)
-
-                    out.append(Trial(key={"scene": name, "obstacles": setting, "arm": arm, "trial": t}, seed=seed,
-                                     run=run))
-    return out
+    return fleet.scene_trials(NAME, SCENES, SETTINGS, ARMS, runs, master, trace, folder)
 
 
 def _config(runs: int) -> Dict[str, Any]:

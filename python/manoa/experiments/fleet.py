@@ -176,15 +176,23 @@ def _make_trials(runs: int, master: int, trace: bool = False, folder: Optional[P
     bad = [n for n in names if n not in fleet_scenes.SCENE_NAMES]
     if bad:
         raise ExperimentError(f"--scenes: unknown scene {bad[0]!r} (known: {', '.join(fleet_scenes.SCENE_NAMES)})")
+    return scene_trials(NAME, names, SETTINGS, ARMS, runs, master, trace, folder)
+
+
+def scene_trials(suite: str, names: List[str], settings: List[int], arms: List[str], runs: int, master: int,
+                 trace: bool, folder: Optional[Path]) -> List[Trial]:
+    """The trials of a suite of fleet scenes: per scene, obstacle setting and trial index one seed
+    (``trial_seed(master, suite, scene, setting, trial)``) shared by every arm; with ``trace``, each writes its
+    trace to ``folder/traces``."""
     tdir = Path(folder) / "traces" if (trace and folder is not None) else None
     if tdir is not None:
         tdir.mkdir(parents=True, exist_ok=True)
     out = []
     for name in names:
-        for setting in SETTINGS:
+        for setting in settings:
             for t in range(runs):
-                seed = trial_seed(master, NAME, name, setting, t)
-                for arm in ARMS:
+                seed = trial_seed(master, suite, name, setting, t)
+                for arm in arms:
                     def run(tr: Trial, name=name, setting=setting, arm=arm, t=t) -> Dict[str, Any]:
                         p = tdir / trace_name(name, setting, arm, t) if tdir is not None else None
                         return run_one(name, setting, arm, tr.seed, trace_path=p, folder=folder)

@@ -32,3 +32,15 @@ pub use segment::{
 
 /// A point in grid units `(x, y)`.
 pub type Point = (f64, f64);
+
+/// The Euclidean distance of two points (`sqrt(dx² + dy²)`, not `hypot`: the any-angle searches
+/// call it in their inner loops, where `hypot` cost a third of the time).
+///
+/// ```
+/// assert_eq!(manoa_core::geom::point_dist((0.0, 0.0), (3.0, 4.0)), 5.0);
+/// ```
+#[inline]
+pub fn point_dist(a: Point, b: Point) -> f64 {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    (dx * dx + dy * dy).sqrt()
+}

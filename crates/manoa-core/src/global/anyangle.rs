@@ -25,7 +25,7 @@
 //! bounds that ray instead (the same length).
 
 use super::endpoints::Endpoints;
-use crate::geom::Point;
+use crate::geom::{Point, point_dist as dist};
 use crate::grid::GridMap;
 use crate::grid::mesh::{Piece, Rect, RectMesh};
 use std::cmp::Ordering;
@@ -120,12 +120,6 @@ impl Scratch {
 
 thread_local! {
     static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::new(Scratch::default());
-}
-
-#[inline]
-fn dist(a: Point, b: Point) -> f64 {
-    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-    (dx * dx + dy * dy).sqrt()
 }
 
 #[inline]

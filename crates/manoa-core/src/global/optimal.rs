@@ -12,7 +12,7 @@ use super::visibility::{Corner, convex_corners, tangent, taut};
 use super::{Endpoints, GlobalPlanner, Plan, PlanRequest, validate_request};
 use crate::Rng;
 use crate::error::Error;
-use crate::geom::{self, Point, round};
+use crate::geom::{self, Point, point_dist as dist, round};
 use crate::grid::GridMap;
 use std::collections::BinaryHeap;
 
@@ -158,15 +158,6 @@ impl Optimal {
 
 fn len(p: &[Point]) -> f64 {
     p.windows(2).map(|w| dist(w[0], w[1])).sum()
-}
-
-/// Euclidean distance as `√(dx² + dy²)`: within an ulp of `hypot` for map coordinates (no
-/// overflow or underflow at these magnitudes) and several times cheaper than libm's `hypot`,
-/// which was a third of the search's time.
-#[inline]
-fn dist(a: Point, b: Point) -> f64 {
-    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-    (dx * dx + dy * dy).sqrt()
 }
 
 const NONE: u32 = u32::MAX;

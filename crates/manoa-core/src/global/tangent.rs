@@ -24,7 +24,7 @@
 
 use super::endpoints::Endpoints;
 use super::visibility::{Corner, convex_corners};
-use crate::geom::{self, Point};
+use crate::geom::{self, Point, point_dist as dist};
 use crate::grid::GridMap;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
@@ -35,12 +35,6 @@ use std::f64::consts::{FRAC_PI_2, PI, TAU};
 fn norm(a: f64) -> f64 {
     let r = a.rem_euclid(TAU);
     if r >= TAU { 0.0 } else { r }
-}
-
-#[inline]
-fn dist(a: Point, b: Point) -> f64 {
-    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-    (dx * dx + dy * dy).sqrt()
 }
 
 /// Squared distance from `p` to the square `[i, i + 1] × [j, j + 1]`.

@@ -41,7 +41,7 @@ use std::collections::BinaryHeap;
 use super::endpoints::Endpoints;
 use super::theta_sight::mesh_sight;
 use super::theta_vertex::VertexFound;
-use crate::geom::Point;
+use crate::geom::{Point, point_dist as dist};
 use crate::grid::GridMap;
 use crate::grid::mesh::RectMesh;
 
@@ -70,12 +70,6 @@ struct Scratch {
 
 thread_local! {
     static SCRATCH: std::cell::RefCell<Scratch> = std::cell::RefCell::new(Scratch::default());
-}
-
-#[inline]
-fn dist(a: Point, b: Point) -> f64 {
-    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
-    (dx * dx + dy * dy).sqrt()
 }
 
 struct Search<'a> {

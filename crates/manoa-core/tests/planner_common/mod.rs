@@ -39,3 +39,19 @@ pub fn point(map: &GridMap, rng: &mut manoa_core::Rng, kind: u32) -> Option<(f64
     }
     None
 }
+
+/// A query: its index, start and goal, m.
+pub type Query = (u32, (f64, f64), (f64, f64));
+
+/// `n` queries on `map`: for each index `q` < `n` whose two points were found, `(q, start,
+/// goal)`, the start of kind `q % 5` and the goal of kind `(q / 5) % 5` (see [`point`]).
+pub fn queries(map: &GridMap, rng: &mut manoa_core::Rng, n: u32) -> Vec<Query> {
+    (0..n)
+        .filter_map(
+            |q| match (point(map, rng, q % 5), point(map, rng, (q / 5) % 5)) {
+                (Some(s), Some(g)) => Some((q, s, g)),
+                _ => None,
+            },
+        )
+        .collect()
+}
