@@ -105,15 +105,7 @@ def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
              "95 % Wilson score interval of the all-home rate over the runs. Contacts are each robot's first event.",
              f"Moving obstacles r = {fleet.OBSTACLE_RADIUS_M} m at {fleet.OBSTACLE_SPEED_MPS[0]}–"
              f"{fleet.OBSTACLE_SPEED_MPS[1]} m/s; they do not yield."]
-    outputs: List[Path] = []
-    if (folder / "traces").is_dir():
-        chk = fleet.check_traces(folder, rows)
-        p = folder / "trace-check.md"
-        p.write_text("# Independent trace check\n\n" + f"{chk['checked']} traces checked; {len(chk['failures'])} "
-                     "disagreements.\n\n" + "".join(f"- {f}\n" for f in chk["failures"]), encoding="utf-8")
-        outputs.append(p)
-        notes.append(f"Trace check (independent geometry): {chk['checked']} traces, {len(chk['failures'])} "
-                     "disagreements with the rows.")
+    outputs = fleet.write_trace_check(folder, rows, notes)
     return write_table(folder, header, table_rows(rows), title="Experiment 4 where coordination can show",
                        notes="\n\n".join(notes), digits=3) + outputs
 

@@ -231,6 +231,20 @@ def check_traces(folder: Path, rows: List[Dict[str, str]]) -> Dict[str, Any]:
     return {"checked": checked, "failures": failures}
 
 
+def write_trace_check(folder: Path, rows: List[Dict[str, str]], notes: List[str]) -> List[Path]:
+    """With ``folder/traces``: checks them (:func:`check_traces`), writes ``trace-check.md``, appends a note to
+    ``notes`` and returns ``[trace-check.md]``; else ``[]``."""
+    if not (folder / "traces").is_dir():
+        return []
+    chk = check_traces(folder, rows)
+    p = folder / "trace-check.md"
+    p.write_text("# Independent trace check\n\n" + f"{chk['checked']} traces checked; {len(chk['failures'])} "
+                 "disagreements.\n\n" + "".join(f"- {f}\n" for f in chk["failures"]), encoding="utf-8")
+    notes.append(f"Trace check (`manoa.simulate.check_trace`, independent geometry): {chk['checked']} traces, "
+                 f"{len(chk['failures'])} disagreements with the rows.")
+    return [p]
+
+
 def _replays(folder: Path) -> List[Path]:
     from ..replay import write_replay
 
@@ -284,15 +298,8 @@ def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
              "robots stepped.",
              f"Robots r = {fleet_scenes.ROBOT_RADIUS_M} m; moving obstacles r = {OBSTACLE_RADIUS_M} m at "
              f"{OBSTACLE_SPEED_MPS[0]}–{OBSTACLE_SPEED_MPS[1]} m/s, 20 or fewer where the free space is small."]
-    outputs: List[Path] = []
-    if (folder / "traces").is_dir():
-        chk = check_traces(folder, rows)
-        p = folder / "trace-check.md"
-        p.write_text("# Independent trace check\n\n" + f"{chk['checked']} traces checked; {len(chk['failures'])} "
-                     "disagreements.\n\n" + "".join(f"- {f}\n" for f in chk["failures"]), encoding="utf-8")
-        outputs.append(p)
-        notes.append(f"Trace check (`manoa.simulate.check_trace`, independent geometry): {chk['checked']} traces, "
-                     f"{len(chk['failures'])} disagreements with the rows.")
+    outputs = write_trace_check(folder, rows, notes)
+    if outputs:
         outputs += _replays(folder)
     return write_table(folder, header, table, title="Fleets that share space: standard scenes",
                        notes="\n\n".join(notes), digits=3) + outputs
