@@ -14,25 +14,13 @@
 //! dependency on it.
 
 use super::schedule::Schedule;
-use crate::local::context::dist;
+use crate::local::context::{dist, point_segment_m};
 use std::collections::BTreeMap;
 
 /// How far (path length) a robot may lag behind the waypoint another waits for, m (chosen:
 /// 0.25, inside the coordination margin): robots that follow each other closely in the plan
 /// then move together instead of one waypoint at a time.
 pub const LAG_M: f64 = 0.25;
-
-/// The distance from `p` to the segment `a`–`b`, m.
-fn point_segment_m(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
-    let (ux, uy) = (b[0] - a[0], b[1] - a[1]);
-    let l2 = ux * ux + uy * uy;
-    let t = if l2 > 0.0 {
-        (((p[0] - a[0]) * ux + (p[1] - a[1]) * uy) / l2).clamp(0.0, 1.0)
-    } else {
-        0.0
-    };
-    dist(p, [a[0] + t * ux, a[1] + t * uy])
-}
 
 /// One robot's plan being followed.
 #[derive(Debug, Clone, PartialEq)]

@@ -23,7 +23,7 @@
 //! departs again once `H` has cleared the zone (the zone disappears from the recomputation). A robot already inside a zone never yields
 //! (it must leave it), and a strict priority order cannot form a waiting cycle.
 
-use crate::local::context::dist;
+use crate::local::context::{dist, point_segment_m};
 use serde::{Deserialize, Serialize};
 
 /// How several robots are coordinated (the scenario key `coordination.mode`).
@@ -262,17 +262,7 @@ pub fn dist_to_polyline(p: [f64; 2], poly: &[[f64; 2]]) -> f64 {
         return dist(p, poly[0]);
     }
     poly.windows(2)
-        .map(|w| {
-            let (a, b) = (w[0], w[1]);
-            let (dx, dy) = (b[0] - a[0], b[1] - a[1]);
-            let l2 = dx * dx + dy * dy;
-            let t = if l2 > 0.0 {
-                (((p[0] - a[0]) * dx + (p[1] - a[1]) * dy) / l2).clamp(0.0, 1.0)
-            } else {
-                0.0
-            };
-            dist(p, [a[0] + t * dx, a[1] + t * dy])
-        })
+        .map(|w| point_segment_m(p, w[0], w[1]))
         .fold(f64::INFINITY, f64::min)
 }
 

@@ -114,9 +114,10 @@ pub enum Mode {
 /// One robot's stuck detector and recovery state.
 #[derive(Debug, Clone)]
 pub struct Recovery {
-    history: VecDeque<[f64; 2]>,
-    /// The same positions, kept through holds (whether the robot really moved).
+    /// The positions of the stuck test's window, holds included.
     motion: VecDeque<[f64; 2]>,
+    /// Positions logged since the robot last held for a named reason (that one included).
+    unheld: usize,
     /// The current mode.
     pub mode: Mode,
     /// Recoveries started (escapes and re-plans).
@@ -130,8 +131,8 @@ pub struct Recovery {
 impl Default for Recovery {
     fn default() -> Self {
         Recovery {
-            history: VecDeque::new(),
             motion: VecDeque::new(),
+            unheld: 0,
             mode: Mode::Normal,
             count: 0,
             quiet_until_s: 0.0,
@@ -144,13 +145,7 @@ impl Recovery {
     /// Logs the position `p` of this step; a robot `held` for a named reason starts a fresh
     /// history. `len` = window steps + 1.
     pub fn observe(&mut self, p: [f64; 2], held: bool, len: usize) {
-        if held {
-            self.history.clear();
-        }
-        self.history.push_back(p);
-        while self.history.len() > len {
-            self.history.pop_front();
-        }
+        self.unheld = if held { 1 } else { self.unheld + 1 };
         self.motion.push_back(p);
         while self.motion.len() > len {
             self.motion.pop_front();
@@ -166,12 +161,10 @@ impl Recovery {
         self.motion.len() >= len && self.motion.iter().all(|&q| dist(q, now) < min_motion_m)
     }
 
-    /// Whether the history covers `len` positions all within `min_motion_m` of the newest.
+    /// Whether the last `len` positions, none of them logged before the robot last held for a
+    /// named reason, all lie within `min_motion_m` of the newest.
     pub fn is_stuck(&self, len: usize, min_motion_m: f64) -> bool {
-        let Some(&now) = self.history.back() else {
-            return false;
-        };
-        self.history.len() >= len && self.history.iter().all(|&q| dist(q, now) < min_motion_m)
+        self.unheld >= len && self.is_still(len, min_motion_m)
     }
 
     /// Whether the robot waits for a named reason (a recovery wait).
