@@ -17,9 +17,14 @@ snapshot, ends on arrival, collision or the time limit). Metrics, one definition
   departures) and the time it spent holding;
 * ``recoveries``: how often the robot, stuck, started a recovery by itself (yielding into free space,
   backing off for a robot it outranks, re-planning around static obstacles);
+* against the robot's global path (``None`` unless the scenario's ``global_planner`` planned its guide):
+  ``global_length_m``, ``growth_rate`` = (driven − global) / global, and ``mean_deviation_m`` /
+  ``max_deviation_m``, the mean and largest distance of its logged positions (the start and one after
+  every step it drove) from that path;
 * ``wall_ms`` (of the run): wall-clock time of the simulation alone (the world's steps, not the scenario's
   set-up, global planning, metrics or trace), and ``robot_steps``, the running robots summed over the
-  steps: ``wall_ms / robot_steps`` is the cost of one robot-step.
+  steps: ``wall_ms / robot_steps`` is the cost of one robot-step; ``global_ms``: the wall time of the global
+  planning that built the world (every robot's route).
 """
 
 from __future__ import annotations
@@ -53,6 +58,10 @@ class RobotResult:
     yields: int = 0
     wait_time_s: float = 0.0
     recoveries: int = 0
+    global_length_m: Optional[float] = None
+    growth_rate: Optional[float] = None
+    mean_deviation_m: Optional[float] = None
+    max_deviation_m: Optional[float] = None
 
     @property
     def reached(self) -> bool:
@@ -63,7 +72,9 @@ class RobotResult:
         """The JSON form."""
         return {"status": self.status, "moving_time_s": self.moving_time_s, "path_length_m": self.path_length_m,
                 "smoothness": self.smoothness, "min_clearance_m": self.min_clearance_m, "yields": self.yields,
-                "wait_time_s": self.wait_time_s, "recoveries": self.recoveries}
+                "wait_time_s": self.wait_time_s, "recoveries": self.recoveries,
+                "global_length_m": self.global_length_m, "growth_rate": self.growth_rate,
+                "mean_deviation_m": self.mean_deviation_m, "max_deviation_m": self.max_deviation_m}
 
 
 @dataclass
@@ -87,6 +98,7 @@ class SimulationResult:
     trace_lines: Optional[List[str]] = field(default=None, repr=False)
     wall_ms: float = 0.0
     robot_steps: int = 0
+    global_ms: float = 0.0
 
     @property
     def all_reached(self) -> bool:
@@ -97,7 +109,7 @@ class SimulationResult:
         """The JSON object printed by ``manoa simulate --json``."""
         return {"planner": self.planner, "seed": self.seed, "steps": self.steps, "time_s": self.time_s,
                 "all_reached": self.all_reached, "wall_ms": self.wall_ms, "robot_steps": self.robot_steps,
-                "robots": [r.to_dict() for r in self.robots]}
+                "global_ms": self.global_ms, "robots": [r.to_dict() for r in self.robots]}
 
     def trace(self) -> List[Dict[str, Any]]:
         """The trace as parsed JSON objects (header first); requires ``simulate(..., trace=True)``."""
@@ -172,16 +184,23 @@ def simulate(scenario: Union[Scenario, str, os.PathLike], seed: Optional[int] = 
     except Error as e:
         raise scenario.remap(e, paths) from None
     out = json.loads(out_json)
+    def opt(r: Dict[str, Any], key: str) -> Optional[float]:
+        v = r.get(key)
+        return None if v is None else float(v)
+
     robots = [RobotResult(status=r["status"], moving_time_s=float(r["moving_time_s"]),
                           path_length_m=float(r["path_length_m"]), smoothness=float(r["smoothness"]),
                           min_clearance_m=float(r["min_clearance_m"]), yields=int(r.get("yields", 0)),
                           wait_time_s=float(r.get("wait_time_s", 0.0)),
-                          recoveries=int(r.get("recoveries", 0))) for r in out["robots"]]
+                          recoveries=int(r.get("recoveries", 0)), global_length_m=opt(r, "global_length_m"),
+                          growth_rate=opt(r, "growth_rate"), mean_deviation_m=opt(r, "mean_deviation_m"),
+                          max_deviation_m=opt(r, "max_deviation_m")) for r in out["robots"]]
     label = _LABELS.get(scenario.planner.lower(), scenario.planner.upper())
     return SimulationResult(robots=robots, seed=scenario.seed, planner=label,
                             steps=int(out["steps"]), time_s=float(out["time_s"]), scenario=scenario,
                             trace_lines=lines, wall_ms=float(out.get("wall_ms", 0.0)),
-                            robot_steps=int(out.get("robot_steps", 0)))
+                            robot_steps=int(out.get("robot_steps", 0)),
+                            global_ms=float(out.get("global_ms", 0.0)))
 
 
 def read_trace(source: Union[str, os.PathLike, Iterable[str]]) -> List[Dict[str, Any]]:

@@ -13,7 +13,11 @@
 //! * `min_clearance_m`: the minimum over logged steps (initial state included) of the
 //!   distance from the robot disc's boundary to the nearest static obstacle, border, moving
 //!   obstacle disc or other robot disc.
+//! * against a robot's global path (when its guide is one, [`super::world::SimRobot::global_length_m`]):
+//!   `growth_rate` = (driven − global) / global, and the mean and largest distance of its
+//!   logged positions (the initial one and one after every step it drove) from that polyline.
 
+use super::coordination::dist_to_polyline;
 use super::trace::{Radii, Trace, TraceHeader, TraceMap, TraceStep};
 use super::world::{RunStatus, World};
 use crate::local::wrap_angle;
@@ -40,6 +44,16 @@ pub struct RobotOutcome {
     pub wait_time_s: f64,
     /// Recoveries started after being stuck (see [`super::recovery`]).
     pub recoveries: u32,
+    /// The length of its global path, m (`None` unless its guide came from a global planner).
+    pub global_length_m: Option<f64>,
+    /// Path length growth against the global path, `(driven − global) / global` (`None`
+    /// without one).
+    pub growth_rate: Option<f64>,
+    /// Mean distance of its logged positions (initial one included, while it drove) from its
+    /// global path, m (`None` without one).
+    pub mean_deviation_m: Option<f64>,
+    /// The largest such distance, m (`None` without a global path).
+    pub max_deviation_m: Option<f64>,
 }
 
 /// The outcome of an episode.
@@ -56,6 +70,9 @@ pub struct EpisodeOutcome {
     /// Wall-clock time of the simulation alone (the world's steps, without the metrics and
     /// the trace), ms. Not part of equality: two runs of one seed are equal.
     pub wall_ms: f64,
+    /// Wall-clock time of the global planning that built the world, ms ([`World::global_ms`]).
+    /// Not part of equality.
+    pub global_ms: f64,
 }
 
 impl PartialEq for EpisodeOutcome {
@@ -121,6 +138,34 @@ pub fn smoothness(points: &[[f64; 2]]) -> f64 {
     m.smoothness()
 }
 
+/// The distances of a robot's logged positions from its global path: their sum (in logging
+/// order), count and largest.
+#[derive(Debug, Clone, Default)]
+struct Deviation {
+    sum_m: f64,
+    count: usize,
+    max_m: f64,
+}
+
+impl Deviation {
+    fn push(&mut self, p: [f64; 2], global: Option<&[[f64; 2]]>) {
+        if let Some(nodes) = global {
+            let d = dist_to_polyline(p, nodes);
+            self.sum_m += d;
+            self.count += 1;
+            self.max_m = self.max_m.max(d);
+        }
+    }
+
+    fn mean(&self) -> Option<f64> {
+        (self.count > 0).then(|| self.sum_m / self.count as f64)
+    }
+
+    fn max(&self) -> Option<f64> {
+        (self.count > 0).then_some(self.max_m)
+    }
+}
+
 /// Context written into the trace header.
 #[derive(Debug, Clone, Default)]
 pub struct TraceInfo {
@@ -173,8 +218,18 @@ pub fn run_episode(
         .iter()
         .map(|r| r.status == RunStatus::Running)
         .collect();
+    // the global paths the deviation is measured against (the guides as planned)
+    let globals: Vec<Option<Vec<[f64; 2]>>> = world
+        .robots
+        .iter()
+        .map(|r| r.global_length_m.map(|_| r.guide.nodes().to_vec()))
+        .collect();
+    let mut deviation = vec![Deviation::default(); n];
     for i in 0..n {
         metrics[i].push(world.robots[i].state.position());
+        if drives[i] {
+            deviation[i].push(world.robots[i].state.position(), globals[i].as_deref());
+        }
         min_clear[i] = world.clearance_m(i);
         if drives[i] && min_clear[i] <= 0.0 {
             world.robots[i].status = RunStatus::Collision;
@@ -200,6 +255,7 @@ pub fn run_episode(
         for i in 0..n {
             if active[i] {
                 metrics[i].push(world.robots[i].state.position());
+                deviation[i].push(world.robots[i].state.position(), globals[i].as_deref());
                 min_clear[i] = min_clear[i].min(world.clearance_after_step_m[i]);
                 end_time[i] = world.t_s;
             }
@@ -234,12 +290,19 @@ pub fn run_episode(
                     .map_or(0.0, |c| c.wait_time_s[i])
                     + world.executor.as_ref().map_or(0.0, |e| e.wait_time_s[i]),
                 recoveries: world.recovery.get(i).map_or(0, |r| r.count),
+                global_length_m: world.robots[i].global_length_m,
+                growth_rate: world.robots[i]
+                    .global_length_m
+                    .map(|g| (metrics[i].length_m - g) / g),
+                mean_deviation_m: globals[i].as_ref().and_then(|_| deviation[i].mean()),
+                max_deviation_m: globals[i].as_ref().and_then(|_| deviation[i].max()),
             })
             .collect(),
         steps: world.steps,
         time_s: world.t_s,
         robot_steps,
         wall_ms: wall_s * 1e3,
+        global_ms: world.global_ms,
     };
     let trace = trace.map(|info| Trace {
         header: TraceHeader {

@@ -71,13 +71,18 @@ pub enum MapSpec {
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct RobotSpec {
-    /// Start `[x, y, θ]` (m, m, rad).
-    pub start: [f64; 3],
+    /// Start `[x, y, θ]` (m, m, rad), or `[x, y]`: heading along the first segment of the
+    /// robot's guide (its global path, or the straight line to the goal).
+    pub start: Vec<f64>,
     /// Goal `[x, y]`, m.
     pub goal: [f64; 2],
     /// Guide polyline (default: the straight line start → goal).
     #[serde(default)]
     pub guide: Option<Vec<[f64; 2]>>,
+    /// Seed of this robot's global planner (default: `derive_seed(global_planner.seed,
+    /// ["robot", INDEX])`).
+    #[serde(default)]
+    pub global_seed: Option<u64>,
     /// m/s.
     #[serde(default)]
     pub max_speed_mps: Option<f64>,
@@ -337,6 +342,13 @@ impl Scenario {
         limits::check_count("robots", self.robots.len(), limits::MAX_ROBOTS, "robots")?;
         for (i, r) in self.robots.iter().enumerate() {
             let p = format!("robots[{i}].");
+            if !(r.start.len() == 2 || r.start.len() == 3) {
+                return Err(Error::param(
+                    format!("{p}start"),
+                    format!("{:?}", r.start),
+                    "must be [x, y, heading] or [x, y] (heading along the guide)",
+                ));
+            }
             for (k, v) in r.start.iter().enumerate() {
                 if !v.is_finite() {
                     return Err(Error::param(format!("{p}start[{k}]"), v, "must be finite"));
@@ -675,11 +687,13 @@ impl Scenario {
         let params = self.planner.params();
         let mut keep = Vec::new();
         let mut robots = Vec::new();
+        let mut global_ms = 0.0;
         for (i, r) in self.robots.iter().enumerate() {
             let start = [r.start[0], r.start[1]];
             keep.push(start);
             keep.push(r.goal);
             let mut status = RunStatus::Running;
+            let mut global_length_m = None;
             let guide = match (&r.guide, &self.global_planner) {
                 (None, None) => GuidePath::straight(start, r.goal, self.sim.switch_tolerance_m),
                 (None, Some(g)) => {
@@ -692,7 +706,8 @@ impl Scenario {
                         &g.name,
                         &g.planner_options(),
                         clearance,
-                        derive_seed(g.seed, &["robot", &i.to_string()]),
+                        r.global_seed
+                            .unwrap_or_else(|| derive_seed(g.seed, &["robot", &i.to_string()])),
                     )
                     .map_err(|e| match e {
                         Error::InvalidPoint { name, x, y, reason } => Error::InvalidPoint {
@@ -703,8 +718,12 @@ impl Scenario {
                         },
                         other => other,
                     })?;
+                    global_ms += route.wall_time_s * 1e3;
                     match route.guide(self.sim.switch_tolerance_m) {
-                        Some(guide) => guide,
+                        Some(guide) => {
+                            global_length_m = Some(route.length_m);
+                            guide
+                        }
                         None => {
                             status = RunStatus::NoPath;
                             GuidePath::straight(start, r.goal, self.sim.switch_tolerance_m)
@@ -720,11 +739,20 @@ impl Scenario {
                         )
                     })?,
             };
+            let heading = match r.start.get(2) {
+                Some(&h) => h,
+                None => {
+                    // along the guide's first segment
+                    let (a, b) = (guide.nodes()[0], guide.nodes()[1]);
+                    (b[1] - a[1]).atan2(b[0] - a[0])
+                }
+            };
             robots.push(SimRobot {
-                state: RobotState::at_rest(r.start[0], r.start[1], r.start[2]),
+                state: RobotState::at_rest(r.start[0], r.start[1], heading),
                 guide,
                 planner: LocalPlanner::new(kind, r.limits(), &params)?,
                 status,
+                global_length_m,
             });
         }
         let o = &self.obstacles;
@@ -740,11 +768,22 @@ impl Scenario {
             .coordination
             .filter(|_| mode == Some(CoordinationMode::Reactive))
             .map(|c| {
-                let lengths: Vec<f64> = robots.iter().map(|r| guide_length_m(&r.guide)).collect();
+                // a robot without a path never drives: the lowest priority
+                let lengths: Vec<f64> = robots
+                    .iter()
+                    .map(|r| {
+                        if r.status == RunStatus::NoPath {
+                            f64::INFINITY
+                        } else {
+                            guide_length_m(&r.guide)
+                        }
+                    })
+                    .collect();
                 Coordination::new(c, &lengths)
             });
         let mut world = World::new(map.clone(), robots, obstacles, self.sim);
         world.coordination = coordination;
+        world.global_ms = global_ms;
         if let (Some(c), Some(CoordinationMode::Prioritized)) = (&self.coordination, mode) {
             let clearances: Vec<f64> = self
                 .robots

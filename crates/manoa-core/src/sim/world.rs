@@ -127,6 +127,10 @@ pub struct SimRobot {
     pub planner: LocalPlanner,
     /// Run status.
     pub status: RunStatus,
+    /// The length of its global path when its guide is one (planned by a global planner), m;
+    /// `None` for a given or straight guide. The episode's growth and deviation are measured
+    /// against it.
+    pub global_length_m: Option<f64>,
 }
 
 impl SimRobot {
@@ -139,6 +143,7 @@ impl SimRobot {
             guide,
             planner,
             status: RunStatus::Running,
+            global_length_m: None,
         }
     }
 
@@ -183,6 +188,9 @@ pub struct World {
     /// Under prioritized coordination, what re-planning needs
     /// ([`super::prioritized::replan_if_off`]).
     pub replanning: Option<super::prioritized::Replanning>,
+    /// Wall time of the global planning that built this world (every robot's route), ms; set by
+    /// the builder ([`super::scenario::Scenario::build_world`]), 0 otherwise.
+    pub global_ms: f64,
     /// This step's timed-plan command per robot (`None`: no plan, or not running).
     plan_cmds: Vec<Option<Command>>,
     /// Per robot, how long it has waited at a hold point for a robot that does not move, s.
@@ -221,6 +229,7 @@ impl World {
             plan_stale_s: Vec::new(),
             plan_fresh: Vec::new(),
             plan_spin: Vec::new(),
+            global_ms: 0.0,
         }
     }
 
