@@ -7,13 +7,11 @@ import json
 import pytest
 
 import manoa
-from manoa import _native
 from manoa.experiments import SUITES, fig6
+from manoa.experiments.suite_file import RESULT_COLUMNS, SuiteFileError
 from manoa.scenario import parse_scenario
 
-COLUMNS = ["stack", "robots", "trial", "seed", "status", "reached", "collisions", "timeouts", "no_path", "deadlocks",
-           "robot_success_rate", "growth_rate", "mean_deviation_m", "max_deviation_m", "makespan_s", "yields",
-           "wait_time_s", "collision_obstacle", "collision_robot", "collision_static", "events", "wall_ms"]
+COLUMNS = ["stack", "robots", *RESULT_COLUMNS]
 
 
 @pytest.fixture(scope="module")
@@ -35,12 +33,13 @@ def test_smoke_files_columns_and_counts(smoke):
         assert reader.fieldnames == COLUMNS
         rows = list(reader)
     assert len(rows) == len(fig6.STACKS) * 2
-    coordinated = {s[0] for s in _native.fig6_stacks() if s[3]}
+    stack = next(v for v in fig6.SPEC.variations if v.name == "stack")
+    coordinated = {lab for lab, p in zip(stack.labels, stack.patches) if ("coordination",) in p}
     assert coordinated == {"MANOA-IDWA", "MANOA+-IDWA+"}
     for r in rows:
         n = int(r["robots"])
-        assert int(r["reached"]) + int(r["collisions"]) + int(r["timeouts"]) + int(r["no_path"]) + int(
-            r["deadlocks"]) == n
+        assert int(r["reached"]) + int(r["collision"]) + int(r["timeout"]) + int(r["no_path"]) + int(
+            r["deadlock"]) == n == int(r["robot_count"])
         assert float(r["robot_success_rate"]) == int(r["reached"]) / n
         assert (r["status"] == "reached") == (int(r["reached"]) == n)
         if r["stack"] not in coordinated:
@@ -59,8 +58,8 @@ def test_smoke_failure_classes_and_trace_check(smoke):
         assert len(events) == int(r["robots"])
         assert sum(e["event"] == "reached" for e in events) == int(r["reached"])
         assert sum(int(r[k]) for k in ("collision_obstacle", "collision_robot", "collision_static")) == int(
-            r["collisions"])
-        assert sum(e["event"] == "deadlock" for e in events) == int(r["deadlocks"])
+            r["collision"])
+        assert sum(e["event"] == "deadlock" for e in events) == int(r["deadlock"])
     assert "robot–robot contacts per run" in (smoke / "table.md").read_text()
 
 
@@ -74,10 +73,10 @@ def test_smoke_traces_have_every_robot_and_their_guides(smoke):
 
 
 def test_bad_arguments_are_errors():
-    with pytest.raises(manoa.Error, match="robots"):
-        _native.fig6_trial("MANOA-IDWA", 5, 1)
-    with pytest.raises(manoa.Error, match="stack"):
-        _native.fig6_trial("A*-DWA", 4, 1)
+    with pytest.raises(SuiteFileError, match="robots: 4, 8"):
+        fig6.run_one("MANOA-IDWA", 5, 1)
+    with pytest.raises(SuiteFileError, match="stack: MANOA-IDWA"):
+        fig6.run_one("A*-DWA", 4, 1)
 
 
 SCENE = """map: {{width: 11, height: 11, coverage: 0.0, seed: 1, resolution_m: 2.0}}

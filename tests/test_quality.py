@@ -41,8 +41,6 @@ def test_global_planners_against_the_exact_optimum():
 
 def test_idwa_plus_reaches_the_goal_among_moving_obstacles():
     seeds = [int(_native.derive_seed(k, ["quality", "table3"])) for k in range(6)]
-    import json
-
-    reached = sum(json.loads(_native.table3_trial("IDWA+", 20, s, False)[0])["status"] == "reached" for s in seeds)
+    reached = sum(table3.run_one("IDWA+", 20, s)["status"] == "reached" for s in seeds)
     assert reached >= 5, reached
     assert "IDWA+" in table3.PLANNERS

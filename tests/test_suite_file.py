@@ -3,7 +3,10 @@ the rows of a local run, a lost worker loses and repeats no trial, and a bad fil
 
 from __future__ import annotations
 
+import csv
 import importlib.util
+import json
+import re
 from pathlib import Path
 
 import pytest
@@ -168,11 +171,49 @@ def test_a_template_file_and_a_second_seeded_key(tmp_path):
     assert [t.key for t in trials] == [{"trial": 0}, {"trial": 1}]
     from manoa.experiments.user_suite import _seeded
 
-    data = _seeded({"obstacles": {}, "map": {}}, ["obstacles.seed", "map.seed"], trials[0].seed)
+    assert spec.seed_rule() == [("obstacles.seed", None), ("map.seed", None)]
+    data = _seeded({"obstacles": {}, "map": {}}, spec.seed_rule(), trials[0].seed)
     assert data["obstacles"]["seed"] == trials[0].seed
     assert data["map"]["seed"] == int(_native.derive_seed(trials[0].seed, ["map.seed"])) != trials[0].seed
     s = run_suite(suite, tmp_path / "out", runs=2, seed=5, jobs=2, progress=False)
     assert s["completed"] == 2
+
+
+def test_the_seed_rule_names_labels_derives_per_key_and_per_robot(tmp_path):
+    """``seeds.names: labels`` names a trial by its labels alone; ``{PATH: [NAMES]}`` gives ``derive_seed(seed,
+    NAMES)``; ``robots[*].global_seed`` gives every robot its own seed, ``*`` in the names its index."""
+    from manoa import _native
+    from manoa.experiments.runner import trial_seed
+    from manoa.experiments.user_suite import _seeded
+
+    body = ("scenario:\n  map: {width: 12, height: 12, coverage: 0.1, seed: 1}\n"
+            "  robots: [{start: [1.5, 1.5], goal: [10.5, 10.5]}, {start: [10.5, 1.5], goal: [1.5, 10.5]}]\n"
+            "  global_planner: {name: astar}\n  planner: {name: idwa}\n  obstacles: {count: 2}\n"
+            "vary:\n  obstacles: {key: obstacles.count, values: [1, 2]}\n"
+            "seeds:\n  names: labels\n"
+            "  set: [{obstacles.seed: [obs]}, {\"robots[*].global_seed\": [g, \"*\"]}, {map.seed: []}]\n")
+    spec = load_suite_file(_write(tmp_path, body))
+    t = make_suite(spec).make_trials(1, 7)
+    assert t[1].key == {"obstacles": "2", "trial": 0} and t[1].seed == trial_seed(7, "suite", "2", 0)
+    data = _seeded(json.loads(spec.combinations[1].scenario.to_json()), spec.seed_rule(), t[1].seed)
+    assert data["obstacles"]["seed"] == int(_native.derive_seed(t[1].seed, ["obs"]))
+    assert [r["global_seed"] for r in data["robots"]] == [int(_native.derive_seed(t[1].seed, ["g", str(i)]))
+                                                          for i in range(2)]
+    assert data["map"]["seed"] == t[1].seed
+    s = run_suite(make_suite(spec), tmp_path / "out", runs=1, seed=7, jobs=1, progress=False)
+    assert s["completed"] == 2
+    with open(tmp_path / "out" / "suite" / "runs.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    # two robots with global paths: growth and deviation against them, the failure classes
+    assert all(r["global_length_m"] not in ("", "nan") and json.loads(r["events"]) for r in rows)
+    for bad, why in [("names: column", "seeds.names"), ("set: [{\"robots[*].global_seed\": 3}]", "a list of names"),
+                     ("set: [\"robots[*].global_seed\"]", "needs its derivation names")]:
+        text = body.replace("  names: labels\n", "  " + bad + "\n" if bad.startswith("names") else "")
+        if not bad.startswith("names"):
+            text = text.replace("  set: [{obstacles.seed: [obs]}, {\"robots[*].global_seed\": [g, \"*\"]}, "
+                                "{map.seed: []}]\n", "  " + bad + "\n")
+        with pytest.raises(SuiteFileError, match=re.escape(why)):
+            load_suite_file(_write(tmp_path, text))
 
 
 BAD = [

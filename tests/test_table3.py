@@ -9,12 +9,13 @@ import pytest
 from manoa.experiments import SUITES
 from manoa.experiments import table3
 from manoa.experiments.runner import run_suite
+from manoa.experiments import user_suite
+from manoa.experiments.suite_file import RESULT_COLUMNS
 from manoa.experiments.table3 import PLANNERS
 
 from test_simulate import assert_trace_consistent
 
-COLUMNS = ["planner", "obstacles", "trial", "seed", "status", "path_length_m", "moving_time_s", "smoothness",
-           "min_clearance_m", "wall_ms"]
+COLUMNS = ["planner", "obstacles", *RESULT_COLUMNS]
 
 
 @pytest.fixture(scope="module")
@@ -58,22 +59,22 @@ def test_smoke_traces_checked_independently(smoke):
         p = smoke / "traces" / f"{r['planner']}-{r['obstacles']}-{r['trial']}.jsonl"
         lines = p.read_text().splitlines()
         head = json.loads(lines[0])
-        assert head["planner"] == r["planner"] and head["seed"] == int(r["seed"])
+        assert head["trial"]["planner"] == r["planner"] and head["trial_seed"] == head["seed"] == int(r["seed"])
         assert_trace_consistent(lines, [{"status": r["status"], "path_length_m": float(r["path_length_m"])}])
     assert not list((smoke / "traces").glob("*.tmp")) and not list((smoke / "traces").glob(".*"))
 
 
 def test_interrupted_run_leaves_complete_rows_and_traces(tmp_path, monkeypatch):
-    real = table3.run_one
+    real = user_suite.run_trial
     calls = []
 
-    def flaky(planner, obstacles, seed, trace_path=None):
+    def flaky(trial, **kw):
         calls.append(1)
         if len(calls) == 4:
             raise KeyboardInterrupt
-        return real(planner, obstacles, seed, trace_path)
+        return real(trial, **kw)
 
-    monkeypatch.setattr(table3, "run_one", flaky)
+    monkeypatch.setattr(user_suite, "run_trial", flaky)
     s = run_suite(SUITES["table3"], tmp_path, runs=1, seed=3, jobs=1, progress=False, options={"trace": True})
     assert s["interrupted"]
     folder = tmp_path / "table3"
@@ -88,7 +89,7 @@ def test_interrupted_run_leaves_complete_rows_and_traces(tmp_path, monkeypatch):
         assert json.loads(lines[0])["map"]["width"] == 22 and all(json.loads(x) for x in lines[1:])
     assert not (folder / "table.md").exists()
     # resume: only the missing trials run
-    monkeypatch.setattr(table3, "run_one", real)
+    monkeypatch.setattr(user_suite, "run_trial", real)
     s = run_suite(SUITES["table3"], tmp_path, runs=1, seed=3, jobs=1, progress=False, options={"trace": True})
     assert s["completed"] == 3 * len(PLANNERS) and s["ran_now"] == 3 * len(PLANNERS) - len(rows)
 

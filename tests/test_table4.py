@@ -8,11 +8,10 @@ import math
 import pytest
 
 import manoa
-from manoa import _native
 from manoa.experiments import SUITES, table4
+from manoa.experiments.suite_file import RESULT_COLUMNS, SuiteFileError
 
-COLUMNS = ["stack", "obstacles", "setting", "trial", "seed", "status", "global_length_m", "path_length_m",
-           "growth_rate", "moving_time_s", "smoothness", "min_clearance_m", "global_ms", "wall_ms"]
+COLUMNS = ["stack", "obstacles", "setting", *RESULT_COLUMNS]
 PAPER_SIX = ["MANOA-IDWA", "NOA-DWA", "HHO-DWA", "WOABAT-DWA", "FHO-DWA", "SO-DWA"]
 
 
@@ -36,7 +35,9 @@ def rows_of(folder):
 def test_registered_with_the_paper_stacks_first():
     assert "table4" in SUITES
     assert table4.STACKS[:6] == PAPER_SIX
-    assert [s[1:] for s in _native.table4_stacks()][:2] == [("manoa", "IDWA"), ("noa", "DWA")]
+    stack = next(v for v in table4.SPEC.variations if v.name == "stack")
+    assert [(p[("global_planner", "name")], p[("planner", "name")]) for p in stack.patches][:2] == [
+        ("manoa", "idwa"), ("noa", "dwa")]
 
 
 def test_smoke_files_columns_and_shared_seeds(smoke):
@@ -66,7 +67,7 @@ def test_smoke_traces_follow_the_global_path_and_share_obstacles(smoke):
         p = smoke / "traces" / table4.trace_name(r["stack"], int(r["obstacles"]), r["setting"], int(r["trial"]))
         lines = p.read_text().splitlines()
         head, step0 = json.loads(lines[0]), json.loads(lines[1])
-        assert head["planner"] == r["stack"] and head["seed"] == int(r["seed"])
+        assert head["trial"]["stack"] == r["stack"] and head["trial_seed"] == int(r["seed"])
         guide = head["guides"][0]
         length = sum(math.dist(a, b) for a, b in zip(guide, guide[1:]))
         assert math.isclose(length, float(r["global_length_m"]), rel_tol=1e-9)  # the guide is the global path
@@ -80,8 +81,8 @@ def test_trial_is_deterministic_and_bad_stacks_are_errors():
     b = table4.run_one("SO-DWA", 20, "near", 11)
     for k in ("global_ms", "wall_ms"):  # wall times
         a.pop(k), b.pop(k)
-    assert a == b
-    with pytest.raises(manoa.Error, match="stack"):
-        _native.table4_trial("A*-DWA", 20, "near", 1)
-    with pytest.raises(manoa.Error, match="setting"):
-        _native.table4_trial("MANOA-IDWA", 20, "middle", 1)
+    assert json.dumps(a) == json.dumps(b)  # NaN included
+    with pytest.raises(SuiteFileError, match="stack: MANOA-IDWA"):
+        table4.run_one("A*-DWA", 20, "near", 1)
+    with pytest.raises(SuiteFileError, match="setting: near, far"):
+        table4.run_one("MANOA-IDWA", 20, "middle", 1)

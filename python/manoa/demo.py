@@ -19,6 +19,17 @@ def _planners():
     return names + extra
 
 
+def _scene_trial(suite: str, labels: dict, seed: int):
+    """One trial of a built-in suite's scene (``suites/SUITE.yaml``): its row's values (NaN as ``None``, for the
+    JSON results) and its trace lines."""
+    from .experiments.user_suite import builtin_spec, run_labels
+
+    row, lines = run_labels(builtin_spec(suite), labels, seed, trace=True)
+    keep = ["status", "path_length_m", "moving_time_s", "smoothness", "min_clearance_m", "global_length_m",
+            "growth_rate", "global_ms"]
+    return {k: (None if isinstance(row[k], float) and row[k] != row[k] else row[k]) for k in keep}, lines
+
+
 def _local_demo(out: Path, seed: int, results: dict, bar=_progress._Silent()) -> str:
     """DWA and IDWA (the paper's) and IDWA+ (ours) among 40 moving obstacles (the scene of Experiment 2), same
     seed for all."""
@@ -30,9 +41,8 @@ def _local_demo(out: Path, seed: int, results: dict, bar=_progress._Silent()) ->
     traces, rows = {}, []
     for planner in ["DWA", "IDWA", "IDWA+"]:
         bar.set_postfix_str(f"{planner} among 40 moving obstacles")
-        record, lines = _native.table3_trial(planner, 40, trial_seed, True)
+        rec, lines = _scene_trial("table3", {"planner": planner, "obstacles": 40}, trial_seed)
         bar.update(1)
-        rec = json.loads(record)
         traces[planner] = read_trace(lines)
         rows.append([planner, rec["status"], rec["path_length_m"], rec["moving_time_s"], rec["smoothness"],
                      rec["min_clearance_m"]])
@@ -58,10 +68,9 @@ def _fusion_demo(out: Path, seed: int, results: dict, bar=_progress._Silent()) -
     traces, rows = {}, []
     for stack in ["MANOA+-IDWA+", "MANOA-IDWA", "NOA-DWA"]:
         bar.set_postfix_str(f"fusion {stack}")
-        record, lines = _native.table4_trial(stack, 20, "far", trial_seed, True)
+        rec, lines = _scene_trial("table4", {"stack": stack, "obstacles": 20, "setting": "far"}, trial_seed)
         bar.update(1)
-        rec = json.loads(record)
-        if lines:
+        if lines and rec["status"] != "no_path":
             traces[stack] = read_trace(lines)
         growth = rec["growth_rate"] if rec["status"] == "reached" else None  # a partial drive has no growth
         rows.append([stack, rec["status"], rec["global_length_m"], rec["path_length_m"], growth,

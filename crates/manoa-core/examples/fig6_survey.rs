@@ -4,9 +4,12 @@
 //!
 //! `cargo run --release -p manoa-core --example fig6_survey [trials]`
 
+#[path = "scenes/mod.rs"]
+mod scenes;
+
 use manoa_core::derive_seed;
 use manoa_core::sim::coordination::CoordinationParams;
-use manoa_core::sim::fig6::{FIG6_STACKS, fig6_map, fig6_trial_with};
+use scenes::fig6::{FIG6_STACKS, fig6_map, fig6_trial_with};
 
 fn main() {
     let trials: u64 = std::env::args()
@@ -40,7 +43,7 @@ fn main() {
                     fig6_trial_with(label, n, seed, false, &cp).unwrap().0
                 })
                 .collect();
-            let m = |f: &dyn Fn(&manoa_core::sim::fig6::Fig6Record) -> f64| {
+            let m = |f: &dyn Fn(&scenes::fig6::Fig6Record) -> f64| {
                 let v: Vec<f64> = recs.iter().map(f).filter(|x| x.is_finite()).collect();
                 v.iter().sum::<f64>() / v.len().max(1) as f64
             };

@@ -4,13 +4,16 @@
 //! `cargo run --release -p manoa-core --example table3_calibrate [runs] [search]`
 //! With `search`, also grid-searches IDWA's α4…α6 on the training seeds.
 
+#[path = "scenes/mod.rs"]
+mod scenes;
+
 use manoa_core::local::{
     GateOptions, LocalPlanner, Observation, PlannerKind, PlannerParams, RobotLimits,
 };
 use manoa_core::sim::obstacles::sense;
-use manoa_core::sim::table3::{Table3Scene, table3_test_seed, table3_training_seed, table3_world};
 use manoa_core::sim::{RunStatus, World, run_episode};
 use rayon::prelude::*;
+use scenes::table3::{Table3Scene, table3_test_seed, table3_training_seed, table3_world};
 use std::collections::BTreeMap;
 
 struct Stats {

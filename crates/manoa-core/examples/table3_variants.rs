@@ -10,11 +10,14 @@
 //! Tuning on training seeds: `X_EXT`, `X_TOL` (the gate's `extension_s`, `tier_tolerance_s`) and
 //! `X_W_<critic>` (a weight) change every IDWA+ row; `COUNTS=40` picks the obstacle counts.
 
-use manoa_core::sim::table3::{
+#[path = "scenes/mod.rs"]
+mod scenes;
+
+use rayon::prelude::*;
+use scenes::table3::{
     TABLE3_PLANNERS, Table3Scene, table3_test_seed, table3_training_seed, table3_trial,
     table3_trial_with, table3_variant,
 };
-use rayon::prelude::*;
 
 /// A split's trial seed: `(obstacles, trial) → seed`.
 type SeedOf = Box<dyn Fn(usize, u64) -> u64 + Sync>;

@@ -1,8 +1,11 @@
 //! Success of one Table 4 stack on the suite's trial seeds (master seed 1), per obstacle count and
 //! setting: `cargo run --release -p manoa-core --example table4_rate -- STACK [runs]`.
 
-use manoa_core::sim::table4::table4_trial;
+#[path = "scenes/mod.rs"]
+mod scenes;
+
 use rayon::prelude::*;
+use scenes::table4::table4_trial;
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let stack = args.first().cloned().unwrap_or("MANOA+-IDWA+".into());

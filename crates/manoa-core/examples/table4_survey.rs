@@ -5,8 +5,11 @@
 //!
 //! `cargo run --release -p manoa-core --example table4_survey [trials]`
 
+#[path = "scenes/mod.rs"]
+mod scenes;
+
 use manoa_core::derive_seed;
-use manoa_core::sim::table4::{TABLE4_STACKS, table4_map, table4_trial};
+use scenes::table4::{TABLE4_STACKS, table4_map, table4_trial};
 
 fn mean(v: &[f64]) -> f64 {
     if v.is_empty() {

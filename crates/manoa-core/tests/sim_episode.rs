@@ -1,9 +1,12 @@
 //! The simulator against the independent trace verifier; determinism; several robots.
 
+#[path = "../examples/scenes/mod.rs"]
+mod scenes;
+
 use manoa_core::GridMap;
 use manoa_core::sim::scenario::run_scenario;
-use manoa_core::sim::table3::table3_trial;
 use manoa_core::sim::{Scenario, Trace, verify};
+use scenes::table3::table3_trial;
 
 fn check_against_verifier(lines: &[String], status: &str, length: f64) {
     let trace = Trace::parse(&lines.join("\n")).unwrap();

@@ -1,5 +1,8 @@
 //! Scenario parsing and validation: errors name the key.
 
+#[path = "../examples/scenes/mod.rs"]
+mod scenes;
+
 use manoa_core::GridMap;
 use manoa_core::sim::Scenario;
 
@@ -73,7 +76,7 @@ fn a_generated_map_with_block_size_and_keep_free_areas_is_experiment_3s_map() {
     )
     .unwrap();
     let m = s.generated_map().unwrap().unwrap();
-    assert_eq!(m, manoa_core::sim::table4::table4_map().unwrap());
+    assert_eq!(m, scenes::table4::table4_map().unwrap());
     // without the keep-free area the near setting's goal may be blocked: a different map
     let t = Scenario::from_json(&BASE.replace(
         r#""maps/empty.map""#,

@@ -43,12 +43,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sim::scenario_generated_map, m)?)?;
     m.add_function(wrap_pyfunction!(sim::scenario_build_check, m)?)?;
     m.add_function(wrap_pyfunction!(sim::simulate_scenario, m)?)?;
-    m.add_function(wrap_pyfunction!(sim::table3_trial, m)?)?;
-    m.add_function(wrap_pyfunction!(sim::table4_trial, m)?)?;
-    m.add_function(wrap_pyfunction!(sim::table4_stacks, m)?)?;
-    m.add_function(wrap_pyfunction!(sim::table3_planners, m)?)?;
-    m.add_function(wrap_pyfunction!(sim::fig6_trial, m)?)?;
-    m.add_function(wrap_pyfunction!(sim::fig6_stacks, m)?)?;
     m.add_function(wrap_pyfunction!(sim::verify_trace, m)?)?;
     m.add_function(wrap_pyfunction!(sim::bench_dwa_step, m)?)?;
     Ok(())

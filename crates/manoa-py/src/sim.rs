@@ -1,15 +1,13 @@
 //! The simulator for Python: scenarios (JSON, converted from YAML by ``manoa.scenario``),
-//! episodes, the Table 3 trial, the trace verifier and a control-step timer for the benchmark.
+//! episodes, the trace verifier and a control-step timer for the benchmark.
 //! Every run releases the GIL.
 
 use std::time::Instant;
 
 use manoa_core::GridMap;
 use manoa_core::local::{ObstacleView, PlannerKind, StepBench};
-use manoa_core::sim::fig6::{FIG6_STACKS, fig6_trial as core_fig6_trial};
 use manoa_core::sim::scenario::run_scenario;
-use manoa_core::sim::table4::{TABLE4_STACKS, table4_trial as core_table4_trial};
-use manoa_core::sim::{Scenario, Trace, table3_trial as core_table3_trial, verify};
+use manoa_core::sim::{Scenario, Trace, verify};
 use pyo3::prelude::*;
 
 use crate::errors::{ParameterError, to_pyerr};
@@ -88,91 +86,6 @@ pub fn simulate_scenario(
         serde_json::to_string(&out).expect("outcome serializes"),
         lines,
     ))
-}
-
-/// One trial of the Table 3 scene (``planner`` a row label of :func:`table3_planners`, e.g.
-/// "DWA", "IDWA" or "IDWA+"; ``obstacles`` moving discs; ``seed``). Returns
-/// ``(record JSON, trace lines or None)``.
-#[pyfunction]
-#[pyo3(signature = (planner, obstacles, seed, trace = false))]
-pub fn table3_trial(
-    py: Python<'_>,
-    planner: &str,
-    obstacles: usize,
-    seed: u64,
-    trace: bool,
-) -> PyResult<(String, Option<Vec<String>>)> {
-    let planner = planner.to_string();
-    let (rec, lines) = py
-        .detach(|| core_table3_trial(&planner, obstacles, seed, trace))
-        .map_err(to_pyerr)?;
-    Ok((
-        serde_json::to_string(&rec).expect("record serializes"),
-        lines,
-    ))
-}
-
-/// The row labels of Table 3 (``manoa_core::sim::table3::TABLE3_PLANNERS``).
-#[pyfunction]
-pub fn table3_planners() -> Vec<&'static str> {
-    manoa_core::sim::table3::TABLE3_PLANNERS.to_vec()
-}
-
-/// Runs one Experiment 3 trial (``manoa_core::sim::table4``): ``stack`` (e.g. ``"MANOA-IDWA"``)
-/// with ``obstacles`` moving obstacles in ``setting`` (``"near"`` or ``"far"``) from ``seed``.
-/// Returns ``(record JSON, trace lines or None)``; NaN values are JSON ``null``.
-#[pyfunction]
-#[pyo3(signature = (stack, obstacles, setting, seed, trace = false))]
-pub fn table4_trial(
-    py: Python<'_>,
-    stack: &str,
-    obstacles: usize,
-    setting: &str,
-    seed: u64,
-    trace: bool,
-) -> PyResult<(String, Option<Vec<String>>)> {
-    let (stack, setting) = (stack.to_string(), setting.to_string());
-    let (rec, lines) = py
-        .detach(|| core_table4_trial(&stack, obstacles, &setting, seed, trace))
-        .map_err(to_pyerr)?;
-    Ok((
-        serde_json::to_string(&rec).expect("record serializes"),
-        lines,
-    ))
-}
-
-/// Experiment 3's stacks as ``(label, global planner, local planner)``, the paper's six first.
-#[pyfunction]
-pub fn table4_stacks() -> Vec<(&'static str, &'static str, &'static str)> {
-    TABLE4_STACKS.to_vec()
-}
-
-/// Runs one Experiment 4 trial (``manoa_core::sim::fig6``): ``stack`` (e.g. ``"MANOA-IDWA"``) with
-/// ``robots`` robots (4 or 8) among 20 moving obstacles from ``seed``. Returns ``(record JSON, trace
-/// lines or None)``; NaN values are JSON ``null``.
-#[pyfunction]
-#[pyo3(signature = (stack, robots, seed, trace = false))]
-pub fn fig6_trial(
-    py: Python<'_>,
-    stack: &str,
-    robots: usize,
-    seed: u64,
-    trace: bool,
-) -> PyResult<(String, Option<Vec<String>>)> {
-    let stack = stack.to_string();
-    let (rec, lines) = py
-        .detach(|| core_fig6_trial(&stack, robots, seed, trace))
-        .map_err(to_pyerr)?;
-    Ok((
-        serde_json::to_string(&rec).expect("record serializes"),
-        lines,
-    ))
-}
-
-/// Experiment 4's stacks as ``(label, global planner, local planner, coordinated)``.
-#[pyfunction]
-pub fn fig6_stacks() -> Vec<(&'static str, &'static str, &'static str, bool)> {
-    FIG6_STACKS.to_vec()
 }
 
 /// The Rust verifier's verdict on a trace (JSON lines), as JSON: per robot the first

@@ -2,9 +2,10 @@
 
 NOA-DWA against MANOA-IDWA with priority coordination (priorities by global path length; secondary and
 priority departures, ``manoa_core::sim::coordination``), and our baseline MANOA-IDWA-uncoordinated (the
-robots only see each other as moving obstacles). The scene is ``manoa_core::sim::fig6``: a 22 m × 22 m map
-of 2 m cells with 30 % blocks; 4 robots swapping along the diagonals, 8 adding the two axes; 20 moving
-discs of Experiments 2–3. The trial seed comes from the master seed, the robot count and the trial index,
+robots only see each other as moving obstacles). The scene, the package's suite file ``suites/fig6.yaml`` (run
+like any suite file, :mod:`manoa.experiments.user_suite`; this module adds the report): a 22 m × 22 m map of
+2 m cells with 30 % blocks; 4 robots swapping along the diagonals, 8 adding the two axes; 20 moving discs of
+Experiments 2–3. The trial seed comes from the master seed, the robot count and the trial index,
 so every stack of a trial meets the same obstacles.
 
 Outputs in ``DIR/fig6``: ``runs.csv`` (one row per run), ``table.md`` / ``table.csv`` (per robot count and
@@ -25,20 +26,18 @@ import math
 from pathlib import Path
 from typing import Any, Dict, List, Optional
 
-from .. import _native
 from ..report import mean, write_table
-from .runner import Suite, Trial, native_trial, numeric, shared_seed_trials, trial_seed
+from ..simulate import write_lines_atomic
+from .runner import numeric, trial_seed
+from .user_suite import builtin_spec, builtin_suite, run_labels, variation_labels
 
 NAME = "fig6"
-STACKS = [s[0] for s in _native.fig6_stacks()]
-COUNTS = [4, 8]
-COLUMNS = ["stack", "robots", "trial", "seed", "status", "reached", "collisions", "timeouts", "no_path", "deadlocks",
-           "robot_success_rate", "growth_rate", "mean_deviation_m", "max_deviation_m", "makespan_s", "yields",
-           "wait_time_s", "collision_obstacle", "collision_robot", "collision_static", "events", "wall_ms"]
+#: The suite file's scene and trials.
+SPEC = builtin_spec(NAME)
+STACKS = variation_labels(SPEC, "stack")
+COUNTS = [int(x) for x in variation_labels(SPEC, "robots")]
 #: The contact classes counted per run (each robot's first event, ``events``).
 EVENTS = ["collision_obstacle", "collision_robot", "collision_static"]
-KEY = ["stack", "robots", "trial"]
-VALUES = COLUMNS[4:COLUMNS.index("collision_obstacle")]  # the rest: from the trace, and the runner's wall_ms
 PAPER_ROBOT_SUCCESS = {"MANOA-IDWA": 0.75}
 
 
@@ -53,38 +52,13 @@ def seed_of(master: int, robots: int, trial: int) -> int:
 
 
 def run_one(stack: str, robots: int, seed: int, trace_path: Optional[Path] = None) -> Dict[str, Any]:
-    """Runs one trial; with ``trace_path``, writes its trace there atomically. Returns the row's values, with
-    each robot's first event (``events``, from the trace: :mod:`manoa.experiments.events`) and its counts."""
-    from ..simulate import write_lines_atomic
-    from .events import count, first_events
-
-    kept: Dict[str, Any] = {}
-
-    def trial(*args):
-        rec, lines = _native.fig6_trial(*args[:-1], True)
-        kept["lines"] = lines
-        return rec, lines
-
-    row = native_trial(trial, VALUES, stack, robots, seed)
-    lines = kept.get("lines")
-    events = first_events(lines) if lines else []
-    row.update({k: count(events, k) for k in EVENTS})
-    row["events"] = json.dumps(events, separators=(",", ":"))
+    """Runs one trial (the suite file's combination with the trial seed ``seed``); with ``trace_path``, writes its
+    trace there atomically. Returns the row's values, with each robot's first event (``events``, from the trace:
+    :mod:`manoa.experiments.events`) and its counts."""
+    row, lines = run_labels(SPEC, {"stack": stack, "robots": robots}, seed, trace=trace_path is not None)
     if trace_path is not None and lines is not None:
         write_lines_atomic(trace_path, lines)
     return row
-
-
-def _make_trials(runs: int, master: int, trace: bool = False, folder: Optional[Path] = None) -> List[Trial]:
-    tdir = Path(folder) / "traces" if (trace and folder is not None) else None
-    return shared_seed_trials(NAME, runs, master, {"robots": COUNTS}, "stack", STACKS, run_one, trace_name, tdir)
-
-
-def _config(runs: int) -> Dict[str, Any]:
-    return {"stacks": [list(s) for s in _native.fig6_stacks()], "robots": COUNTS,
-            "scene": "manoa_core::sim::fig6 (22 m map of 2 m cells, 30 % blocks, robots swapping along the "
-                     "diagonals (4) and the axes (8), 20 obstacles r 0.35 m at 0.2–0.5 m/s)",
-            "seed_from": ["robots", "trial"]}
 
 
 NOTES = ("Run success: every robot reached its goal. Robot success rate: the mean over runs of the fraction of "
@@ -110,11 +84,11 @@ def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
                 continue
             table.append([n, stack, len(rs), sum(r["status"] == "reached" for r in rs) / len(rs),
                           mean(numeric(rs, "robot_success_rate")), PAPER_ROBOT_SUCCESS.get(stack, math.nan),
-                          mean(numeric(rs, "collisions")), mean(numeric(rs, "timeouts")),
+                          mean(numeric(rs, "collision")), mean(numeric(rs, "timeout")),
                           mean(numeric(rs, "growth_rate")), mean(numeric(rs, "mean_deviation_m")),
                           max(numeric(rs, "max_deviation_m"), default=math.nan), mean(numeric(rs, "makespan_s")),
                           mean(numeric(rs, "yields")), mean(numeric(rs, "wait_time_s")),
-                          *[mean(numeric(rs, k)) for k in EVENTS], mean(numeric(rs, "deadlocks"))])
+                          *[mean(numeric(rs, k)) for k in EVENTS], mean(numeric(rs, "deadlock"))])
     notes = NOTES + ("\n\nFailure classes: each robot's first event, read off the trace "
                      "(`manoa.experiments.events`): a contact with a moving obstacle, another robot or a wall, or, "
                      "for a robot that never touched anything and did not arrive, deadlock (< 5 cm moved in the "
@@ -142,8 +116,8 @@ def _check_traces(folder: Path, rows: List[Dict[str, str]]):
             continue
         reached, hit = home_and_contacts(p)
         n += 1
-        if reached != int(r["reached"]) or hit != int(r["collisions"]):
-            bad.append(f"- {p.name}: trace {reached} reached, {hit} collided; row {r['reached']}, {r['collisions']}")
+        if reached != int(r["reached"]) or hit != int(r["collision"]):
+            bad.append(f"- {p.name}: trace {reached} reached, {hit} collided; row {r['reached']}, {r['collision']}")
     out = folder / "trace-check.md"
     out.write_text(f"# Independent trace check\n\n{n} traces checked; {len(bad)} disagreements.\n\n"
                    + "\n".join(bad) + "\n", encoding="utf-8")
@@ -159,7 +133,7 @@ def _figures(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
         rs = [r for r in rows if r["stack"] == STACKS[0] and int(r["robots"]) == n and int(r["trial"]) == 0]
         if not rs:
             continue
-        _, lines = _native.fig6_trial(STACKS[0], n, int(rs[0]["seed"]), True)
+        _, lines = run_labels(SPEC, {"stack": STACKS[0], "robots": n}, int(rs[0]["seed"]), trace=True)
         trace = [json.loads(x) for x in lines]
         out.append(plot_trajectories({STACKS[0]: trace}, folder / f"fig6-{n}.png", guides=True, per_robot=True,
                                      title=f"{STACKS[0]}, {n} robots, trial 0: {rs[0]['reached']}/{n} reached "
@@ -167,7 +141,4 @@ def _figures(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
     return out
 
 
-SUITE = Suite(name=NAME, description="several robots by priority: MANOA-IDWA (coordinated) vs NOA-DWA, 4 or 8 "
-              "robots among 20 moving obstacles (paper Figure 6)", columns=COLUMNS, key_columns=KEY,
-              make_trials=_make_trials, config=_config, report=_report, default_runs=20,
-              options={"trace": False, "folder": None})
+SUITE = builtin_suite(NAME, _report)

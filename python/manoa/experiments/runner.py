@@ -14,7 +14,6 @@ from __future__ import annotations
 
 import csv
 import io
-import itertools
 import json
 import math
 import os
@@ -348,47 +347,3 @@ def numeric(rows: Iterable[Dict[str, str]], column: str) -> List[float]:
         if v == v and v not in (float("inf"), float("-inf")):
             out.append(v)
     return out
-
-
-def native_trial(fn: Callable[..., Any], values: Sequence[str], *args: Any,
-                 trace_path: Optional[Path] = None) -> Dict[str, Any]:
-    """Runs a native trial ``fn(*args, trace) -> (record JSON, trace lines or None)``; with ``trace_path``,
-    writes the trace there atomically. Returns the record's ``values`` (JSON ``null`` as NaN) and ``wall_ms``,
-    the trial's wall time (the simulation with its planning, without writing the trace)."""
-    import time
-
-    from ..simulate import write_lines_atomic
-
-    t0 = time.perf_counter()
-    rec_json, lines = fn(*args, trace_path is not None)
-    wall_ms = (time.perf_counter() - t0) * 1e3
-    rec = json.loads(rec_json)
-    if trace_path is not None and lines is not None:
-        write_lines_atomic(trace_path, lines)
-    out = {k: (math.nan if rec[k] is None else rec[k]) for k in values}
-    out["wall_ms"] = round(wall_ms, 3)
-    return out
-
-
-def shared_seed_trials(suite: str, runs: int, master: int, scene: Dict[str, Sequence[Any]], arm_key: str,
-                       arms: Sequence[str], run_one: Callable[..., Dict[str, Any]],
-                       trace_name: Callable[..., str], trace_dir: Optional[Path]) -> List[Trial]:
-    """Trials over every combination of the ``scene`` values (in key order) × trial index × arm.
-
-    The seed comes from the scene values and the trial index (``trial_seed(master, suite, *values,
-    trial)``), not from the arm, so every arm (planner, stack) of a trial meets the same world. A trial
-    runs ``run_one(arm, *values, seed, trace_path)``, with ``trace_path = trace_dir / trace_name(arm,
-    *values, trial)`` when ``trace_dir`` is given (else ``None``); its key is ``{arm_key: arm, **scene,
-    "trial": t}``."""
-    trials = []
-    names = list(scene)
-    for values in itertools.product(*scene.values()):
-        for t in range(runs):
-            seed = trial_seed(master, suite, *values, t)
-            for arm in arms:
-                def run(tr: Trial, arm=arm, values=values) -> Dict[str, Any]:
-                    path = trace_dir / trace_name(arm, *values, tr.key["trial"]) if trace_dir is not None else None
-                    return run_one(arm, *values, tr.seed, path)
-
-                trials.append(Trial(key={arm_key: arm, **dict(zip(names, values)), "trial": t}, seed=seed, run=run))
-    return trials

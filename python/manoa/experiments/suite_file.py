@@ -19,6 +19,8 @@ A suite file (README "Writing a suite", ``examples/suites/``)::
     seeds:                            # the seed rule
       from: [obstacles]               # the variations the trial seed depends on, with the trial index
       set: [obstacles.seed]           # key paths that take it (the first the seed itself)
+      # names: labels                 # optional: name a trial by its labels alone ("20"), not "obstacles=20"
+      # set: [{obstacles.seed: [obstacles]}, {robots[0].global_seed: [global]}]   # derive_seed(seed, names)
     figures:                          # optional: driven paths of one trial, one line per planner
       - {name: paths-20, compare: planner, at: {obstacles: 20}, trial: 0}
 
@@ -46,15 +48,20 @@ DEFAULT_RUNS = 10
 #: Most combinations of a suite's grid (each combination's scenario is validated when the file loads).
 MAX_COMBINATIONS = 10_000
 #: The columns every row of a suite file's ``runs.csv`` carries after its variation columns.
-RESULT_COLUMNS = ["trial", "seed", "status", "robot_count", "reached", "collision", "deadlock", "timeout", "no_path",
-                  "path_length_m", "moving_time_s", "smoothness", "min_clearance_m", "makespan_s", "yields",
-                  "wait_time_s", "recoveries", "robot_steps", "wall_ms"]
+RESULT_COLUMNS = ["trial", "seed", "status", "robot_count", "reached", "collision", "no_path", "deadlock", "timeout",
+                  "robot_success_rate", "path_length_m", "moving_time_s", "smoothness", "min_clearance_m",
+                  "makespan_s", "global_length_m", "growth_rate", "mean_deviation_m", "max_deviation_m", "yields",
+                  "wait_time_s", "recoveries", "collision_obstacle", "collision_robot", "collision_static", "events",
+                  "robot_steps", "global_ms", "wall_ms"]
 
 _TOP_KEYS = ("name", "description", "runs", "seed", "scenario", "vary", "seeds", "figures")
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._+-]*$")
 _COLUMN = re.compile(r"^[A-Za-z_][A-Za-z0-9_]*$")
 _PATH = re.compile(r"^[A-Za-z_][\w-]*(?:\[\d+\]|\.[A-Za-z_][\w-]*)*$")
 _PATH_TOKEN = re.compile(r"\[(\d+)\]|\.?([A-Za-z_][\w-]*)")
+_WILD_PATH = re.compile(r"^[A-Za-z_][\w-]*(?:\[(?:\d+|\*)\]|\.[A-Za-z_][\w-]*)*$")
+#: The token of ``[*]`` in a parsed ``seeds.set`` path: every entry of that list.
+EVERY = "*"
 
 
 class SuiteFileError(ExperimentError):
@@ -106,13 +113,27 @@ class SuiteFile:
     seed_set: List[PathKey]
     combinations: List[Combination]
     figures: List[Figure]
+    #: How a trial is named in its seed: ``column=label`` (default) or ``labels`` (the label alone).
+    seed_names: str = "column=label"
+    #: Per ``seed_set`` entry: the names of ``derive_seed(seed, names)``, or ``None`` for the default rule (the
+    #: first path the seed itself, each further one ``derive_seed(seed, [PATH])``).
+    seed_derive: Optional[List[Optional[List[str]]]] = None
+
+    def seed_rule(self) -> List[Tuple[str, Optional[List[str]]]]:
+        """``seeds.set`` as (key path text, derivation names or ``None``)."""
+        derive = self.seed_derive or [None] * len(self.seed_set)
+        return [(seed_path_text(p), d) for p, d in zip(self.seed_set, derive)]
 
     def config(self) -> Dict[str, Any]:
         """The resolved configuration, for the manifest (a changed file is a different run)."""
+        rule: Dict[str, Any] = {"from": self.seed_from,
+                                "set": [t if d is None else {t: d} for t, d in self.seed_rule()]}
+        if self.seed_names != "column=label":
+            rule["names"] = self.seed_names
         return {"scenario": self.template,
                 "vary": {v.name: {lab: {_key_text(k): val for k, val in p.items()} for lab, p in zip(v.labels, v.patches)}
                          for v in self.variations},
-                "seeds": {"from": self.seed_from, "set": [_key_text(p) for p in self.seed_set]}}
+                "seeds": rule}
 
 
 def parse_key_path(text: Any) -> Optional[PathKey]:
@@ -121,6 +142,41 @@ def parse_key_path(text: Any) -> Optional[PathKey]:
     if not isinstance(text, str) or not _PATH.match(text):
         return None
     return tuple(int(m.group(1)) if m.group(1) is not None else m.group(2) for m in _PATH_TOKEN.finditer(text))
+
+
+def parse_seed_path(text: Any) -> Optional[PathKey]:
+    """A ``seeds.set`` key path, where ``[*]`` (:data:`EVERY`) stands for every entry of a list:
+    ``robots[*].global_seed`` → ``("robots", "*", "global_seed")``; ``None`` when not a key path."""
+    if not isinstance(text, str) or not _WILD_PATH.match(text):
+        return None
+    return tuple(EVERY if tok == "[*]" else (int(tok[1:-1]) if tok.startswith("[") else tok.lstrip("."))
+                 for tok in re.findall(r"\[\*\]|\[\d+\]|\.?[A-Za-z_][\w-]*", text))
+
+
+def seed_path_text(path: PathKey) -> str:
+    """The spelling of a ``seeds.set`` path (``[*]`` for :data:`EVERY`)."""
+    return _key_text(tuple(-1 if p == EVERY else p for p in path)).replace("[-1]", "[*]")
+
+
+def expand_seed_path(data: Dict[str, Any], path: PathKey) -> List[Tuple[PathKey, List[int]]]:
+    """The concrete paths of a ``seeds.set`` path in ``data``: each ``[*]`` replaced by every index of the list
+    there (none when the list is missing), with the indices chosen."""
+    if EVERY not in path:
+        return [(path, [])]
+    k = path.index(EVERY)
+    cur: Any = data
+    for p in path[:k]:
+        cur = cur.get(p) if isinstance(cur, dict) else (cur[p] if isinstance(cur, list) and isinstance(p, int)
+                                                        and p < len(cur) else None)
+        if cur is None:
+            return []
+    if not isinstance(cur, list):
+        return []
+    out = []
+    for i in range(len(cur)):
+        for rest, idx in expand_seed_path(data, path[:k] + (i,) + path[k + 1:]):
+            out.append((rest, [i, *idx]))
+    return out
 
 
 def apply_patch(data: Dict[str, Any], path: PathKey, value: Any) -> Optional[str]:
@@ -283,13 +339,21 @@ def _variations(r: _Reader) -> List[Variation]:
     return out
 
 
-def _seed_rule(r: _Reader, variations: List[Variation]) -> Tuple[List[str], List[PathKey]]:
+#: The spellings of ``seeds.names``.
+SEED_NAMES = ("column=label", "labels")
+
+
+def _seed_rule(r: _Reader, variations: List[Variation]
+               ) -> Tuple[List[str], List[PathKey], List[Optional[List[str]]], str]:
     rule = r.data.get("seeds", {})
     if not isinstance(rule, dict):
-        raise r.fail(("seeds",), "expected a mapping {from: [variations], set: [key paths]}")
+        raise r.fail(("seeds",), "expected a mapping {from: [variations], set: [key paths], names}")
     for k in rule:
-        if k not in ("from", "set"):
-            raise r.fail(("seeds", k), "unknown key (expected from, set)")
+        if k not in ("from", "set", "names"):
+            raise r.fail(("seeds", k), "unknown key (expected from, set, names)")
+    names_rule = rule.get("names", "column=label")
+    if names_rule not in SEED_NAMES:
+        raise r.fail(("seeds", "names"), f"{json.dumps(names_rule)}: expected one of {', '.join(SEED_NAMES)}")
     names = [v.name for v in variations]
     frm = rule.get("from", names)
     if not isinstance(frm, list) or any(f not in names for f in frm):
@@ -299,13 +363,33 @@ def _seed_rule(r: _Reader, variations: List[Variation]) -> Tuple[List[str], List
     st = rule.get("set", ["obstacles.seed"])
     if not isinstance(st, list) or not st:
         raise r.fail(("seeds", "set"), "expected a non-empty list of key paths such as obstacles.seed, map.seed")
-    paths = []
+    paths: List[PathKey] = []
+    derive: List[Optional[List[str]]] = []
     for i, p in enumerate(st):
-        key = parse_key_path(p)
+        names_of: Optional[List[str]] = None
+        if isinstance(p, dict):
+            if len(p) != 1:
+                raise r.fail(("seeds", "set", i), "expected one key path and its derivation names, e.g. "
+                                                  "{obstacles.seed: [obstacles]}")
+            (p, names_of), = p.items()
+            if not isinstance(names_of, list) or not all(isinstance(x, (str, int)) and not isinstance(x, bool)
+                                                         for x in names_of):
+                raise r.fail(("seeds", "set", i, p), f"{json.dumps(names_of)}: expected a list of names (the "
+                                                     f"seed given to the key is derive_seed(trial seed, names); [] "
+                                                     f"the trial seed itself)")
+            names_of = [str(x) for x in names_of]
+        key = parse_seed_path(p)
         if key is None:
-            raise r.fail(("seeds", "set", i), f"{json.dumps(p)}: not a key path (such as obstacles.seed)")
+            raise r.fail(("seeds", "set", i), f"{json.dumps(p)}: not a key path (such as obstacles.seed, or "
+                                              f"robots[*].global_seed for every robot)")
+        if EVERY in key and names_of is None:
+            raise r.fail(("seeds", "set", i), f"{json.dumps(p)}: a path with [*] needs its derivation names, "
+                                              f"with * for the index: {{{p}: [NAME, \"*\"]}}")
+        if key in paths:
+            raise r.fail(("seeds", "set", i), f"{json.dumps(p)}: listed twice")
         paths.append(key)
-    return [n for n in names if n in frm], paths
+        derive.append(names_of)
+    return [n for n in names if n in frm], paths, derive, names_rule
 
 
 def _figures(r: _Reader, variations: List[Variation]) -> List[Figure]:
@@ -361,8 +445,10 @@ def _figures(r: _Reader, variations: List[Variation]) -> List[Figure]:
     return out
 
 
-def load_suite_file(path: Union[str, Path], check_world: bool = True) -> SuiteFile:
-    """Loads and validates a suite file (every combination's scenario included); raises :class:`SuiteFileError`."""
+def load_suite_file(path: Union[str, Path], check_world: bool = True, validate: bool = True) -> SuiteFile:
+    """Loads and validates a suite file (every combination's scenario included); raises :class:`SuiteFileError`.
+    ``validate=False`` skips the scenarios' Rust validation (and the world), for the package's own files, checked by
+    the tests: a limit such as ``MANOA_MAX_CELLS`` then applies when a trial runs, not at every import."""
     p = Path(path)
     r = _Reader(p)
     for k in r.data:
@@ -382,7 +468,7 @@ def load_suite_file(path: Union[str, Path], check_world: bool = True) -> SuiteFi
     except ScenarioError as e:
         raise SuiteFileError(str(e)) from None
     variations = _variations(r)
-    seed_from, seed_set = _seed_rule(r, variations)
+    seed_from, seed_set, seed_derive, seed_names = _seed_rule(r, variations)
     figures = _figures(r, variations)
     count = 1
     for v in variations:
@@ -402,21 +488,23 @@ def load_suite_file(path: Union[str, Path], check_world: bool = True) -> SuiteFi
                     raise SuiteFileError(f"{r.source}:{v.lines[i]}: vary.{v.name}.{v.labels[i]}: {why}")
                 patched[key] = (r.source, v.lines[i])
         for k, key in enumerate(seed_set):
-            why = apply_patch(data, key, 0)
-            if why is not None:
-                raise r.fail(("seeds", "set", k), why)
+            for concrete, _ in expand_seed_path(data, key):
+                why = apply_patch(data, concrete, 0)
+                if why is not None:
+                    raise r.fail(("seeds", "set", k), why)
         s = _combo_scenario(data, tsource, tbase, tlines, patched, where)
         try:
             _check_json_values(data, (), s.line_of, tsource)
-            s.validate()
-            if check_world:
+            if validate:
+                s.validate()
+            if validate and check_world:
                 s.check_world()
         except ScenarioError as e:
             raise SuiteFileError(str(e)) from None
         combos.append(Combination(labels=labels, scenario=s))
     return SuiteFile(path=p, name=name, description=desc, runs=runs, seed=seed, template=template,
                      template_base=tbase, variations=variations, seed_from=seed_from, seed_set=seed_set,
-                     combinations=combos, figures=figures)
+                     combinations=combos, figures=figures, seed_names=seed_names, seed_derive=seed_derive)
 
 
 def is_suite_file(name: str) -> bool:

@@ -1,13 +1,15 @@
 """Suite ``table3``: the paper's Experiment 2 (Table 3, Figure 4) — DWA against IDWA among moving obstacles.
 
-The scene is ``manoa_core::sim::table3`` (an open 22 m × 22 m map, one robot from (1.5, 1.5) to
-(20.5, 20.5), ``n`` ∈ {20, 40, 60} moving discs of radius 0.35 m at 0.2–0.5 m/s, reflecting off the
-border). The trial seed is derived from the master seed, the obstacle count and the trial index —
-not from the planner — so DWA and IDWA meet exactly the same obstacles in a trial.
+The trials are the package's suite file ``suites/table3.yaml`` (the scene, the planners as labelled variations,
+the seed rule), run like any suite file (:mod:`manoa.experiments.user_suite`); this module adds the paper's
+layout of the report. The scene: an open 22 m × 22 m map, one robot from (1.5, 1.5) to (20.5, 20.5), ``n`` ∈
+{20, 40, 60} moving discs of radius 0.35 m at 0.2–0.5 m/s, reflecting off the border. The trial seed is derived
+from the master seed, the obstacle count and the trial index — not from the planner — so DWA and IDWA meet
+exactly the same obstacles in a trial.
 
-Outputs in ``DIR/table3``: ``runs.csv`` (one row per run), ``table.md`` / ``table.csv`` (Table 3's
-layout beside the paper's values), ``fig4-40.png`` / ``fig4-60.png`` (Figure 4: both planners'
-driven paths of trial 0, the obstacles' tracks faint) and, with ``--trace``,
+Outputs in ``DIR/table3``: ``runs.csv`` (one row per run, the suite files' columns), ``table.md`` /
+``table.csv`` (Table 3's layout beside the paper's values), ``ablation.md``, ``fig4-40.png`` / ``fig4-60.png``
+(Figure 4: both planners' driven paths of trial 0, the obstacles' tracks faint) and, with ``--trace``,
 ``traces/{planner}-{obstacles}-{trial}.jsonl`` (each written atomically) plus ``trace-check.md``, an
 independent check of every trace (:func:`manoa.simulate.check_trace`).
 
@@ -23,16 +25,17 @@ import math
 from pathlib import Path
 from typing import Any, Callable, Dict, List, Optional
 
-from .. import _native
 from ..report import mean, write_table
-from ..simulate import check_trace
-from .runner import Suite, Trial, native_trial, numeric, shared_seed_trials, trial_seed
+from ..simulate import check_trace, write_lines_atomic
+from .runner import numeric, trial_seed
+from .user_suite import builtin_spec, builtin_suite, run_labels, variation_labels
 
 NAME = "table3"
-#: Every row (``manoa_core::sim::table3::TABLE3_PLANNERS``): the paper's DWA and IDWA, the control DWA+pred
-#: (DWA with IDWA's constant-velocity prediction), ours IDWA+ and IDWA+reflect (its oracle option), and the
-#: ablation of IDWA+'s parts.
-PLANNERS = list(_native.table3_planners())
+#: The suite file's scene and trials.
+SPEC = builtin_spec(NAME)
+#: Every row: the paper's DWA and IDWA, the control DWA+pred (DWA with IDWA's constant-velocity prediction), ours
+#: IDWA+ and IDWA+reflect (its oracle option), and the ablation of IDWA+'s parts.
+PLANNERS = variation_labels(SPEC, "planner")
 #: The rows of ``table.md`` (the rest go to ``ablation.md`` with IDWA+).
 MAIN = ["DWA", "DWA+pred", "IDWA", "IDWA+", "IDWA+reflect"]
 ABLATION = ["IDWA", "IDWA+"] + [p for p in PLANNERS if p not in MAIN]
@@ -57,10 +60,7 @@ KNOWS = {
                   "reading of Eq. 47's normalization that IDWA and IDWA+ use): a robot at rest near a wall may never "
                   "start",
 }
-COUNTS = [20, 40, 60]
-COLUMNS = ["planner", "obstacles", "trial", "seed", "status", "path_length_m", "moving_time_s", "smoothness",
-           "min_clearance_m", "wall_ms"]
-KEY = ["planner", "obstacles", "trial"]
+COUNTS = [int(x) for x in variation_labels(SPEC, "obstacles")]
 
 #: The paper's Table 3: (obstacles, planner) → (success rate, mean length m, moving time s, smoothness).
 PAPER = {
@@ -85,19 +85,12 @@ def seed_of(master: int, obstacles: int, trial: int) -> int:
 
 
 def run_one(planner: str, obstacles: int, seed: int, trace_path: Optional[Path] = None) -> Dict[str, Any]:
-    """Runs one trial; with ``trace_path``, writes its trace there atomically. Returns the row's values."""
-    return native_trial(_native.table3_trial, ("status", "path_length_m", "moving_time_s", "smoothness",
-                                               "min_clearance_m"), planner, obstacles, seed, trace_path=trace_path)
-
-
-def _make_trials(runs: int, master: int, trace: bool = False, folder: Optional[Path] = None) -> List[Trial]:
-    tdir = Path(folder) / "traces" if (trace and folder is not None) else None
-    return shared_seed_trials(NAME, runs, master, {"obstacles": COUNTS}, "planner", PLANNERS, run_one, trace_name, tdir)
-
-
-def _config(runs: int) -> Dict[str, Any]:
-    return {"planners": PLANNERS, "knows": KNOWS, "obstacles": COUNTS, "scene": "manoa_core::sim::table3 (22 m open map, "
-            "(1.5, 1.5) → (20.5, 20.5), obstacles r 0.35 m at 0.2–0.5 m/s)", "seed_from": ["obstacles", "trial"]}
+    """Runs one trial (the suite file's combination ``planner``, ``obstacles`` with the trial seed ``seed``); with
+    ``trace_path``, writes its trace there atomically. Returns the row's values."""
+    row, lines = run_labels(SPEC, {"planner": planner, "obstacles": obstacles}, seed, trace=trace_path is not None)
+    if trace_path is not None and lines is not None:
+        write_lines_atomic(trace_path, lines)
+    return row
 
 
 def _row_trace_name(r: Dict[str, str]) -> str:
@@ -208,7 +201,7 @@ def _figures(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
             continue
         traces, statuses = {}, {}
         for planner in FIGURE:
-            _, lines = _native.table3_trial(planner, n, int(rs[planner]["seed"]), True)
+            _, lines = run_labels(SPEC, {"planner": planner, "obstacles": n}, int(rs[planner]["seed"]), trace=True)
             traces[planner] = [json.loads(x) for x in lines]
             statuses[planner] = rs[planner]["status"]
         out.append(plot_trajectories(traces, folder / f"fig4-{n}.png", statuses=statuses,
@@ -216,7 +209,4 @@ def _figures(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
     return out
 
 
-SUITE = Suite(name=NAME, description="DWA, IDWA (the paper's) and IDWA+ (ours) among 20/40/60 moving obstacles "
-              "(paper Table 3, Figure 4), with the controls and the ablation of IDWA+",
-              columns=COLUMNS, key_columns=KEY, make_trials=_make_trials, config=_config, report=_report,
-              default_runs=20, options={"trace": False, "folder": None})
+SUITE = builtin_suite(NAME, _report)

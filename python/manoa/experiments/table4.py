@@ -2,10 +2,10 @@
 
 A stack is a global planner whose key nodes guide a local planner: the paper's MANOA-IDWA against NOA-DWA,
 HHO-DWA, WOABAT-DWA, FHO-DWA and SO-DWA, plus our baselines Theta*-IDWA, NOA-IDWA and MANOA-DWA (which
-separate what the global planner contributes from what the local one does). The scene is
-``manoa_core::sim::table4``: one 22 m × 22 m map of 2 m cells with 30 % seeded blocks, two start/goal
+separate what the global planner contributes from what the local one does). The scene: one 22 m × 22 m map of 2 m cells with 30 % seeded blocks, two start/goal
 settings (``near`` (1, 1) → (15, 15); ``far`` (1, 1) → (21, 21)), 20 or 40 moving discs of Experiment 2
-(r 0.35 m, 0.2–0.5 m/s). The trial seed is derived from the master seed, the obstacle count, the setting
+(r 0.35 m, 0.2–0.5 m/s): the package's suite file ``suites/table4.yaml``, run like any suite file
+(:mod:`manoa.experiments.user_suite`); this module adds the paper's layout of the report. The trial seed is derived from the master seed, the obstacle count, the setting
 and the trial index — not from the stack — so every stack of a trial meets the same obstacles.
 
 Outputs in ``DIR/table4``: ``runs.csv`` (one row per run), ``table.md`` / ``table.csv`` (Table 4's layout:
@@ -26,20 +26,19 @@ import math
 from pathlib import Path
 from typing import Any, Dict, List, Optional
 
-from .. import _native
 from ..report import mean, write_table
-from .runner import Suite, Trial, native_trial, numeric, shared_seed_trials, trial_seed
+from ..simulate import write_lines_atomic
+from .runner import numeric, trial_seed
+from .user_suite import builtin_spec, builtin_suite, run_labels, variation_labels
 
 NAME = "table4"
-STACKS = [s[0] for s in _native.table4_stacks()]
+#: The suite file's scene and trials.
+SPEC = builtin_spec(NAME)
+STACKS = variation_labels(SPEC, "stack")
 PAPER_STACKS = STACKS[:6]
 COMPARISON = PAPER_STACKS[1:]
-COUNTS = [20, 40]
-SETTINGS = ["near", "far"]
-COLUMNS = ["stack", "obstacles", "setting", "trial", "seed", "status", "global_length_m", "path_length_m",
-           "growth_rate", "moving_time_s", "smoothness", "min_clearance_m", "global_ms", "wall_ms"]
-KEY = ["stack", "obstacles", "setting", "trial"]
-VALUES = COLUMNS[5:-1]  # wall_ms is the runner's
+COUNTS = [int(x) for x in variation_labels(SPEC, "obstacles")]
+SETTINGS = variation_labels(SPEC, "setting")
 
 #: The paper's Table 4: success rate, average moving time (s), growth rate against MANOA's path, smoothness.
 PAPER = {"MANOA-IDWA": (0.75, 96.150, 0.091, 1.701), "other five (pooled)": (0.16, 169.562, 0.501, 4.126)}
@@ -56,21 +55,14 @@ def seed_of(master: int, obstacles: int, setting: str, trial: int) -> int:
 
 
 def run_one(stack: str, obstacles: int, setting: str, seed: int, trace_path: Optional[Path] = None) -> Dict[str, Any]:
-    """Runs one trial; with ``trace_path``, writes its trace there atomically. Returns the row's values
-    (NaN where a value does not exist, e.g. every driven metric of a ``no_path`` run)."""
-    return native_trial(_native.table4_trial, VALUES, stack, obstacles, setting, seed, trace_path=trace_path)
-
-
-def _make_trials(runs: int, master: int, trace: bool = False, folder: Optional[Path] = None) -> List[Trial]:
-    tdir = Path(folder) / "traces" if (trace and folder is not None) else None
-    return shared_seed_trials(NAME, runs, master, {"obstacles": COUNTS, "setting": SETTINGS}, "stack", STACKS, run_one, trace_name, tdir)
-
-
-def _config(runs: int) -> Dict[str, Any]:
-    return {"stacks": [list(s) for s in _native.table4_stacks()], "obstacles": COUNTS, "settings": SETTINGS,
-            "scene": "manoa_core::sim::table4 (22 m map of 2 m cells, 30 % blocks, near (1,1)→(15,15), far "
-                     "(1,1)→(21,21); obstacles r 0.35 m at 0.2–0.5 m/s; global clearance 0.5 m)",
-            "seed_from": ["obstacles", "setting", "trial"]}
+    """Runs one trial (the suite file's combination with the trial seed ``seed``); with ``trace_path``, writes its
+    trace there atomically. Returns the row's values (NaN where a value does not exist, e.g. every driven metric
+    of a ``no_path`` run)."""
+    row, lines = run_labels(SPEC, {"stack": stack, "obstacles": obstacles, "setting": setting}, seed,
+                            trace=trace_path is not None)
+    if trace_path is not None and lines is not None:
+        write_lines_atomic(trace_path, lines)
+    return row
 
 
 def _summary(rs: List[Dict[str, str]]) -> List[Any]:
@@ -138,7 +130,10 @@ def _figures(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
             for stack in PAPER_STACKS:
                 if stack not in rs:
                     continue
-                _, lines = _native.table4_trial(stack, n, setting, int(rs[stack]["seed"]), True)
+                if rs[stack]["status"] == "no_path":
+                    continue
+                _, lines = run_labels(SPEC, {"stack": stack, "obstacles": n, "setting": setting},
+                                      int(rs[stack]["seed"]), trace=True)
                 if lines:
                     traces[stack] = [json.loads(x) for x in lines]
                     statuses[stack] = rs[stack]["status"]
@@ -149,7 +144,4 @@ def _figures(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
     return out
 
 
-SUITE = Suite(name=NAME, description="MANOA-IDWA and the DWA stacks of NOA/HHO/WOABAT/FHO/SO, 20/40 moving obstacles, "
-              "two start/goal settings (paper Table 4, Figure 5)", columns=COLUMNS, key_columns=KEY,
-              make_trials=_make_trials, config=_config, report=_report, default_runs=20,
-              options={"trace": False, "folder": None})
+SUITE = builtin_suite(NAME, _report)

@@ -1,18 +1,29 @@
 """A suite file as a runnable :class:`~manoa.experiments.runner.Suite`: its trials, their rows, the table.
 
 Each trial runs one combination's scenario with :func:`manoa.simulate` (the code ``manoa simulate`` runs). Its
-seed is ``trial_seed(master, NAME, "COLUMN=LABEL" for each variation of the seed rule's ``from``, trial)``; the
-first key path of ``seeds.set`` takes that seed, each further one ``derive_seed(seed, [PATH])`` (so the map and
-the obstacles never draw from one stream). The row (one per trial, ``runs.csv``):
+seed is ``trial_seed(master, NAME, NAMES…, trial)``, the names ``COLUMN=LABEL`` for each variation of the seed
+rule's ``from`` (or the labels alone with ``seeds.names: labels``, the built-in suites' rule); the first key path
+of ``seeds.set`` takes that seed, each further one ``derive_seed(seed, [PATH])`` (so the map and the obstacles
+never draw from one stream), and a path given as ``{PATH: [NAMES…]}`` ``derive_seed(seed, NAMES)``. The row (one
+per trial, ``runs.csv``) — every per-trial metric of every suite, built-in or not, is computed here:
 
 * the variation columns, ``trial``, ``seed``;
-* ``status``: ``reached`` when every robot reached its goal, else the first of ``collision``, ``deadlock``,
-  ``timeout``, ``no_path`` that some robot has; ``robots`` and, per status, how many robots ended so
-  (``reached``, ``collision``, ``deadlock``, ``timeout``, ``no_path``);
-* ``path_length_m``, ``moving_time_s``, ``smoothness``: means over the robots; ``min_clearance_m``: the least
-  over the robots; ``makespan_s``: when the last robot arrived (NaN unless every robot reached its goal);
-  ``yields``, ``wait_time_s``, ``recoveries``: sums over the robots; ``robot_steps`` (see
-  :mod:`manoa.simulate`); ``wall_ms``: the trial's wall time (building the world, planning, simulating).
+* ``status``: ``reached`` when every robot reached its goal, else the first of ``collision``, ``no_path``,
+  ``deadlock``, ``timeout`` that some robot has; ``robot_count`` and, per status, how many robots ended so;
+  ``robot_success_rate`` = reached / robots;
+* ``path_length_m``, ``moving_time_s``, ``smoothness``: means over the robots that drove (not ``no_path``; NaN
+  when none did); ``min_clearance_m``: the least over them; ``makespan_s``: when the last robot arrived (NaN
+  unless every robot reached its goal);
+* against the global paths (robots whose guide a ``global_planner`` planned): ``global_length_m``,
+  ``growth_rate`` (driven − global) / global, ``mean_deviation_m`` (of each robot's mean distance from its
+  path) and ``max_deviation_m`` (the largest distance of any): over the robots that reached, or for a
+  one-robot trial its robot's own values whatever its status; NaN where there is none;
+* ``yields``, ``wait_time_s``, ``recoveries``: sums over the robots;
+* failure classes: each robot's first event (:mod:`manoa.experiments.events`, from the trial's trace by the
+  independent checker when some robot collided; else each robot's status) as JSON in ``events``, and how many robots first touched a moving obstacle, another
+  robot or a static one (``collision_obstacle``, ``collision_robot``, ``collision_static``);
+* ``robot_steps`` (see :mod:`manoa.simulate`); ``global_ms``: the global planning's wall time; ``wall_ms``: the
+  trial's wall time (building the world, planning, simulating).
 """
 
 from __future__ import annotations
@@ -24,17 +35,20 @@ import re
 import statistics
 import time
 from pathlib import Path
-from typing import Any, Dict, List, Optional
+from typing import Any, Dict, List, Optional, Tuple
 
 from .. import _native
 from .._atomic import atomic_path
 from ..report import mean, write_table
 from ..scenario import Scenario, _key_text
 from .runner import Suite, Trial, numeric, trial_seed
-from .suite_file import RESULT_COLUMNS, SuiteFile, SuiteFileError, apply_patch, parse_key_path
+from .suite_file import (EVERY, RESULT_COLUMNS, SuiteFile, SuiteFileError, apply_patch, expand_seed_path,
+                         parse_seed_path)
 
 #: A row's ``status`` when some robot did not reach its goal: the first of these that some robot has.
-FAILURES = ["collision", "deadlock", "timeout", "no_path"]
+FAILURES = ["collision", "no_path", "deadlock", "timeout"]
+#: The contact classes of the robots' first events.
+CONTACTS = ["collision_obstacle", "collision_robot", "collision_static"]
 _UNSAFE = re.compile(r"[^A-Za-z0-9+._=-]")
 
 
@@ -49,57 +63,109 @@ def trace_name(labels: List[str], trial: int) -> str:
     return file_stem([*labels, trial]) + ".jsonl"
 
 
-def row_values(result: Any) -> Dict[str, Any]:
-    """The result columns of a :class:`~manoa.simulate.SimulationResult` (see the module docs)."""
+def _mean(xs: List[float]) -> float:
+    """The plain mean (left-to-right sum over the count, as the core sums), NaN for none."""
+    return sum(xs) / len(xs) if xs else math.nan
+
+
+def _over_global(rs: List[Any], key: str, pool) -> float:
+    """``pool`` of the robots' ``key`` (values against the global path) over the robots that reached, or the
+    robot's own value in a one-robot trial; NaN where none has one."""
+    pick = rs if len(rs) == 1 else [r for r in rs if r.status == "reached"]
+    xs = [getattr(r, key) for r in pick if getattr(r, key) is not None]
+    return pool(xs) if xs else math.nan
+
+
+def row_values(result: Any, trace_lines: Optional[List[str]] = None) -> Dict[str, Any]:
+    """The result columns of a :class:`~manoa.simulate.SimulationResult` (see the module docs); the failure
+    classes from ``trace_lines`` (the run's trace), else left empty."""
+    from .events import count, first_events
+
     rs = result.robots
     counts = {s: sum(r.status == s for r in rs) for s in ["reached", *FAILURES]}
     status = "reached" if counts["reached"] == len(rs) else next(
         (s for s in FAILURES if counts[s]), rs[0].status)
+    drove = [r for r in rs if r.status != "no_path"]
+    statuses = [r.status for r in rs]
+    if "collision" not in statuses:
+        # no contact to classify: each robot's first event is its status (the checker's pass is the cost of a
+        # third of a trial; the trace check still runs on every written trace)
+        events: Optional[List[Dict[str, Any]]] = [{"robot": k, "event": st, "t_s": None, "moving": None}
+                                                  for k, st in enumerate(statuses)]
+    else:
+        events = first_events(trace_lines, statuses) if trace_lines else None
     return {"status": status, "robot_count": len(rs), **counts,
-            "path_length_m": statistics.fmean(r.path_length_m for r in rs),
-            "moving_time_s": statistics.fmean(r.moving_time_s for r in rs),
-            "smoothness": statistics.fmean(r.smoothness for r in rs),
-            "min_clearance_m": min(r.min_clearance_m for r in rs),
+            "robot_success_rate": counts["reached"] / len(rs),
+            "path_length_m": statistics.fmean(r.path_length_m for r in drove) if drove else math.nan,
+            "moving_time_s": statistics.fmean(r.moving_time_s for r in drove) if drove else math.nan,
+            "smoothness": statistics.fmean(r.smoothness for r in drove) if drove else math.nan,
+            "min_clearance_m": min(r.min_clearance_m for r in drove) if drove else math.nan,
             "makespan_s": max(r.moving_time_s for r in rs) if counts["reached"] == len(rs) else math.nan,
+            "global_length_m": _over_global(rs, "global_length_m", _mean),
+            "growth_rate": _over_global(rs, "growth_rate", _mean),
+            "mean_deviation_m": _over_global(rs, "mean_deviation_m", _mean),
+            "max_deviation_m": _over_global(rs, "max_deviation_m", max),
             "yields": sum(r.yields for r in rs), "wait_time_s": sum(r.wait_time_s for r in rs),
-            "recoveries": sum(r.recoveries for r in rs), "robot_steps": result.robot_steps}
+            "recoveries": sum(r.recoveries for r in rs),
+            **{c: (count(events, c) if events is not None else "") for c in CONTACTS},
+            "events": json.dumps(events, separators=(",", ":")) if events is not None else "",
+            "robot_steps": result.robot_steps, "global_ms": round(result.global_ms, 6)}
 
 
-def _seeded(data: Dict[str, Any], seed_set: List[str], seed: int) -> Dict[str, Any]:
-    for k, text in enumerate(seed_set):
-        key = parse_key_path(text)
+def _seeded(data: Dict[str, Any], seed_rule: List[Tuple[str, Optional[List[str]]]], seed: int) -> Dict[str, Any]:
+    for k, (text, derive) in enumerate(seed_rule):
+        key = parse_seed_path(text)
         assert key is not None  # checked when the file loaded
-        value = seed if k == 0 else int(_native.derive_seed(seed, [text]))
-        why = apply_patch(data, key, value)
-        assert why is None, why
+        for concrete, idx in expand_seed_path(data, key):
+            if derive is not None:
+                it = iter(idx)
+                names = [str(next(it)) if n == EVERY else n for n in derive]
+                value = int(_native.derive_seed(seed, names)) if names else seed
+            else:
+                value = seed if k == 0 else int(_native.derive_seed(seed, [text]))
+            why = apply_patch(data, concrete, value)
+            assert why is None, why
     return data
 
 
-def _simulate(scenario_json: str, source: str, base_dir: str, seed_set: List[str], seed: int, trace: bool):
+def _simulate(scenario_json: str, source: str, base_dir: str, seed_rule: List[Tuple[str, Optional[List[str]]]],
+              seed: int, trace: bool):
     """The simulation of a combination's scenario with a trial's seed (see :func:`_seeded`)."""
     from ..simulate import simulate
 
-    data = _seeded(json.loads(scenario_json), seed_set, seed)
+    data = _seeded(json.loads(scenario_json), seed_rule, seed)
     return simulate(Scenario(data, source, Path(base_dir)), trace=trace)
 
 
-def run_trial(trial: Trial, scenario_json: str, source: str, base_dir: str, seed_set: List[str],
-              trace_path: Optional[str]) -> Dict[str, Any]:
+def run_trial(trial: Trial, scenario_json: str, source: str, base_dir: str,
+              seed_rule: List[Tuple[str, Optional[List[str]]]], trace_path: Optional[str]) -> Dict[str, Any]:
     """Runs one trial of a suite file (on this machine or a Dask worker): the combination's scenario with the
-    trial's seeds; with ``trace_path``, writes the trace there atomically. Returns the row's result columns."""
+    trial's seeds; with ``trace_path``, writes the trace there atomically. Returns the row's result columns (the
+    failure classes from the trace, which is always kept in memory)."""
     from ..simulate import write_lines_atomic
 
     t0 = time.perf_counter()
-    result = _simulate(scenario_json, source, base_dir, seed_set, trial.seed, trace=trace_path is not None)
+    result = _simulate(scenario_json, source, base_dir, seed_rule, trial.seed, trace=True)
     wall_ms = (time.perf_counter() - t0) * 1e3
     if trace_path is not None and result.trace_lines is not None:
-        write_lines_atomic(trace_path, result.trace_lines)
-    out = row_values(result)
+        write_lines_atomic(trace_path, tag_trace(result.trace_lines, trial))
+    out = row_values(result, result.trace_lines)
     out["wall_ms"] = round(wall_ms, 3)
     return out
 
 
+def tag_trace(lines: List[str], trial: Trial) -> List[str]:
+    """The trace ``lines`` with the trial named in the header: ``trial`` (its key: the variation labels and the
+    trial index) and ``trial_seed`` (the header's ``seed`` is the obstacles' seed, derived from it or equal)."""
+    head = json.loads(lines[0])
+    head["trial"] = {k: v for k, v in trial.key.items()}
+    head["trial_seed"] = int(trial.seed)
+    return [json.dumps(head, separators=(",", ":")), *lines[1:]]
+
+
 def _seed_names(spec: SuiteFile, labels: Dict[str, str], t: int) -> List[Any]:
+    if spec.seed_names == "labels":
+        return [*[labels[n] for n in spec.seed_from], t]
     return [*[f"{n}={labels[n]}" for n in spec.seed_from], t]
 
 
@@ -107,7 +173,7 @@ def make_suite(spec: SuiteFile) -> Suite:
     """The :class:`Suite` of a loaded suite file (resume, growing, manifest, ``--jobs``, ``--dask``, ``--trace``
     come from :func:`~manoa.experiments.runner.run_suite`)."""
     names = [v.name for v in spec.variations]
-    seed_set = [_key_text(p) for p in spec.seed_set]
+    seed_rule = spec.seed_rule()
     combos = [(c.labels, c.scenario.to_json(), c.scenario.source, str(c.scenario.base_dir)) for c in spec.combinations]
     stems: Dict[str, Dict[str, str]] = {}
     for c in spec.combinations:
@@ -130,7 +196,7 @@ def make_suite(spec: SuiteFile) -> Suite:
                 seed = trial_seed(master, spec.name, *_seed_names(spec, labels, t))
                 tp = str(tdir / trace_name(list(labels.values()), t)) if tdir is not None else None
                 run = functools.partial(run_trial, scenario_json=text, source=source, base_dir=base,
-                                        seed_set=seed_set, trace_path=tp)
+                                        seed_rule=seed_rule, trace_path=tp)
                 trials.append(Trial(key={**labels, "trial": t}, seed=seed, run=run))
         return trials
 
@@ -227,7 +293,7 @@ def write_report(spec: SuiteFile, folder: Path, rows: List[Dict[str, str]]) -> L
              f"marked (reached) are over those runs; the others over every run. Per run, lengths, times and "
              f"smoothness are means over its robots and `min_clearance_m` the least (see `runs.csv`). Seeds: from "
              f"{', '.join(spec.seed_from) + ' and ' if spec.seed_from else ''}the trial index, into "
-             f"{', '.join(_key_text(p) for p in spec.seed_set)}."]
+             f"{', '.join(t for t, _ in spec.seed_rule())}."]
     outputs: List[Path] = []
     if (folder / "traces").is_dir():
         chk = check_traces(spec, folder, rows)
@@ -269,13 +335,54 @@ def write_figures(spec: SuiteFile, folder: Path, rows: List[Dict[str, str]]) -> 
             if stored.exists():
                 traces[line] = read_trace(stored)
             else:
-                combo = next(c for c in spec.combinations if c.labels == labels)
-                result = _simulate(combo.scenario.to_json(), combo.scenario.source, str(combo.scenario.base_dir),
-                                   [_key_text(p) for p in spec.seed_set], int(r["seed"]), trace=True)
-                traces[line] = [json.loads(x) for x in result.trace_lines]
+                _, lines = run_labels(spec, labels, int(r["seed"]), trace=True)
+                traces[line] = [json.loads(x) for x in lines]
             statuses[line] = r["status"]
         fixed = ", ".join(f"{k}={v}" for k, v in fig.at.items())
         title = f"{spec.name}: trial {fig.trial}" + (f", {fixed}" if fixed else "")
         out.append(plot_trajectories(traces, folder / f"{fig.name}.png", title=title, statuses=statuses,
                                      guides=True, per_robot=fig.compare is None))
     return out
+
+
+#: The package's suite files: the built-in suites ``table3``, ``table4`` and ``fig6`` are these files, each with the
+#: paper's report layout of its module (``manoa experiment FILE.yaml`` on a copy gives the generic table).
+SUITES_DIR = Path(__file__).resolve().parent / "suites"
+
+
+@functools.lru_cache(maxsize=None)
+def builtin_spec(name: str) -> SuiteFile:
+    """The package's suite file ``suites/NAME.yaml``, loaded (its scenarios validated and their worlds built by the
+    tests and when a trial runs, not at every import)."""
+    from .suite_file import load_suite_file
+
+    return load_suite_file(SUITES_DIR / f"{name}.yaml", validate=False)
+
+
+def builtin_suite(name: str, report) -> Suite:
+    """The :class:`Suite` of the package's suite file ``NAME.yaml`` with ``report`` (``(folder, rows) -> paths``)
+    in place of the generic table."""
+    import dataclasses
+
+    return dataclasses.replace(make_suite(builtin_spec(name)), report=report)
+
+
+def variation_labels(spec: SuiteFile, name: str) -> List[str]:
+    """The labels of the suite's variation ``name``, in the file's order."""
+    return next(v.labels for v in spec.variations if v.name == name)
+
+
+def run_labels(spec: SuiteFile, labels: Dict[str, Any], seed: int, trace: bool = False):
+    """One trial of the combination ``labels`` (variation → label; numbers may be given as numbers) with the trial
+    seed ``seed``: ``(row values, trace lines or None)`` — what a figure or a test re-runs from a stored row."""
+    want = {k: str(v) for k, v in labels.items()}
+    combo = next((c for c in spec.combinations if c.labels == want), None)
+    if combo is None:
+        raise SuiteFileError(f"{spec.path}: no combination {want} (variations: "
+                             + "; ".join(f"{v.name}: {', '.join(v.labels)}" for v in spec.variations) + ")")
+    t0 = time.perf_counter()
+    result = _simulate(combo.scenario.to_json(), combo.scenario.source, str(combo.scenario.base_dir),
+                       spec.seed_rule(), int(seed), trace=True)
+    out = row_values(result, result.trace_lines)
+    out["wall_ms"] = round((time.perf_counter() - t0) * 1e3, 3)
+    return out, (result.trace_lines if trace else None)

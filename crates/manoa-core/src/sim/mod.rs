@@ -7,15 +7,12 @@
 
 pub mod coordination;
 pub mod episode;
-pub mod fig6;
 pub mod fusion;
 pub mod obstacles;
 pub mod prioritized;
 pub mod recovery;
 pub mod scenario;
 pub mod spatial;
-pub mod table3;
-pub mod table4;
 pub mod trace;
 pub mod verify;
 pub mod world;
@@ -23,7 +20,6 @@ pub mod world;
 pub use episode::{EpisodeOutcome, RobotOutcome, TraceInfo, run_episode, smoothness};
 pub use obstacles::{MovingObstacle, SpawnSpec, spawn_obstacles};
 pub use scenario::{Scenario, run_scenario};
-pub use table3::{Table3Record, table3_trial, table3_trial_with};
 pub use trace::{Trace, TraceHeader, TraceStep};
 pub use verify::{Verdict, verify};
 pub use world::{RunStatus, SimParams, SimRobot, World};

@@ -1,6 +1,6 @@
 //! Experiment 4 (paper Figure 6): several robots, each following its own global path, among 20
 //! moving obstacles — NOA-DWA against MANOA-IDWA with priority coordination
-//! ([`super::coordination`]), and ours, MANOA+-IDWA+, with and without it ([`FIG6_STACKS`]).
+//! ([`manoa_core::sim::coordination`]), and ours, MANOA+-IDWA+, with and without it ([`FIG6_STACKS`]).
 //!
 //! The scene (chosen): Experiment 3's kind of map — 22 m × 22 m, cells of 2 m, 30 % seeded blocks
 //! ([`FIG6_MAP_SEED`]) — with the cells around eight endpoints kept free; robots swap to the
@@ -11,20 +11,20 @@
 //! from the blocks; each robot's global planner seed is derived from the trial seed and its
 //! index. A robot starts at rest heading along its guide's first segment.
 
-use super::coordination::{Coordination, CoordinationParams, dist_to_polyline};
-use super::episode::{TraceInfo, run_episode};
-use super::fusion::plan_route;
-use super::obstacles::spawn_obstacles;
 use super::table3::Table3Scene;
 use super::table4::{
     TABLE4_GLOBAL_CLEARANCE_M, TABLE4_MAP_SIDE, TABLE4_RESOLUTION_M, find_stack, scene_map,
 };
-use super::trace::Trace;
-use super::world::{RunStatus, SimParams, SimRobot, World};
-use crate::global::PlannerOptions;
-use crate::grid::GridMap;
-use crate::local::{GuidePath, LocalPlanner, PlannerKind, PlannerParams, RobotLimits};
-use crate::{Error, Result, derive_seed, rng_from_seed};
+use manoa_core::global::PlannerOptions;
+use manoa_core::grid::GridMap;
+use manoa_core::local::{GuidePath, LocalPlanner, PlannerKind, PlannerParams, RobotLimits};
+use manoa_core::sim::coordination::{Coordination, CoordinationParams, dist_to_polyline};
+use manoa_core::sim::episode::{TraceInfo, run_episode};
+use manoa_core::sim::fusion::plan_route;
+use manoa_core::sim::obstacles::spawn_obstacles;
+use manoa_core::sim::trace::Trace;
+use manoa_core::sim::world::{RunStatus, SimParams, SimRobot, World};
+use manoa_core::{Error, Result, derive_seed, rng_from_seed};
 use serde::Serialize;
 
 /// Seed of the map generator (chosen).
@@ -128,8 +128,8 @@ fn mean(v: &[f64]) -> f64 {
 /// Runs one trial: `stack` (a label of [`FIG6_STACKS`]) with `robots` robots (4 or 8) from
 /// `seed`; with `trace`, also returns the JSON lines.
 ///
-/// ```
-/// use manoa_core::sim::fig6::fig6_trial;
+/// ```ignore
+/// use scenes::fig6::fig6_trial;
 /// let (rec, trace) = fig6_trial("MANOA-IDWA", 4, 3, true).unwrap();
 /// assert_eq!(
 ///     (rec.robots, rec.reached + rec.collisions + rec.timeouts + rec.no_path + rec.deadlocks),
@@ -285,47 +285,4 @@ pub fn fig6_trial_with(
         wait_time_s: out.robots.iter().map(|r| r.wait_time_s).sum(),
     };
     Ok((rec, trace.then(|| tr.to_lines())))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::global::PlanStatus;
-
-    #[test]
-    fn the_map_keeps_every_endpoint_free_and_is_solvable() {
-        let map = fig6_map().unwrap();
-        for (s, g) in FIG6_ROBOTS {
-            let r = plan_route(
-                &map,
-                s,
-                g,
-                "theta",
-                &PlannerOptions::default(),
-                TABLE4_GLOBAL_CLEARANCE_M,
-                0,
-            )
-            .unwrap();
-            assert_eq!(r.status, PlanStatus::Ok, "{s:?} → {g:?}");
-        }
-    }
-
-    #[test]
-    fn stacks_meet_the_same_obstacles_and_only_the_coordinated_one_holds() {
-        let first_obstacles = |lines: &[String]| {
-            let v: serde_json::Value = serde_json::from_str(&lines[1]).unwrap();
-            v["obstacles"].clone()
-        };
-        let (a, ta) = fig6_trial("MANOA+-IDWA+", 8, 11, true).unwrap();
-        let (b, tb) = fig6_trial("MANOA+-IDWA+-uncoordinated", 8, 11, true).unwrap();
-        assert_eq!(first_obstacles(&ta.unwrap()), first_obstacles(&tb.unwrap()));
-        assert_eq!((b.yields, b.wait_time_s), (0, 0.0));
-        assert!(
-            a.yields > 0,
-            "8 robots swapping across the centre must meet: {a:?}"
-        );
-        let again = fig6_trial("MANOA+-IDWA+", 8, 11, false).unwrap().0;
-        let json = |r: &Fig6Record| serde_json::to_string(r).unwrap(); // NaN-proof comparison
-        assert_eq!(json(&again), json(&a));
-    }
 }

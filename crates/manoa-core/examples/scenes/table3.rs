@@ -8,14 +8,14 @@
 //! speed range are [`TABLE3_OBSTACLE_RADIUS_M`] and [`TABLE3_OBSTACLE_SPEED_MPS`], calibrated
 //! by `examples/table3_calibrate.rs` (see `docs/paper-notes.md`).
 
-use super::episode::{TraceInfo, run_episode};
-use super::obstacles::{SpawnSpec, spawn_obstacles};
-use super::world::{RunStatus, SimParams, SimRobot, World};
-use crate::grid::GridMap;
-use crate::local::{
+use manoa_core::grid::GridMap;
+use manoa_core::local::{
     GuidePath, LocalPlanner, PlannerKind, PlannerParams, Predict, RobotLimits, RobotState,
 };
-use crate::{Error, Result, derive_seed, rng_from_seed};
+use manoa_core::sim::episode::{TraceInfo, run_episode};
+use manoa_core::sim::obstacles::{SpawnSpec, spawn_obstacles};
+use manoa_core::sim::world::{RunStatus, SimParams, SimRobot, World};
+use manoa_core::{Error, Result, derive_seed, rng_from_seed};
 use serde::Serialize;
 
 /// Map side, cells (1 m each).
@@ -165,8 +165,8 @@ pub fn table3_variant(label: &str) -> Result<(PlannerKind, PlannerParams)> {
 /// Runs one trial of row `label` of [`TABLE3_PLANNERS`] (see [`table3_variant`]); the record
 /// and the trace carry the label.
 ///
-/// ```
-/// use manoa_core::sim::table3::table3_trial;
+/// ```ignore
+/// use scenes::table3::table3_trial;
 /// let (rec, trace) = table3_trial("IDWA+", 5, 42, true).unwrap();
 /// assert_eq!(rec.planner, "IDWA+");
 /// assert!(trace.unwrap().len() > 2);
@@ -217,6 +217,7 @@ pub fn table3_world(
         guide: GuidePath::straight(start, TABLE3_GOAL, sim.switch_tolerance_m),
         planner: LocalPlanner::new(kind, limits, params)?,
         status: RunStatus::Running,
+        global_length_m: None,
     };
     Ok(World::new(map, vec![robot], obs, sim))
 }

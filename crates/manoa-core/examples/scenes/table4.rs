@@ -1,6 +1,6 @@
 //! Experiment 3 (paper Table 4, Figure 5): the fusion stacks among moving obstacles.
 //!
-//! A stack is a global planner whose key nodes guide a local planner ([`super::fusion`]): the
+//! A stack is a global planner whose key nodes guide a local planner ([`manoa_core::sim::fusion`]): the
 //! paper's MANOA-IDWA against NOA-DWA, HHO-DWA, WOABAT-DWA, FHO-DWA and SO-DWA (each optimizer's
 //! own path followed by plain DWA), then ours, MANOA+-IDWA+, with the controls MANOA-IDWA+ and
 //! MANOA+-IDWA (which separate our global and local additions), Theta*-IDWA+ (a near-optimal
@@ -21,16 +21,16 @@
 //! [`TABLE4_GLOBAL_CLEARANCE_M`] from the blocks; the global planner's seed is derived from the
 //! trial seed. The robot starts at rest, heading along its guide's first segment.
 
-use super::episode::{TraceInfo, run_episode};
-use super::fusion::{GlobalRoute, plan_route};
-use super::obstacles::spawn_obstacles;
 use super::table3::Table3Scene;
-use super::world::{SimParams, SimRobot, World};
-use crate::global::PlannerOptions;
-use crate::grid::GridMap;
-use crate::grid::generate::{ObstacleStyle, RandomMapSpec, random_map};
-use crate::local::{LocalPlanner, PlannerKind, PlannerParams, RobotLimits};
-use crate::{Error, Result, derive_seed, rng_from_seed};
+use manoa_core::global::PlannerOptions;
+use manoa_core::grid::GridMap;
+use manoa_core::grid::generate::{ObstacleStyle, RandomMapSpec, random_map};
+use manoa_core::local::{LocalPlanner, PlannerKind, PlannerParams, RobotLimits};
+use manoa_core::sim::episode::{TraceInfo, run_episode};
+use manoa_core::sim::fusion::{GlobalRoute, plan_route};
+use manoa_core::sim::obstacles::spawn_obstacles;
+use manoa_core::sim::world::{SimParams, SimRobot, World};
+use manoa_core::{Error, Result, derive_seed, rng_from_seed};
 use serde::Serialize;
 
 /// Map side, cells.
@@ -180,7 +180,7 @@ fn stack(label: &str) -> Result<(&'static str, &'static str, PlannerKind)> {
 
 /// The entry of `stacks` labelled `label` (`label_of` reads an entry's label); an unknown label
 /// is an error naming `stack` and listing the known ones. Shared by Experiments 3 and 4.
-pub(crate) fn find_stack<'a, T>(
+pub fn find_stack<'a, T>(
     stacks: &'a [T],
     label: &str,
     label_of: impl Fn(&T) -> &'static str,
@@ -214,8 +214,8 @@ pub fn table4_route(stack_label: &str, setting: Table4Setting, seed: u64) -> Res
 /// `setting` ("near" or "far") from `seed`; with `trace`, also returns the JSON lines. A global
 /// planner that finds no path gives a record with status "no_path" (and no trace).
 ///
-/// ```
-/// use manoa_core::sim::table4::table4_trial;
+/// ```ignore
+/// use scenes::table4::table4_trial;
 /// let (rec, trace) = table4_trial("Theta*-IDWA+", 5, "near", 42, true).unwrap();
 /// assert_eq!((rec.stack.as_str(), rec.setting.as_str()), ("Theta*-IDWA+", "near"));
 /// assert!(rec.global_length_m > 19.0 && trace.unwrap().len() > 2);
@@ -271,50 +271,4 @@ pub fn table4_trial(
     rec.smoothness = r.smoothness;
     rec.min_clearance_m = r.min_clearance_m;
     Ok((rec, tr.map(|t| t.to_lines())))
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use crate::global::PlanStatus;
-
-    #[test]
-    fn the_map_is_fixed_and_every_setting_is_solvable() {
-        let a = table4_map().unwrap();
-        assert_eq!(a, table4_map().unwrap());
-        let blocked = a.blocked_count() as f64 / (TABLE4_MAP_SIDE * TABLE4_MAP_SIDE) as f64;
-        assert!((blocked - TABLE4_MAP_COVERAGE).abs() < 0.05, "{blocked}");
-        for s in [Table4Setting::Near, Table4Setting::Far] {
-            let r = table4_route("Theta*-IDWA+", s, 0).unwrap();
-            assert_eq!(r.status, PlanStatus::Ok);
-            let (start, goal) = s.endpoints();
-            assert_eq!((r.nodes[0], *r.nodes.last().unwrap()), (start, goal));
-        }
-    }
-
-    #[test]
-    fn stacks_of_a_trial_meet_the_same_obstacles() {
-        let a = table4_trial("MANOA-IDWA", 10, "far", 7, true)
-            .unwrap()
-            .1
-            .unwrap();
-        let b = table4_trial("NOA-DWA", 10, "far", 7, true)
-            .unwrap()
-            .1
-            .unwrap();
-        let first_obstacles = |lines: &[String]| {
-            let v: serde_json::Value = serde_json::from_str(&lines[1]).unwrap();
-            v["obstacles"].clone()
-        };
-        assert_eq!(first_obstacles(&a), first_obstacles(&b));
-    }
-
-    #[test]
-    fn a_trial_is_deterministic_in_its_seed() {
-        let a = table4_trial("HHO-DWA", 20, "near", 3, false).unwrap().0;
-        let b = table4_trial("HHO-DWA", 20, "near", 3, false).unwrap().0;
-        assert_eq!(a.status, b.status);
-        assert_eq!(a.path_length_m.to_bits(), b.path_length_m.to_bits());
-        assert_eq!(a.global_length_m.to_bits(), b.global_length_m.to_bits());
-    }
 }
