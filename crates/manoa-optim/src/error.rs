@@ -76,8 +76,13 @@ pub enum OptimError {
         index: usize,
     },
     /// Unknown algorithm name in the registry.
-    #[error("unknown algorithm {0:?} (known: {known})", known = crate::registry::ALGORITHMS.join(", "))]
-    UnknownAlgorithm(String),
+    #[error("unknown algorithm {name:?} (known: {known})")]
+    UnknownAlgorithm {
+        /// The name given.
+        name: String,
+        /// The registry's algorithms, comma-separated.
+        known: String,
+    },
     /// Unknown parameter name for an algorithm.
     #[error("algorithm {algorithm:?} has no parameter {name:?} (known: {known})")]
     UnknownParameter {

@@ -49,7 +49,7 @@ pub type BoxedOptimizer = Box<dyn Optimizer + Send>;
 /// assert_eq!(registry::optimizer("noa", &params).unwrap().population_size(), 30);
 /// let bad = BTreeMap::from([("p_a2".to_string(), 2.0)]);
 /// assert!(matches!(registry::optimizer("noa", &bad), Err(OptimError::InvalidParameter { .. })));
-/// assert!(matches!(registry::optimizer("pso", &params), Err(OptimError::UnknownAlgorithm(_))));
+/// assert!(matches!(registry::optimizer("pso", &params), Err(OptimError::UnknownAlgorithm { .. })));
 /// ```
 pub fn optimizer(name: &str, params: &BTreeMap<String, f64>) -> Result<BoxedOptimizer, OptimError> {
     fn noa(mut c: NoaConfig, params: &BTreeMap<String, f64>) -> Result<BoxedOptimizer, OptimError> {
@@ -97,6 +97,9 @@ pub fn optimizer(name: &str, params: &BTreeMap<String, f64>) -> Result<BoxedOpti
             }
             Ok(Box::new(r))
         }
-        _ => Err(OptimError::UnknownAlgorithm(name.to_string())),
+        _ => Err(OptimError::UnknownAlgorithm {
+            name: name.to_string(),
+            known: ALGORITHMS.join(", "),
+        }),
     }
 }

@@ -236,7 +236,7 @@ pub fn minimize<'py>(
     }
     params.insert("pop_size".into(), population as f64);
     let mut opt = registry::optimizer(algorithm, &params).map_err(|e| match e {
-        OptimError::UnknownAlgorithm(_) => param_err("algorithm", e),
+        OptimError::UnknownAlgorithm { .. } => param_err("algorithm", e),
         other => param_err("params", other),
     })?;
     let term = Termination::evaluations(fe_budget);

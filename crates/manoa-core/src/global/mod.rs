@@ -31,6 +31,7 @@ mod frame;
 mod jps;
 pub mod meta;
 mod optimal;
+pub mod options;
 pub mod registry;
 mod scratch;
 mod search;

@@ -80,6 +80,14 @@ impl GuidePath {
         &self.nodes
     }
 
+    /// The length of the whole polyline, m.
+    pub fn length_m(&self) -> f64 {
+        self.nodes
+            .windows(2)
+            .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
+            .sum()
+    }
+
     /// Index `i` of the current pair.
     pub fn index(&self) -> usize {
         self.index

@@ -10,6 +10,7 @@ pub mod context;
 pub mod critics;
 pub mod evaluator;
 pub mod guide;
+pub mod motion;
 pub mod planner;
 pub mod robot;
 pub mod rollout;

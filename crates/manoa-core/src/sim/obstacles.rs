@@ -1,73 +1,14 @@
-//! Moving obstacles (the paper's "dynamic obstacles"): discs at constant speed along a random
-//! heading, reflecting off the map border and static obstacles, not avoiding robots.
+//! Moving obstacles in the simulation (the paper's "dynamic obstacles"): spawning discs at
+//! constant speed along a random heading, and what a robot senses of them. Their motion —
+//! reflecting off the map border and static obstacles, not avoiding robots — is the
+//! primitive [`MovingObstacle`] in [`crate::local::motion`].
+
+pub use crate::local::motion::MovingObstacle;
 
 use crate::grid::GridMap;
 use crate::local::context::{ObstacleView, dist};
 use crate::{Error, Result, Rng};
 use rand::RngExt;
-use serde::{Deserialize, Serialize};
-
-/// One moving obstacle.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
-pub struct MovingObstacle {
-    /// Centre x, m.
-    pub x_m: f64,
-    /// Centre y, m.
-    pub y_m: f64,
-    /// Velocity x, m/s.
-    pub vx_mps: f64,
-    /// Velocity y, m/s.
-    pub vy_mps: f64,
-    /// Radius, m.
-    pub radius_m: f64,
-}
-
-impl MovingObstacle {
-    /// The planner's view of it.
-    pub fn view(&self) -> ObstacleView {
-        ObstacleView {
-            x_m: self.x_m,
-            y_m: self.y_m,
-            vx_mps: self.vx_mps,
-            vy_mps: self.vy_mps,
-            radius_m: self.radius_m,
-        }
-    }
-
-    fn fits(map: &GridMap, x: f64, y: f64, r: f64) -> bool {
-        map.clearance_m(x, y) > r
-    }
-
-    /// Advances by `dt_s`. If the disc would touch a blocked square or the border, the
-    /// velocity component(s) whose move alone would touch are reversed (both, at a corner)
-    /// and the obstacle moves with the reflected velocity if that is free, else stays.
-    pub fn step(&mut self, map: &GridMap, dt_s: f64) {
-        let r = self.radius_m;
-        let (nx, ny) = (self.x_m + self.vx_mps * dt_s, self.y_m + self.vy_mps * dt_s);
-        if Self::fits(map, nx, ny, r) {
-            self.x_m = nx;
-            self.y_m = ny;
-            return;
-        }
-        let fx = !Self::fits(map, nx, self.y_m, r);
-        let fy = !Self::fits(map, self.x_m, ny, r);
-        if fx {
-            self.vx_mps = -self.vx_mps;
-        }
-        if fy {
-            self.vy_mps = -self.vy_mps;
-        }
-        if !fx && !fy {
-            self.vx_mps = -self.vx_mps;
-            self.vy_mps = -self.vy_mps;
-        }
-        let (nx, ny) = (self.x_m + self.vx_mps * dt_s, self.y_m + self.vy_mps * dt_s);
-        if Self::fits(map, nx, ny, r) {
-            self.x_m = nx;
-            self.y_m = ny;
-        }
-    }
-}
 
 /// How to spawn obstacles.
 #[derive(Debug, Clone, PartialEq)]

@@ -3,7 +3,6 @@
 //! and handed to the executor ([`crate::fleet::execute`]).
 
 use super::coordination::{CoordinationParams, ranks_by_length};
-use super::scenario::guide_length_m;
 use super::world::{RunStatus, World};
 use crate::fleet::execute::Executor;
 use crate::fleet::lattice::step_for;
@@ -36,11 +35,7 @@ pub struct Replanning {
 /// and installs the executor; a robot without a timed plan keeps its guide and drives
 /// reactively. Returns the number of robots with a timed plan.
 pub fn coordinate(world: &mut World, p: &CoordinationParams, clearances_m: &[f64]) -> usize {
-    let lengths: Vec<f64> = world
-        .robots
-        .iter()
-        .map(|r| guide_length_m(&r.guide))
-        .collect();
+    let lengths: Vec<f64> = world.robots.iter().map(|r| r.guide.length_m()).collect();
     let rank = ranks_by_length(&lengths);
     world.replanning = Some(Replanning {
         params: *p,

@@ -775,7 +775,7 @@ impl Scenario {
                         if r.status == RunStatus::NoPath {
                             f64::INFINITY
                         } else {
-                            guide_length_m(&r.guide)
+                            r.guide.length_m()
                         }
                     })
                     .collect();
@@ -833,12 +833,4 @@ pub fn run_scenario(
     };
     let (out, tr) = super::episode::run_episode(&mut world, trace.then_some(&info));
     Ok((out, tr.map(|t| t.to_lines())))
-}
-
-/// The length of a guide polyline, m.
-pub fn guide_length_m(g: &GuidePath) -> f64 {
-    g.nodes()
-        .windows(2)
-        .map(|w| (w[1][0] - w[0][0]).hypot(w[1][1] - w[0][1]))
-        .sum()
 }

@@ -4,7 +4,6 @@
 use super::coordination::{Coordination, CoordinationParams, SharedState, conflict};
 use super::obstacles::MovingObstacle;
 use super::recovery::{Aim, Blocker, EscapeQuery, Mode, Recovery, RecoveryParams, escape_route};
-use super::scenario::guide_length_m;
 use super::spatial::SpatialIndex;
 use crate::fleet::execute::{Command, Executor};
 use crate::grid::GridMap;
@@ -354,8 +353,8 @@ impl World {
             return c.rank[j] < c.rank[i];
         }
         let (lj, li) = (
-            guide_length_m(&self.robots[j].guide),
-            guide_length_m(&self.robots[i].guide),
+            self.robots[j].guide.length_m(),
+            self.robots[i].guide.length_m(),
         );
         lj < li - 1e-9 || ((lj - li).abs() <= 1e-9 && j < i)
     }

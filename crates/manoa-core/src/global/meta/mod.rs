@@ -26,6 +26,7 @@ pub mod coarse;
 pub mod corridor;
 pub mod encoding;
 pub mod insertion;
+pub mod join;
 pub mod planner;
 pub mod presets;
 pub mod problem;

@@ -3,9 +3,7 @@
 
 use super::planner::{DEFAULT_FE_BUDGET, DEFAULT_POPULATION, MetaConfig, MetaheuristicPlanner};
 use crate::error::Result;
-use crate::global::registry::{
-    BoxedPlanner, OptionSpec, OptionValue, PlannerEntry, PlannerOptions,
-};
+use crate::global::options::{BoxedPlanner, OptionSpec, OptionValue, PlannerEntry, PlannerOptions};
 
 /// MANOA exactly as the paper describes it: NOA + grid-insertion initialization + simplified
 /// path nodes + chaotic inertia weight, nothing of ours.

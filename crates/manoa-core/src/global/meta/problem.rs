@@ -4,7 +4,7 @@
 
 use super::cells::{Cell, CellGraph, centre};
 use super::encoding::Encoding;
-use super::insertion::{Orient, join};
+use super::join::{Orient, join};
 use crate::geom::Point;
 use crate::global::simplify_grid;
 use crate::grid::GridMap;

@@ -36,7 +36,7 @@ use super::extension::Extension;
 use super::moving_gap::{Discs, GapParams, PRUNE_SLACK_M, Scratch, lower_gaps, lt_min};
 use super::{Critic, Score};
 use crate::local::context::LocalContext;
-use crate::sim::obstacles::MovingObstacle;
+use crate::local::motion::MovingObstacle;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Boundary rectangles (runs of blocked cells with a free 4-neighbour, see
@@ -109,7 +109,7 @@ pub struct ClearanceCritic {
     /// `Δt`. Static obstacles are checked over `Δt` only.
     pub extension_s: f64,
     /// Predict moving obstacles with their reflections off the border and blocked cells
-    /// (the simulator's rule, [`crate::sim::obstacles::MovingObstacle::step`], exact when
+    /// (the simulator's rule, [`crate::local::motion::MovingObstacle::step`], exact when
     /// the rollout step equals the simulation step) instead of a straight line.
     pub reflect: bool,
     /// Floor of the column's span under min–max normalization, m (IDWA: the cap; DWA: 0). With
