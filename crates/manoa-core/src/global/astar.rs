@@ -2,7 +2,7 @@
 
 use super::jps::jps_search;
 use super::search::{Mode, grid_search};
-use super::{GlobalPlanner, Plan, PlanRequest, validate_request};
+use super::{Endpoints, GlobalPlanner, Plan, PlanRequest};
 use crate::Rng;
 use crate::error::Error;
 use crate::grid::GridMap;
@@ -23,14 +23,24 @@ impl GlobalPlanner for AStar {
         "astar"
     }
 
-    fn plan(&self, map: &GridMap, req: &PlanRequest, _rng: &mut Rng) -> Result<Plan, Error> {
-        timed(map, req, |ends| {
-            if ends.d == 0.0 {
-                jps_search(map, ends)
-            } else {
-                grid_search(map, ends, Mode::AStar)
-            }
-        })
+    fn search(
+        &self,
+        map: &GridMap,
+        _req: &PlanRequest,
+        ends: &Endpoints,
+        _rng: &mut Rng,
+    ) -> Result<Plan, Error> {
+        let found = if ends.d == 0.0 {
+            jps_search(map, ends)
+        } else {
+            grid_search(map, ends, Mode::AStar)
+        };
+        Ok(finish(
+            map,
+            found.points,
+            found.expansions,
+            found.evaluations,
+        ))
     }
 }
 
@@ -44,23 +54,21 @@ impl GlobalPlanner for PlainAStar {
         "astar-plain"
     }
 
-    fn plan(&self, map: &GridMap, req: &PlanRequest, _rng: &mut Rng) -> Result<Plan, Error> {
-        timed(map, req, |ends| grid_search(map, ends, Mode::AStar))
+    fn search(
+        &self,
+        map: &GridMap,
+        _req: &PlanRequest,
+        ends: &Endpoints,
+        _rng: &mut Rng,
+    ) -> Result<Plan, Error> {
+        let found = grid_search(map, ends, Mode::AStar);
+        Ok(finish(
+            map,
+            found.points,
+            found.expansions,
+            found.evaluations,
+        ))
     }
-}
-
-/// Validates `req`, runs `search` and times the whole call.
-fn timed(
-    map: &GridMap,
-    req: &PlanRequest,
-    search: impl FnOnce(&super::Endpoints) -> super::search::Found,
-) -> Result<Plan, Error> {
-    let t = std::time::Instant::now();
-    let ends = validate_request(map, req)?;
-    let found = search(&ends);
-    let mut plan = finish(map, found.points, found.expansions, found.evaluations);
-    plan.wall_time_s = t.elapsed().as_secs_f64();
-    Ok(plan)
 }
 
 /// A plan from a polyline in grid units (or none).

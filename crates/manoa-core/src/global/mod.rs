@@ -172,11 +172,33 @@ impl Plan {
 }
 
 /// A global planner: from a start to a goal on a grid map.
+///
+/// A planner implements [`GlobalPlanner::search`] on endpoints already validated; callers use
+/// the provided [`GlobalPlanner::plan`], which validates the request and times the call, so
+/// that every planner refuses bad input with the same messages and reports `wall_time_s` the
+/// same way.
 pub trait GlobalPlanner {
     /// The planner's registry name (`"astar"`, `"theta"`, …).
     fn name(&self) -> &str;
 
+    /// The search itself, on the endpoints [`validate_request`] made of `req` (in grid units,
+    /// with the clearance). Returns the plan (its `wall_time_s` is set by [`GlobalPlanner::plan`]);
+    /// an `Err` only for a limit the planner checks (e.g. the metaheuristics' work guard).
+    fn search(
+        &self,
+        map: &GridMap,
+        req: &PlanRequest,
+        ends: &Endpoints,
+        rng: &mut Rng,
+    ) -> Result<Plan, Error>;
+
     /// Plans a path. Bad input is an `Err` naming the point or value; an unreachable goal is
     /// `Ok` with [`PlanStatus::NoPath`]. Deterministic planners ignore `rng`.
-    fn plan(&self, map: &GridMap, req: &PlanRequest, rng: &mut Rng) -> Result<Plan, Error>;
+    fn plan(&self, map: &GridMap, req: &PlanRequest, rng: &mut Rng) -> Result<Plan, Error> {
+        let t = std::time::Instant::now();
+        let ends = validate_request(map, req)?;
+        let mut plan = self.search(map, req, &ends, rng)?;
+        plan.wall_time_s = t.elapsed().as_secs_f64();
+        Ok(plan)
+    }
 }

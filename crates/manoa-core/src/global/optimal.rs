@@ -9,7 +9,7 @@ use super::shortcut::Shortcut;
 use super::tangent::tangent_search;
 use super::theta_vertex::theta_vertices;
 use super::visibility::{Corner, convex_corners, tangent, taut};
-use super::{Endpoints, GlobalPlanner, Plan, PlanRequest, validate_request};
+use super::{Endpoints, GlobalPlanner, Plan, PlanRequest};
 use crate::Rng;
 use crate::error::Error;
 use crate::geom::{self, Point, point_dist as dist, round};
@@ -60,30 +60,31 @@ impl GlobalPlanner for Optimal {
         "optimal"
     }
 
-    fn plan(&self, map: &GridMap, req: &PlanRequest, _rng: &mut Rng) -> Result<Plan, Error> {
-        let t = std::time::Instant::now();
-        let ends = validate_request(map, req)?;
+    fn search(
+        &self,
+        map: &GridMap,
+        _req: &PlanRequest,
+        ends: &Endpoints,
+        _rng: &mut Rng,
+    ) -> Result<Plan, Error> {
         if ends.d == 0.0 && self.mesh {
-            let found = mesh_search(map, &ends);
+            let found = mesh_search(map, ends);
             let mut plan = finish(map, found.points, found.expansions, found.generated);
             plan.exact = plan.status == super::PlanStatus::Ok;
-            plan.wall_time_s = t.elapsed().as_secs_f64();
             return Ok(plan);
         }
-        let (upper, mut e0, mut v0) = Shortcut::solve(map, &ends);
+        let (upper, mut e0, mut v0) = Shortcut::solve(map, ends);
         let Some(mut upper) = upper else {
-            let mut p = Plan::no_path(e0, v0);
-            p.wall_time_s = t.elapsed().as_secs_f64();
-            return Ok(p);
+            return Ok(Plan::no_path(e0, v0));
         };
         let mut ulen = len(&upper);
         if ends.d > 0.0 && self.mesh {
-            return Ok(self.with_clearance(map, &ends, &upper, ulen, e0, v0, t));
+            return Ok(self.with_clearance(map, ends, &upper, ulen, e0, v0));
         }
         if ends.d == 0.0 {
             // Theta* over grid vertices is typically within 0.3 % of the optimum: a bound that
             // tight confines the search to a thin ellipse around the answer.
-            let th = theta_vertices(map, &ends);
+            let th = theta_vertices(map, ends);
             e0 += th.expansions;
             v0 += th.evaluations;
             if let Some(mut p) = th.points {
@@ -94,7 +95,7 @@ impl GlobalPlanner for Optimal {
                 }
             }
         }
-        let (best, e1, v1) = self.search(map, &ends, ulen, &|_| true);
+        let (best, e1, v1) = self.visibility_search(map, ends, ulen, &|_| true);
         let exact = ends.d == 0.0 && best.is_some();
         let pts = match best {
             Some(b) if len(&b) <= ulen => b,
@@ -102,7 +103,6 @@ impl GlobalPlanner for Optimal {
         };
         let mut plan = finish(map, Some(pts), e0 + e1, v0 + v1);
         plan.exact = exact;
-        plan.wall_time_s = t.elapsed().as_secs_f64();
         Ok(plan)
     }
 }
@@ -126,7 +126,6 @@ impl Optimal {
         ulen: f64,
         e0: u64,
         v0: u64,
-        t: std::time::Instant,
     ) -> Plan {
         let sag = SAGITTA_M / map.resolution_m();
         let mut found = tangent_search(map, ends, ulen, sag);
@@ -140,7 +139,7 @@ impl Optimal {
             exact = false;
         }
         let (e, v) = (e0 + found.expansions, v0 + found.evaluations);
-        let mut plan = match found.points {
+        match found.points {
             Some(p) if geom::polyline_clear(map, &p, ends.d) => {
                 let mut plan = finish(map, Some(p), e, v);
                 if exact {
@@ -150,9 +149,7 @@ impl Optimal {
                 plan
             }
             _ => finish(map, Some(upper.to_vec()), e, v),
-        };
-        plan.wall_time_s = t.elapsed().as_secs_f64();
-        plan
+        }
     }
 }
 
@@ -280,12 +277,12 @@ impl Optimal {
         upper: f64,
         keep: &dyn Fn(Point) -> bool,
     ) -> (Option<Vec<Point>>, u64, u64) {
-        Optimal::default().search(map, ends, upper, keep)
+        Optimal::default().visibility_search(map, ends, upper, keep)
     }
 
     /// Visibility-graph A* bounded by `upper` (grid units) over the corners `keep` accepts; the
     /// polyline in grid units.
-    fn search(
+    fn visibility_search(
         &self,
         map: &GridMap,
         ends: &Endpoints,

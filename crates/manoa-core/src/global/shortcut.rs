@@ -2,7 +2,7 @@
 
 use super::astar::finish;
 use super::search::{Mode, grid_search};
-use super::{GlobalPlanner, Plan, PlanRequest, validate_request};
+use super::{Endpoints, GlobalPlanner, Plan, PlanRequest};
 use crate::Rng;
 use crate::error::Error;
 use crate::geom::{self, Point};
@@ -81,12 +81,14 @@ impl GlobalPlanner for Shortcut {
         "shortcut"
     }
 
-    fn plan(&self, map: &GridMap, req: &PlanRequest, _rng: &mut Rng) -> Result<Plan, Error> {
-        let t = std::time::Instant::now();
-        let ends = validate_request(map, req)?;
-        let (pts, e, v) = Shortcut::solve(map, &ends);
-        let mut plan = finish(map, pts, e, v);
-        plan.wall_time_s = t.elapsed().as_secs_f64();
-        Ok(plan)
+    fn search(
+        &self,
+        map: &GridMap,
+        _req: &PlanRequest,
+        ends: &Endpoints,
+        _rng: &mut Rng,
+    ) -> Result<Plan, Error> {
+        let (pts, e, v) = Shortcut::solve(map, ends);
+        Ok(finish(map, pts, e, v))
     }
 }

@@ -6,7 +6,7 @@ use super::astar::finish;
 use super::search::{Mode, grid_search};
 use super::theta_mesh::theta_mesh;
 use super::theta_vertex::theta_vertices;
-use super::{GlobalPlanner, Plan, PlanRequest, validate_request};
+use super::{Endpoints, GlobalPlanner, Plan, PlanRequest};
 use crate::Rng;
 use crate::error::Error;
 use crate::grid::GridMap;
@@ -48,21 +48,32 @@ impl GlobalPlanner for ThetaStar {
         "theta"
     }
 
-    fn plan(&self, map: &GridMap, req: &PlanRequest, _rng: &mut Rng) -> Result<Plan, Error> {
-        let t = std::time::Instant::now();
-        let ends = validate_request(map, req)?;
-        let mut plan = if self.centres || ends.d > 0.0 {
-            let found = grid_search(map, &ends, Mode::Theta);
-            finish(map, found.points, found.expansions, found.evaluations)
+    fn search(
+        &self,
+        map: &GridMap,
+        _req: &PlanRequest,
+        ends: &Endpoints,
+        _rng: &mut Rng,
+    ) -> Result<Plan, Error> {
+        if self.centres || ends.d > 0.0 {
+            let found = grid_search(map, ends, Mode::Theta);
+            return Ok(finish(
+                map,
+                found.points,
+                found.expansions,
+                found.evaluations,
+            ));
+        }
+        let found = if self.mesh {
+            theta_mesh(map, ends)
         } else {
-            let found = if self.mesh {
-                theta_mesh(map, &ends)
-            } else {
-                theta_vertices(map, &ends)
-            };
-            finish(map, found.points, found.expansions, found.evaluations)
+            theta_vertices(map, ends)
         };
-        plan.wall_time_s = t.elapsed().as_secs_f64();
-        Ok(plan)
+        Ok(finish(
+            map,
+            found.points,
+            found.expansions,
+            found.evaluations,
+        ))
     }
 }

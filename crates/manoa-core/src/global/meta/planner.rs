@@ -10,7 +10,7 @@ use super::refine::{CornerIndex, refine};
 use crate::Rng;
 use crate::error::Error;
 use crate::geom::Point;
-use crate::global::{Endpoints, GlobalPlanner, Plan, PlanRequest, simplify_grid, validate_request};
+use crate::global::{Endpoints, GlobalPlanner, Plan, PlanRequest, simplify_grid};
 use crate::grid::GridMap;
 use crate::path::Path;
 use manoa_optim::{Initializer, Termination, UniformInit, minimize, registry};
@@ -344,20 +344,22 @@ impl GlobalPlanner for MetaheuristicPlanner {
         &self.config.name
     }
 
-    fn plan(&self, map: &GridMap, req: &PlanRequest, rng: &mut Rng) -> Result<Plan, Error> {
-        let t = std::time::Instant::now();
-        let ends = validate_request(map, req)?;
+    fn search(
+        &self,
+        map: &GridMap,
+        req: &PlanRequest,
+        ends: &Endpoints,
+        rng: &mut Rng,
+    ) -> Result<Plan, Error> {
         let seed: u64 = rng.random();
         let k = coarse::factor(map, self.config.coarse_side);
         let map_side = map.width().max(map.height());
         crate::limits::check_meta_work(self.config.fe_budget, map_side.div_ceil(k), map_side, k)?;
-        let mut plan = if k == 1 {
-            self.plan_direct(map, &ends, seed)?
+        if k == 1 {
+            self.plan_direct(map, ends, seed)
         } else {
-            self.plan_coarse(map, req, &ends, seed, k)?
-        };
-        plan.wall_time_s = t.elapsed().as_secs_f64();
-        Ok(plan)
+            self.plan_coarse(map, req, ends, seed, k)
+        }
     }
 }
 
