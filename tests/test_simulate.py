@@ -90,7 +90,7 @@ def assert_trace_consistent(lines, robots):
     """The trace checker agrees with the reported statuses and lengths (both checkers)."""
     mine = independent_check(lines)
     module = check_trace(lines)
-    rust = json.loads(_native.verify_trace("\n".join(lines)))["robots"]
+    rust = _native.verify_trace("\n".join(lines))["robots"]
     for i, r in enumerate(robots):
         status = r["status"] if isinstance(r, dict) else r.status
         length = r["path_length_m"] if isinstance(r, dict) else r.path_length_m

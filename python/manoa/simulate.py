@@ -180,10 +180,9 @@ def simulate(scenario: Union[Scenario, str, os.PathLike], seed: Optional[int] = 
     text, paths = scenario._json()
     grid = scenario.map
     try:
-        out_json, lines = _native.simulate_scenario(text, grid, trace)
+        out, lines = _native.simulate_scenario(text, grid, trace)
     except Error as e:
         raise scenario.remap(e, paths) from None
-    out = json.loads(out_json)
     def opt(r: Dict[str, Any], key: str) -> Optional[float]:
         v = r.get(key)
         return None if v is None else float(v)

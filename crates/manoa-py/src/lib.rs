@@ -9,6 +9,7 @@ mod errors;
 mod map;
 mod optim;
 mod planning;
+mod records;
 mod scen;
 mod sim;
 

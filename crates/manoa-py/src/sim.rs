@@ -12,6 +12,7 @@ use pyo3::prelude::*;
 
 use crate::errors::{ParameterError, to_pyerr};
 use crate::map::PyGridMap;
+use crate::records::to_python;
 
 /// Parses and validates a scenario given as JSON; raises ``manoa.Error`` (the message names the
 /// key path, or the JSON line for a structural error) on bad input.
@@ -53,15 +54,16 @@ pub fn scenario_build_check(py: Python<'_>, json: &str, map: Option<&PyGridMap>)
 }
 
 /// Runs a scenario on ``map`` (required when the scenario's ``map`` is a file; a generated map
-/// is built here). Returns ``(outcome JSON, trace lines or None)``.
+/// is built here). Returns ``(outcome, trace lines or None)``, the outcome a dict (the fields of
+/// ``manoa_core::sim::EpisodeOutcome``; a value that does not exist, ``None``).
 #[pyfunction]
 #[pyo3(signature = (json, map = None, trace = false))]
-pub fn simulate_scenario(
-    py: Python<'_>,
+pub fn simulate_scenario<'py>(
+    py: Python<'py>,
     json: &str,
     map: Option<&PyGridMap>,
     trace: bool,
-) -> PyResult<(String, Option<Vec<String>>)> {
+) -> PyResult<(Bound<'py, PyAny>, Option<Vec<String>>)> {
     let s = Scenario::from_json(json).map_err(to_pyerr)?;
     let given: Option<GridMap> = map.map(|m| (*m.inner).clone());
     let (out, lines) = py
@@ -82,21 +84,18 @@ pub fn simulate_scenario(
             run_scenario(&s, &m, trace)
         })
         .map_err(to_pyerr)?;
-    Ok((
-        serde_json::to_string(&out).expect("outcome serializes"),
-        lines,
-    ))
+    Ok((to_python(py, &out)?, lines))
 }
 
-/// The Rust verifier's verdict on a trace (JSON lines), as JSON: per robot the first
+/// The Rust verifier's verdict on a trace (JSON lines), as a dict: per robot the first
 /// colliding step, the path length and whether the goal was reached.
 #[pyfunction]
-pub fn verify_trace(py: Python<'_>, text: &str) -> PyResult<String> {
+pub fn verify_trace<'py>(py: Python<'py>, text: &str) -> PyResult<Bound<'py, PyAny>> {
     let text = text.to_string();
     let v = py
         .detach(|| Trace::parse(&text).and_then(|t| verify(&t)))
         .map_err(to_pyerr)?;
-    Ok(serde_json::to_string(&v).expect("verdict serializes"))
+    to_python(py, &v)
 }
 
 /// Times ``steps`` control steps of one planner on the benchmark scene: a 22 m open map, the
