@@ -1,7 +1,7 @@
 //! Criterion benchmarks of `astar`, `theta`, `shortcut` and `optimal` on seeded random-block
 //! maps (20/50/100 cells, 35% coverage, corner-to-corner queries), and of `astar` (jump point
 //! search) on a warehouse-size map beside the plain A* and the `pathfinding` crate's A* with the
-//! same no-corner-cutting moves (`warehouse13/…`: Moving AI's warehouse-10-20-10-2-1 with every
+//! same no-corner-cutting moves, `theta` and `optimal` (`warehouse13/…`: Moving AI's warehouse-10-20-10-2-1 with every
 //! cell split into 13 × 13, 2093 × 819 = 1.7 M cells; skipped when `../shared/benchmarks` is absent).
 //!
 //! The maps come from a small local generator (not the project's official one): square blocks
@@ -215,6 +215,11 @@ fn bench_large(c: &mut Criterion) {
     // the exact any-angle optimum (clearance 0; the map's rectangle mesh is built on the first
     // call and cached on the map, so criterion's warm-up absorbs it)
     let optimal = manoa_core::global::Optimal::default();
+    // Lazy Theta* over the same mesh's vertices (the registry's default `theta`)
+    let theta = manoa_core::global::ThetaStar {
+        centres: false,
+        mesh: true,
+    };
     use manoa_core::global::GlobalPlanner;
     let mut r = XorShift(12345);
     let mut queries = Vec::new();
@@ -254,6 +259,9 @@ fn bench_large(c: &mut Criterion) {
         });
         c.bench_function(&format!("warehouse13/q{k}/astar-plain"), |bch| {
             bch.iter(|| black_box(plain.plan(&m, req, &mut rng).unwrap()))
+        });
+        c.bench_function(&format!("warehouse13/q{k}/theta"), |bch| {
+            bch.iter(|| black_box(theta.plan(&m, req, &mut rng).unwrap()))
         });
         c.bench_function(&format!("warehouse13/q{k}/optimal"), |bch| {
             bch.iter(|| black_box(optimal.plan(&m, req, &mut rng).unwrap()))
