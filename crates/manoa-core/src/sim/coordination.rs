@@ -97,6 +97,14 @@ pub struct CoordinationParams {
     /// and can still dodge moving obstacles; `false` — maximum braking at the hold point (the
     /// local planner only steers).
     pub keep_out: bool,
+    /// Prioritized, IDWA+ (ours): when a moving obstacle would meet a robot where it stands
+    /// within [`super::world::ESCAPE_LOOKAHEAD_S`], the robot's timed plan gives way — its
+    /// speed cap, hold and turn in place are lifted and the local planner commands alone —
+    /// instead of only when nothing the capped planner may do keeps clear of contact. The
+    /// timed plans know nothing of the moving obstacles: a robot told to wait is otherwise a
+    /// standing target. Default `true`, chosen on training seeds and checked on test seeds
+    /// (`docs/paper-notes.md`, "Timed plans give way").
+    pub plan_gives_way: bool,
 }
 
 impl Default for CoordinationParams {
@@ -118,6 +126,7 @@ impl Default for CoordinationParams {
             tau_s: 1.0,
             hold_buffer_m: 0.5,
             keep_out: true,
+            plan_gives_way: true,
         }
     }
 }

@@ -756,6 +756,13 @@ impl World {
                         robot.planner.limits.radius_m + robot.planner.limits.safety_distance_m;
                     meets_standing(&robot.state, reach, o, ESCAPE_LOOKAHEAD_S)
                 });
+            // a timed plan that gives way to a moving obstacle's threat (plan_gives_way)
+            let gives_way = escapes
+                && plan.is_some()
+                && self
+                    .replanning
+                    .as_ref()
+                    .is_some_and(|r| r.params.plan_gives_way);
             // a robot on a timed plan, allowed to move, whose interim goal lies far off its
             // heading turns in place first (a disc's turn in place touches nothing; the local
             // planner alone may stand still there)
@@ -776,7 +783,7 @@ impl World {
                 {
                     let d = escapes.then(|| robot.planner.command(&obs, false));
                     match d {
-                        Some(d) if d.threatened => cmds.push((d.v_mps, d.omega_rps)),
+                        Some(d) if d.threatened || gives_way => cmds.push((d.v_mps, d.omega_rps)),
                         _ => cmds.push(cmd),
                     }
                     continue;
@@ -786,7 +793,7 @@ impl World {
             let full = robot.planner.limits.max_speed_mps;
             let slowest = robot.state.v_mps - robot.planner.limits.max_accel_mps2 * dt;
             let cap = match plan {
-                Some(c) if !matches!(self.recovery[i].mode, Mode::Escape { .. }) => {
+                Some(c) if !matches!(self.recovery[i].mode, Mode::Escape { .. }) && !gives_way => {
                     c.speed_cap_mps.max(slowest).max(0.0).min(full)
                 }
                 _ => full,
