@@ -175,6 +175,7 @@ _FRIENDLY = {
     "MapSpec": "expected a map file path or a mapping {width, height, coverage, seed}",
     "SpeedSpec": "expected a speed in m/s or a range [lo, hi]",
     "Radii": "expected a number or a list of numbers",
+    "ParamValue": "expected a number or true/false",
 }
 
 

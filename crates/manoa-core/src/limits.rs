@@ -176,11 +176,29 @@ pub fn check_window_work(
     robots: impl IntoIterator<Item = crate::local::RobotLimits>,
     steps: f64,
 ) -> Result<()> {
+    check_window_work_named(
+        window,
+        extension_s,
+        "planner.gate.extension_s",
+        robots,
+        steps,
+    )
+}
+
+/// [`check_window_work`] with the key that gave `extension_s` (named when the extension makes
+/// most of the work), e.g. `planner.critics.clearance.extension_s`.
+pub fn check_window_work_named(
+    window: &crate::local::WindowParams,
+    extension_s: f64,
+    extension_key: &str,
+    robots: impl IntoIterator<Item = crate::local::RobotLimits>,
+    steps: f64,
+) -> Result<()> {
     let dt = window.dt_s;
     let extension = (extension_s / dt).round().max(0.0);
     let rollout = (window.predict_time_s / dt).round().max(1.0) + 1.0 + extension;
     let key = if extension > rollout / 2.0 {
-        "planner.gate.extension_s"
+        extension_key
     } else {
         "planner.window"
     };

@@ -5,7 +5,9 @@
 use manoa_core::GridMap;
 use manoa_core::local::critics::danger_zone::braking_distance_m;
 use manoa_core::local::critics::{Critic, DangerZoneCritic, Score};
-use manoa_core::local::{LocalContext, RobotLimits, RobotState, Rollouts, wrap_angle};
+use manoa_core::local::{
+    LocalContext, Predict, Prediction, RobotLimits, RobotState, Rollouts, wrap_angle,
+};
 use rand::RngExt;
 use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_2};
 
@@ -96,6 +98,7 @@ fn the_static_cells_once_per_cycle_give_the_per_candidate_loop_values() {
                 .collect();
             let mut rollouts = Rollouts::default();
             rollouts.generate(&state, &cmds, 30, 0.1);
+            let prediction = Prediction::new(&map, &[], Predict::ConstantVelocity, 30, 0.1);
             let ctx = LocalContext {
                 map: &map,
                 state,
@@ -103,7 +106,7 @@ fn the_static_cells_once_per_cycle_give_the_per_candidate_loop_values() {
                 interim_start_m: [x, y],
                 interim_goal_m: [4.0, 4.0],
                 obstacles: &[],
-                predict_obstacles: true,
+                prediction: &prediction,
                 rollouts: &rollouts,
             };
             let mut critic = DangerZoneCritic::default();

@@ -6,8 +6,8 @@ use manoa_core::local::critics::{
     PathFollowingCritic, Score, VelocityCritic,
 };
 use manoa_core::local::{
-    Evaluator, LocalContext, Normalization, Observation, ObstacleView, RobotLimits, RobotState,
-    Rollouts, WindowParams, dwa, idwa,
+    Evaluator, LocalContext, Normalization, Observation, ObstacleView, Predict, Prediction,
+    RobotLimits, RobotState, Rollouts, WindowParams, dwa, idwa,
 };
 use std::f64::consts::{FRAC_PI_2, PI};
 
@@ -19,6 +19,8 @@ struct Setup {
     start: [f64; 2],
     goal: [f64; 2],
     predict: bool,
+    /// Obstacles predicted with reflections off the map (when `predict`).
+    reflect: bool,
 }
 
 impl Setup {
@@ -33,10 +35,24 @@ impl Setup {
             start: [state.x_m, state.y_m],
             goal: [10.0, 5.0],
             predict: false,
+            reflect: false,
         }
     }
 
-    fn ctx(&self) -> LocalContext<'_> {
+    /// The shared prediction over the 30 rollout poses and a 2 s extension.
+    fn prediction(&self) -> Prediction {
+        let mode = match (self.predict, self.reflect) {
+            (false, _) => Predict::Snapshot,
+            (true, false) => Predict::ConstantVelocity,
+            (true, true) => Predict::Reflect,
+        };
+        // the reflected prediction depends on its length (a disc that cannot reach a wall in
+        // that time goes straight): the clearance critic's own, 30 poses without extension
+        let poses = if self.reflect { 30 } else { 50 };
+        Prediction::new(&self.map, &self.obstacles, mode, poses, 0.1)
+    }
+
+    fn ctx<'a>(&'a self, prediction: &'a Prediction) -> LocalContext<'a> {
         LocalContext {
             map: &self.map,
             state: self.state,
@@ -44,13 +60,14 @@ impl Setup {
             interim_start_m: self.start,
             interim_goal_m: self.goal,
             obstacles: &self.obstacles,
-            predict_obstacles: self.predict,
+            prediction,
             rollouts: &self.rollouts,
         }
     }
 
     fn score(&self, critic: &mut dyn Critic) -> Vec<Score> {
-        let ctx = self.ctx();
+        let p = self.prediction();
+        let ctx = self.ctx(&p);
         critic.prepare(&ctx);
         let mut out = vec![Score::Value(f64::NAN); self.rollouts.len()];
         critic.score(&ctx, &mut out);
@@ -205,18 +222,21 @@ fn evaluator_min_max_and_single_candidate() {
         &[(0.0, 0.0), (0.25, 0.0), (0.5, 0.0)],
     );
     let mut ev = Evaluator::new(Normalization::MinMax).with(Box::new(VelocityCritic), 1.0);
-    let out = ev.evaluate(&s.ctx(), true);
+    let out = ev.evaluate(&s.ctx(&s.prediction()), true);
     assert_eq!(out.best, Some(2));
     let e = out.evaluation.unwrap();
     assert_eq!(e.rows[1].normalized, vec![0.5]);
     assert_eq!(e.rows[1].raw, vec![0.25]);
     let s1 = Setup::new(RobotState::at_rest(5.0, 5.0, 0.0), &[(0.25, 0.0)]);
-    let o1 = ev.evaluate(&s1.ctx(), true);
+    let o1 = ev.evaluate(&s1.ctx(&s1.prediction()), true);
     assert_eq!(o1.best, Some(0));
     assert_eq!(o1.evaluation.unwrap().rows[0].normalized, vec![0.0]);
     // sum-to-one
     let mut ev2 = Evaluator::new(Normalization::SumToOne).with(Box::new(VelocityCritic), 1.0);
-    let e2 = ev2.evaluate(&s.ctx(), true).evaluation.unwrap();
+    let e2 = ev2
+        .evaluate(&s.ctx(&s.prediction()), true)
+        .evaluation
+        .unwrap();
     close(e2.rows[2].normalized[0], 0.5 / 0.75);
 }
 
@@ -237,7 +257,7 @@ fn weight_zero_disables_but_gates_still_reject() {
         .with(Box::new(ClearanceCritic::new(2.0)), 0.0)
         .with(Box::new(VelocityCritic), 1.0)
         .with(Box::new(HeadingCritic), 0.0);
-    let out = ev.evaluate(&s.ctx(), true);
+    let out = ev.evaluate(&s.ctx(&s.prediction()), true);
     assert_eq!(out.best, Some(0));
     assert_eq!(out.rejections, vec![("clearance", "collision", 1)]);
     assert_eq!(
@@ -350,7 +370,7 @@ fn reflection_prediction_matches_the_simulator() {
     let mut c = ClearanceCritic::new(2.0);
     // straight line: the nearest pose is the first, y = 0.85: 1.55 − 0.6
     close(val(s.score(&mut c)[0]), 0.95);
-    c.reflect = true;
+    s.reflect = true;
     let mut m = o;
     let mut want = f64::INFINITY;
     for _ in 0..30 {
@@ -383,6 +403,7 @@ fn clearance_from_the_distance_field_equals_the_square_scan() {
         .collect();
     let mut rollouts = Rollouts::default();
     rollouts.generate(&state, &cmds, 30, 0.1);
+    let prediction = Prediction::new(&map, &[], Predict::ConstantVelocity, 30, 0.1);
     let ctx = LocalContext {
         map: &map,
         state,
@@ -390,7 +411,7 @@ fn clearance_from_the_distance_field_equals_the_square_scan() {
         interim_start_m: [4.0, 4.1],
         interim_goal_m: [9.0, 4.1],
         obstacles: &[],
-        predict_obstacles: true,
+        prediction: &prediction,
         rollouts: &rollouts,
     };
     let run = |field_cells: i64| {

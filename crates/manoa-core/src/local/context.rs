@@ -1,5 +1,7 @@
 //! What the local planner sees in one control cycle.
 
+use super::planner::Predict;
+use super::prediction::Prediction;
 use super::robot::{RobotLimits, RobotState};
 use super::rollout::Rollouts;
 use crate::grid::GridMap;
@@ -71,11 +73,22 @@ pub struct LocalContext<'a> {
     pub interim_goal_m: [f64; 2],
     /// Sensed moving obstacles.
     pub obstacles: &'a [ObstacleView],
-    /// Whether moving obstacles are predicted at constant velocity along the rollouts
-    /// (IDWA) or frozen where they are now (classic DWA's snapshot).
-    pub predict_obstacles: bool,
+    /// The moving obstacles' predicted centres over the cycle (snapshot, constant velocity or
+    /// reflected), computed once per cycle and shared by the critics.
+    pub prediction: &'a Prediction,
     /// The candidates' rollouts.
     pub rollouts: &'a Rollouts,
+}
+
+impl LocalContext<'_> {
+    /// Whether moving obstacles are predicted along the rollouts (IDWA) rather than frozen
+    /// where they are now (classic DWA's snapshot).
+    #[inline]
+    pub fn predicts(&self) -> bool {
+        self.prediction
+            .mode()
+            .is_some_and(|m| m != Predict::Snapshot)
+    }
 }
 
 /// Euclidean distance between two points, m.

@@ -140,6 +140,20 @@ impl Evaluator {
         self.critics.iter().map(|(c, w)| (c.name(), *w)).collect()
     }
 
+    /// Whether a gate critic asks the planner to escape when threatened ([`Critic::escapes`]).
+    pub fn escapes(&self) -> bool {
+        self.critics.iter().any(|(c, _)| c.is_gate() && c.escapes())
+    }
+
+    /// The poses of the shared obstacle prediction the critics read (the most any reads,
+    /// [`Critic::predicted_poses`]).
+    pub fn predicted_poses(&self, rollout_poses: usize, dt_s: f64) -> usize {
+        (self.critics.iter())
+            .map(|(c, _)| c.predicted_poses(rollout_poses, dt_s))
+            .max()
+            .unwrap_or(0)
+    }
+
     /// Sets the weight of the critic called `name`; returns false if there is none.
     pub fn set_weight(&mut self, name: &str, weight: f64) -> bool {
         for (c, w) in &mut self.critics {

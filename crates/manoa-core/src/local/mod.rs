@@ -12,18 +12,24 @@ pub mod evaluator;
 pub mod guide;
 pub mod motion;
 pub mod planner;
+pub mod prediction;
+pub mod presets;
 pub mod robot;
 pub mod rollout;
 pub mod step_bench;
 pub mod window;
 
 pub use context::{LocalContext, Observation, ObstacleView};
+pub use critics::clearance_gate::{ESCAPE_V_STEP_MPS, GateOptions, GateParams};
+pub use critics::{CriticDef, CriticParams, ParamValue};
 pub use evaluator::{CandidateRow, Decision, Evaluation, Evaluator, Normalization};
 pub use guide::GuidePath;
 pub use planner::{
-    GateOptions, GateParams, LOCAL_PLANNER_NAMES, LocalPlanner, PlannerKind, PlannerParams,
-    Predict, dwa, idwa, idwa_plus,
+    LOCAL_PLANNER_NAMES, LocalPlanner, PlannerKind, PlannerParams, Predict, ResolvedCritic, dwa,
+    idwa, idwa_plus,
 };
+pub use prediction::Prediction;
+pub use presets::{Preset, PresetCritic};
 pub use robot::{RobotLimits, RobotState, wrap_angle};
 pub use rollout::Rollouts;
 pub use step_bench::StepBench;

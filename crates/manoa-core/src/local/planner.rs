@@ -1,12 +1,12 @@
-//! The local planner: window → rollouts → critics → command, and the `dwa()` / `idwa()`
-//! presets.
+//! The local planner: window → rollouts → critics → command; its critics, weights and
+//! parameters from a preset ([`crate::local::presets`]) with the scenario's overrides.
 
 use super::context::{LocalContext, Observation};
-use super::critics::{
-    ClearanceCritic, DangerZoneCritic, GoalDistanceCritic, HeadingCritic, PathFollowingCritic,
-    VelocityCritic,
-};
+use super::critics::clearance_gate::{GateOptions, GateParams, escape_targets};
+use super::critics::{self, CriticDef, CriticParams, ParamValue, clearance};
 use super::evaluator::{Decision, Evaluator, Normalization};
+use super::prediction::Prediction;
+use super::presets::{self, Preset};
 use super::robot::RobotLimits;
 use super::rollout::Rollouts;
 use super::window::{DynamicWindow, WindowParams};
@@ -33,22 +33,23 @@ pub enum PlannerKind {
 pub const LOCAL_PLANNER_NAMES: [&str; 3] = ["dwa", "idwa", "idwa-plus"];
 
 impl PlannerKind {
+    /// The preset of this planner (its critics, weights, parameters and prediction).
+    pub fn preset(self) -> &'static Preset {
+        match self {
+            PlannerKind::Dwa => &presets::DWA,
+            PlannerKind::Idwa => &presets::IDWA,
+            PlannerKind::IdwaPlus => &presets::IDWA_PLUS,
+        }
+    }
+
     /// The tables' spelling: "DWA", "IDWA" or "IDWA+".
     pub fn label(self) -> &'static str {
-        match self {
-            PlannerKind::Dwa => "DWA",
-            PlannerKind::Idwa => "IDWA",
-            PlannerKind::IdwaPlus => "IDWA+",
-        }
+        self.preset().label
     }
 
     /// The registry name: "dwa", "idwa" or "idwa-plus".
     pub fn name(self) -> &'static str {
-        match self {
-            PlannerKind::Dwa => "dwa",
-            PlannerKind::Idwa => "idwa",
-            PlannerKind::IdwaPlus => "idwa-plus",
-        }
+        self.preset().name
     }
 
     /// Parses a name or label: "dwa", "idwa", "idwa-plus" / "idwa+" (any case).
@@ -61,49 +62,16 @@ impl PlannerKind {
         }
     }
 
-    /// Whether the planner has IDWA's three terms (IDWA and IDWA+).
-    pub fn has_idwa_terms(self) -> bool {
-        self != PlannerKind::Dwa
-    }
-
-    /// The default prediction of moving obstacles.
+    /// The default prediction of moving obstacles (the preset's).
     pub fn default_predict(self) -> Predict {
-        match self {
-            PlannerKind::Dwa => Predict::Snapshot,
-            _ => Predict::ConstantVelocity,
-        }
+        self.preset().predict
     }
 
-    /// The critic names of this family, in evaluation order.
-    pub fn critic_names(self) -> &'static [&'static str] {
-        match self {
-            PlannerKind::Dwa => &["clearance", "heading", "velocity"],
-            PlannerKind::Idwa | PlannerKind::IdwaPlus => &[
-                "clearance",
-                "heading",
-                "velocity",
-                "path_following",
-                "goal_distance",
-                "danger_zone",
-            ],
-        }
+    /// The critic names of this preset, in evaluation order.
+    pub fn critic_names(self) -> Vec<&'static str> {
+        self.preset().critic_names()
     }
 }
-
-/// Default DWA weights `(heading α, clearance β, velocity γ)`: Fox, Burgard & Thrun (1997),
-/// α = 2, β = 0.2, γ = 0.2 (a published setting, not tuned here).
-pub const DWA_WEIGHTS: [(&str, f64); 3] = [("heading", 2.0), ("clearance", 0.2), ("velocity", 0.2)];
-
-/// Default IDWA weights α1…α6 (chosen on training seeds by `examples/table3_calibrate.rs`;
-/// see `docs/paper-notes.md`).
-pub const IDWA_WEIGHTS: [(&str, f64); 6] = [
-    ("heading", 1.0),
-    ("clearance", 2.0),
-    ("velocity", 0.5),
-    ("path_following", 1.0),
-    ("goal_distance", 1.0),
-    ("danger_zone", 3.0),
-];
 
 /// How a local planner predicts the moving obstacles along its rollouts: what it knows.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
@@ -129,151 +97,6 @@ impl Predict {
     }
 }
 
-/// Options of the clearance gate that differ between the planners (see
-/// [`ClearanceCritic`]): classic DWA and the paper's IDWA remove every rollout that meets an
-/// obstacle within `Δt` and brake when none is left; IDWA+ also checks the obstacles 2 s past
-/// the rollout's end and keeps the latest-contact tier when no rollout is contact-free. IDWA and
-/// IDWA+ floor the clearance column's normalization span (our reading of Eq. 47's
-/// normalization), DWA does not.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct GateOptions {
-    /// [`ClearanceCritic::tiered`].
-    pub tiered: bool,
-    /// [`ClearanceCritic::tier_tolerance_s`], s.
-    pub tier_tolerance_s: f64,
-    /// [`ClearanceCritic::extension_s`], s.
-    pub extension_s: f64,
-    /// [`ClearanceCritic::reflect`].
-    pub reflect: bool,
-    /// [`ClearanceCritic::span_floor_m`] as a fraction of the clearance cap (IDWA 1, DWA 0).
-    pub span_floor: f64,
-    /// [`ClearanceCritic::growth_mps`], m/s.
-    pub growth_mps: f64,
-    /// Escape (IDWA+, ours): when no candidate of the window is free of contact over the
-    /// horizon, the planner also scores speed *targets* across the robot's whole speed range
-    /// (every [`ESCAPE_V_STEP_MPS`]), each rolled out ramping to its target at the acceleration
-    /// limit ([`Rollouts::generate_ramped`]), and commands the first step toward the best. The
-    /// one-step window alone cannot see that a robot at rest escapes an approaching obstacle by
-    /// accelerating: its slow rollouts all meet it, and it stood still until hit.
-    pub escape: bool,
-}
-
-/// The speed step of the escape targets, m/s ([`GateOptions::escape`]).
-pub const ESCAPE_V_STEP_MPS: f64 = 0.05;
-
-impl GateOptions {
-    /// The planner's defaults: no gate for DWA and IDWA (IDWA with the span floor of its
-    /// normalization), ours for IDWA+.
-    pub fn for_kind(kind: PlannerKind) -> Self {
-        match kind {
-            PlannerKind::Dwa => GateOptions {
-                tiered: false,
-                tier_tolerance_s: 0.0,
-                extension_s: 0.0,
-                reflect: false,
-                span_floor: 0.0,
-                growth_mps: 0.0,
-                escape: false,
-            },
-            // the span floor is our reading of the normalization of IDWA's clearance term (Eq. 47),
-            // not a part of the gate: with plain min–max a robot at rest 1 m from a wall never
-            // starts (see docs/paper-notes.md, "Eq. 22 / Eq. 47")
-            PlannerKind::Idwa => GateOptions {
-                tiered: false,
-                tier_tolerance_s: 0.0,
-                extension_s: 0.0,
-                reflect: false,
-                span_floor: 1.0,
-                growth_mps: 0.0,
-                escape: false,
-            },
-            PlannerKind::IdwaPlus => GateOptions {
-                tiered: true,
-                tier_tolerance_s: 0.0,
-                extension_s: 2.0,
-                reflect: false,
-                span_floor: 1.0,
-                growth_mps: 0.0,
-                escape: true,
-            },
-        }
-    }
-
-    /// The clearance critic with these options and score cap `cap_m`.
-    pub fn critic(&self, cap_m: f64) -> ClearanceCritic {
-        let mut c = ClearanceCritic::new(cap_m);
-        c.tiered = self.tiered;
-        c.tier_tolerance_s = self.tier_tolerance_s.max(0.0);
-        c.extension_s = self.extension_s.max(0.0);
-        c.reflect = self.reflect;
-        c.span_floor_m = self.span_floor.max(0.0) * cap_m;
-        c.growth_mps = self.growth_mps.max(0.0);
-        c
-    }
-}
-
-/// Overrides of the clearance gate's [`GateOptions`] (missing ones keep the family's default).
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize, Default)]
-#[serde(deny_unknown_fields, default)]
-pub struct GateParams {
-    /// [`GateOptions::tiered`]: when no rollout is contact-free, keep the latest-contact tier.
-    pub tiered: Option<bool>,
-    /// [`GateOptions::tier_tolerance_s`], s (≥ 0).
-    pub tier_tolerance_s: Option<f64>,
-    /// [`GateOptions::extension_s`]: obstacles checked this long past the rollout's end, s (≥ 0).
-    pub extension_s: Option<f64>,
-    /// [`GateOptions::reflect`]: predict obstacles with their reflections off the map.
-    pub reflect: Option<bool>,
-    /// [`GateOptions::span_floor`]: the clearance column's smallest normalization span, as a
-    /// fraction of the clearance cap (≥ 0).
-    pub span_floor: Option<f64>,
-    /// [`GateOptions::growth_mps`]: growth of the predicted obstacles' radius, m/s (≥ 0).
-    pub growth_mps: Option<f64>,
-    /// [`GateOptions::escape`]: when nothing in the window is free of contact, also score
-    /// ramped speed targets across the whole speed range.
-    pub escape: Option<bool>,
-}
-
-impl GateParams {
-    /// The family's defaults with these overrides; errors name `planner.gate.<key>`.
-    pub fn resolve(&self, kind: PlannerKind) -> crate::Result<GateOptions> {
-        let mut g = GateOptions::for_kind(kind);
-        for (key, v, slot) in [
-            (
-                "planner.gate.tier_tolerance_s",
-                self.tier_tolerance_s,
-                &mut g.tier_tolerance_s,
-            ),
-            (
-                "planner.gate.extension_s",
-                self.extension_s,
-                &mut g.extension_s,
-            ),
-            (
-                "planner.gate.span_floor",
-                self.span_floor,
-                &mut g.span_floor,
-            ),
-            (
-                "planner.gate.growth_mps",
-                self.growth_mps,
-                &mut g.growth_mps,
-            ),
-        ] {
-            if let Some(v) = v {
-                if !(v.is_finite() && v >= 0.0) {
-                    return Err(crate::Error::param(key, v, "must be finite and ≥ 0"));
-                }
-                *slot = v;
-            }
-        }
-        g.tiered = self.tiered.unwrap_or(g.tiered);
-        g.reflect = self.reflect.unwrap_or(g.reflect);
-        g.escape = self.escape.unwrap_or(g.escape);
-        Ok(g)
-    }
-}
-
 /// Planner parameters (the `planner` block of a scenario, minus the name).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize, Default)]
 #[serde(deny_unknown_fields, default)]
@@ -296,11 +119,234 @@ pub struct PlannerParams {
     pub beta_distance: Option<f64>,
     /// β2 of Eq. 35 (default 0.5).
     pub beta_angle: Option<f64>,
-    /// Overrides of the clearance gate (default: the family's [`GateOptions`]).
+    /// Overrides of the clearance gate (default: the preset's [`GateOptions`]); the older
+    /// spelling of `critics.clearance.<name>`.
     pub gate: GateParams,
+    /// Critics by name, each `{weight: W, PARAM: V, ...}`: the preset's critics' weights and
+    /// parameters, or a registered critic the preset does not run (then `weight` is required),
+    /// appended after the preset's in the order of [`critics::CRITICS`]. See
+    /// [`PlannerParams::resolve_critics`] for how it combines with the other keys.
+    pub critics: BTreeMap<String, BTreeMap<String, ParamValue>>,
+}
+
+/// One critic of a planner, resolved: its registry entry, weight and parameters.
+#[derive(Debug, Clone)]
+pub struct ResolvedCritic {
+    /// The registry entry.
+    pub def: &'static CriticDef,
+    /// The weight (≥ 0).
+    pub weight: f64,
+    /// The key that gave the weight, if not the preset (`planner.weights.<name>` or
+    /// `planner.critics.<name>.weight`).
+    pub weight_key: Option<String>,
+    /// The parameters (each with the key that gave it).
+    pub params: CriticParams,
+}
+
+/// Whether `key` was given by the scenario (not by a preset).
+fn user_key(key: Option<&str>) -> Option<&str> {
+    key.filter(|k| k.starts_with("planner."))
 }
 
 impl PlannerParams {
+    /// The planner's critics: the preset's lines in order, then the overrides — `weights`,
+    /// `clearance_cap_m` (= `critics.clearance.cap_m`), `beta_distance` / `beta_angle`
+    /// (= `critics.danger_zone.<name>`), `gate.<name>` (= `critics.clearance.<name>`) and
+    /// `critics`. The same setting given under both spellings is an error naming both keys;
+    /// `predict`, when given, sets the clearance gate's `reflect` whatever else says (as
+    /// before `critics`). Errors name the key (`planner.critics.NAME.PARAM`) and list the known
+    /// names. A flat key whose critic the preset does not run (DWA's `beta_distance`) is
+    /// checked and has no effect, as before.
+    pub fn resolve_critics(&self, kind: PlannerKind) -> crate::Result<Vec<ResolvedCritic>> {
+        let preset = kind.preset();
+        let mut list: Vec<ResolvedCritic> = Vec::with_capacity(preset.critics.len());
+        for line in preset.critics {
+            list.push(ResolvedCritic {
+                def: critics::find(line.critic).expect("preset critics are registered"),
+                weight: line.weight,
+                weight_key: None,
+                params: preset.params_of(line.critic).unwrap_or_default(),
+            });
+        }
+        let names = preset.critic_names();
+        for (k, &w) in &self.weights {
+            let key = format!("planner.weights.{k}");
+            let Some(c) = list.iter_mut().find(|c| c.def.name == k) else {
+                return Err(crate::Error::param(
+                    key,
+                    w,
+                    format!(
+                        "unknown critic for {} (known: {})",
+                        kind.label(),
+                        names.join(", ")
+                    ),
+                ));
+            };
+            if !(w.is_finite() && w >= 0.0) {
+                return Err(crate::Error::param(key, w, "must be ≥ 0"));
+            }
+            c.weight = w;
+            c.weight_key = Some(key);
+        }
+        // the flat keys of older scenarios: (critic, parameter, value, key)
+        let mut flat: Vec<(&str, &str, ParamValue, String)> = Vec::new();
+        let num = |v: Option<f64>| v.map(ParamValue::Number);
+        for (critic, name, v, key) in [
+            (
+                "clearance",
+                "cap_m",
+                num(self.clearance_cap_m),
+                "clearance_cap_m",
+            ),
+            (
+                "danger_zone",
+                "beta_distance",
+                num(self.beta_distance),
+                "beta_distance",
+            ),
+            (
+                "danger_zone",
+                "beta_angle",
+                num(self.beta_angle),
+                "beta_angle",
+            ),
+        ] {
+            if let Some(v) = v {
+                flat.push((critic, name, v, format!("planner.{key}")));
+            }
+        }
+        for (name, v) in self.gate.given() {
+            flat.push(("clearance", name, v, format!("planner.gate.{name}")));
+        }
+        for (critic, name, v, key) in flat {
+            match list.iter_mut().find(|c| c.def.name == critic) {
+                Some(c) => c.params.set(name, v, key),
+                None => {
+                    // not run by this preset: checked, as before, and dropped
+                    let mut p = CriticParams::default();
+                    p.set(name, v, key);
+                    let def = critics::find(critic).expect("registered");
+                    (def.build)(&p)?;
+                }
+            }
+        }
+        for (name, values) in &self.critics {
+            let path = format!("planner.critics.{name}");
+            let Some(def) = critics::find(name) else {
+                return Err(crate::Error::param(
+                    path,
+                    name,
+                    format!("unknown critic (known: {})", critics::names().join(", ")),
+                ));
+            };
+            let k = match list.iter().position(|c| c.def.name == def.name) {
+                Some(k) => k,
+                None => {
+                    if !values.contains_key("weight") {
+                        return Err(crate::Error::param(
+                            format!("{path}.weight"),
+                            "(missing)",
+                            format!(
+                                "required: {name} is not in the {} preset (its critics: {})",
+                                preset.name,
+                                names.join(", ")
+                            ),
+                        ));
+                    }
+                    list.push(ResolvedCritic {
+                        def,
+                        weight: 0.0,
+                        weight_key: None,
+                        params: CriticParams::default(),
+                    });
+                    list.len() - 1
+                }
+            };
+            let c = &mut list[k];
+            for (param, &v) in values {
+                let key = format!("{path}.{param}");
+                if param == "weight" {
+                    let w = match v {
+                        ParamValue::Number(w) if w.is_finite() && w >= 0.0 => w,
+                        ParamValue::Number(_) => {
+                            return Err(crate::Error::param(key, v, "must be ≥ 0"));
+                        }
+                        ParamValue::Bool(_) => {
+                            return Err(crate::Error::param(key, v, "expected a number"));
+                        }
+                    };
+                    if let Some(other) = &c.weight_key {
+                        return Err(crate::Error::param(
+                            key,
+                            v,
+                            format!("{other} gives the same weight: keep one of the two"),
+                        ));
+                    }
+                    c.weight = w;
+                    c.weight_key = Some(key);
+                    continue;
+                }
+                if !def.params.contains(&param.as_str()) {
+                    let known = if def.params.is_empty() {
+                        "weight; no parameters".to_string()
+                    } else {
+                        format!("weight, {}", def.params.join(", "))
+                    };
+                    return Err(crate::Error::param(
+                        key,
+                        v,
+                        format!("unknown parameter of {name} (known: {known})"),
+                    ));
+                }
+                if let Some(other) = user_key(c.params.key(param)) {
+                    return Err(crate::Error::param(
+                        key,
+                        v,
+                        format!("{other} gives the same parameter: keep one of the two"),
+                    ));
+                }
+                c.params.set(param, v, key);
+            }
+        }
+        if let Some(p) = self.predict {
+            // `predict: reflect` is the gate's `reflect` (and any other value clears it)
+            if let Some(c) = list.iter_mut().find(|c| c.def.name == "clearance") {
+                c.params.set(
+                    "reflect",
+                    ParamValue::Bool(p == Predict::Reflect),
+                    "planner.predict",
+                );
+            }
+        }
+        Ok(list)
+    }
+
+    /// The clearance gate's options after every override (the classic rule if the planner
+    /// runs no clearance critic).
+    pub fn resolve_gate(&self, kind: PlannerKind) -> crate::Result<GateOptions> {
+        let list = self.resolve_critics(kind)?;
+        match list.iter().find(|c| c.def.name == clearance::DEF.name) {
+            Some(c) => GateOptions::from_params(&c.params),
+            None => Ok(GateOptions::default()),
+        }
+    }
+
+    /// The gate's extension past the rollout, s (0 if the parameters are invalid), and the key
+    /// that gave it (`planner.gate.extension_s` when a preset did).
+    pub fn gate_extension(&self, kind: PlannerKind) -> (f64, String) {
+        let key = self.resolve_critics(kind).ok().and_then(|list| {
+            let c = list
+                .into_iter()
+                .find(|c| c.def.name == clearance::DEF.name)?;
+            user_key(c.params.key("extension_s")).map(str::to_string)
+        });
+        let s = self.resolve_gate(kind).map_or(0.0, |g| g.extension_s);
+        (
+            s,
+            key.unwrap_or_else(|| "planner.gate.extension_s".to_string()),
+        )
+    }
+
     /// The prediction: `predict`, else `predict_obstacles`, else the planner's default; the
     /// two keys must agree when both are given (errors name `planner.predict`).
     pub fn resolve_predict(&self, kind: PlannerKind) -> crate::Result<Predict> {
@@ -337,12 +383,16 @@ pub struct LocalPlanner {
     pub limits: RobotLimits,
     /// Window parameters.
     pub window: WindowParams,
-    /// Whether moving obstacles are predicted along the rollouts.
-    pub predict_obstacles: bool,
     /// The critics and weights.
     pub evaluator: Evaluator,
     cmds: Vec<(f64, f64)>,
     rollouts: Rollouts,
+    /// How the moving obstacles are predicted: the scenario's `predict` (or the preset's),
+    /// `reflect` when the gate's [`GateOptions::reflect`] is on and obstacles are predicted.
+    predict: Predict,
+    /// The cycle's shared prediction, and how many poses the critics read of it.
+    prediction: Prediction,
+    prediction_poses: usize,
     clearance_cap_m: f64,
     /// [`GateOptions::escape`].
     escape: bool,
@@ -356,90 +406,60 @@ impl LocalPlanner {
         params: &PlannerParams,
     ) -> crate::Result<Self> {
         params.window.validate("planner.window.")?;
-        let cap = params.clearance_cap_m.unwrap_or(2.0);
-        if !(cap.is_finite() && cap > 0.0) {
-            return Err(crate::Error::param(
-                "planner.clearance_cap_m",
-                cap,
-                "must be > 0",
-            ));
-        }
-        let mut dz = DangerZoneCritic::default();
-        for (k, v, slot) in [
-            (
-                "planner.beta_distance",
-                params.beta_distance,
-                &mut dz.beta_distance,
-            ),
-            ("planner.beta_angle", params.beta_angle, &mut dz.beta_angle),
-        ] {
-            if let Some(v) = v {
-                if !v.is_finite() {
-                    return Err(crate::Error::param(k, v, "must be finite"));
-                }
-                *slot = v;
-            }
-        }
-        let names = kind.critic_names();
-        let defaults: &[(&str, f64)] = match kind {
-            PlannerKind::Dwa => &DWA_WEIGHTS,
-            PlannerKind::Idwa | PlannerKind::IdwaPlus => &IDWA_WEIGHTS,
-        };
-        for (k, &w) in &params.weights {
-            if !names.contains(&k.as_str()) {
-                return Err(crate::Error::param(
-                    format!("planner.weights.{k}"),
-                    w,
-                    format!(
-                        "unknown critic for {} (known: {})",
-                        kind.label(),
-                        names.join(", ")
-                    ),
-                ));
-            }
-            if !(w.is_finite() && w >= 0.0) {
-                return Err(crate::Error::param(
-                    format!("planner.weights.{k}"),
-                    w,
-                    "must be ≥ 0",
-                ));
-            }
-        }
-        let weight = |name: &str| {
-            params.weights.get(name).copied().unwrap_or_else(|| {
-                defaults
-                    .iter()
-                    .find(|(n, _)| *n == name)
-                    .map_or(0.0, |x| x.1)
-            })
-        };
         let predict = params.resolve_predict(kind)?;
-        let mut gate = params.gate.resolve(kind)?;
-        if params.predict.is_some() {
-            gate.reflect = predict == Predict::Reflect;
+        let list = params.resolve_critics(kind)?;
+        let mut ev = Evaluator::new(params.normalization);
+        let mut cap = clearance::DEFAULT_CAP_M;
+        for c in &list {
+            if c.def.name == clearance::DEF.name {
+                cap = clearance::cap_m(&c.params)?;
+            }
+            ev = ev.with((c.def.build)(&c.params)?, c.weight);
         }
-        let clearance = gate.critic(cap);
-        let mut ev = Evaluator::new(params.normalization)
-            .with(Box::new(clearance), weight("clearance"))
-            .with(Box::new(HeadingCritic), weight("heading"))
-            .with(Box::new(VelocityCritic), weight("velocity"));
-        if kind.has_idwa_terms() {
-            ev = ev
-                .with(Box::new(PathFollowingCritic), weight("path_following"))
-                .with(Box::new(GoalDistanceCritic), weight("goal_distance"))
-                .with(Box::new(dz), weight("danger_zone"));
-        }
-        Ok(LocalPlanner {
+        let escape = ev.escapes();
+        let reflect = match list.iter().find(|c| c.def.name == clearance::DEF.name) {
+            Some(c) => GateOptions::from_params(&c.params)?.reflect,
+            None => false,
+        };
+        let mut p = LocalPlanner {
             kind,
             limits,
             window: params.window,
-            predict_obstacles: predict != Predict::Snapshot,
             evaluator: ev,
             cmds: Vec::new(),
             rollouts: Rollouts::default(),
+            predict,
+            prediction: Prediction::default(),
+            prediction_poses: 0,
             clearance_cap_m: cap,
-            escape: gate.escape,
-        })
+            escape,
+        };
+        p.set_prediction(predict, reflect);
+        Ok(p)
+    }
+
+    /// The effective prediction from the planner's and the gate's `reflect`, and the poses the
+    /// critics read.
+    fn set_prediction(&mut self, predict: Predict, reflect: bool) {
+        self.predict = match predict {
+            Predict::Snapshot => Predict::Snapshot,
+            _ if reflect => Predict::Reflect,
+            p => p,
+        };
+        self.prediction_poses = self
+            .evaluator
+            .predicted_poses(self.window.steps(), self.window.dt_s);
+    }
+
+    /// How the moving obstacles are predicted along the rollouts (snapshot, constant velocity
+    /// or reflected).
+    pub fn predict(&self) -> Predict {
+        self.predict
+    }
+
+    /// Whether moving obstacles are predicted along the rollouts (not a snapshot).
+    pub fn predicts_obstacles(&self) -> bool {
+        self.predict != Predict::Snapshot
     }
 
     /// Replaces the clearance gate's options (see [`GateOptions`]).
@@ -453,6 +473,12 @@ impl LocalPlanner {
         self.evaluator
             .replace(Box::new(gate.critic(self.clearance_cap_m)), w);
         self.escape = gate.escape;
+        // the planner's own prediction (`reflect` only ever came from the gate)
+        let base = match self.predict {
+            Predict::Reflect => Predict::ConstantVelocity,
+            p => p,
+        };
+        self.set_prediction(base, gate.reflect);
     }
 
     /// Whether the planner escapes when threatened ([`GateOptions::escape`]).
@@ -502,32 +528,21 @@ impl LocalPlanner {
         );
         self.rollouts
             .generate(&obs.state, &self.cmds, self.window.steps(), dt);
-        let ctx = context(obs, self.limits, self.predict_obstacles, &self.rollouts);
+        self.prediction.compute(
+            obs.map,
+            obs.obstacles,
+            self.predict,
+            self.prediction_poses,
+            dt,
+        );
+        let ctx = context(obs, self.limits, &self.prediction, &self.rollouts);
         let mut out = self.evaluator.evaluate(&ctx, record);
         let mut ramped = false;
         let threatened = out.threatened;
         if self.escape && out.threatened {
             // escape: add ramped targets across the speed range (see GateOptions::escape)
-            let v_lo = self.limits.min_speed_mps.min(0.0);
-            let v_hi = self.limits.max_speed_mps;
-            let k0 = (v_lo / ESCAPE_V_STEP_MPS - 1e-9).ceil() as i64;
-            let k1 = (v_hi / ESCAPE_V_STEP_MPS + 1e-9).floor() as i64;
-            let mut ws: Vec<f64> = Vec::new();
-            for &(_, w) in &self.cmds {
-                if ws.last().is_none_or(|&l: &f64| l.to_bits() != w.to_bits()) && !ws.contains(&w) {
-                    ws.push(w);
-                }
-            }
-            let n0 = self.cmds.len();
-            for k in k0..=k1 {
-                let v = k as f64 * ESCAPE_V_STEP_MPS;
-                if v < win.v_min_mps - 1e-9 || v > win.v_max_mps + 1e-9 {
-                    for &w in &ws {
-                        self.cmds.push((v, w));
-                    }
-                }
-            }
-            if self.cmds.len() > n0 {
+            let range = (self.limits.min_speed_mps, self.limits.max_speed_mps);
+            if escape_targets(&mut self.cmds, range, (win.v_min_mps, win.v_max_mps)) {
                 self.rollouts.generate_ramped(
                     &obs.state,
                     &self.cmds,
@@ -535,7 +550,7 @@ impl LocalPlanner {
                     dt,
                     self.limits.max_accel_mps2,
                 );
-                let ctx = context(obs, self.limits, self.predict_obstacles, &self.rollouts);
+                let ctx = context(obs, self.limits, &self.prediction, &self.rollouts);
                 out = self.evaluator.evaluate(&ctx, record);
                 ramped = true;
             }
@@ -570,7 +585,7 @@ impl LocalPlanner {
 fn context<'a>(
     obs: &Observation<'a>,
     limits: RobotLimits,
-    predict_obstacles: bool,
+    prediction: &'a Prediction,
     rollouts: &'a Rollouts,
 ) -> LocalContext<'a> {
     LocalContext {
@@ -580,12 +595,12 @@ fn context<'a>(
         interim_start_m: obs.interim_start_m,
         interim_goal_m: obs.interim_goal_m,
         obstacles: obs.obstacles,
-        predict_obstacles,
+        prediction,
         rollouts,
     }
 }
 
-/// Classic DWA (Eq. 22) with the default weights [`DWA_WEIGHTS`]; moving obstacles are seen
+/// Classic DWA (Eq. 22), the preset [`presets::DWA`]; moving obstacles are seen
 /// where they are at each cycle.
 pub fn dwa(limits: RobotLimits, window: WindowParams) -> LocalPlanner {
     LocalPlanner::new(
@@ -599,7 +614,7 @@ pub fn dwa(limits: RobotLimits, window: WindowParams) -> LocalPlanner {
     .expect("default DWA parameters are valid")
 }
 
-/// The paper's IDWA (Eq. 47) with the default weights [`IDWA_WEIGHTS`]; moving obstacles are
+/// The paper's IDWA (Eq. 47), the preset [`presets::IDWA`]; moving obstacles are
 /// predicted at constant velocity.
 pub fn idwa(limits: RobotLimits, window: WindowParams) -> LocalPlanner {
     LocalPlanner::new(
@@ -613,7 +628,7 @@ pub fn idwa(limits: RobotLimits, window: WindowParams) -> LocalPlanner {
     .expect("default IDWA parameters are valid")
 }
 
-/// IDWA+ (ours): IDWA with our clearance gate ([`GateOptions::for_kind`]); moving obstacles
+/// IDWA+ (ours), the preset [`presets::IDWA_PLUS`]: IDWA with our clearance gate; moving obstacles
 /// predicted at constant velocity.
 pub fn idwa_plus(limits: RobotLimits, window: WindowParams) -> LocalPlanner {
     LocalPlanner::new(

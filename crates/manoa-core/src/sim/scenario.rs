@@ -10,8 +10,8 @@ use crate::global::{OptionValue, PlannerOptions, planner_with_options};
 use crate::grid::GridMap;
 use crate::grid::generate::{ObstacleStyle, RandomMapSpec, random_map};
 use crate::local::{
-    GateParams, GuidePath, LocalPlanner, Normalization, PlannerKind, PlannerParams, Predict,
-    RobotLimits, RobotState, WindowParams,
+    GateParams, GuidePath, LocalPlanner, Normalization, ParamValue, PlannerKind, PlannerParams,
+    Predict, RobotLimits, RobotState, WindowParams,
 };
 use crate::{Error, Result, derive_seed, limits, rng_from_seed};
 use serde::{Deserialize, Serialize};
@@ -222,6 +222,9 @@ pub struct PlannerSpec {
     /// Overrides of the clearance gate: `tiered`, `tier_tolerance_s`, `extension_s`, `reflect`.
     #[serde(default)]
     pub gate: GateParams,
+    /// Critics by name, `{NAME: {weight: W, PARAM: V, ...}}` ([`PlannerParams::critics`]).
+    #[serde(default)]
+    pub critics: BTreeMap<String, BTreeMap<String, ParamValue>>,
 }
 
 impl PlannerSpec {
@@ -237,6 +240,7 @@ impl PlannerSpec {
             beta_distance: self.beta_distance,
             beta_angle: self.beta_angle,
             gate: self.gate,
+            critics: self.critics.clone(),
         }
     }
 }
@@ -522,12 +526,11 @@ impl Scenario {
                 }
             }
         }
-        let extension_s = (self.planner.gate)
-            .resolve(kind)
-            .map_or(0.0, |g| g.extension_s);
-        limits::check_window_work(
+        let (extension_s, extension_key) = self.planner.params().gate_extension(kind);
+        limits::check_window_work_named(
             &self.planner.window,
             extension_s,
+            &extension_key,
             self.robots.iter().map(RobotSpec::limits),
             self.sim.max_time_s / self.sim.dt_s,
         )?;

@@ -32,11 +32,12 @@
 //! contact found. A term left out is never a pose's minimum below the rollout's minimum, never a
 //! contact and never a touch, so the score, the contact time and the tiers are unchanged.
 
+use super::clearance_gate::{GATE_PARAMS, GateOptions, HIT_GAP_M, keep_latest_tier};
 use super::extension::Extension;
+use super::params::{CriticParams, positive};
 use super::moving_gap::{Discs, GapParams, PRUNE_SLACK_M, Scratch, lower_gaps, lt_min};
-use super::{Critic, Score};
+use super::{Critic, CriticDef, Score};
 use crate::local::context::LocalContext;
-use crate::local::motion::MovingObstacle;
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Boundary rectangles (runs of blocked cells with a free 4-neighbour, see
@@ -108,10 +109,6 @@ pub struct ClearanceCritic {
     /// stopped end state is not safe just because an approaching obstacle arrives after
     /// `Δt`. Static obstacles are checked over `Δt` only.
     pub extension_s: f64,
-    /// Predict moving obstacles with their reflections off the border and blocked cells
-    /// (the simulator's rule, [`crate::local::motion::MovingObstacle::step`], exact when
-    /// the rollout step equals the simulation step) instead of a straight line.
-    pub reflect: bool,
     /// Floor of the column's span under min–max normalization, m (IDWA: the cap; DWA: 0). With
     /// every candidate far from obstacles, a few centimetres of clearance otherwise weigh as much
     /// as the whole range: a robot at rest facing a wall 2 m ahead preferred not to move.
@@ -120,6 +117,8 @@ pub struct ClearanceCritic {
     /// tracker's constant-velocity prediction grows less certain with time, so the disc it
     /// predicts at time `t` is `r + growth·t`.
     pub growth_mps: f64,
+    /// Escape when threatened ([`GateOptions::escape`]; the planner does it, [`Critic::escapes`]).
+    pub escape: bool,
     /// After [`Critic::score`]: whether no rollout of the cycle was free of contact over the
     /// horizon (and the extension) — the robot is threatened whatever it does in the window.
     threatened: Flag,
@@ -146,9 +145,9 @@ impl ClearanceCritic {
             tiered: false,
             tier_tolerance_s: 0.0,
             extension_s: 0.0,
-            reflect: false,
             span_floor_m: 0.0,
             growth_mps: 0.0,
+            escape: false,
             threatened: Flag::default(),
         }
     }
@@ -163,9 +162,42 @@ impl ClearanceCritic {
     }
 }
 
+/// The default cap of the clearance score, m (chosen).
+pub const DEFAULT_CAP_M: f64 = 2.0;
+
+/// The clearance critic's parameters: `cap_m` (the score's cap, m, > 0, default
+/// [`DEFAULT_CAP_M`]) and the gate's ([`GATE_PARAMS`], read by [`GateOptions::from_params`]).
+pub const PARAMS: [&str; 8] = [
+    "cap_m",
+    GATE_PARAMS[0],
+    GATE_PARAMS[1],
+    GATE_PARAMS[2],
+    GATE_PARAMS[3],
+    GATE_PARAMS[4],
+    GATE_PARAMS[5],
+    GATE_PARAMS[6],
+];
+
+/// The registry entry of the clearance critic.
+pub const DEF: CriticDef = CriticDef {
+    name: "clearance",
+    params: &PARAMS,
+    build,
+};
+
+/// The score's cap from the parameters, m (errors name the key that gave it).
+pub fn cap_m(p: &CriticParams) -> crate::Result<f64> {
+    p.number("cap_m", DEFAULT_CAP_M, positive)
+}
+
+fn build(p: &CriticParams) -> crate::Result<Box<dyn Critic>> {
+    let cap = cap_m(p)?;
+    Ok(Box::new(GateOptions::from_params(p)?.critic(cap)))
+}
+
 impl Default for ClearanceCritic {
     fn default() -> Self {
-        ClearanceCritic::new(2.0)
+        ClearanceCritic::new(DEFAULT_CAP_M)
     }
 }
 
@@ -186,6 +218,14 @@ impl Critic for ClearanceCritic {
         self.threatened.0.load(Ordering::Relaxed)
     }
 
+    fn escapes(&self) -> bool {
+        self.escape
+    }
+
+    fn predicted_poses(&self, rollout_poses: usize, dt_s: f64) -> usize {
+        rollout_poses + self.extra_poses(dt_s)
+    }
+
     fn prepare(&mut self, ctx: &LocalContext<'_>) {
         let cap = self.cap_eff(ctx);
         let r = ctx.limits.radius_m;
@@ -201,7 +241,7 @@ impl Critic for ClearanceCritic {
         for (j, o) in ctx.obstacles.iter().enumerate() {
             let d = (o.x_m - x0[0]).hypot(o.y_m - x0[1]);
             g0 = g0.min(d - r - o.radius_m);
-            let travel = if ctx.predict_obstacles {
+            let travel = if ctx.predicts() {
                 (o.speed_mps() + self.growth_mps) * horizon
             } else {
                 0.0
@@ -217,32 +257,9 @@ impl Critic for ClearanceCritic {
         for &j in &self.near {
             let o = &ctx.obstacles[j];
             let start = self.discs.x_m.len();
-            // a disc farther from every static obstacle than it can travel cannot reflect:
-            // then the straight line is the simulator's motion
-            let bounces = ctx.predict_obstacles
-                && self.reflect
-                && ctx.map.clearance_m(o.x_m, o.y_m) - o.radius_m
-                    <= o.speed_mps() * kk as f64 * dt + 1e-9;
-            if bounces {
-                let mut m = MovingObstacle {
-                    x_m: o.x_m,
-                    y_m: o.y_m,
-                    vx_mps: o.vx_mps,
-                    vy_mps: o.vy_mps,
-                    radius_m: o.radius_m,
-                };
-                for _ in 1..=kk {
-                    m.step(ctx.map, dt);
-                    self.discs.x_m.push(m.x_m);
-                    self.discs.y_m.push(m.y_m);
-                }
-            } else {
-                for k in 1..=kk {
-                    let p = o.at(k as f64 * dt, ctx.predict_obstacles);
-                    self.discs.x_m.push(p[0]);
-                    self.discs.y_m.push(p[1]);
-                }
-            }
+            // the cycle's shared prediction (snapshot, constant velocity or reflected)
+            self.discs.x_m.extend_from_slice(&ctx.prediction.xs(j)[..kk]);
+            self.discs.y_m.extend_from_slice(&ctx.prediction.ys(j)[..kk]);
             let (mut b, pad) = ([o.x_m, o.x_m, o.y_m, o.y_m], r + o.radius_m + cap);
             for (&x, &y) in self.discs.x_m[start..].iter().zip(&self.discs.y_m[start..]) {
                 b = [b[0].min(x), b[1].max(x), b[2].min(y), b[3].max(y)];
@@ -481,24 +498,9 @@ impl Critic for ClearanceCritic {
         self.threatened
             .0
             .store(!out.is_empty() && !any_free, Ordering::Relaxed);
-        if self.tiered && !tiers.is_empty() && tiers.iter().all(|t| t.0.is_finite()) {
-            // no rollout keeps the margin: keep those that never touch (gap > HIT_GAP_M),
-            // else those whose first touch comes latest, unless even that comes within the
-            // braking time (then every rollout is illegal: maximum braking)
-            let latest = tiers.iter().fold(0.0f64, |a, t| a.max(t.1));
+        if self.tiered {
             let brake_s = ctx.state.v_mps.max(0.0) / ctx.limits.max_accel_mps2 + dt;
-            for (o, &(_, t, deep)) in out.iter_mut().zip(&tiers) {
-                let keep = if latest.is_infinite() {
-                    t.is_infinite()
-                } else {
-                    latest > brake_s + 1e-9 && t >= latest - self.tier_tolerance_s - 1e-9
-                };
-                *o = if keep {
-                    Score::Value(deep.min(self.cap_m))
-                } else {
-                    Score::Illegal("collision")
-                };
-            }
+            keep_latest_tier(out, &tiers, brake_s, self.tier_tolerance_s, self.cap_m);
         }
     }
 }
@@ -539,9 +541,6 @@ fn in_window(rects: &[[u32; 4]], w: [u32; 4], res: f64, out: &mut Vec<[f64; 4]>)
         }
     }
 }
-
-/// A gap at or below this is a touch for the time-to-contact tiers, m.
-const HIT_GAP_M: f64 = 0.02;
 
 /// `a.max(b)` for non-NaN operands, as one `maxsd`/`maxpd`.
 #[inline(always)]

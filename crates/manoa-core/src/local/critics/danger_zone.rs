@@ -38,7 +38,8 @@
 //!
 //! Moving obstacles are always predicted here (their headings are the point of the term).
 
-use super::{Critic, Score};
+use super::params::finite;
+use super::{Critic, CriticDef, CriticParams, Score};
 use crate::local::context::{LocalContext, dist};
 use crate::local::robot::wrap_angle;
 use std::f64::consts::FRAC_PI_2;
@@ -134,6 +135,27 @@ pub struct DangerZoneCritic {
     brak0_m: f64,
     statics: StaticCells,
     moving: Vec<MovingPoint>,
+}
+
+/// The danger-zone critic's parameters: `beta_distance` and `beta_angle` (β1, β2 of Eq. 35,
+/// finite, default 0.5 each) and `include_static` (Eqs. 44–46, default true).
+pub const PARAMS: [&str; 3] = ["beta_distance", "beta_angle", "include_static"];
+
+/// The registry entry of the danger-zone critic.
+pub const DEF: CriticDef = CriticDef {
+    name: "danger_zone",
+    params: &PARAMS,
+    build,
+};
+
+fn build(p: &CriticParams) -> crate::Result<Box<dyn Critic>> {
+    let d = DangerZoneCritic::default();
+    Ok(Box::new(DangerZoneCritic {
+        beta_distance: p.number("beta_distance", d.beta_distance, finite)?,
+        beta_angle: p.number("beta_angle", d.beta_angle, finite)?,
+        include_static: p.flag("include_static", d.include_static)?,
+        ..d
+    }))
 }
 
 impl Default for DangerZoneCritic {

@@ -3,7 +3,7 @@
 //! `1.5 · |x0 − goal_i| − |x_end − goal_i|`, where `x0` is the robot position and `x_end` the
 //! rollout end point. Units: metres. Stateless.
 
-use super::{Critic, Score};
+use super::{Critic, CriticDef, CriticParams, Score};
 use crate::local::context::{LocalContext, dist};
 
 /// Eq. 31's factor on the current distance (`3/2`, paper).
@@ -12,6 +12,17 @@ pub const GOAL_DISTANCE_FACTOR: f64 = 1.5;
 /// The goal-distance critic (see the module docs).
 #[derive(Debug, Clone, Default)]
 pub struct GoalDistanceCritic;
+
+/// The registry entry of the goal distance critic (no parameters).
+pub const DEF: CriticDef = CriticDef {
+    name: "goal_distance",
+    params: &[],
+    build,
+};
+
+fn build(_: &CriticParams) -> crate::Result<Box<dyn Critic>> {
+    Ok(Box::new(GoalDistanceCritic))
+}
 
 impl Critic for GoalDistanceCritic {
     fn name(&self) -> &'static str {

@@ -3,13 +3,24 @@
 //! `π − |wrap(θ_end − atan2(goal_i − x_end))|`: how well the rollout's final heading points
 //! from its end point to the interim goal. Units: radians, in `[0, π]`. Stateless.
 
-use super::{Critic, Score};
+use super::{Critic, CriticDef, CriticParams, Score};
 use crate::local::context::LocalContext;
 use crate::local::robot::wrap_angle;
 
 /// The heading critic (see the module docs).
 #[derive(Debug, Clone, Default)]
 pub struct HeadingCritic;
+
+/// The registry entry of the heading critic (no parameters).
+pub const DEF: CriticDef = CriticDef {
+    name: "heading",
+    params: &[],
+    build,
+};
+
+fn build(_: &CriticParams) -> crate::Result<Box<dyn Critic>> {
+    Ok(Box::new(HeadingCritic))
+}
 
 impl Critic for HeadingCritic {
     fn name(&self) -> &'static str {

@@ -1,6 +1,12 @@
 //! Critics: each scores every candidate of a cycle into one column (higher is better), or
 //! marks it [`Score::Illegal`]. Weights live outside the critics, in the
-//! [`Evaluator`](super::Evaluator).
+//! [`Evaluator`](super::Evaluator); which critics a planner runs, with which weights and
+//! parameters, is data ([`crate::local::presets`]).
+//!
+//! Each critic's file owns its parameters: it declares their names and builds the critic from
+//! them in its [`CriticDef`] (`pub const DEF`), the entry [`CRITICS`] lists. Adding a critic is
+//! one file with its `DEF`, its module name in the [`registry!`] line below, and a line in the
+//! presets that run it (`docs/paper-notes.md`, "Critics as data").
 //!
 //! | critic | paper symbol | equations |
 //! | --- | --- | --- |
@@ -11,14 +17,28 @@
 //! | [`goal_distance`] | dist_goal(v, ω) | 31 |
 //! | [`danger_zone`] | devi_danger(v, ω) | 32–46 |
 
-pub mod clearance;
-pub mod danger_zone;
+pub mod clearance_gate;
 pub mod extension;
-pub mod goal_distance;
-pub mod heading;
 pub mod moving_gap;
-pub mod path_following;
-pub mod velocity;
+pub mod params;
+
+/// Declares the critic modules and lists their [`CriticDef`]s in [`CRITICS`], in this order.
+macro_rules! registry {
+    ($($m:ident),* $(,)?) => {
+        $(pub mod $m;)*
+        /// Every critic's registry entry (the names a preset or `planner.critics` may use).
+        pub const CRITICS: &[CriticDef] = &[$($m::DEF),*];
+    };
+}
+
+registry!(
+    clearance,
+    heading,
+    velocity,
+    path_following,
+    goal_distance,
+    danger_zone
+);
 
 pub use clearance::ClearanceCritic;
 pub use danger_zone::DangerZoneCritic;
@@ -27,7 +47,32 @@ pub use heading::HeadingCritic;
 pub use path_following::PathFollowingCritic;
 pub use velocity::VelocityCritic;
 
+pub use params::{CriticParams, ParamValue};
+
 use super::context::LocalContext;
+
+/// A critic's registry entry: its name, its parameters' names and how it is built from them
+/// (the parameters are checked against `params` before `build` sees them).
+#[derive(Debug, Clone, Copy)]
+pub struct CriticDef {
+    /// The critic's name, e.g. `"goal_distance"` (the key of `planner.critics` and `weights`).
+    pub name: &'static str,
+    /// Its parameters' names (`planner.critics.<name>.<param>`).
+    pub params: &'static [&'static str],
+    /// Builds the critic; unset parameters take the critic's defaults; errors name the key that
+    /// gave the value.
+    pub build: fn(&CriticParams) -> crate::Result<Box<dyn Critic>>,
+}
+
+/// The registry entry of the critic called `name`.
+pub fn find(name: &str) -> Option<&'static CriticDef> {
+    CRITICS.iter().find(|d| d.name == name)
+}
+
+/// The registered critics' names, in [`CRITICS`]' order.
+pub fn names() -> Vec<&'static str> {
+    CRITICS.iter().map(|d| d.name).collect()
+}
 
 /// One critic's verdict on one candidate.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -68,8 +113,19 @@ pub trait Critic: Send + Sync {
     }
     /// After [`Critic::score`], for a gate: whether it found no candidate free of contact over
     /// the whole horizon (default false). The planner may then widen its candidates (IDWA+'s
-    /// escape, [`crate::local::GateOptions::escape`]).
+    /// escape, [`clearance_gate::GateOptions::escape`]).
     fn threatened(&self) -> bool {
         false
+    }
+    /// For a gate: whether the planner escapes when it is [`Critic::threatened`] (default
+    /// false; IDWA+'s clearance gate, [`clearance_gate::GateOptions::escape`]).
+    fn escapes(&self) -> bool {
+        false
+    }
+    /// How many poses of the cycle's shared obstacle prediction ([`crate::local::Prediction`])
+    /// this critic reads, for rollouts of `rollout_poses` poses after the start, `dt_s` apart
+    /// (default 0: none).
+    fn predicted_poses(&self, _rollout_poses: usize, _dt_s: f64) -> usize {
+        0
     }
 }

@@ -2,12 +2,23 @@
 //!
 //! The candidate's linear speed `v`, m/s. Stateless.
 
-use super::{Critic, Score};
+use super::{Critic, CriticDef, CriticParams, Score};
 use crate::local::context::LocalContext;
 
 /// The velocity critic (see the module docs).
 #[derive(Debug, Clone, Default)]
 pub struct VelocityCritic;
+
+/// The registry entry of the velocity critic (no parameters).
+pub const DEF: CriticDef = CriticDef {
+    name: "velocity",
+    params: &[],
+    build,
+};
+
+fn build(_: &CriticParams) -> crate::Result<Box<dyn Critic>> {
+    Ok(Box::new(VelocityCritic))
+}
 
 impl Critic for VelocityCritic {
     fn name(&self) -> &'static str {
