@@ -3,7 +3,7 @@
 //! `1.5 · |x0 − goal_i| − |x_end − goal_i|`, where `x0` is the robot position and `x_end` the
 //! rollout end point. Units: metres. Stateless.
 
-use super::{Critic, CriticDef, CriticParams, Score};
+use super::{Critic, CriticDef, Score, without_params};
 use crate::local::context::{LocalContext, dist};
 
 /// Eq. 31's factor on the current distance (`3/2`, paper).
@@ -17,12 +17,8 @@ pub struct GoalDistanceCritic;
 pub const DEF: CriticDef = CriticDef {
     name: "goal_distance",
     params: &[],
-    build,
+    build: without_params::<GoalDistanceCritic>,
 };
-
-fn build(_: &CriticParams) -> crate::Result<Box<dyn Critic>> {
-    Ok(Box::new(GoalDistanceCritic))
-}
 
 impl Critic for GoalDistanceCritic {
     fn name(&self) -> &'static str {

@@ -3,7 +3,7 @@
 //! `π − |wrap(θ_end − atan2(goal_i − x_end))|`: how well the rollout's final heading points
 //! from its end point to the interim goal. Units: radians, in `[0, π]`. Stateless.
 
-use super::{Critic, CriticDef, CriticParams, Score};
+use super::{Critic, CriticDef, Score, without_params};
 use crate::local::context::LocalContext;
 use crate::local::robot::wrap_angle;
 
@@ -15,12 +15,8 @@ pub struct HeadingCritic;
 pub const DEF: CriticDef = CriticDef {
     name: "heading",
     params: &[],
-    build,
+    build: without_params::<HeadingCritic>,
 };
-
-fn build(_: &CriticParams) -> crate::Result<Box<dyn Critic>> {
-    Ok(Box::new(HeadingCritic))
-}
 
 impl Critic for HeadingCritic {
     fn name(&self) -> &'static str {

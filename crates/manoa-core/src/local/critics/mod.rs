@@ -69,6 +69,13 @@ pub fn find(name: &str) -> Option<&'static CriticDef> {
     CRITICS.iter().find(|d| d.name == name)
 }
 
+/// [`CriticDef::build`] of a critic without parameters: its default.
+pub fn without_params<C: Critic + Default + 'static>(
+    _: &CriticParams,
+) -> crate::Result<Box<dyn Critic>> {
+    Ok(Box::new(C::default()))
+}
+
 /// The registered critics' names, in [`CRITICS`]' order.
 pub fn names() -> Vec<&'static str> {
     CRITICS.iter().map(|d| d.name).collect()

@@ -8,7 +8,7 @@
 //! the robot's `safety_distance_m`. A degenerate segment (`start_i = goal_i`) has `P = goal_i`.
 //! Stateless.
 
-use super::{Critic, CriticDef, CriticParams, Score};
+use super::{Critic, CriticDef, Score, without_params};
 use crate::local::context::{LocalContext, dist};
 
 /// Eq. 29's factor on `r_obstacle` when `x_end = start_i` (paper: 5).
@@ -60,12 +60,8 @@ pub fn dist_line(start: [f64; 2], goal: [f64; 2], end: [f64; 2], r_obstacle_m: f
 pub const DEF: CriticDef = CriticDef {
     name: "path_following",
     params: &[],
-    build,
+    build: without_params::<PathFollowingCritic>,
 };
-
-fn build(_: &CriticParams) -> crate::Result<Box<dyn Critic>> {
-    Ok(Box::new(PathFollowingCritic))
-}
 
 impl Critic for PathFollowingCritic {
     fn name(&self) -> &'static str {

@@ -2,7 +2,7 @@
 //!
 //! The candidate's linear speed `v`, m/s. Stateless.
 
-use super::{Critic, CriticDef, CriticParams, Score};
+use super::{Critic, CriticDef, Score, without_params};
 use crate::local::context::LocalContext;
 
 /// The velocity critic (see the module docs).
@@ -13,12 +13,8 @@ pub struct VelocityCritic;
 pub const DEF: CriticDef = CriticDef {
     name: "velocity",
     params: &[],
-    build,
+    build: without_params::<VelocityCritic>,
 };
-
-fn build(_: &CriticParams) -> crate::Result<Box<dyn Critic>> {
-    Ok(Box::new(VelocityCritic))
-}
 
 impl Critic for VelocityCritic {
     fn name(&self) -> &'static str {
