@@ -6,8 +6,10 @@
 //! the border analytically, the blocked squares near the rollout by point-to-square distance,
 //! over the map's boundary rectangles [`crate::grid::DistanceField::boundary_rects`], each the
 //! minimum over its squares) or moving-obstacle disc — where the obstacle is now (DWA's
-//! snapshot) or predicted at constant velocity at the pose's time (IDWA). The score is the
-//! rollout's minimum gap, capped at `cap_m` (metres).
+//! snapshot) or predicted at constant velocity at the pose's time (IDWA), as the cycle's shared
+//! [`crate::local::Prediction`] gives them (the critic reads [`Critic::predicted_poses`] of its
+//! poses: the rollout's and the extension's; a context must carry at least that many). The score
+//! is the rollout's minimum gap, capped at `cap_m` (metres).
 //!
 //! **Admissibility** (Fox, Burgard & Thrun 1997's admissible velocities). A rollout *meets*
 //! an obstacle at the first pose whose gap is below the safety margin `safety_distance_m`

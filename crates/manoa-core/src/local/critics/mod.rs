@@ -5,7 +5,7 @@
 //!
 //! Each critic's file owns its parameters: it declares their names and builds the critic from
 //! them in its [`CriticDef`] (`pub const DEF`), the entry [`CRITICS`] lists. Adding a critic is
-//! one file with its `DEF`, its module name in the [`registry!`] line below, and a line in the
+//! one file with its `DEF`, its module name in the `registry!` line below, and a line in the
 //! presets that run it (`docs/paper-notes.md`, "Critics as data").
 //!
 //! | critic | paper symbol | equations |
