@@ -8,7 +8,7 @@
 //! the robot's `safety_distance_m`. A degenerate segment (`start_i = goal_i`) has `P = goal_i`.
 //! Stateless.
 
-use super::{Critic, Score};
+use super::{Critic, CriticDef, Score, without_params};
 use crate::local::context::{LocalContext, dist};
 
 /// Eq. 29's factor on `r_obstacle` when `x_end = start_i` (paper: 5).
@@ -55,6 +55,13 @@ pub fn dist_line(start: [f64; 2], goal: [f64; 2], end: [f64; 2], r_obstacle_m: f
     };
     len / SEGMENT_DIVISOR - dl0
 }
+
+/// The registry entry of the path following critic (no parameters).
+pub const DEF: CriticDef = CriticDef {
+    name: "path_following",
+    params: &[],
+    build: without_params::<PathFollowingCritic>,
+};
 
 impl Critic for PathFollowingCritic {
     fn name(&self) -> &'static str {
