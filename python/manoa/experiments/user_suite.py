@@ -144,14 +144,22 @@ def run_trial(trial: Trial, scenario_json: str, source: str, base_dir: str,
     failure classes from the trace, which is always kept in memory)."""
     from ..simulate import write_lines_atomic
 
+    out, lines = _row_and_trace(scenario_json, source, base_dir, seed_rule, trial.seed)
+    if trace_path is not None and lines is not None:
+        write_lines_atomic(trace_path, tag_trace(lines, trial))
+    return out
+
+
+def _row_and_trace(scenario_json: str, source: str, base_dir: str,
+                   seed_rule: List[Tuple[str, Optional[List[str]]]], seed: int):
+    """A trial's row values (``wall_ms``: the simulation with its set-up and planning, not the metrics) and its
+    trace lines (always kept: the failure classes read them)."""
     t0 = time.perf_counter()
-    result = _simulate(scenario_json, source, base_dir, seed_rule, trial.seed, trace=True)
+    result = _simulate(scenario_json, source, base_dir, seed_rule, seed, trace=True)
     wall_ms = (time.perf_counter() - t0) * 1e3
-    if trace_path is not None and result.trace_lines is not None:
-        write_lines_atomic(trace_path, tag_trace(result.trace_lines, trial))
     out = row_values(result, result.trace_lines)
     out["wall_ms"] = round(wall_ms, 3)
-    return out
+    return out, result.trace_lines
 
 
 def tag_trace(lines: List[str], trial: Trial) -> List[str]:
@@ -380,9 +388,6 @@ def run_labels(spec: SuiteFile, labels: Dict[str, Any], seed: int, trace: bool =
     if combo is None:
         raise SuiteFileError(f"{spec.path}: no combination {want} (variations: "
                              + "; ".join(f"{v.name}: {', '.join(v.labels)}" for v in spec.variations) + ")")
-    t0 = time.perf_counter()
-    result = _simulate(combo.scenario.to_json(), combo.scenario.source, str(combo.scenario.base_dir),
-                       spec.seed_rule(), int(seed), trace=True)
-    out = row_values(result, result.trace_lines)
-    out["wall_ms"] = round((time.perf_counter() - t0) * 1e3, 3)
-    return out, (result.trace_lines if trace else None)
+    out, lines = _row_and_trace(combo.scenario.to_json(), combo.scenario.source, str(combo.scenario.base_dir),
+                                spec.seed_rule(), int(seed))
+    return out, (lines if trace else None)
