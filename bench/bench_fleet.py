@@ -1,7 +1,7 @@
 """Benchmark: one fleet step, per robot, in the circle swap — manoa beside ORCA (RVO2 via ``pyrvo``).
 
     python bench/bench_fleet.py [--sizes 4,8,16,32,64] [--planner idwa-plus] [--coordination]
-                                [--max-time 120] [--resolution 1.0] [--json]
+                                [--max-time 120] [--resolution 1.0] [--window "refine: {…}"] [--json]
 
 The scene: N robots (radius 0.3 m, 0.5 m/s) evenly on a circle of radius ``max(4, N / 2π)`` m (neighbours
 about 1 m apart) in an open square map of 1 m cells (``--resolution``: the same map in finer cells), each
@@ -55,7 +55,8 @@ def circle(n: int):
     return starts, goals, side
 
 
-def scenario_yaml(n: int, planner: str, coordination: bool, max_time_s: float, resolution_m: float = 1.0) -> str:
+def scenario_yaml(n: int, planner: str, coordination: bool, max_time_s: float, resolution_m: float = 1.0,
+                  window: str = "") -> str:
     starts, goals, side = circle(n)
     cells = int(round(side / resolution_m))
     robots = "\n".join(
@@ -66,15 +67,16 @@ def scenario_yaml(n: int, planner: str, coordination: bool, max_time_s: float, r
     return (f"map: {{width: {cells}, height: {cells}, coverage: 0.0, seed: 1, resolution_m: {resolution_m}}}\n"
             f"robots:\n{robots}\n"
             f"obstacles: {{count: 0, radius_m: 0.3, speed_mps: 0.3, seed: 1}}\n"
-            f"planner: {{name: {planner}}}\n{coord}"
+            f"planner: {{name: {planner}{', window: {' + window + '}' if window else ''}}}\n{coord}"
             f"sim: {{dt_s: {DT_S}, max_time_s: {max_time_s}, goal_tolerance_m: {GOAL_TOLERANCE_M}}}\n")
 
 
-def run_manoa(n: int, planner: str, coordination: bool, max_time_s: float, resolution_m: float = 1.0) -> dict:
+def run_manoa(n: int, planner: str, coordination: bool, max_time_s: float, resolution_m: float = 1.0,
+              window: str = "") -> dict:
     import manoa
     from manoa.scenario import parse_scenario
 
-    s = parse_scenario(scenario_yaml(n, planner, coordination, max_time_s, resolution_m))
+    s = parse_scenario(scenario_yaml(n, planner, coordination, max_time_s, resolution_m, window))
     t0 = time.process_time()
     r = manoa.simulate(s)
     cpu = time.process_time() - t0
@@ -131,15 +133,18 @@ def main(argv=None) -> int:
     ap.add_argument("--coordination", action="store_true", help="add coordination: {} to manoa's scenario")
     ap.add_argument("--max-time", type=float, default=120.0, help="time limit of each run, s")
     ap.add_argument("--resolution", type=float, default=1.0, help="manoa's map cell size, m (the same open map)")
+    ap.add_argument("--window", default="", help="manoa's planner.window keys, e.g. 'refine: {v_resolution_mps: "
+                    "0.03, yaw_rate_resolution_rps: 0.0873}' (coarse-to-fine sampling)")
     ap.add_argument("--json", action="store_true", help="print the rows as JSON lines too")
     a = ap.parse_args(argv)
     sizes = [int(x) for x in a.sizes.split(",")]
     print(f"circle swap, r = {RADIUS_M} m, {SPEED_MPS} m/s, dt {DT_S} s, planner {a.planner}"
-          f"{' + coordination' if a.coordination else ''}, {a.resolution:g} m cells, time limit {a.max_time:g} s")
+          f"{' + coordination' if a.coordination else ''}{', window {' + a.window + '}' if a.window else ''}, "
+          f"{a.resolution:g} m cells, time limit {a.max_time:g} s")
     print(f"{'N':>4} | {'manoa CPU µs/r-step':>20} {'(wall, sim alone)':>19} {'home':>7} {'all':>4} {'dl':>3}"
           f" | {'ORCA CPU µs/r-step':>19} {'home':>7} {'all':>4} | {'ratio':>7}")
     for n in sizes:
-        m = run_manoa(n, a.planner, a.coordination, a.max_time, a.resolution)
+        m = run_manoa(n, a.planner, a.coordination, a.max_time, a.resolution, a.window)
         o = run_orca(n, a.max_time)
         if "skipped" in o:
             orca, ratio = f"{'skipped':>19} {'':>7} {'':>4}", "   -"

@@ -4,7 +4,7 @@ the map and the planner), each run checked by the independent trace checker.
 
     python bench/fleet_heldout.py [--planner idwa] [--kinds door,bay,bays2,cross,circle8,circle16]
                                   [--runs 10] [--offset 0] [--coordination "plan_margin_m: 0.45"]
-                                  [--obstacles 0] [--default-time] [--out DIR]
+                                  [--obstacles 0] [--window "refine: {…}"] [--default-time] [--out DIR]
 
 Kinds (robots r = 0.3 m; each run ``t`` draws its geometry from ``random.Random(kind, t)``):
 
@@ -18,7 +18,8 @@ Kinds (robots r = 0.3 m; each run ``t`` draws its geometry from ``random.Random(
 Seeds 0–9 (``--offset 0``) were used to choose ``coordination.plan_margin_m``; report on others
 (``--offset 100``). The time limit is the longest start–goal distance at 0.1 m/s plus 60 s (``--default-time``:
 the scenario default, 300 s). Prints per kind: runs with every robot home without contact, robots home, the
-mean makespan of those runs, and the failed runs' statuses.
+mean makespan of those runs, the CPU of a robot-step (the runs' ``wall_ms`` over their ``robot_steps``) and the
+failed runs' statuses.
 """
 
 from __future__ import annotations
@@ -101,9 +102,10 @@ KINDS = {"door": door, "bay": lambda r: corridor(r, 1), "bays2": lambda r: corri
          "circle8": lambda r: circle(8, r), "circle16": lambda r: circle(16, r)}
 
 
-def scenario_text(map_name, robots, planner, coordination, obstacles, seed, max_time_s):
+def scenario_text(map_name, robots, planner, coordination, obstacles, seed, max_time_s, window=""):
     rows = "\n".join(f"  - {{start: {json.dumps(s)}, goal: {json.dumps(g)}, radius_m: 0.3}}" for s, g in robots)
-    text = (f"map: {map_name}\nrobots:\n{rows}\nplanner: {{name: {planner}}}\nglobal_planner: {{name: theta}}\n"
+    win = f", window: {{{window}}}" if window else ""
+    text = (f"map: {map_name}\nrobots:\n{rows}\nplanner: {{name: {planner}{win}}}\nglobal_planner: {{name: theta}}\n"
             f"coordination: {{{coordination}}}\n")
     if max_time_s is not None:
         text += f"sim: {{max_time_s: {max_time_s}}}\n"
@@ -120,6 +122,8 @@ def main(argv=None) -> int:
     ap.add_argument("--offset", type=int, default=0, help="first run index (0: the training seeds)")
     ap.add_argument("--coordination", default="", help="the coordination block's keys, e.g. 'plan_margin_m: 0.3'")
     ap.add_argument("--obstacles", type=int, default=0)
+    ap.add_argument("--window", default="", help="the planner's window keys, e.g. 'refine: {v_resolution_mps: 0.03, "
+                    "yaw_rate_resolution_rps: 0.0873}'")
     ap.add_argument("--default-time", action="store_true", help="no sim.max_time_s (the default, 300 s)")
     ap.add_argument("--out", default=None, help="folder for the maps, scenarios and traces (default: a temp dir)")
     a = ap.parse_args(argv)
@@ -127,6 +131,7 @@ def main(argv=None) -> int:
     out.mkdir(parents=True, exist_ok=True)
     for kind in a.kinds.split(","):
         all_home, home_sum, total, makespans, fails, t0 = 0, 0, 0, [], [], time.time()
+        wall_ms, robot_steps = 0.0, 0
         for t in range(a.offset, a.offset + a.runs):
             rng = random.Random(sum(map(ord, kind)) * 1000 + t)
             blocked, res, robots = KINDS[kind](rng)
@@ -134,11 +139,13 @@ def main(argv=None) -> int:
             _native.GridMap.from_array(blocked, resolution=res).save(str(mp))
             longest = max(math.dist(s[:2], g) for s, g in robots)
             limit = None if a.default_time else min(600, round(longest / 0.1 + 60))
-            text = scenario_text(mp.name, robots, a.planner, a.coordination, a.obstacles, t, limit)
+            text = scenario_text(mp.name, robots, a.planner, a.coordination, a.obstacles, t, limit, a.window)
             (out / f"{kind}-{t}-scenario.yaml").write_text(text)
             r = manoa.simulate(parse_scenario(text, source=f"{kind}-{t}", base_dir=out), trace=True)
             tp = out / f"{kind}-{t}-{a.planner}.jsonl"
             tp.write_text("\n".join(r.trace_lines) + "\n")
+            wall_ms += r.wall_ms
+            robot_steps += r.robot_steps
             home, contacts = home_and_contacts(tp)
             ok = home == len(robots) and contacts == 0
             all_home += ok
@@ -150,7 +157,8 @@ def main(argv=None) -> int:
                 fails.append((t, [x.status for x in r.robots]))
         mk = sum(makespans) / len(makespans) if makespans else math.nan
         print(f"{kind:9s} {a.planner:9s} runs all home {all_home}/{a.runs}  robots {home_sum}/{total}  "
-              f"makespan {mk:.1f} s  {time.time() - t0:.0f} s  failed {fails}", flush=True)
+              f"makespan {mk:.1f} s  {1e3 * wall_ms / max(robot_steps, 1):.0f} µs/robot-step (wall_ms)  "
+              f"{time.time() - t0:.0f} s  failed {fails}", flush=True)
     return 0
 
 

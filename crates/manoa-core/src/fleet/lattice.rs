@@ -12,10 +12,18 @@
 use crate::grid::GridMap;
 use crate::local::context::dist;
 use std::cmp::Ordering;
-use std::collections::BinaryHeap;
+use std::collections::{BTreeMap, BinaryHeap};
+use std::sync::{Arc, Mutex};
+
+/// Most heuristic tables a lattice keeps ([`Lattice::distances_cached`]); past it the cache
+/// starts afresh.
+const MAX_CACHED_TABLES: usize = 64;
+
+/// The heuristic tables of a lattice by their sources (point, initial distance's bits).
+type Tables = BTreeMap<Vec<(usize, u64)>, Arc<Vec<f64>>>;
 
 /// The lattice of one map for one clearance.
-#[derive(Debug, Clone)]
+#[derive(Debug)]
 pub struct Lattice {
     /// Step between neighbouring points, m.
     pub step_m: f64,
@@ -29,6 +37,23 @@ pub struct Lattice {
     free: Vec<bool>,
     /// Per point, a bit per move direction (see [`DIRS`]): the move keeps the clearance.
     moves: Vec<u8>,
+    /// [`Lattice::distances_from`]'s tables already computed (a re-planning asks for the same
+    /// goals again).
+    tables: Mutex<Tables>,
+}
+
+impl Clone for Lattice {
+    fn clone(&self) -> Self {
+        Lattice {
+            step_m: self.step_m,
+            nx: self.nx,
+            ny: self.ny,
+            offset_m: self.offset_m,
+            free: self.free.clone(),
+            moves: self.moves.clone(),
+            tables: Mutex::new(self.tables.lock().map(|t| t.clone()).unwrap_or_default()),
+        }
+    }
 }
 
 /// The 8 move directions `(di, dj)`, counter-clockwise from east (the grid planners' own).
@@ -72,7 +97,7 @@ impl Lattice {
         for j in 0..ny {
             for i in 0..nx {
                 let (x, y) = (offset + i as f64 * step, offset + j as f64 * step);
-                free[j * nx + i] = map.clearance_m(x, y) + EPS_M >= clearance_m;
+                free[j * nx + i] = map.clearance_capped_m(x, y, clearance_m) + EPS_M >= clearance_m;
             }
         }
         let mut lat = Lattice {
@@ -82,9 +107,11 @@ impl Lattice {
             offset_m: offset,
             free,
             moves: vec![0; nx * ny],
+            tables: Mutex::new(BTreeMap::new()),
         };
         // a move keeps the clearance if its end points do and the points between them, every
-        // quarter of a cell or less, do too
+        // quarter of a cell or less, do too (the clearance capped at the one needed: the same
+        // test, scanning only the cells within it)
         let samples =
             ((step * std::f64::consts::SQRT_2 / (map.resolution_m() / 4.0)).ceil() as usize).max(2);
         for id in 0..nx * ny {
@@ -103,8 +130,8 @@ impl Lattice {
                 let b = lat.point(n);
                 let ok = (1..samples).all(|s| {
                     let f = s as f64 / samples as f64;
-                    map.clearance_m(a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])) + EPS_M
-                        >= clearance_m
+                    let (x, y) = (a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]));
+                    map.clearance_capped_m(x, y, clearance_m) + EPS_M >= clearance_m
                 });
                 if ok {
                     bits |= 1 << d;
@@ -189,6 +216,23 @@ impl Lattice {
         out
     }
 
+    /// [`Lattice::distances_from`], computed once per set of sources and kept (the same
+    /// table).
+    pub fn distances_cached(&self, sources: &[(usize, f64)]) -> Arc<Vec<f64>> {
+        let key: Vec<(usize, u64)> = sources.iter().map(|&(s, d)| (s, d.to_bits())).collect();
+        if let Some(t) = self.tables.lock().ok().and_then(|t| t.get(&key).cloned()) {
+            return t;
+        }
+        let table = Arc::new(self.distances_from(sources));
+        if let Ok(mut t) = self.tables.lock() {
+            if t.len() >= MAX_CACHED_TABLES {
+                t.clear();
+            }
+            t.insert(key, table.clone());
+        }
+        table
+    }
+
     /// The shortest lattice distance from every point to the nearest of `sources` (point,
     /// initial distance), m (`∞` where unreachable): Dijkstra over the free moves (they are
     /// symmetric).
@@ -222,7 +266,8 @@ pub fn segment_clear(map: &GridMap, a: [f64; 2], b: [f64; 2], clearance_m: f64) 
     let n = ((dist(a, b) / (map.resolution_m() / 4.0)).ceil() as usize).max(1);
     (0..=n).all(|s| {
         let f = s as f64 / n as f64;
-        map.clearance_m(a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1])) + EPS_M >= clearance_m
+        let (x, y) = (a[0] + f * (b[0] - a[0]), a[1] + f * (b[1] - a[1]));
+        map.clearance_capped_m(x, y, clearance_m) + EPS_M >= clearance_m
     })
 }
 

@@ -114,16 +114,46 @@ pub fn pair_gaps(agents: &[Agent], margin_m: f64) -> Vec<Vec<f64>> {
     g
 }
 
+/// The lattices of one map by (step target, clearance), each built once and kept for the
+/// plannings that follow (a re-planning on the same map builds none). Only for one map: a
+/// world keeps its own ([`crate::sim::World::lattices`]).
+#[derive(Debug, Clone, Default)]
+pub struct Lattices(BTreeMap<(u64, u64), Lattice>);
+
+impl Lattices {
+    /// The lattice of `map` for `target_m` and `clearance_m`, built on first use.
+    pub fn get(&mut self, map: &GridMap, target_m: f64, clearance_m: f64) -> &Lattice {
+        self.0
+            .entry((target_m.to_bits(), clearance_m.to_bits()))
+            .or_insert_with(|| Lattice::new(map, target_m, clearance_m))
+    }
+}
+
 /// Plans every robot in `order` (see the module docs).
 pub fn schedule(map: &GridMap, agents: &[Agent], order: &[usize], p: &ScheduleParams) -> Schedule {
+    schedule_cached(map, agents, order, p, &mut Lattices::default())
+}
+
+/// [`schedule`] with the map's lattices kept in `cache` (the same plans).
+pub fn schedule_cached(
+    map: &GridMap,
+    agents: &[Agent],
+    order: &[usize],
+    p: &ScheduleParams,
+    cache: &mut Lattices,
+) -> Schedule {
     let n = agents.len();
     let gaps = pair_gaps(agents, p.margin_m);
-    let mut lattices: BTreeMap<u64, Lattice> = BTreeMap::new();
     for a in agents {
-        lattices
-            .entry(a.clearance_m.to_bits())
-            .or_insert_with(|| Lattice::new(map, p.lattice_m, a.clearance_m));
+        cache.get(map, p.lattice_m, a.clearance_m);
     }
+    let lattices: BTreeMap<u64, &Lattice> = agents
+        .iter()
+        .map(|a| {
+            let key = (p.lattice_m.to_bits(), a.clearance_m.to_bits());
+            (a.clearance_m.to_bits(), &cache.0[&key])
+        })
+        .collect();
     let pad = gaps.iter().flatten().copied().fold(0.0, f64::max).max(0.1);
     let (w, h) = map.size_m();
     let mut order = order.to_vec();
@@ -162,7 +192,7 @@ pub fn schedule(map: &GridMap, agents: &[Agent], order: &[usize], p: &SchedulePa
             let a = &agents[i];
             let q = Query {
                 map,
-                lattice: &lattices[&a.clearance_m.to_bits()],
+                lattice: lattices[&a.clearance_m.to_bits()],
                 clearance_m: a.clearance_m,
                 start: a.start,
                 goal: a.goal,

@@ -136,7 +136,7 @@ pub fn plan(
         return Err(Failure::Unattached);
     }
     let goal_links: BTreeMap<usize, f64> = goal_join.iter().copied().collect();
-    let h_dist = lat.distances_from(&goal_join);
+    let h_dist = lat.distances_cached(&goal_join);
     let v = q.speed_mps.max(1e-6);
     let pos = |u: usize| -> [f64; 2] {
         if u == start {

@@ -84,7 +84,12 @@ pub struct Evaluator {
     table: Vec<Score>,
     norm: Vec<f64>,
     admissible: Vec<usize>,
+    scales: Vec<Scale>,
 }
+
+/// How one column of the last [`Evaluator::evaluate`] was normalized: `(x − offset) / divisor`,
+/// or `None` when the column carried no preference (every value became 0).
+pub type Scale = Option<(f64, f64)>;
 
 impl std::fmt::Debug for Evaluator {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
@@ -126,6 +131,7 @@ impl Evaluator {
             table: Vec::new(),
             norm: Vec::new(),
             admissible: Vec::new(),
+            scales: Vec::new(),
         }
     }
 
@@ -186,8 +192,27 @@ impl Evaluator {
             .map(|(c, _)| c)
     }
 
+    /// The column scales of the last [`Evaluator::evaluate`] (one per critic that ran: weight
+    /// ≠ 0 or a gate, in evaluation order).
+    pub fn scales(&self) -> &[Scale] {
+        &self.scales
+    }
+
     /// Scores all candidates of `ctx`, drops illegal ones, normalizes, sums, picks the max.
     pub fn evaluate(&mut self, ctx: &LocalContext<'_>, record: bool) -> Outcome {
+        self.evaluate_scaled(ctx, record, None)
+    }
+
+    /// [`Evaluator::evaluate`], normalizing each column with the given scales (those of an
+    /// earlier evaluation of the same cycle, [`Evaluator::scales`]) instead of this candidate
+    /// set's own, after [`Critic::prepare_refined`]: the second stage of
+    /// [`crate::local::Refine`]. `None`: the set's own, as `evaluate`.
+    pub fn evaluate_scaled(
+        &mut self,
+        ctx: &LocalContext<'_>,
+        record: bool,
+        fixed: Option<&[Scale]>,
+    ) -> Outcome {
         let n = ctx.rollouts.len();
         let active: Vec<usize> = (0..self.critics.len())
             .filter(|&k| self.critics[k].1 != 0.0 || self.critics[k].0.is_gate())
@@ -197,7 +222,11 @@ impl Evaluator {
         self.table.resize(m * n, Score::Value(0.0));
         for (a, &k) in active.iter().enumerate() {
             let critic = &mut self.critics[k].0;
-            critic.prepare(ctx);
+            if fixed.is_some() {
+                critic.prepare_refined(ctx);
+            } else {
+                critic.prepare(ctx);
+            }
             critic.score(ctx, &mut self.table[a * n..(a + 1) * n]);
         }
         // admissibility and the rejection tally (first illegal critic per candidate)
@@ -229,6 +258,9 @@ impl Evaluator {
         // normalized columns over the admissible candidates
         self.norm.clear();
         self.norm.resize(m * na, 0.0);
+        if fixed.is_none() {
+            self.scales.clear();
+        }
         for (a, &k) in active.iter().enumerate() {
             let floor = self.critics[k].0.min_span();
             let col = &self.table[a * n..(a + 1) * n];
@@ -237,6 +269,12 @@ impl Evaluator {
                 .iter()
                 .map(|&c| col[c].value().unwrap_or(0.0));
             let out = &mut self.norm[a * na..(a + 1) * na];
+            if let Some(sc) = fixed {
+                for (o, x) in out.iter_mut().zip(vals) {
+                    *o = sc[a].map_or(0.0, |(off, div)| (x - off) / div);
+                }
+                continue;
+            }
             match self.normalization {
                 Normalization::MinMax => {
                     let (lo, hi) = vals
@@ -245,24 +283,24 @@ impl Evaluator {
                             (l.min(x), h.max(x))
                         });
                     let span = (hi - lo).max(floor);
+                    let spread = span > 1e-12 * (1.0 + hi.abs());
                     for (o, x) in out.iter_mut().zip(vals) {
-                        *o = if span > 1e-12 * (1.0 + hi.abs()) {
-                            (x - lo) / span
-                        } else {
-                            0.0
-                        };
+                        *o = if spread { (x - lo) / span } else { 0.0 };
                     }
+                    self.scales.push(spread.then_some((lo, span)));
                 }
                 Normalization::SumToOne => {
                     let s: f64 = vals.clone().sum();
                     for (o, x) in out.iter_mut().zip(vals) {
                         *o = if s.abs() > 1e-300 { x / s } else { 0.0 };
                     }
+                    self.scales.push((s.abs() > 1e-300).then_some((0.0, s)));
                 }
                 Normalization::None => {
                     for (o, x) in out.iter_mut().zip(vals) {
                         *o = x;
                     }
+                    self.scales.push(Some((0.0, 1.0)));
                 }
             }
         }

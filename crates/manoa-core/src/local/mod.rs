@@ -22,7 +22,7 @@ pub mod window;
 pub use context::{LocalContext, Observation, ObstacleView};
 pub use critics::clearance_gate::{ESCAPE_V_STEP_MPS, GateOptions, GateParams};
 pub use critics::{CriticDef, CriticParams, ParamValue};
-pub use evaluator::{CandidateRow, Decision, Evaluation, Evaluator, Normalization};
+pub use evaluator::{CandidateRow, Decision, Evaluation, Evaluator, Normalization, Scale};
 pub use guide::GuidePath;
 pub use planner::{
     LOCAL_PLANNER_NAMES, LocalPlanner, PlannerKind, PlannerParams, Predict, ResolvedCritic, dwa,
@@ -33,4 +33,4 @@ pub use presets::{Preset, PresetCritic};
 pub use robot::{RobotLimits, RobotState, wrap_angle};
 pub use rollout::Rollouts;
 pub use step_bench::StepBench;
-pub use window::{DynamicWindow, WindowParams};
+pub use window::{DynamicWindow, Refine, WindowParams};

@@ -4,7 +4,7 @@
 use super::context::{LocalContext, Observation};
 use super::critics::clearance_gate::{GateOptions, GateParams, escape_targets};
 use super::critics::{self, CriticDef, CriticParams, ParamValue, clearance};
-use super::evaluator::{Decision, Evaluator, Normalization};
+use super::evaluator::{Decision, Evaluator, Normalization, Outcome};
 use super::prediction::Prediction;
 use super::presets::{self, Preset};
 use super::robot::RobotLimits;
@@ -387,6 +387,9 @@ pub struct LocalPlanner {
     pub evaluator: Evaluator,
     cmds: Vec<(f64, f64)>,
     rollouts: Rollouts,
+    /// Stage 2 of [`crate::local::Refine`]: its commands and rollouts.
+    fine_cmds: Vec<(f64, f64)>,
+    fine: Rollouts,
     /// How the moving obstacles are predicted: the scenario's `predict` (or the preset's),
     /// `reflect` when the gate's [`GateOptions::reflect`] is on and obstacles are predicted.
     predict: Predict,
@@ -428,6 +431,8 @@ impl LocalPlanner {
             evaluator: ev,
             cmds: Vec::new(),
             rollouts: Rollouts::default(),
+            fine_cmds: Vec::new(),
+            fine: Rollouts::default(),
             predict,
             prediction: Prediction::default(),
             prediction_poses: 0,
@@ -521,11 +526,14 @@ impl LocalPlanner {
     pub fn command(&mut self, obs: &Observation<'_>, record: bool) -> Decision {
         let dt = self.window.dt_s;
         let win = DynamicWindow::new(&obs.state, &self.limits, dt);
-        win.sample(
+        let fine_res = [
             self.window.v_resolution_mps,
             self.window.yaw_rate_resolution_rps,
-            &mut self.cmds,
-        );
+        ];
+        let coarse = self.window.refine.map_or(fine_res, |r| {
+            [r.v_resolution_mps, r.yaw_rate_resolution_rps]
+        });
+        win.sample(coarse[0], coarse[1], &mut self.cmds);
         self.rollouts
             .generate(&obs.state, &self.cmds, self.window.steps(), dt);
         self.prediction.compute(
@@ -555,7 +563,38 @@ impl LocalPlanner {
                 ramped = true;
             }
         }
+        let mut candidates = self.cmds.len();
+        let mut fine_best = None;
+        if let (Some(_), Some(c), false, false) = (self.window.refine, out.best, ramped, threatened)
+        {
+            // stage 2 of coarse-to-fine sampling: the fine lattice near the stage-1 winner
+            let centre = (self.rollouts.v_mps[c], self.rollouts.omega_rps[c]);
+            self.fine_cmds.clear();
+            self.fine_cmds.push(centre);
+            let half = [coarse[0] / 2.0, coarse[1] / 2.0];
+            win.sample_near(centre, half, fine_res, &mut self.fine_cmds);
+            // none that stage 1 scored already
+            let stage1 = &self.cmds;
+            let mut k = 0;
+            self.fine_cmds.retain(|c| {
+                k += 1;
+                k == 1 || !stage1.contains(c)
+            });
+            if self.fine_cmds.len() > 1 {
+                candidates += self.fine_cmds.len() - 1;
+                self.fine
+                    .generate(&obs.state, &self.fine_cmds, self.window.steps(), dt);
+                let scales = self.evaluator.scales().to_vec();
+                let ctx = context(obs, self.limits, &self.prediction, &self.fine);
+                let fine = self.evaluator.evaluate_scaled(&ctx, record, Some(&scales));
+                if fine.best.is_some() {
+                    out = merge_stages(out, fine);
+                    fine_best = out.best;
+                }
+            }
+        }
         let (v, w, braking) = match out.best {
+            Some(c) if fine_best.is_some() => (self.fine.v_mps[c], self.fine.omega_rps[c], false),
             // a ramped target: its first step (the window's nearest speed)
             Some(c) if ramped => (
                 self.rollouts.v_mps[c].clamp(win.v_min_mps, win.v_max_mps),
@@ -573,11 +612,49 @@ impl LocalPlanner {
             omega_rps: w,
             braking,
             threatened,
-            candidates: self.cmds.len(),
+            candidates,
             admissible: out.admissible,
             rejections: out.rejections,
             evaluation: out.evaluation,
         }
+    }
+}
+
+/// The outcome of coarse-to-fine sampling from its two stages: stage 2's winner (an index into
+/// its candidates, the stage-1 winner being its first), both stages' admissible candidates and
+/// rejections (the stage-1 winner once), and the record's rows of both (stage 2's after stage
+/// 1's, without the repeated winner).
+fn merge_stages(first: Outcome, second: Outcome) -> Outcome {
+    let mut rejections = first.rejections;
+    for (name, reason, n) in second.rejections {
+        match rejections
+            .iter_mut()
+            .find(|(n2, r2, _)| *n2 == name && *r2 == reason)
+        {
+            Some(e) => e.2 += n,
+            None => rejections.push((name, reason, n)),
+        }
+    }
+    rejections.sort();
+    let evaluation = match (first.evaluation, second.evaluation) {
+        (Some(mut a), Some(b)) => {
+            let base = a.rows.len();
+            let w1 = a.winner;
+            a.rows.extend(b.rows.into_iter().skip(1));
+            a.winner = match b.winner {
+                Some(0) | None => w1,
+                Some(r) => Some(base + r - 1),
+            };
+            Some(a)
+        }
+        (a, _) => a,
+    };
+    Outcome {
+        best: second.best,
+        admissible: first.admissible + second.admissible.saturating_sub(1),
+        rejections,
+        evaluation,
+        threatened: first.threatened,
     }
 }
 

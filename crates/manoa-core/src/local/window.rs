@@ -15,6 +15,33 @@ pub struct WindowParams {
     pub predict_time_s: f64,
     /// Control period and rollout sampling step, s (0.1 s, usual).
     pub dt_s: f64,
+    /// Coarse-to-fine sampling (ours; off unless given): the window is first sampled at the
+    /// coarse steps of [`Refine`], then at the fine steps above within half a coarse step of
+    /// the first stage's winner (see [`Refine`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub refine: Option<Refine>,
+}
+
+/// Coarse-to-fine sampling of the window (ours, `planner.window.refine`): far fewer candidates
+/// than the full lattice, with its resolution near the winner.
+///
+/// Stage 1 samples the window at these coarse steps (every multiple inside each range plus the
+/// end points, as [`DynamicWindow::sample`]) and scores them as usual. Unless no stage-1
+/// candidate is free of contact over the horizon (then the planner's escape or braking acts as
+/// before) or none is admissible, stage 2 samples the fine lattice
+/// ([`WindowParams::v_resolution_mps`], [`WindowParams::yaw_rate_resolution_rps`]) within half a
+/// coarse step of the stage-1 winner (each axis), scores those candidates together with the
+/// winner (first, so it keeps a tie), normalizing each column with stage 1's scales (the
+/// window's spread, not the neighbourhood's), and the best of them is the command. The result
+/// differs from the full lattice's only where the full lattice's best lies outside the stage-1
+/// winner's neighbourhood (`docs/paper-notes.md`, "Coarse-to-fine sampling").
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Refine {
+    /// Stage 1's linear-speed step, m/s (≥ the fine step).
+    pub v_resolution_mps: f64,
+    /// Stage 1's yaw-rate step, rad/s (≥ the fine step).
+    pub yaw_rate_resolution_rps: f64,
 }
 
 impl Default for WindowParams {
@@ -24,6 +51,7 @@ impl Default for WindowParams {
             yaw_rate_resolution_rps: 1f64.to_radians(),
             predict_time_s: 3.0,
             dt_s: 0.1,
+            refine: None,
         }
     }
 }
@@ -49,6 +77,28 @@ impl WindowParams {
                     v,
                     "must be > 0",
                 ));
+            }
+        }
+        if let Some(r) = self.refine {
+            for (k, v, fine) in [
+                (
+                    "v_resolution_mps",
+                    r.v_resolution_mps,
+                    self.v_resolution_mps,
+                ),
+                (
+                    "yaw_rate_resolution_rps",
+                    r.yaw_rate_resolution_rps,
+                    self.yaw_rate_resolution_rps,
+                ),
+            ] {
+                if !(v.is_finite() && v >= fine) {
+                    return Err(crate::Error::param(
+                        format!("{prefix}refine.{k}"),
+                        v,
+                        format!("must be ≥ {prefix}{k} ({fine})"),
+                    ));
+                }
             }
         }
         if self.dt_s > self.predict_time_s {
@@ -124,6 +174,51 @@ impl DynamicWindow {
         for &v in &vs {
             for &w in &ws {
                 out.push((v, w));
+            }
+        }
+    }
+}
+
+impl DynamicWindow {
+    /// Stage 2 of [`Refine`]: appends to `out` (not cleared) the fine samples of the window —
+    /// multiples of `res` inside each range plus its end points, as [`DynamicWindow::sample`] —
+    /// within `half` (`[m/s, rad/s]`) of `centre` on each axis, except `centre` itself.
+    ///
+    /// ```
+    /// use manoa_core::local::DynamicWindow;
+    /// let w = DynamicWindow { v_min_mps: 0.0, v_max_mps: 0.1, omega_min_rps: -0.4, omega_max_rps: 0.4 };
+    /// let mut out = vec![(0.05, 0.0)];
+    /// w.sample_near((0.05, 0.0), [0.015, 0.025], [0.01, 0.01], &mut out);
+    /// assert_eq!(out.len(), 3 * 5); // v 0.04…0.06, ω −0.02…0.02; the centre once
+    /// ```
+    pub fn sample_near(
+        &self,
+        centre: (f64, f64),
+        half: [f64; 2],
+        res: [f64; 2],
+        out: &mut Vec<(f64, f64)>,
+    ) {
+        let near = |lo: f64, hi: f64, c: f64, h: f64, res: f64| {
+            let mut all = Vec::new();
+            axis(lo, hi, res, &mut all);
+            let eps = 1e-9 * res.max(1e-12);
+            all.retain(|&x| (x - c).abs() <= h + eps);
+            all
+        };
+        let vs = near(self.v_min_mps, self.v_max_mps, centre.0, half[0], res[0]);
+        let ws = near(
+            self.omega_min_rps,
+            self.omega_max_rps,
+            centre.1,
+            half[1],
+            res[1],
+        );
+        let (ev, ew) = (1e-9 * res[0].max(1e-12), 1e-9 * res[1].max(1e-12));
+        for &v in &vs {
+            for &w in &ws {
+                if (v - centre.0).abs() > ev || (w - centre.1).abs() > ew {
+                    out.push((v, w));
+                }
             }
         }
     }

@@ -278,10 +278,34 @@ pub fn dist_to_polyline(p: [f64; 2], poly: &[[f64; 2]]) -> f64 {
 /// The first run of samples of `a` within `gap` of the polyline `b`: (first index, index after
 /// the run or `None` if it lasts to the end).
 fn first_zone(a: &[[f64; 2]], b: &[[f64; 2]], gap: f64) -> Option<(usize, Option<usize>)> {
-    let first = a.iter().position(|&p| dist_to_polyline(p, b) < gap)?;
+    // a sample farther than `gap` (and a slack for rounding) from `b`'s bounding box is farther
+    // than `gap` from `b`: the same answer without the distance to every segment
+    let bb = b.iter().fold(
+        [
+            f64::INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NEG_INFINITY,
+        ],
+        |q, p| {
+            [
+                q[0].min(p[0]),
+                q[1].min(p[1]),
+                q[2].max(p[0]),
+                q[3].max(p[1]),
+            ]
+        },
+    );
+    let pad = gap + 1e-9 * (1.0 + gap);
+    let far = |p: &[f64; 2]| {
+        p[0] < bb[0] - pad || p[0] > bb[2] + pad || p[1] < bb[1] - pad || p[1] > bb[3] + pad
+    };
+    let first = a
+        .iter()
+        .position(|p| !far(p) && dist_to_polyline(*p, b) < gap)?;
     let end = a[first..]
         .iter()
-        .position(|&p| dist_to_polyline(p, b) >= gap)
+        .position(|p| far(p) || dist_to_polyline(*p, b) >= gap)
         .map(|k| first + k);
     Some((first, end))
 }

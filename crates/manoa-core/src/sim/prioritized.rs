@@ -6,7 +6,7 @@ use super::coordination::{CoordinationParams, ranks_by_length};
 use super::world::{RunStatus, World};
 use crate::fleet::execute::Executor;
 use crate::fleet::lattice::step_for;
-use crate::fleet::schedule::{Agent, ScheduleParams, schedule};
+use crate::fleet::schedule::{Agent, ScheduleParams, schedule_cached};
 use crate::local::GuidePath;
 
 /// Most states one robot's search expands (chosen: 400,000, about a second).
@@ -118,7 +118,7 @@ fn plan_all(
         delay_step_s: p.delay_step_s,
         random_restarts: p.random_restarts,
     };
-    let s = schedule(&world.map, &agents, &order, &sp);
+    let s = schedule_cached(&world.map, &agents, &order, &sp, &mut world.lattices);
     let tol = world.params.switch_tolerance_m;
     let mut planned = 0;
     for (i, plan) in s.plans.iter().enumerate() {

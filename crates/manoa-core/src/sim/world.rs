@@ -187,6 +187,8 @@ pub struct World {
     /// Under prioritized coordination, what re-planning needs
     /// ([`super::prioritized::replan_if_off`]).
     pub replanning: Option<super::prioritized::Replanning>,
+    /// The prioritized coordination's lattices of this world's map, kept between its plannings.
+    pub lattices: crate::fleet::schedule::Lattices,
     /// Wall time of the global planning that built this world (every robot's route), ms; set by
     /// the builder ([`super::scenario::Scenario::build_world`]), 0 otherwise.
     pub global_ms: f64,
@@ -224,6 +226,7 @@ impl World {
             clearance_caps_m: Vec::new(),
             executor: None,
             replanning: None,
+            lattices: Default::default(),
             plan_cmds: Vec::new(),
             plan_stale_s: Vec::new(),
             plan_fresh: Vec::new(),

@@ -203,6 +203,22 @@ impl Default for ClearanceCritic {
     }
 }
 
+impl ClearanceCritic {
+    /// The extension past `ctx`'s rollouts and the nearby discs whose padded box meets the box
+    /// of all of them, nearest first (`order_key`), so that the pruning's bound falls early (any
+    /// order gives the same gaps).
+    fn order_for(&mut self, ctx: &LocalContext<'_>, ke: usize) {
+        self.ext.compute(ctx.rollouts, ke);
+        let all = self.ext.all_m;
+        self.order.clear();
+        self.order
+            .extend((0..self.near.len()).filter(|&k| meets(&self.near_box[k].0, &all)));
+        let key = &self.order_key;
+        self.order
+            .sort_by(|&a, &b| key[a].total_cmp(&key[b]).then(a.cmp(&b)));
+    }
+}
+
 impl Critic for ClearanceCritic {
     fn name(&self) -> &'static str {
         "clearance"
@@ -226,6 +242,15 @@ impl Critic for ClearanceCritic {
 
     fn predicted_poses(&self, rollout_poses: usize, dt_s: f64) -> usize {
         rollout_poses + self.extra_poses(dt_s)
+    }
+
+    /// Stage 2 of [`crate::local::Refine`]: the discs, squares and margin of the window's
+    /// prepare (a superset of what these rollouts can meet within the cap: their speeds are
+    /// inside the window's, so the terms left out are beyond the cap and change no verdict or
+    /// value); only the extension and the discs' order follow the new rollouts.
+    fn prepare_refined(&mut self, ctx: &LocalContext<'_>) {
+        let ke = self.extra_poses(ctx.rollouts.dt_s());
+        self.order_for(ctx, ke);
     }
 
     fn prepare(&mut self, ctx: &LocalContext<'_>) {
@@ -272,22 +297,13 @@ impl Critic for ClearanceCritic {
                 r + o.radius_m,
             ));
         }
-        // nearest first, so that the pruning's bound falls early (any order gives the same gaps)
-        self.ext.compute(ctx.rollouts, ke);
-        // only discs whose padded box meets the box of all rollouts
-        let all = self.ext.all_m;
-        self.order.clear();
-        self.order
-            .extend((0..self.near.len()).filter(|&k| meets(&self.near_box[k].0, &all)));
         self.order_key.clear();
         self.order_key.extend(self.near.iter().map(|&j| {
             let o = &ctx.obstacles[j];
             let (dx, dy) = (o.x_m - x0[0], o.y_m - x0[1]);
             (dx * dx + dy * dy).sqrt() - o.radius_m
         }));
-        let key = &self.order_key;
-        self.order
-            .sort_by(|&a, &b| key[a].total_cmp(&key[b]).then(a.cmp(&b)));
+        self.order_for(ctx, ke);
         // blocked cells (inside the map; the border is exact and analytic) within reach
         self.squares.clear();
         let res = ctx.map.resolution_m();

@@ -206,6 +206,8 @@ impl Critic for DangerZoneCritic {
         "danger_zone"
     }
 
+    /// Its per-cycle data depend on the state, the obstacles and the horizon only.
+    fn prepare_refined(&mut self, _ctx: &LocalContext<'_>) {}
     fn prepare(&mut self, ctx: &LocalContext<'_>) {
         let l = &ctx.limits;
         self.brak0_m = braking_distance_m(ctx.state.v_mps, l.max_accel_mps2, l.safety_distance_m);

@@ -106,6 +106,13 @@ pub trait Critic: Send + Sync {
     fn name(&self) -> &'static str;
     /// Called once per control cycle before scoring (precompute per-cycle data here).
     fn prepare(&mut self, _ctx: &LocalContext<'_>) {}
+    /// Called instead of [`Critic::prepare`] when the same cycle's candidates are scored again
+    /// on new rollouts inside the window already prepared for (stage 2 of
+    /// [`crate::local::Refine`]: the same observation, no faster speed, the same horizon).
+    /// Default: prepare again.
+    fn prepare_refined(&mut self, ctx: &LocalContext<'_>) {
+        self.prepare(ctx);
+    }
     /// Scores every candidate of `ctx.rollouts` into `out` (one entry per candidate).
     fn score(&self, ctx: &LocalContext<'_>, out: &mut [Score]);
     /// Whether the critic must run even at weight 0 because it rejects candidates (a gate).

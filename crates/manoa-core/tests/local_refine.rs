@@ -1,0 +1,174 @@
+//! Coarse-to-fine sampling (`planner.window.refine`, ours): stage 1 on a coarse lattice, stage 2
+//! on the fine lattice near its winner, both stages scored with stage 1's column scales.
+
+use manoa_core::GridMap;
+use manoa_core::local::{
+    LocalPlanner, Observation, ObstacleView, PlannerKind, PlannerParams, Refine, RobotLimits,
+    RobotState, WindowParams,
+};
+use manoa_core::rng_from_seed;
+use rand::RngExt;
+
+const COARSE: Refine = Refine {
+    v_resolution_mps: 0.03,
+    yaw_rate_resolution_rps: 0.0873,
+};
+
+fn planner(kind: PlannerKind, refine: Option<Refine>) -> LocalPlanner {
+    let params = PlannerParams {
+        window: WindowParams {
+            refine,
+            ..WindowParams::default()
+        },
+        ..Default::default()
+    };
+    LocalPlanner::new(kind, RobotLimits::default(), &params).unwrap()
+}
+
+/// One cycle's robot state, the discs it senses and its interim goal.
+type Cycle = (RobotState, Vec<ObstacleView>, [f64; 2]);
+
+/// Random cycles: a robot somewhere in a 12 m room with a pillar, moving, among 0–6 discs.
+fn cycles(n: usize) -> (GridMap, Vec<Cycle>) {
+    let mut map = GridMap::new(24, 24, 0.5).unwrap();
+    for j in 10..14 {
+        for i in 10..14 {
+            map.set_blocked(i, j, true);
+        }
+    }
+    let mut rng = rng_from_seed(7);
+    let mut out = Vec::new();
+    while out.len() < n {
+        let (x, y) = (rng.random_range(1.0..11.0), rng.random_range(1.0..11.0));
+        if map.clearance_m(x, y) < 0.6 {
+            continue;
+        }
+        let mut s = RobotState::at_rest(x, y, rng.random_range(-3.1..3.1));
+        s.v_mps = rng.random_range(0.0..0.5);
+        s.omega_rps = rng.random_range(-0.5..0.5);
+        let obstacles: Vec<ObstacleView> = (0..rng.random_range(0..7usize))
+            .map(|_| ObstacleView {
+                x_m: x + rng.random_range(-3.0..3.0),
+                y_m: y + rng.random_range(-3.0..3.0),
+                vx_mps: rng.random_range(-0.3..0.3),
+                vy_mps: rng.random_range(-0.3..0.3),
+                radius_m: 0.3,
+            })
+            .filter(|o| (o.x_m - x).hypot(o.y_m - y) > 0.9)
+            .collect();
+        let goal = [rng.random_range(1.0..11.0), rng.random_range(1.0..11.0)];
+        out.push((s, obstacles, goal));
+    }
+    (map, out)
+}
+
+fn observe<'a>(map: &'a GridMap, c: &'a Cycle) -> Observation<'a> {
+    Observation {
+        map,
+        state: c.0,
+        interim_start_m: c.0.position(),
+        interim_goal_m: c.2,
+        obstacles: &c.1,
+    }
+}
+
+/// On the fine lattice: a multiple of the fine step, or an end of the window's range.
+fn on_fine_lattice(x: f64, res: f64, ends: [f64; 2]) -> bool {
+    ((x / res).round() * res - x).abs() < 1e-9 || ends.iter().any(|e| (e - x).abs() < 1e-12)
+}
+
+#[test]
+fn coarse_equal_to_fine_changes_nothing() {
+    let (map, cs) = cycles(40);
+    let fine = WindowParams::default();
+    let same = Refine {
+        v_resolution_mps: fine.v_resolution_mps,
+        yaw_rate_resolution_rps: fine.yaw_rate_resolution_rps,
+    };
+    for kind in [PlannerKind::Dwa, PlannerKind::Idwa, PlannerKind::IdwaPlus] {
+        let (mut a, mut b) = (planner(kind, None), planner(kind, Some(same)));
+        for c in &cs {
+            let (da, db) = (
+                a.command(&observe(&map, c), false),
+                b.command(&observe(&map, c), false),
+            );
+            assert_eq!(
+                (da.v_mps, da.omega_rps, da.braking),
+                (db.v_mps, db.omega_rps, db.braking)
+            );
+            assert_eq!(da.candidates, db.candidates);
+        }
+    }
+}
+
+#[test]
+fn refined_commands_are_fine_and_the_best_of_both_stages() {
+    let (map, cs) = cycles(60);
+    let fine = WindowParams::default();
+    let lim = RobotLimits::default();
+    let mut refined_off_coarse = 0;
+    for kind in [PlannerKind::Idwa, PlannerKind::IdwaPlus] {
+        let (mut full, mut fast) = (planner(kind, None), planner(kind, Some(COARSE)));
+        for c in &cs {
+            let df = full.command(&observe(&map, c), false);
+            let d = fast.command(&observe(&map, c), true);
+            if d.braking || d.threatened || df.threatened {
+                continue; // (an escape adds the same ramped targets to both)
+            }
+            // far fewer candidates than the full lattice
+            assert!(
+                4 * d.candidates < df.candidates,
+                "{} vs {}",
+                d.candidates,
+                df.candidates
+            );
+            let ev = d.evaluation.as_ref().expect("recorded");
+            let w = ev.winner.expect("a winner");
+            // the command is the record's winner, and the best total of both stages' rows
+            assert_eq!(
+                (ev.rows[w].v_mps, ev.rows[w].omega_rps),
+                (d.v_mps, d.omega_rps)
+            );
+            assert!(ev.rows.iter().all(|r| r.total <= ev.rows[w].total));
+            assert_eq!(ev.rows.len(), d.admissible);
+            // stage 1's winner, on the coarse lattice, or a stage-2 command on the fine one (or
+            // a window end)
+            let win = manoa_core::local::DynamicWindow::new(&c.0, &lim, fine.dt_s);
+            let v_ends = [win.v_min_mps, win.v_max_mps];
+            let w_ends = [win.omega_min_rps, win.omega_max_rps];
+            let coarse = on_fine_lattice(d.v_mps, COARSE.v_resolution_mps, v_ends)
+                && on_fine_lattice(d.omega_rps, COARSE.yaw_rate_resolution_rps, w_ends);
+            let finer = on_fine_lattice(d.v_mps, fine.v_resolution_mps, v_ends)
+                && on_fine_lattice(d.omega_rps, fine.yaw_rate_resolution_rps, w_ends);
+            assert!(coarse || finer, "{} {}", d.v_mps, d.omega_rps);
+            refined_off_coarse += usize::from(!coarse);
+        }
+    }
+    // stage 2 does choose commands the coarse lattice does not hold
+    assert!(refined_off_coarse > 0);
+}
+
+#[test]
+fn a_coarse_step_below_the_fine_one_is_refused_by_name() {
+    let w = WindowParams {
+        refine: Some(Refine {
+            v_resolution_mps: 0.005,
+            yaw_rate_resolution_rps: 0.1,
+        }),
+        ..WindowParams::default()
+    };
+    let e = w.validate("planner.window.").unwrap_err().to_string();
+    assert!(
+        e.starts_with("planner.window.refine.v_resolution_mps = 0.005"),
+        "{e}"
+    );
+    let nan = WindowParams {
+        refine: Some(Refine {
+            v_resolution_mps: 0.03,
+            yaw_rate_resolution_rps: f64::NAN,
+        }),
+        ..WindowParams::default()
+    };
+    let e = nan.validate("planner.window.").unwrap_err().to_string();
+    assert!(e.contains("refine.yaw_rate_resolution_rps"), "{e}");
+}
