@@ -3,8 +3,8 @@
 
 use manoa_core::GridMap;
 use manoa_core::local::{
-    LocalPlanner, Observation, ObstacleView, PlannerKind, PlannerParams, Refine, RobotLimits,
-    RobotState, WindowParams,
+    LocalPlanner, Observation, ObstacleView, PlannerKind, PlannerParams, Refine, RefineSetting,
+    RobotLimits, RobotState, WindowParams,
 };
 use manoa_core::rng_from_seed;
 use rand::RngExt;
@@ -14,10 +14,11 @@ const COARSE: Refine = Refine {
     yaw_rate_resolution_rps: 0.0873,
 };
 
+/// A planner with `refine` on at those steps, or off (the full lattice).
 fn planner(kind: PlannerKind, refine: Option<Refine>) -> LocalPlanner {
     let params = PlannerParams {
         window: WindowParams {
-            refine,
+            refine: Some(refine.map_or(RefineSetting::Switch(false), RefineSetting::Steps)),
             ..WindowParams::default()
         },
         ..Default::default()
@@ -151,10 +152,10 @@ fn refined_commands_are_fine_and_the_best_of_both_stages() {
 #[test]
 fn a_coarse_step_below_the_fine_one_is_refused_by_name() {
     let w = WindowParams {
-        refine: Some(Refine {
+        refine: Some(RefineSetting::Steps(Refine {
             v_resolution_mps: 0.005,
             yaw_rate_resolution_rps: 0.1,
-        }),
+        })),
         ..WindowParams::default()
     };
     let e = w.validate("planner.window.").unwrap_err().to_string();
@@ -163,12 +164,58 @@ fn a_coarse_step_below_the_fine_one_is_refused_by_name() {
         "{e}"
     );
     let nan = WindowParams {
-        refine: Some(Refine {
+        refine: Some(RefineSetting::Steps(Refine {
             v_resolution_mps: 0.03,
             yaw_rate_resolution_rps: f64::NAN,
-        }),
+        })),
         ..WindowParams::default()
     };
     let e = nan.validate("planner.window.").unwrap_err().to_string();
     assert!(e.contains("refine.yaw_rate_resolution_rps"), "{e}");
+}
+
+#[test]
+fn idwa_plus_refines_by_default_and_the_paper_planners_do_not() {
+    let p = |kind, refine| {
+        let params = PlannerParams {
+            window: WindowParams {
+                refine,
+                ..WindowParams::default()
+            },
+            ..Default::default()
+        };
+        LocalPlanner::new(kind, RobotLimits::default(), &params)
+            .unwrap()
+            .refine()
+    };
+    let on = Some(manoa_core::local::DEFAULT_REFINE);
+    assert_eq!(p(PlannerKind::IdwaPlus, None), on);
+    assert_eq!(p(PlannerKind::Idwa, None), None);
+    assert_eq!(p(PlannerKind::Dwa, None), None);
+    assert_eq!(
+        p(PlannerKind::IdwaPlus, Some(RefineSetting::Switch(false))),
+        None
+    );
+    assert_eq!(p(PlannerKind::Idwa, Some(RefineSetting::Switch(true))), on);
+    let json = r#"{"refine": false}"#;
+    let w: WindowParams = serde_json::from_str(json).unwrap();
+    assert_eq!(w.refine, Some(RefineSetting::Switch(false)));
+    let json = r#"{"refine": {"v_resolution_mps": 0.05, "yaw_rate_resolution_rps": 0.1}}"#;
+    let w: WindowParams = serde_json::from_str(json).unwrap();
+    assert!(matches!(w.refine, Some(RefineSetting::Steps(_))));
+}
+
+#[test]
+fn a_refine_that_is_neither_a_switch_nor_steps_is_refused_with_the_spellings() {
+    let e = serde_json::from_str::<WindowParams>(r#"{"refine": "yes"}"#)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("true, false or {v_resolution_mps, yaw_rate_resolution_rps}"),
+        "{e}"
+    );
+    let e = serde_json::from_str::<WindowParams>(r#"{"refine": {"v_resolution_mps": 0.03}}"#)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("yaw_rate_resolution_rps"), "{e}");
 }

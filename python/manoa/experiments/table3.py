@@ -47,15 +47,17 @@ KNOWS = {
     "DWA+pred": "DWA predicting the obstacles at constant velocity (the control for IDWA's three terms)",
     "IDWA": "the paper's IDWA (Eq. 47): DWA + path following, goal distance, danger zone; constant-velocity "
             "prediction; the classic admissibility rule",
-    "IDWA+": "ours: IDWA + our clearance gate (time-to-contact tiers, obstacles checked 2 s past the rollout) and "
-             "the escape (ramped speed targets when the window holds nothing free of contact); constant-velocity "
-             "prediction, what a robot with a tracker knows",
+    "IDWA+": "ours: IDWA + our clearance gate (time-to-contact tiers, obstacles checked 2 s past the rollout), "
+             "the escape (ramped speed targets when the window holds nothing free of contact) and coarse-to-fine "
+             "sampling of the window; constant-velocity prediction, what a robot with a tracker knows",
     "IDWA+reflect": "IDWA+ predicting the obstacles' reflections off the map with the simulator's own rule: an "
                     "oracle, reported for comparison, never a default",
     "IDWA+-tiers": "IDWA+ without the time-to-contact tiers",
     "IDWA+-extension": "IDWA+ without the 2 s extension past the rollout",
     "IDWA+-escape": "IDWA+ without the escape (when nothing in the one-step window is free of contact, ramped speed "
                     "targets across the whole speed range)",
+    "IDWA+-refine": "IDWA+ scoring the window's full lattice (0.01 m/s × 1°/s, about 450 candidates) instead of "
+                    "coarse-to-fine sampling (0.03 m/s × 5°/s, then the fine lattice near the winner: about 60)",
     "IDWA-floor": "the paper's IDWA with plain min–max normalization of the clearance column (no span floor, our "
                   "reading of Eq. 47's normalization that IDWA and IDWA+ use): a robot at rest near a wall may never "
                   "start",

@@ -33,4 +33,4 @@ pub use presets::{Preset, PresetCritic};
 pub use robot::{RobotLimits, RobotState, wrap_angle};
 pub use rollout::Rollouts;
 pub use step_bench::StepBench;
-pub use window::{DynamicWindow, Refine, WindowParams};
+pub use window::{DEFAULT_REFINE, DynamicWindow, Refine, RefineSetting, WindowParams};

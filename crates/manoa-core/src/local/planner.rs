@@ -399,6 +399,8 @@ pub struct LocalPlanner {
     clearance_cap_m: f64,
     /// [`GateOptions::escape`].
     escape: bool,
+    /// Coarse-to-fine sampling's coarse steps, if on ([`WindowParams::resolve_refine`]).
+    refine: Option<crate::local::Refine>,
 }
 
 impl LocalPlanner {
@@ -438,6 +440,7 @@ impl LocalPlanner {
             prediction_poses: 0,
             clearance_cap_m: cap,
             escape,
+            refine: params.window.resolve_refine(kind.preset().refine),
         };
         p.set_prediction(predict, reflect);
         Ok(p)
@@ -486,6 +489,11 @@ impl LocalPlanner {
         self.set_prediction(base, gate.reflect);
     }
 
+    /// The coarse steps of coarse-to-fine sampling, if on ([`crate::local::Refine`]).
+    pub fn refine(&self) -> Option<crate::local::Refine> {
+        self.refine
+    }
+
     /// Whether the planner escapes when threatened ([`GateOptions::escape`]).
     pub fn escapes(&self) -> bool {
         self.escape
@@ -530,7 +538,7 @@ impl LocalPlanner {
             self.window.v_resolution_mps,
             self.window.yaw_rate_resolution_rps,
         ];
-        let coarse = self.window.refine.map_or(fine_res, |r| {
+        let coarse = self.refine.map_or(fine_res, |r| {
             [r.v_resolution_mps, r.yaw_rate_resolution_rps]
         });
         win.sample(coarse[0], coarse[1], &mut self.cmds);
@@ -565,8 +573,7 @@ impl LocalPlanner {
         }
         let mut candidates = self.cmds.len();
         let mut fine_best = None;
-        if let (Some(_), Some(c), false, false) = (self.window.refine, out.best, ramped, threatened)
-        {
+        if let (Some(_), Some(c), false, false) = (self.refine, out.best, ramped, threatened) {
             // stage 2 of coarse-to-fine sampling: the fine lattice near the stage-1 winner
             let centre = (self.rollouts.v_mps[c], self.rollouts.omega_rps[c]);
             self.fine_cmds.clear();

@@ -10,13 +10,15 @@
 //!   rule with the clearance column's span floor (our reading of Eq. 47's normalization).
 //! * `idwa-plus` — IDWA+ (ours): IDWA + the clearance gate of
 //!   [`clearance_gate`](super::critics::clearance_gate) (time-to-contact tiers, a 2 s extension
-//!   past the rollout, escape).
+//!   past the rollout, escape) and coarse-to-fine sampling of the window
+//!   ([`DEFAULT_REFINE`]; `planner.window.refine: false` is the full lattice).
 //!
 //! A parameter a line leaves out takes the critic's own default (its file's `build`). The
 //! evaluation order matters only to the last bit of the weighted sum: it is the order here.
 
 use super::critics::{CriticParams, ParamValue};
 use super::planner::Predict;
+use super::window::{DEFAULT_REFINE, Refine};
 
 /// One line of a preset: a critic by registry name, its weight and the parameters that differ
 /// from the critic's defaults.
@@ -41,6 +43,9 @@ pub struct Preset {
     pub predict: Predict,
     /// The critics, in evaluation order.
     pub critics: &'static [PresetCritic],
+    /// Coarse-to-fine sampling of the window when the scenario does not say
+    /// (`planner.window.refine`; [`crate::local::Refine`]).
+    pub refine: Option<Refine>,
 }
 
 impl Preset {
@@ -97,6 +102,7 @@ pub const DWA: Preset = Preset {
         line("heading", 2.0, &[]),
         line("velocity", 0.2, &[]),
     ],
+    refine: None,
 };
 
 /// The paper's IDWA (Eq. 47).
@@ -112,6 +118,7 @@ pub const IDWA: Preset = Preset {
         line("goal_distance", 1.0, &[]),
         line("danger_zone", 3.0, &[]),
     ],
+    refine: None,
 };
 
 /// IDWA+ (ours): IDWA's critics and weights with our clearance gate.
@@ -127,6 +134,7 @@ pub const IDWA_PLUS: Preset = Preset {
         line("goal_distance", 1.0, &[]),
         line("danger_zone", 3.0, &[]),
     ],
+    refine: Some(DEFAULT_REFINE),
 };
 
 /// Every preset.

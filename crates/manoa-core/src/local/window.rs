@@ -15,11 +15,29 @@ pub struct WindowParams {
     pub predict_time_s: f64,
     /// Control period and rollout sampling step, s (0.1 s, usual).
     pub dt_s: f64,
-    /// Coarse-to-fine sampling (ours; off unless given): the window is first sampled at the
-    /// coarse steps of [`Refine`], then at the fine steps above within half a coarse step of
-    /// the first stage's winner (see [`Refine`]).
+    /// Coarse-to-fine sampling (ours, [`Refine`]): `true`, `false` or the coarse steps; when not
+    /// given, the preset's ([`crate::local::presets::Preset::refine`]: on for IDWA+, off for
+    /// the paper's DWA and IDWA).
     #[serde(skip_serializing_if = "Option::is_none")]
-    pub refine: Option<Refine>,
+    pub refine: Option<RefineSetting>,
+}
+
+/// The coarse steps of [`Refine`] that `refine: true` means when the preset gives none:
+/// 0.03 m/s and 5°/s (chosen; with the fine defaults about 60 candidates a cycle instead of
+/// about 450, `docs/paper-notes.md`, "Coarse-to-fine sampling").
+pub const DEFAULT_REFINE: Refine = Refine {
+    v_resolution_mps: 0.03,
+    yaw_rate_resolution_rps: 5.0 * std::f64::consts::PI / 180.0,
+};
+
+/// `planner.window.refine` as a scenario spells it: `true` / `false`, or the coarse steps.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
+#[serde(untagged)]
+pub enum RefineSetting {
+    /// On with the preset's steps (or [`DEFAULT_REFINE`]), or off.
+    Switch(bool),
+    /// On with these steps.
+    Steps(Refine),
 }
 
 /// Coarse-to-fine sampling of the window (ours, `planner.window.refine`): far fewer candidates
@@ -57,6 +75,17 @@ impl Default for WindowParams {
 }
 
 impl WindowParams {
+    /// The coarse steps of coarse-to-fine sampling, if on: [`WindowParams::refine`] over the
+    /// preset's `preset` (its default when `refine` is not given or `true`).
+    pub fn resolve_refine(&self, preset: Option<Refine>) -> Option<Refine> {
+        match self.refine {
+            None => preset,
+            Some(RefineSetting::Switch(false)) => None,
+            Some(RefineSetting::Switch(true)) => Some(preset.unwrap_or(DEFAULT_REFINE)),
+            Some(RefineSetting::Steps(r)) => Some(r),
+        }
+    }
+
     /// Number of rollout steps, `round(predict_time_s / dt_s)` (at least 1); a rollout has
     /// `steps() + 1` poses including the current one.
     pub fn steps(&self) -> usize {
@@ -79,7 +108,7 @@ impl WindowParams {
                 ));
             }
         }
-        if let Some(r) = self.refine {
+        if let Some(RefineSetting::Steps(r)) = self.refine {
             for (k, v, fine) in [
                 (
                     "v_resolution_mps",
@@ -221,6 +250,29 @@ impl DynamicWindow {
                 }
             }
         }
+    }
+}
+
+impl<'de> Deserialize<'de> for RefineSetting {
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> serde::de::Visitor<'de> for V {
+            type Value = RefineSetting;
+            fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
+                f.write_str("true, false or {v_resolution_mps, yaw_rate_resolution_rps}")
+            }
+            fn visit_bool<E: serde::de::Error>(self, b: bool) -> Result<Self::Value, E> {
+                Ok(RefineSetting::Switch(b))
+            }
+            fn visit_map<M: serde::de::MapAccess<'de>>(
+                self,
+                m: M,
+            ) -> Result<Self::Value, M::Error> {
+                Refine::deserialize(serde::de::value::MapAccessDeserializer::new(m))
+                    .map(RefineSetting::Steps)
+            }
+        }
+        d.deserialize_any(V)
     }
 }
 

@@ -310,15 +310,62 @@ fn first_zone(a: &[[f64; 2]], b: &[[f64; 2]], gap: f64) -> Option<(usize, Option
     Some((first, end))
 }
 
+/// A robot's path within the horizon, sampled every `DS_M` ([`sample`]), with the samples'
+/// bounding box `[x_min, y_min, x_max, y_max]`: computed once per robot and step.
+struct Sampled {
+    points: Vec<[f64; 2]>,
+    bbox: [f64; 4],
+}
+
+impl Sampled {
+    fn of(s: &SharedState, p: &CoordinationParams) -> Self {
+        let points = sample(&s.path, s.max_speed_mps.max(1e-9) * p.horizon_s);
+        let bbox = points.iter().fold(
+            [
+                f64::INFINITY,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::NEG_INFINITY,
+            ],
+            |q, p| {
+                [
+                    q[0].min(p[0]),
+                    q[1].min(p[1]),
+                    q[2].max(p[0]),
+                    q[3].max(p[1]),
+                ]
+            },
+        );
+        Sampled { points, bbox }
+    }
+}
+
 /// The conflict zone of `low` with `high` within the horizon, if any.
 pub fn conflict(low: &SharedState, high: &SharedState, p: &CoordinationParams) -> Option<Conflict> {
+    conflict_sampled(low, high, &Sampled::of(low, p), &Sampled::of(high, p), p)
+}
+
+/// [`conflict`] from the two robots' sampled paths.
+fn conflict_sampled(
+    low: &SharedState,
+    high: &SharedState,
+    sa: &Sampled,
+    sb: &Sampled,
+    p: &CoordinationParams,
+) -> Option<Conflict> {
     let gap = low.radius_m + high.radius_m + p.margin_m;
     let vl = low.max_speed_mps.max(1e-9);
     let vh = high.max_speed_mps.max(1e-9);
-    let a = sample(&low.path, vl * p.horizon_s);
-    let b = sample(&high.path, vh * p.horizon_s);
-    let (li, lo) = first_zone(&a, &b, gap)?;
-    let (hi, ho) = first_zone(&b, &a, gap)?;
+    // samples' boxes farther apart than the gap (and a slack for rounding): no sample of one is
+    // within the gap of the other's path (the answer of `first_zone`, without it)
+    let pad = gap + 1e-9 * (1.0 + gap);
+    let (ab, bb) = (sa.bbox, sb.bbox);
+    if ab[0] > bb[2] + pad || bb[0] > ab[2] + pad || ab[1] > bb[3] + pad || bb[1] > ab[3] + pad {
+        return None;
+    }
+    let (a, b) = (&sa.points, &sb.points);
+    let (li, lo) = first_zone(a, b, gap)?;
+    let (hi, ho) = first_zone(b, a, gap)?;
     let t = |k: usize, v: f64| k as f64 * DS_M / v;
     Some(Conflict {
         t_in_low: t(li, vl),
@@ -345,7 +392,18 @@ pub fn departure_and_zone(
     high: &SharedState,
     p: &CoordinationParams,
 ) -> (Departure, Vec<[f64; 2]>) {
-    let Some(c) = conflict(low, high, p) else {
+    departure_sampled(low, high, &Sampled::of(low, p), &Sampled::of(high, p), p)
+}
+
+/// [`departure_and_zone`] from the two robots' sampled paths.
+fn departure_sampled(
+    low: &SharedState,
+    high: &SharedState,
+    sa: &Sampled,
+    sb: &Sampled,
+    p: &CoordinationParams,
+) -> (Departure, Vec<[f64; 2]>) {
+    let Some(c) = conflict_sampled(low, high, sa, sb, p) else {
         return (Departure::Free, Vec::new());
     };
     if c.s_in_low_m <= 0.0 {
@@ -419,6 +477,8 @@ impl Coordination {
         let n = shared.len();
         let mut hold = vec![false; n];
         self.keep_out.iter_mut().for_each(Vec::clear);
+        // each robot's sampled path, once, for the pairs it is in
+        let mut sampled: Vec<Option<Sampled>> = (0..n).map(|_| None).collect();
         for (l, sl) in shared.iter().enumerate() {
             let Some(sl) = sl else { continue };
             for (h, sh) in shared.iter().enumerate() {
@@ -429,7 +489,14 @@ impl Coordination {
                 {
                     continue;
                 }
-                let (d, zone) = departure_and_zone(sl, sh, &self.params);
+                for (k, s) in [(l, sl), (h, sh)] {
+                    if sampled[k].is_none() {
+                        sampled[k] = Some(Sampled::of(s, &self.params));
+                    }
+                }
+                let (sa, sb) = (sampled[l].as_ref(), sampled[h].as_ref());
+                let (d, zone) =
+                    departure_sampled(sl, sh, sa.expect("set"), sb.expect("set"), &self.params);
                 match d {
                     Departure::Hold => hold[l] = true,
                     Departure::GoFirst => self.go_first[l] += 1,
