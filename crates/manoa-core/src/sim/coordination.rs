@@ -277,10 +277,75 @@ pub fn dist_to_polyline(p: [f64; 2], poly: &[[f64; 2]]) -> f64 {
 
 /// The first run of samples of `a` within `gap` of the polyline `b`: (first index, index after
 /// the run or `None` if it lasts to the end).
-fn first_zone(a: &[[f64; 2]], b: &[[f64; 2]], gap: f64) -> Option<(usize, Option<usize>)> {
-    // a sample farther than `gap` (and a slack for rounding) from `b`'s bounding box is farther
-    // than `gap` from `b`: the same answer without the distance to every segment
-    let bb = b.iter().fold(
+fn first_zone(a: &[[f64; 2]], b: &Sampled, gap: f64) -> Option<(usize, Option<usize>)> {
+    let first = a.iter().position(|p| within(*p, b, gap))?;
+    let end = a[first..]
+        .iter()
+        .position(|p| !within(*p, b, gap))
+        .map(|k| first + k);
+    Some((first, end))
+}
+
+/// Segments per box of [`Sampled::chunks`].
+const CHUNK: usize = 8;
+
+/// Whether a point is farther than `gap` (and a slack for rounding) from a box
+/// `[x_min, y_min, x_max, y_max]`, so from everything inside it.
+#[inline]
+fn far_from(p: [f64; 2], q: &[f64; 4], gap: f64) -> bool {
+    let pad = gap + 1e-9 * (1.0 + gap);
+    p[0] < q[0] - pad || p[0] > q[2] + pad || p[1] < q[1] - pad || p[1] > q[3] + pad
+}
+
+/// `dist_to_polyline(p, b.points) < gap`, the same answer: boxes of [`CHUNK`] segments farther
+/// than `gap` are skipped, and each segment's squared distance decides unless it lies within a
+/// relative 10⁻⁹ of `gap²` (far beyond the rounding of either), where the distance itself does,
+/// as before.
+fn within(p: [f64; 2], b: &Sampled, gap: f64) -> bool {
+    if far_from(p, &b.bbox, gap) {
+        return false;
+    }
+    let g2 = gap * gap;
+    let (lo, hi) = (g2 * (1.0 - 1e-9), g2 * (1.0 + 1e-9));
+    let near = |q: [f64; 2]| {
+        let (dx, dy) = (p[0] - q[0], p[1] - q[1]);
+        let d2 = dx * dx + dy * dy;
+        d2 < lo || (d2 <= hi && dist(p, q) < gap)
+    };
+    let poly = &b.points;
+    if poly.len() == 1 {
+        return near(poly[0]);
+    }
+    b.chunks.iter().enumerate().any(|(c, q)| {
+        let end = ((c + 1) * CHUNK + 1).min(poly.len());
+        !far_from(p, q, gap)
+            && poly[c * CHUNK..end].windows(2).any(|w| {
+                // the foot of the perpendicular, as `point_segment_m` finds it
+                let (a, b) = (w[0], w[1]);
+                let (ux, uy) = (b[0] - a[0], b[1] - a[1]);
+                let l2 = ux * ux + uy * uy;
+                let t = if l2 > 0.0 {
+                    (((p[0] - a[0]) * ux + (p[1] - a[1]) * uy) / l2).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                near([a[0] + t * ux, a[1] + t * uy])
+            })
+    })
+}
+
+/// A robot's path within the horizon, sampled every `DS_M` ([`sample`]), with the samples'
+/// bounding box `[x_min, y_min, x_max, y_max]`: computed once per robot and step.
+struct Sampled {
+    points: Vec<[f64; 2]>,
+    bbox: [f64; 4],
+    /// The box of each run of [`CHUNK`] segments (points `c·CHUNK ..= (c + 1)·CHUNK`).
+    chunks: Vec<[f64; 4]>,
+}
+
+/// The bounding box `[x_min, y_min, x_max, y_max]` of `points`.
+fn bbox_of(points: &[[f64; 2]]) -> [f64; 4] {
+    points.iter().fold(
         [
             f64::INFINITY,
             f64::INFINITY,
@@ -295,48 +360,24 @@ fn first_zone(a: &[[f64; 2]], b: &[[f64; 2]], gap: f64) -> Option<(usize, Option
                 q[3].max(p[1]),
             ]
         },
-    );
-    let pad = gap + 1e-9 * (1.0 + gap);
-    let far = |p: &[f64; 2]| {
-        p[0] < bb[0] - pad || p[0] > bb[2] + pad || p[1] < bb[1] - pad || p[1] > bb[3] + pad
-    };
-    let first = a
-        .iter()
-        .position(|p| !far(p) && dist_to_polyline(*p, b) < gap)?;
-    let end = a[first..]
-        .iter()
-        .position(|p| far(p) || dist_to_polyline(*p, b) >= gap)
-        .map(|k| first + k);
-    Some((first, end))
-}
-
-/// A robot's path within the horizon, sampled every `DS_M` ([`sample`]), with the samples'
-/// bounding box `[x_min, y_min, x_max, y_max]`: computed once per robot and step.
-struct Sampled {
-    points: Vec<[f64; 2]>,
-    bbox: [f64; 4],
+    )
 }
 
 impl Sampled {
     fn of(s: &SharedState, p: &CoordinationParams) -> Self {
-        let points = sample(&s.path, s.max_speed_mps.max(1e-9) * p.horizon_s);
-        let bbox = points.iter().fold(
-            [
-                f64::INFINITY,
-                f64::INFINITY,
-                f64::NEG_INFINITY,
-                f64::NEG_INFINITY,
-            ],
-            |q, p| {
-                [
-                    q[0].min(p[0]),
-                    q[1].min(p[1]),
-                    q[2].max(p[0]),
-                    q[3].max(p[1]),
-                ]
-            },
-        );
-        Sampled { points, bbox }
+        Sampled::new(sample(&s.path, s.max_speed_mps.max(1e-9) * p.horizon_s))
+    }
+
+    fn new(points: Vec<[f64; 2]>) -> Self {
+        let segments = points.len().saturating_sub(1);
+        let chunks = (0..segments.div_ceil(CHUNK))
+            .map(|c| bbox_of(&points[c * CHUNK..((c + 1) * CHUNK + 1).min(points.len())]))
+            .collect();
+        Sampled {
+            bbox: bbox_of(&points),
+            points,
+            chunks,
+        }
     }
 }
 
@@ -364,8 +405,8 @@ fn conflict_sampled(
         return None;
     }
     let (a, b) = (&sa.points, &sb.points);
-    let (li, lo) = first_zone(a, b, gap)?;
-    let (hi, ho) = first_zone(b, a, gap)?;
+    let (li, lo) = first_zone(a, sb, gap)?;
+    let (hi, ho) = first_zone(b, sa, gap)?;
     let t = |k: usize, v: f64| k as f64 * DS_M / v;
     Some(Conflict {
         t_in_low: t(li, vl),
