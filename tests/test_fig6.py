@@ -35,7 +35,7 @@ def test_smoke_files_columns_and_counts(smoke):
     assert len(rows) == len(fig6.STACKS) * 2
     stack = next(v for v in fig6.SPEC.variations if v.name == "stack")
     coordinated = {lab for lab, p in zip(stack.labels, stack.patches) if ("coordination",) in p}
-    assert coordinated == {"MANOA-IDWA", "MANOA+-IDWA+", "MANOA+-IDWA+-refine"}
+    assert coordinated == {"MANOA-IDWA", "MANOA+-IDWA+", "MANOA+-IDWA+refine"}
     for r in rows:
         n = int(r["robots"])
         assert int(r["reached"]) + int(r["collision"]) + int(r["timeout"]) + int(r["no_path"]) + int(

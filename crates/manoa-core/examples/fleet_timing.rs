@@ -2,7 +2,7 @@
 //! prints a digest of the outcome, so a speed-up can be checked to leave every decision alone:
 //!
 //! `cargo run --release -p manoa-core --example fleet_timing -- [N,N,…] [resolution_m] [pillars]
-//! [planner] [max_time_s]`
+//! [planner] [max_time_s] [window_json]`
 //!
 //! N robots (radius 0.3 m, 0.5 m/s) evenly on a circle of radius `max(4, N/2π)` m in a square
 //! map of side `ceil(2r + 4)` m at `resolution_m` (default 1), each going to the antipodal
@@ -11,7 +11,8 @@
 //! Printed per N: CPU µs per robot-step of the simulation (the thread's CPU time, Linux
 //! `/proc/thread-self/schedstat`; wall-clock elsewhere), wall µs, robots home, and a 64-bit
 //! digest of every robot's outcome (status, path length, smoothness, minimum clearance, times:
-//! any changed decision changes it).
+//! any changed decision changes it). `window_json` is the planner's `window` block, e.g.
+//! `'{"refine": false}'` for IDWA+ on the window's full lattice.
 
 use manoa_core::grid::GridMap;
 use manoa_core::sim::scenario::{Scenario, run_scenario};
@@ -30,6 +31,7 @@ fn scene(
     pillars: bool,
     planner: &str,
     max_time_s: f64,
+    window_json: &str,
 ) -> (Scenario, GridMap) {
     let r = (n as f64 / std::f64::consts::TAU).max(4.0);
     let side = (2.0 * r + 4.0).ceil();
@@ -69,7 +71,7 @@ fn scene(
         r#"{{"map": {{"width": {cells}, "height": {cells}, "coverage": 0.0, "seed": 1, "resolution_m": {res_m}}},
 "robots": [{}],
 "obstacles": {{"count": 0, "radius_m": 0.3, "speed_mps": 0.3, "seed": 1}},
-"planner": {{"name": "{planner}"}},
+"planner": {{"name": "{planner}", "window": {window_json}}},
 "sim": {{"dt_s": 0.1, "max_time_s": {max_time_s}, "goal_tolerance_m": 0.5}}}}"#,
         robots.join(", ")
     );
@@ -92,12 +94,13 @@ fn main() {
     let max_time_s: f64 = args
         .get(4)
         .map_or(120.0, |s| s.parse().expect("max_time_s"));
+    let window_json = args.get(5).map_or("{}", |s| s.as_str());
     println!(
-        "circle swap, {planner}, {res_m} m cells{}, limit {max_time_s} s",
+        "circle swap, {planner}, window {window_json}, {res_m} m cells{}, limit {max_time_s} s",
         if pillars { ", 8 pillars" } else { "" }
     );
     for n in sizes {
-        let (s, map) = scene(n, res_m, pillars, planner, max_time_s);
+        let (s, map) = scene(n, res_m, pillars, planner, max_time_s, window_json);
         let _ = map.distance_field(); // built once per map, outside the timing
         let (c0, t0) = (cpu_ns(), Instant::now());
         let (out, _) = run_scenario(&s, &map, false).expect("run");

@@ -108,13 +108,23 @@ fn refined_commands_are_fine_and_the_best_of_both_stages() {
     let fine = WindowParams::default();
     let lim = RobotLimits::default();
     let mut refined_off_coarse = 0;
+    let mut fallbacks = 0;
     for kind in [PlannerKind::Idwa, PlannerKind::IdwaPlus] {
         let (mut full, mut fast) = (planner(kind, None), planner(kind, Some(COARSE)));
         for c in &cs {
             let df = full.command(&observe(&map, c), false);
             let d = fast.command(&observe(&map, c), true);
-            if d.braking || d.threatened || df.threatened {
-                continue; // (an escape adds the same ramped targets to both)
+            if d.candidates == df.candidates {
+                // nothing on the coarse lattice free of contact (or admissible): the full
+                // lattice decided, escape and braking included
+                assert_eq!((d.v_mps, d.omega_rps), (df.v_mps, df.omega_rps));
+                assert_eq!(d.candidates, df.candidates);
+                fallbacks += 1;
+                continue;
+            }
+            assert!(!d.braking && !d.threatened);
+            if df.threatened {
+                continue;
             }
             // far fewer candidates than the full lattice
             assert!(
@@ -145,8 +155,9 @@ fn refined_commands_are_fine_and_the_best_of_both_stages() {
             refined_off_coarse += usize::from(!coarse);
         }
     }
-    // stage 2 does choose commands the coarse lattice does not hold
+    // stage 2 does choose commands the coarse lattice does not hold; some cycles fall back
     assert!(refined_off_coarse > 0);
+    assert!(fallbacks > 0);
 }
 
 #[test]
@@ -175,7 +186,7 @@ fn a_coarse_step_below_the_fine_one_is_refused_by_name() {
 }
 
 #[test]
-fn idwa_plus_refines_by_default_and_the_paper_planners_do_not() {
+fn refine_is_off_unless_asked_for() {
     let p = |kind, refine| {
         let params = PlannerParams {
             window: WindowParams {
@@ -189,7 +200,11 @@ fn idwa_plus_refines_by_default_and_the_paper_planners_do_not() {
             .refine()
     };
     let on = Some(manoa_core::local::DEFAULT_REFINE);
-    assert_eq!(p(PlannerKind::IdwaPlus, None), on);
+    assert_eq!(p(PlannerKind::IdwaPlus, None), None);
+    assert_eq!(
+        p(PlannerKind::IdwaPlus, Some(RefineSetting::Switch(true))),
+        on
+    );
     assert_eq!(p(PlannerKind::Idwa, None), None);
     assert_eq!(p(PlannerKind::Dwa, None), None);
     assert_eq!(

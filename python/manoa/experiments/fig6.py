@@ -68,8 +68,8 @@ NOTES = ("Run success: every robot reached its goal. Robot success rate: the mea
          "from its global path) are over the robots that reached; makespan is the last arrival of a run in which "
          "every robot reached. Holds: secondary departures (a lower-priority robot braking before a conflict "
          "zone until the higher-priority one has passed); waiting: the time spent holding; both summed over a "
-         "run's robots. MANOA+-IDWA+-refine: the control for IDWA+'s coarse-to-fine sampling of the window "
-         "(`planner.window.refine: false`, the full lattice).")
+         "run's robots. MANOA+-IDWA+refine: MANOA+-IDWA+ with coarse-to-fine sampling of "
+         "the window (`planner.window.refine: true`, an option for speed, off by default).")
 
 
 def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:

@@ -37,7 +37,7 @@ SPEC = builtin_spec(NAME)
 #: IDWA+ and IDWA+reflect (its oracle option), and the ablation of IDWA+'s parts.
 PLANNERS = variation_labels(SPEC, "planner")
 #: The rows of ``table.md`` (the rest go to ``ablation.md`` with IDWA+).
-MAIN = ["DWA", "DWA+pred", "IDWA", "IDWA+", "IDWA+reflect"]
+MAIN = ["DWA", "DWA+pred", "IDWA", "IDWA+", "IDWA+reflect", "IDWA+refine"]
 ABLATION = ["IDWA", "IDWA+"] + [p for p in PLANNERS if p not in MAIN]
 #: The planners of Figure 4.
 FIGURE = ["DWA", "IDWA", "IDWA+"]
@@ -47,17 +47,18 @@ KNOWS = {
     "DWA+pred": "DWA predicting the obstacles at constant velocity (the control for IDWA's three terms)",
     "IDWA": "the paper's IDWA (Eq. 47): DWA + path following, goal distance, danger zone; constant-velocity "
             "prediction; the classic admissibility rule",
-    "IDWA+": "ours: IDWA + our clearance gate (time-to-contact tiers, obstacles checked 2 s past the rollout), "
-             "the escape (ramped speed targets when the window holds nothing free of contact) and coarse-to-fine "
-             "sampling of the window; constant-velocity prediction, what a robot with a tracker knows",
+    "IDWA+": "ours: IDWA + our clearance gate (time-to-contact tiers, obstacles checked 2 s past the rollout) and "
+             "the escape (ramped speed targets when the window holds nothing free of contact); constant-velocity "
+             "prediction, what a robot with a tracker knows",
+    "IDWA+refine": "IDWA+ sampling its window coarse to fine (`planner.window.refine: true`, an option for speed, "
+                   "off by default): 0.03 m/s × 5°/s, then the full 0.01 m/s × 1°/s lattice near the winner, about "
+                   "60 candidates instead of about 450 (the full lattice when nothing coarse is free of contact)",
     "IDWA+reflect": "IDWA+ predicting the obstacles' reflections off the map with the simulator's own rule: an "
                     "oracle, reported for comparison, never a default",
     "IDWA+-tiers": "IDWA+ without the time-to-contact tiers",
     "IDWA+-extension": "IDWA+ without the 2 s extension past the rollout",
     "IDWA+-escape": "IDWA+ without the escape (when nothing in the one-step window is free of contact, ramped speed "
                     "targets across the whole speed range)",
-    "IDWA+-refine": "IDWA+ scoring the window's full lattice (0.01 m/s × 1°/s, about 450 candidates) instead of "
-                    "coarse-to-fine sampling (0.03 m/s × 5°/s, then the fine lattice near the winner: about 60)",
     "IDWA-floor": "the paper's IDWA with plain min–max normalization of the clearance column (no span floor, our "
                   "reading of Eq. 47's normalization that IDWA and IDWA+ use): a robot at rest near a wall may never "
                   "start",

@@ -84,8 +84,8 @@ NOTES = ("Success: the robot's centre within 0.5 m of the goal within 300 s, no 
          "successful runs. The paper compares growth against MANOA's path for every stack; we compare each "
          "stack with its own global path (the one it follows). Every stack of a trial meets the same obstacles. "
          "Paper values: the paper's Table 4, which pools its five comparison stacks into one row. "
-         "MANOA+-IDWA+-refine: the control for IDWA+'s coarse-to-fine sampling of the window "
-         "(`planner.window.refine: false`, the full lattice).")
+         "MANOA+-IDWA+refine: MANOA+-IDWA+ with coarse-to-fine sampling of "
+         "the window (`planner.window.refine: true`, an option for speed, off by default).")
 
 
 def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:

@@ -553,6 +553,15 @@ impl LocalPlanner {
         );
         let ctx = context(obs, self.limits, &self.prediction, &self.rollouts);
         let mut out = self.evaluator.evaluate(&ctx, record);
+        if self.refine.is_some() && (out.threatened || out.best.is_none()) {
+            // nothing on the coarse lattice free of contact (or admissible): the full lattice
+            // decides this cycle, escape and braking included, as without refinement
+            win.sample(fine_res[0], fine_res[1], &mut self.cmds);
+            self.rollouts
+                .generate(&obs.state, &self.cmds, self.window.steps(), dt);
+            let ctx = context(obs, self.limits, &self.prediction, &self.rollouts);
+            out = self.evaluator.evaluate(&ctx, record);
+        }
         let mut ramped = false;
         let threatened = out.threatened;
         if self.escape && out.threatened {

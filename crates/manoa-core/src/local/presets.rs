@@ -10,15 +10,15 @@
 //!   rule with the clearance column's span floor (our reading of Eq. 47's normalization).
 //! * `idwa-plus` — IDWA+ (ours): IDWA + the clearance gate of
 //!   [`clearance_gate`](super::critics::clearance_gate) (time-to-contact tiers, a 2 s extension
-//!   past the rollout, escape) and coarse-to-fine sampling of the window
-//!   ([`DEFAULT_REFINE`]; `planner.window.refine: false` is the full lattice).
+//!   past the rollout, escape). Every preset scores the window's full lattice unless the
+//!   scenario asks for coarse-to-fine sampling (`planner.window.refine`, [`crate::local::Refine`]).
 //!
 //! A parameter a line leaves out takes the critic's own default (its file's `build`). The
 //! evaluation order matters only to the last bit of the weighted sum: it is the order here.
 
 use super::critics::{CriticParams, ParamValue};
 use super::planner::Predict;
-use super::window::{DEFAULT_REFINE, Refine};
+use super::window::Refine;
 
 /// One line of a preset: a critic by registry name, its weight and the parameters that differ
 /// from the critic's defaults.
@@ -44,7 +44,8 @@ pub struct Preset {
     /// The critics, in evaluation order.
     pub critics: &'static [PresetCritic],
     /// Coarse-to-fine sampling of the window when the scenario does not say
-    /// (`planner.window.refine`; [`crate::local::Refine`]).
+    /// (`planner.window.refine`; [`crate::local::Refine`]): off in every preset (see
+    /// `docs/paper-notes.md`, "Coarse-to-fine sampling", for why IDWA+'s is off too).
     pub refine: Option<Refine>,
 }
 
@@ -134,7 +135,7 @@ pub const IDWA_PLUS: Preset = Preset {
         line("goal_distance", 1.0, &[]),
         line("danger_zone", 3.0, &[]),
     ],
-    refine: Some(DEFAULT_REFINE),
+    refine: None,
 };
 
 /// Every preset.

@@ -15,9 +15,9 @@ pub struct WindowParams {
     pub predict_time_s: f64,
     /// Control period and rollout sampling step, s (0.1 s, usual).
     pub dt_s: f64,
-    /// Coarse-to-fine sampling (ours, [`Refine`]): `true`, `false` or the coarse steps; when not
-    /// given, the preset's ([`crate::local::presets::Preset::refine`]: on for IDWA+, off for
-    /// the paper's DWA and IDWA).
+    /// Coarse-to-fine sampling (ours, [`Refine`]): `true` (the preset's steps or
+    /// [`DEFAULT_REFINE`]), `false` or the coarse steps; when not given, the preset's
+    /// ([`crate::local::presets::Preset::refine`]: off in every preset).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub refine: Option<RefineSetting>,
 }
@@ -44,9 +44,10 @@ pub enum RefineSetting {
 /// than the full lattice, with its resolution near the winner.
 ///
 /// Stage 1 samples the window at these coarse steps (every multiple inside each range plus the
-/// end points, as [`DynamicWindow::sample`]) and scores them as usual. Unless no stage-1
-/// candidate is free of contact over the horizon (then the planner's escape or braking acts as
-/// before) or none is admissible, stage 2 samples the fine lattice
+/// end points, as [`DynamicWindow::sample`]) and scores them as usual. When no stage-1
+/// candidate is free of contact over the horizon, or none is admissible, the full fine lattice
+/// decides the cycle (the planner's escape and braking included), as without refinement.
+/// Otherwise stage 2 samples the fine lattice
 /// ([`WindowParams::v_resolution_mps`], [`WindowParams::yaw_rate_resolution_rps`]) within half a
 /// coarse step of the stage-1 winner (each axis), scores those candidates together with the
 /// winner (first, so it keeps a tie), normalizing each column with stage 1's scales (the

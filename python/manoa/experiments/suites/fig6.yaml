@@ -28,8 +28,8 @@ vary:
     NOA-DWA: {global_planner.name: noa, planner.name: dwa}
     MANOA+-IDWA+: {global_planner.name: manoa-plus, planner.name: idwa-plus, coordination: {mode: reactive}}
     MANOA+-IDWA+-uncoordinated: {global_planner.name: manoa-plus, planner.name: idwa-plus}
-    MANOA+-IDWA+-refine: {global_planner.name: manoa-plus, planner.name: idwa-plus, planner.window.refine: false,
-                          coordination: {mode: reactive}}
+    MANOA+-IDWA+refine: {global_planner.name: manoa-plus, planner.name: idwa-plus, planner.window.refine: true,
+                         coordination: {mode: reactive}}
   robots:
     "4":
       robots:

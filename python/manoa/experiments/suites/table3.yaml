@@ -22,10 +22,10 @@ vary:
     IDWA: {planner.name: idwa}                                       # the paper's IDWA
     IDWA+: {planner.name: idwa-plus}                                 # ours
     IDWA+reflect: {planner.name: idwa-plus, planner.predict: reflect} # an oracle: the simulator's reflection rule
+    IDWA+refine: {planner.name: idwa-plus, planner.window.refine: true} # an option for speed: coarse-to-fine window
     IDWA+-tiers: {planner.name: idwa-plus, planner.gate.tiered: false}
     IDWA+-extension: {planner.name: idwa-plus, planner.gate.extension_s: 0.0}
     IDWA+-escape: {planner.name: idwa-plus, planner.gate.escape: false}
-    IDWA+-refine: {planner.name: idwa-plus, planner.window.refine: false} # the full lattice of the window
     IDWA-floor: {planner.name: idwa, planner.gate.span_floor: 0.0}
   obstacles: {key: obstacles.count, values: [20, 40, 60]}
 seeds:

@@ -39,7 +39,7 @@ vary:
     Theta*-IDWA+: {global_planner.name: theta, planner.name: idwa-plus}
     NOA-IDWA: {global_planner.name: noa, planner.name: idwa}
     MANOA-DWA: {global_planner.name: manoa, planner.name: dwa}
-    MANOA+-IDWA+-refine: {global_planner.name: manoa-plus, planner.name: idwa-plus, planner.window.refine: false}
+    MANOA+-IDWA+refine: {global_planner.name: manoa-plus, planner.name: idwa-plus, planner.window.refine: true}
   obstacles: {key: obstacles.count, values: [20, 40]}
   setting:
     near: {"robots[0].goal": [15.0, 15.0]}
