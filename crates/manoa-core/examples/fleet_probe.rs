@@ -105,7 +105,7 @@ fn main() {
             r.yields,
             r.wait_time_s,
             r.recoveries,
-            world.replanning.as_ref().map_or(0, |r| r.count)
+            world.replanning.as_ref().map_or(0, |r| r.count())
         );
     }
 }

@@ -49,7 +49,7 @@ fn gate(planner: &str) -> GateOptions {
     } else {
         "G_"
     };
-    let mut g = GateOptions::for_kind(kind);
+    let mut g = kind.gate();
     if let Some(v) = env(&format!("{pre}TIERED")) {
         g.tiered = v != 0.0;
     }

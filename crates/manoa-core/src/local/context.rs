@@ -1,47 +1,11 @@
 //! What the local planner sees in one control cycle.
 
-use super::planner::Predict;
+pub use super::motion::ObstacleView;
+use super::predict::Predict;
 use super::prediction::Prediction;
 use super::robot::{RobotLimits, RobotState};
 use super::rollout::Rollouts;
 use crate::grid::GridMap;
-
-/// A sensed moving obstacle (or another robot): a disc with a constant velocity.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct ObstacleView {
-    /// Centre x, m.
-    pub x_m: f64,
-    /// Centre y, m.
-    pub y_m: f64,
-    /// Velocity x component, m/s.
-    pub vx_mps: f64,
-    /// Velocity y component, m/s.
-    pub vy_mps: f64,
-    /// Disc radius, m.
-    pub radius_m: f64,
-}
-
-impl ObstacleView {
-    /// Speed, m/s.
-    pub fn speed_mps(&self) -> f64 {
-        self.vx_mps.hypot(self.vy_mps)
-    }
-
-    /// Heading `θ_obstacle` of its velocity, rad in `[−π, π]`.
-    pub fn heading_rad(&self) -> f64 {
-        self.vy_mps.atan2(self.vx_mps)
-    }
-
-    /// Centre after `t_s` seconds at constant velocity (or now, if `predict` is false).
-    #[inline]
-    pub fn at(&self, t_s: f64, predict: bool) -> [f64; 2] {
-        if predict {
-            [self.x_m + self.vx_mps * t_s, self.y_m + self.vy_mps * t_s]
-        } else {
-            [self.x_m, self.y_m]
-        }
-    }
-}
 
 /// The input of one control cycle.
 #[derive(Debug, Clone, Copy)]
@@ -99,6 +63,13 @@ pub fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
 
 /// The distance from `p` to the segment `a`–`b`, m.
 pub fn point_segment_m(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
+    dist(p, segment_foot(p, a, b))
+}
+
+/// The point of segment `a–b` nearest to `p` (the foot of the perpendicular, clamped to the
+/// segment; `a` for a point segment).
+#[inline]
+pub fn segment_foot(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> [f64; 2] {
     let (ux, uy) = (b[0] - a[0], b[1] - a[1]);
     let l2 = ux * ux + uy * uy;
     let t = if l2 > 0.0 {
@@ -106,5 +77,5 @@ pub fn point_segment_m(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     } else {
         0.0
     };
-    dist(p, [a[0] + t * ux, a[1] + t * uy])
+    [a[0] + t * ux, a[1] + t * uy]
 }

@@ -5,8 +5,44 @@
 //! `local/`, so that the planners never import the simulator.
 
 use crate::grid::GridMap;
-use crate::local::context::ObstacleView;
 use serde::{Deserialize, Serialize};
+
+/// A sensed moving obstacle (or another robot): a disc with a constant velocity.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ObstacleView {
+    /// Centre x, m.
+    pub x_m: f64,
+    /// Centre y, m.
+    pub y_m: f64,
+    /// Velocity x component, m/s.
+    pub vx_mps: f64,
+    /// Velocity y component, m/s.
+    pub vy_mps: f64,
+    /// Disc radius, m.
+    pub radius_m: f64,
+}
+
+impl ObstacleView {
+    /// Speed, m/s.
+    pub fn speed_mps(&self) -> f64 {
+        self.vx_mps.hypot(self.vy_mps)
+    }
+
+    /// Heading `θ_obstacle` of its velocity, rad in `[−π, π]`.
+    pub fn heading_rad(&self) -> f64 {
+        self.vy_mps.atan2(self.vx_mps)
+    }
+
+    /// Centre after `t_s` seconds at constant velocity (or now, if `predict` is false).
+    #[inline]
+    pub fn at(&self, t_s: f64, predict: bool) -> [f64; 2] {
+        if predict {
+            [self.x_m + self.vx_mps * t_s, self.y_m + self.vy_mps * t_s]
+        } else {
+            [self.x_m, self.y_m]
+        }
+    }
+}
 
 /// One moving obstacle.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

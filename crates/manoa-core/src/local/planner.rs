@@ -3,8 +3,9 @@
 
 use super::context::{LocalContext, Observation};
 use super::critics::clearance_gate::{GateOptions, GateParams, escape_targets};
-use super::critics::{self, CriticDef, CriticParams, ParamValue, clearance};
+use super::critics::{self, ClearanceCritic, CriticDef, CriticParams, ParamValue, clearance};
 use super::evaluator::{Decision, Evaluator, Normalization, Outcome};
+pub use super::predict::Predict;
 use super::prediction::Prediction;
 use super::presets::{self, Preset};
 use super::robot::RobotLimits;
@@ -71,29 +72,11 @@ impl PlannerKind {
     pub fn critic_names(self) -> Vec<&'static str> {
         self.preset().critic_names()
     }
-}
 
-/// How a local planner predicts the moving obstacles along its rollouts: what it knows.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum Predict {
-    /// Where they are now (classic DWA's snapshot).
-    Snapshot,
-    /// Straight on at their current velocity: what a robot with a tracker knows.
-    ConstantVelocity,
-    /// At their velocity with reflections off the known map's border and blocked cells: the
-    /// simulator's own rule, an oracle (IDWA+'s clearance gate only; never a default).
-    Reflect,
-}
-
-impl Predict {
-    /// The scenario spelling: "snapshot", "constant_velocity" or "reflect".
-    pub fn as_str(self) -> &'static str {
-        match self {
-            Predict::Snapshot => "snapshot",
-            Predict::ConstantVelocity => "constant_velocity",
-            Predict::Reflect => "reflect",
-        }
+    /// The preset's clearance gate (its clearance line, [`crate::local::presets`]).
+    pub fn gate(self) -> GateOptions {
+        let p = self.preset().params_of("clearance").unwrap_or_default();
+        GateOptions::from_params(&p).expect("the presets' gate parameters are valid")
     }
 }
 
@@ -478,8 +461,10 @@ impl LocalPlanner {
             .iter()
             .find(|(n, _)| *n == "clearance")
             .map_or(0.0, |x| x.1);
-        self.evaluator
-            .replace(Box::new(gate.critic(self.clearance_cap_m)), w);
+        self.evaluator.replace(
+            Box::new(ClearanceCritic::with_gate(&gate, self.clearance_cap_m)),
+            w,
+        );
         self.escape = gate.escape;
         // the planner's own prediction (`reflect` only ever came from the gate)
         let base = match self.predict {

@@ -9,9 +9,8 @@
 //! A disc farther from every static obstacle than it can travel over the predicted time cannot
 //! reflect: it gets the straight line (the simulator's motion, and cheaper).
 
-use super::context::ObstacleView;
-use super::motion::MovingObstacle;
-use super::planner::Predict;
+use super::motion::{MovingObstacle, ObstacleView};
+use super::predict::Predict;
 use crate::grid::GridMap;
 
 /// Predicted centres of every sensed obstacle at poses `1..=poses` (times `k·dt`), struct of

@@ -17,7 +17,7 @@
 //! evaluation order matters only to the last bit of the weighted sum: it is the order here.
 
 use super::critics::{CriticParams, ParamValue};
-use super::planner::Predict;
+use super::predict::Predict;
 use super::window::Refine;
 
 /// One line of a preset: a critic by registry name, its weight and the parameters that differ

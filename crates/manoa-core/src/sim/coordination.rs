@@ -23,7 +23,7 @@
 //! departs again once `H` has cleared the zone (the zone disappears from the recomputation). A robot already inside a zone never yields
 //! (it must leave it), and a strict priority order cannot form a waiting cycle.
 
-use crate::local::context::{dist, point_segment_m};
+use crate::local::context::{dist, point_segment_m, segment_foot};
 use serde::{Deserialize, Serialize};
 
 /// How several robots are coordinated (the scenario key `coordination.mode`).
@@ -319,18 +319,9 @@ fn within(p: [f64; 2], b: &Sampled, gap: f64) -> bool {
     b.chunks.iter().enumerate().any(|(c, q)| {
         let end = ((c + 1) * CHUNK + 1).min(poly.len());
         !far_from(p, q, gap)
-            && poly[c * CHUNK..end].windows(2).any(|w| {
-                // the foot of the perpendicular, as `point_segment_m` finds it
-                let (a, b) = (w[0], w[1]);
-                let (ux, uy) = (b[0] - a[0], b[1] - a[1]);
-                let l2 = ux * ux + uy * uy;
-                let t = if l2 > 0.0 {
-                    (((p[0] - a[0]) * ux + (p[1] - a[1]) * uy) / l2).clamp(0.0, 1.0)
-                } else {
-                    0.0
-                };
-                near([a[0] + t * ux, a[1] + t * uy])
-            })
+            && poly[c * CHUNK..end]
+                .windows(2)
+                .any(|w| near(segment_foot(p, w[0], w[1])))
     })
 }
 

@@ -3,7 +3,7 @@
 //! and handed to the executor ([`crate::fleet::execute`]).
 
 use super::coordination::{CoordinationParams, ranks_by_length};
-use super::world::{RunStatus, World};
+use super::world::{Replanner, RunStatus, World};
 use crate::fleet::execute::Executor;
 use crate::fleet::lattice::step_for;
 use crate::fleet::schedule::{Agent, ScheduleParams, schedule_cached};
@@ -37,13 +37,13 @@ pub struct Replanning {
 pub fn coordinate(world: &mut World, p: &CoordinationParams, clearances_m: &[f64]) -> usize {
     let lengths: Vec<f64> = world.robots.iter().map(|r| r.guide.length_m()).collect();
     let rank = ranks_by_length(&lengths);
-    world.replanning = Some(Replanning {
+    world.replanning = Some(Box::new(Replanning {
         params: *p,
         clearances_m: clearances_m.to_vec(),
         rank: rank.clone(),
         last_s: world.t_s,
         count: 0,
-    });
+    }));
     plan_all(world, p, clearances_m, &rank)
 }
 
@@ -51,31 +51,45 @@ pub fn coordinate(world: &mut World, p: &CoordinationParams, clearances_m: &[f64
 /// is off its plan by [`CoordinationParams::replan_deviation_m`] and the last planning is at
 /// least [`CoordinationParams::replan_interval_s`] old. Returns whether it did.
 pub fn replan_if_off(world: &mut World) -> bool {
-    let Some(rp) = world.replanning.as_ref() else {
+    let Some(mut r) = world.replanning.take() else {
         return false;
     };
-    let p = rp.params;
-    if p.replan_deviation_m <= 0.0 || world.t_s - rp.last_s < p.replan_interval_s - 1e-9 {
-        return false;
+    let did = r.replan_if_off(world);
+    world.replanning = Some(r);
+    did
+}
+
+impl Replanner for Replanning {
+    fn replan_if_off(&mut self, world: &mut World) -> bool {
+        let p = self.params;
+        if p.replan_deviation_m <= 0.0 || world.t_s - self.last_s < p.replan_interval_s - 1e-9 {
+            return false;
+        }
+        let Some(ex) = world.executor.as_ref() else {
+            return false;
+        };
+        let off = world.robots.iter().enumerate().any(|(i, r)| {
+            r.status == RunStatus::Running
+                && ex
+                    .deviation_m(i, r.state.position())
+                    .is_some_and(|d| d > p.replan_deviation_m)
+        });
+        if !off {
+            return false;
+        }
+        plan_all(world, &p, &self.clearances_m, &self.rank);
+        self.last_s = world.t_s;
+        self.count += 1;
+        true
     }
-    let Some(ex) = world.executor.as_ref() else {
-        return false;
-    };
-    let off = world.robots.iter().enumerate().any(|(i, r)| {
-        r.status == RunStatus::Running
-            && ex
-                .deviation_m(i, r.state.position())
-                .is_some_and(|d| d > p.replan_deviation_m)
-    });
-    if !off {
-        return false;
+
+    fn params(&self) -> &CoordinationParams {
+        &self.params
     }
-    let (clearances, rank) = (rp.clearances_m.clone(), rp.rank.clone());
-    plan_all(world, &p, &clearances, &rank);
-    let rp = world.replanning.as_mut().expect("checked");
-    rp.last_s = world.t_s;
-    rp.count += 1;
-    true
+
+    fn count(&self) -> usize {
+        self.count
+    }
 }
 
 /// The planning itself: robots that have stopped (arrived, collided) are fixed discs where

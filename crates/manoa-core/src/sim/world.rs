@@ -152,6 +152,18 @@ impl SimRobot {
     }
 }
 
+/// What plans a world's robots again between its steps: prioritized coordination's re-planning
+/// implements it (the world holds it, so this module needs nothing of the planner's).
+pub trait Replanner: std::fmt::Debug + Send {
+    /// Plans `world`'s robots again if they are off their plans (the replanner decides when);
+    /// returns whether it did. `world.replanning` is empty during the call.
+    fn replan_if_off(&mut self, world: &mut World) -> bool;
+    /// The coordination's parameters it plans with.
+    fn params(&self) -> &super::coordination::CoordinationParams;
+    /// Re-plannings so far.
+    fn count(&self) -> usize;
+}
+
 /// The world state.
 #[derive(Debug)]
 pub struct World {
@@ -184,9 +196,9 @@ pub struct World {
     /// Under prioritized coordination, the executor of the robots' timed plans (see
     /// [`crate::fleet::execute`]).
     pub executor: Option<Executor>,
-    /// Under prioritized coordination, what re-planning needs
-    /// ([`super::prioritized::replan_if_off`]).
-    pub replanning: Option<super::prioritized::Replanning>,
+    /// Under prioritized coordination, what plans the robots again when they are off their
+    /// plans ([`Replanner`]).
+    pub replanning: Option<Box<dyn Replanner>>,
     /// The prioritized coordination's lattices of this world's map, kept between its plannings.
     pub lattices: crate::fleet::schedule::Lattices,
     /// Wall time of the global planning that built this world (every robot's route), ms; set by
@@ -658,7 +670,15 @@ impl World {
         if let Some(c) = &mut self.coordination {
             c.decide(&shared, dt);
         }
-        if super::prioritized::replan_if_off(self) {
+        let replanned = match self.replanning.take() {
+            Some(mut r) => {
+                let did = r.replan_if_off(self);
+                self.replanning = Some(r);
+                did
+            }
+            None => false,
+        };
+        if replanned {
             for robot in self.robots.iter_mut() {
                 if robot.status == RunStatus::Running {
                     robot.guide.update(robot.state.position());
@@ -765,7 +785,7 @@ impl World {
                 && self
                     .replanning
                     .as_ref()
-                    .is_some_and(|r| r.params.plan_gives_way);
+                    .is_some_and(|r| r.params().plan_gives_way);
             // a robot on a timed plan, allowed to move, whose interim goal lies far off its
             // heading turns in place first (a disc's turn in place touches nothing; the local
             // planner alone may stand still there)

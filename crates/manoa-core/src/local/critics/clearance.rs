@@ -127,6 +127,18 @@ pub struct ClearanceCritic {
 }
 
 impl ClearanceCritic {
+    /// The clearance critic with the gate's options and score cap `cap_m`.
+    pub fn with_gate(gate: &GateOptions, cap_m: f64) -> Self {
+        let mut c = ClearanceCritic::new(cap_m);
+        c.tiered = gate.tiered;
+        c.tier_tolerance_s = gate.tier_tolerance_s.max(0.0);
+        c.extension_s = gate.extension_s.max(0.0);
+        c.span_floor_m = gate.span_floor.max(0.0) * cap_m;
+        c.growth_mps = gate.growth_mps.max(0.0);
+        c.escape = gate.escape;
+        c
+    }
+
     /// A critic with the given cap (metres).
     pub fn new(cap_m: f64) -> Self {
         ClearanceCritic {
@@ -194,7 +206,7 @@ pub fn cap_m(p: &CriticParams) -> crate::Result<f64> {
 
 fn build(p: &CriticParams) -> crate::Result<Box<dyn Critic>> {
     let cap = cap_m(p)?;
-    Ok(Box::new(GateOptions::from_params(p)?.critic(cap)))
+    Ok(Box::new(ClearanceCritic::with_gate(&GateOptions::from_params(p)?, cap)))
 }
 
 impl Default for ClearanceCritic {

@@ -12,9 +12,7 @@
 //! ([`crate::local::presets`]); the parameters are read here ([`GateOptions::from_params`]).
 
 use super::Score;
-use super::clearance::ClearanceCritic;
 use super::params::{CriticParams, ParamValue, non_negative};
-use crate::local::planner::PlannerKind;
 use serde::{Deserialize, Serialize};
 
 /// The gate's parameter names, as `planner.critics.clearance.<name>` and `planner.gate.<name>`
@@ -36,22 +34,22 @@ pub const ESCAPE_V_STEP_MPS: f64 = 0.05;
 pub const HIT_GAP_M: f64 = 0.02;
 
 /// Options of the clearance gate that differ between the planners (see the module docs and
-/// [`ClearanceCritic`]).
+/// [`super::clearance::ClearanceCritic`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct GateOptions {
-    /// [`ClearanceCritic::tiered`].
+    /// [`super::clearance::ClearanceCritic::tiered`].
     pub tiered: bool,
-    /// [`ClearanceCritic::tier_tolerance_s`], s.
+    /// [`super::clearance::ClearanceCritic::tier_tolerance_s`], s.
     pub tier_tolerance_s: f64,
-    /// [`ClearanceCritic::extension_s`], s.
+    /// [`super::clearance::ClearanceCritic::extension_s`], s.
     pub extension_s: f64,
     /// Predict the moving obstacles with their reflections off the map (when the planner
     /// predicts them at all): the cycle's shared [`crate::local::Prediction`] is then
     /// [`crate::local::Predict::Reflect`] (the planner reads this option).
     pub reflect: bool,
-    /// [`ClearanceCritic::span_floor_m`] as a fraction of the clearance cap (IDWA 1, DWA 0).
+    /// [`super::clearance::ClearanceCritic::span_floor_m`] as a fraction of the clearance cap (IDWA 1, DWA 0).
     pub span_floor: f64,
-    /// [`ClearanceCritic::growth_mps`], m/s.
+    /// [`super::clearance::ClearanceCritic::growth_mps`], m/s.
     pub growth_mps: f64,
     /// Escape (IDWA+, ours): when no candidate of the window is free of contact over the
     /// horizon, the planner also scores speed *targets* across the robot's whole speed range
@@ -92,24 +90,6 @@ impl GateOptions {
             growth_mps: p.number("growth_mps", d.growth_mps, non_negative)?,
             escape: p.flag("escape", d.escape)?,
         })
-    }
-
-    /// The preset's gate (its clearance line, [`crate::local::presets`]).
-    pub fn for_kind(kind: PlannerKind) -> Self {
-        let p = kind.preset().params_of("clearance").unwrap_or_default();
-        GateOptions::from_params(&p).expect("the presets' gate parameters are valid")
-    }
-
-    /// The clearance critic with these options and score cap `cap_m`.
-    pub fn critic(&self, cap_m: f64) -> ClearanceCritic {
-        let mut c = ClearanceCritic::new(cap_m);
-        c.tiered = self.tiered;
-        c.tier_tolerance_s = self.tier_tolerance_s.max(0.0);
-        c.extension_s = self.extension_s.max(0.0);
-        c.span_floor_m = self.span_floor.max(0.0) * cap_m;
-        c.growth_mps = self.growth_mps.max(0.0);
-        c.escape = self.escape;
-        c
     }
 }
 
