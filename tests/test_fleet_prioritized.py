@@ -19,16 +19,18 @@ def _save(tmp_path, name, blocked, res):
     return p
 
 
-def _run(tmp_path, name, blocked, res, robots, max_time_s, planner="idwa-plus", obstacles=True):
+def _run(tmp_path, name, blocked, res, robots, max_time_s, planner="idwa-plus", obstacles=True, coordination="",
+         makespan=False):
     mp = _save(tmp_path, name, blocked, res)
     rows = "\n".join(f"  - {{start: [{s[0]}, {s[1]}, {s[2]}], goal: [{g[0]}, {g[1]}], radius_m: 0.3}}"
                      for s, g in robots)
     # without `obstacles` the scenario has none (the block is optional)
     text = (f"map: {mp.name}\nrobots:\n{rows}\nplanner: {{name: {planner}}}\n"
             + ("obstacles: {count: 0, radius_m: 0.25, speed_mps: [0.2, 0.4], seed: 1}\n" if obstacles else "")
-            + f"global_planner: {{name: theta}}\ncoordination: {{}}\nsim: {{max_time_s: {max_time_s}}}\n")
+            + f"global_planner: {{name: theta}}\ncoordination: {{{coordination}}}\nsim: {{max_time_s: {max_time_s}}}\n")
     r = manoa.simulate(parse_scenario(text, source=name, base_dir=tmp_path))
-    return [x.status for x in r.robots], [x.min_clearance_m for x in r.robots]
+    out = [x.status for x in r.robots], [x.min_clearance_m for x in r.robots]
+    return (*out, max(x.moving_time_s for x in r.robots)) if makespan else out
 
 
 def _room(w_m, h_m, res):
@@ -88,3 +90,31 @@ def test_circle_swap(tmp_path, n):
     statuses, clear = _run(tmp_path, "circle", a, res, robots, 150)
     assert statuses == ["reached"] * n, statuses
     assert min(clear) > 0
+
+
+def _circle(n, radius, side, res=0.5, turn=0.3):
+    c = side / 2
+    robots = []
+    for k in range(n):
+        t = 2 * math.pi * k / n + turn
+        robots.append(((c + radius * math.cos(t), c + radius * math.sin(t), t + math.pi),
+                       (c - radius * math.cos(t), c - radius * math.sin(t))))
+    return _room(side, side, res), res, robots
+
+
+def test_the_lag_allowance_lets_a_dense_circle_move_together(tmp_path):
+    """Neighbours 1.1 m apart depend on each other's progress at every step: with session 6's allowance
+    (`plan_lag_m: 0.25`) they creep behind their plans, with the default (0.5) they keep closer to them."""
+    a, res, robots = _circle(14, 2.5, 9.0)
+    old, clear_old, t_old = _run(tmp_path, "dense", a, res, robots, 200, obstacles=False,
+                                 coordination="plan_lag_m: 0.25", makespan=True)
+    new, clear_new, t_new = _run(tmp_path, "dense", a, res, robots, 200, obstacles=False, makespan=True)
+    assert old == new == ["reached"] * 14, (old, new)
+    assert min(clear_old) > 0 and min(clear_new) > 0
+    assert t_new < 0.9 * t_old, (t_new, t_old)
+
+
+def test_a_negative_lag_allowance_is_refused_by_name(tmp_path):
+    a, res, robots = _circle(2, 2.5, 9.0)
+    with pytest.raises(manoa.ScenarioError, match="coordination.plan_lag_m"):
+        _run(tmp_path, "neg", a, res, robots, 50, obstacles=False, coordination="plan_lag_m: -1")

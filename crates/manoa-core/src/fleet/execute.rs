@@ -4,7 +4,7 @@
 //! For every waypoint `k` of robot `i` and every other robot `j` that comes within the pair's
 //! gap of `k` before `i` gets there, the last waypoint `m'` that `j` reaches before `i` reaches
 //! `k` (by the plans' times) is a *dependency*: `i` may not go on to `k` until `j` has reached
-//! `m'` (or come within [`LAG_M`] of path of it). Every dependency points back in plan time,
+//! `m'` (or come within the lag allowance, [`LAG_M`] by default, of path of it). Every dependency points back in plan time,
 //! so they form no cycle, however late a robot runs; the plan keeps `j` a gap away from `k`
 //! when `i` gets there, and the coordination margin covers the lag and a lattice step. A robot's **hold point** is the last
 //! waypoint before its first unmet dependency; it follows its path (the local planner's
@@ -17,10 +17,12 @@ use super::schedule::Schedule;
 use crate::local::context::{dist, point_segment_m};
 use std::collections::BTreeMap;
 
-/// How far (path length) a robot may lag behind the waypoint another waits for, m (chosen:
-/// 0.25, inside the coordination margin): robots that follow each other closely in the plan
-/// then move together instead of one waypoint at a time.
-pub const LAG_M: f64 = 0.25;
+/// How far (path length) a robot may lag behind the waypoint another waits for, m, by default
+/// (`coordination.plan_lag_m`; chosen: 0.5 on training scenes, where 0.25 — session 6's, inside
+/// the coordination margin — held dense crowds to a crawl, 1.0 lost IDWA's doorway and 2.0 let
+/// IDWA+'s robots meet, `docs/paper-notes.md`, "The plans' lag allowance"): robots that follow
+/// each other closely in the plan then move together instead of one waypoint at a time.
+pub const LAG_M: f64 = 0.5;
 
 /// One robot's plan being followed.
 #[derive(Debug, Clone, PartialEq)]
@@ -76,6 +78,11 @@ pub struct Executor {
 impl Executor {
     /// The executor of `s` (its waypoints and pair gaps); `step_m` is the lattice step.
     pub fn new(s: &Schedule, step_m: f64) -> Self {
+        Executor::with_lag(s, step_m, LAG_M)
+    }
+
+    /// [`Executor::new`] with the lag allowance `lag_m` (path length, m) in place of [`LAG_M`].
+    pub fn with_lag(s: &Schedule, step_m: f64, lag_m: f64) -> Self {
         let n = s.plans.len();
         let mut tracks: Vec<Option<Track>> = s
             .plans
@@ -145,10 +152,10 @@ impl Executor {
                         .iter()
                         .any(|wm| dist(wk.position, wm.position) < g);
                     if near {
-                        // `j` may lag its plan by up to LAG_M of path (earlier waypoints
+                        // `j` may lag its plan by up to `lag_m` of path (earlier waypoints
                         // still point back in time: no cycle)
                         let m = before - 1;
-                        let lagged = arc_j[..=m].partition_point(|&a| a < arc_j[m] - LAG_M);
+                        let lagged = arc_j[..=m].partition_point(|&a| a < arc_j[m] - lag_m);
                         deps[k].push((j as u32, lagged.min(m) as u32));
                     }
                 }

@@ -105,6 +105,10 @@ pub struct CoordinationParams {
     /// standing target. Default `true`, chosen on training seeds and checked on test seeds
     /// (`docs/paper-notes.md`, "Timed plans give way").
     pub plan_gives_way: bool,
+    /// Prioritized, ours: how far (path length) a robot may lag behind the waypoint another
+    /// waits for in the plans' order of passage, m ([`crate::fleet::execute::LAG_M`], 0.5,
+    /// chosen on training seeds; 0.25 before session 8).
+    pub plan_lag_m: f64,
 }
 
 impl Default for CoordinationParams {
@@ -127,6 +131,7 @@ impl Default for CoordinationParams {
             hold_buffer_m: 0.5,
             keep_out: true,
             plan_gives_way: true,
+            plan_lag_m: crate::fleet::execute::LAG_M,
         }
     }
 }
@@ -147,6 +152,7 @@ impl CoordinationParams {
             ("delay_step_s", self.delay_step_s),
             ("replan_deviation_m", self.replan_deviation_m),
             ("replan_interval_s", self.replan_interval_s),
+            ("plan_lag_m", self.plan_lag_m),
         ] {
             let strict = matches!(k, "horizon_s" | "lattice_m" | "plan_speed_fraction");
             if !(v.is_finite() && v >= 0.0) || (strict && v <= 0.0) {

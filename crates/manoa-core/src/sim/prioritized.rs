@@ -149,7 +149,7 @@ fn plan_all(
         }
     }
     let step = step_for(world.map.resolution_m(), p.lattice_m);
-    let mut ex = Executor::new(&s, step);
+    let mut ex = Executor::with_lag(&s, step, p.plan_lag_m);
     if let Some(old) = &world.executor {
         // the counters run on across re-plannings
         ex.holds.clone_from(&old.holds);
