@@ -538,7 +538,8 @@ impl LocalPlanner {
         );
         let ctx = context(obs, self.limits, &self.prediction, &self.rollouts);
         let mut out = self.evaluator.evaluate(&ctx, record);
-        if self.refine.is_some() && (out.threatened || out.best.is_none()) {
+        let fell_back = self.refine.is_some() && (out.threatened || out.best.is_none());
+        if fell_back {
             // nothing on the coarse lattice free of contact (or admissible): the full lattice
             // decides this cycle, escape and braking included, as without refinement
             win.sample(fine_res[0], fine_res[1], &mut self.cmds);
@@ -567,7 +568,9 @@ impl LocalPlanner {
         }
         let mut candidates = self.cmds.len();
         let mut fine_best = None;
-        if let (Some(_), Some(c), false, false) = (self.refine, out.best, ramped, threatened) {
+        if let (Some(_), Some(c), false, false, false) =
+            (self.refine, out.best, ramped, threatened, fell_back)
+        {
             // stage 2 of coarse-to-fine sampling: the fine lattice near the stage-1 winner
             let centre = (self.rollouts.v_mps[c], self.rollouts.omega_rps[c]);
             self.fine_cmds.clear();
