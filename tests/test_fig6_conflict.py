@@ -1,9 +1,13 @@
 """Suite ``fig6-conflict``: Experiment 4's conflict scene (four rooms joined by 1.2 m passages), its table and
-the all-home rate's interval."""
+the all-home rate's interval. The suite is the package's suite file ``suites/fig6-conflict.yaml``; it gives the
+rows of the Python suite it replaced (``tests/data/golden/fig6-conflict-seed0-runs1.csv``: master seed 0, one run of
+every combination, written by ``manoa experiment fig6-conflict --runs 1 --seed 0`` before the change, in the suite
+files' column names, timings left out), compared value for value."""
 
 from __future__ import annotations
 
 import csv
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -11,6 +15,10 @@ import pytest
 from manoa import _native
 from manoa.experiments import SUITES, fig6_conflict, fleet_scenes
 from manoa.experiments.runner import run_suite
+from manoa.experiments.suite_file import load_suite_file
+from manoa.experiments.user_suite import SUITES_DIR
+
+GOLDEN = Path(__file__).parent / "data" / "golden" / "fig6-conflict-seed0-runs1.csv"
 
 
 def test_rooms_have_the_documented_geometry():
@@ -43,24 +51,42 @@ def test_wilson_interval():
 
 
 def test_table_rows_count_runs_and_spread():
-    base = {"scene": "rooms-8", "obstacles": "20", "arm": "coordinated", "robots": "8", "collision_robot": "0",
-            "collision_obstacle": "1", "collision_static": "0", "deadlocks": "0", "timeouts": "0", "makespan_s": "nan"}
-    rows = [dict(base, status="all_home", home="8", collision_obstacle="0", makespan_s="100"),
-            dict(base, status="failed", home="6")]
+    base = {"scene": "rooms-8", "obstacles": "20", "arm": "coordinated", "robot_count": "8", "collision_robot": "0",
+            "collision_obstacle": "1", "collision_static": "0", "deadlock": "0", "timeout": "0", "makespan_s": "nan"}
+    rows = [dict(base, status="reached", reached="8", collision_obstacle="0", makespan_s="100"),
+            dict(base, status="collision", reached="6")]
     (row,) = fig6_conflict.table_rows(rows)
     assert row[:6] == ["rooms-8", 20, "coordinated", 2, "1/2", 0.5]
     assert row[7] == "7.00 ± 1.41 of 8" and row[9] == 1 and row[13] == 100.0
 
 
-def test_smoke_run(tmp_path, monkeypatch):
-    monkeypatch.setattr(fig6_conflict, "SCENES", ["rooms-4"])
-    monkeypatch.setattr(fig6_conflict, "SETTINGS", [0])
-    s = run_suite(SUITES["fig6-conflict"], tmp_path, runs=1, seed=2, jobs=2, progress=False,
+def test_the_suite_file_holds_the_rooms_scenes():
+    spec = load_suite_file(SUITES_DIR / "fig6-conflict.yaml", check_world=True)
+    assert SUITES["fig6-conflict"].default_runs == spec.runs == 10
+    assert fig6_conflict.SCENES == ["rooms-4", "rooms-8"] and fig6_conflict.SETTINGS == [0, 20]
+    assert fig6_conflict.ARMS == ["coordinated", "reactive", "uncoordinated"]
+    shipped = _native.GridMap.load(str(SUITES_DIR / "maps" / "rooms.yaml"))
+    for c in spec.combinations:
+        scene = fleet_scenes.rooms(int(c.labels["scene"].split("-")[1]))
+        assert np.array_equal(shipped.to_array(), scene.blocked) and shipped.resolution == scene.resolution_m
+        robots = c.scenario.data["robots"]
+        assert [(r["start"], r["goal"]) for r in robots] == [(list(s), list(g)) for s, g in scene.robots]
+        assert all(r["radius_m"] == fleet_scenes.ROBOT_RADIUS_M for r in robots)
+        assert ("coordination" in c.scenario.data) == (c.labels["arm"] != "uncoordinated")
+
+
+def test_the_suite_gives_the_rows_of_the_suite_it_replaced(tmp_path):
+    with open(GOLDEN, newline="") as f:
+        old = list(csv.DictReader(f))
+    s = run_suite(SUITES["fig6-conflict"], tmp_path, runs=1, seed=0, jobs=2, progress=False,
                   options={"trace": True})
-    assert s["completed"] == s["trials"] == len(fig6_conflict.ARMS)
+    assert not s["interrupted"] and s["completed"] == s["trials"] == len(old) == 12
     folder = tmp_path / "fig6-conflict"
     with open(folder / "runs.csv", newline="") as f:
-        rows = list(csv.DictReader(f))
-    assert {r["arm"] for r in rows} == set(fig6_conflict.ARMS) and len({r["seed"] for r in rows}) == 1
-    assert "0 disagreements" in (folder / "trace-check.md").read_text()
+        new = {(r["scene"], r["obstacles"], r["arm"], r["trial"]): r for r in csv.DictReader(f)}
+    for o in old:
+        n = new[(o["scene"], o["obstacles"], o["arm"], o["trial"])]
+        for col, value in o.items():
+            assert n[col] == value, ({k: o[k] for k in ("scene", "obstacles", "arm")}, col)
+    assert "12 traces checked; 0 disagreements" in (folder / "trace-check.md").read_text()
     assert "95 % interval" in (folder / "table.md").read_text()

@@ -1,13 +1,15 @@
 """Suite ``fig6-conflict``: Experiment 4 where coordination can show — robots whose paths really conflict.
 
 The paper's Experiment 4 scene (suite ``fig6``) is kept as it is; there, every first contact is with a moving
-obstacle and none is between robots, so it cannot show what coordination does. This suite's scene,
-``rooms-N`` (:func:`manoa.experiments.fleet_scenes.rooms`), is a 22 m × 22 m map split by a 2 m thick cross
-wall into four rooms joined by 1.2 m passages (2 m long: two robots of r = 0.3 m cannot pass each other in
-one); 4 or 8 robots each cross to the diagonally opposite room, through two passages that robots use both
-ways; without and among 20 moving obstacles.
+obstacle and none is between robots, so it cannot show what coordination does. This suite is the package's suite
+file ``suites/fig6-conflict.yaml`` (run like any suite file, :mod:`manoa.experiments.user_suite`; this module adds
+the report). Its scene, ``rooms-N`` (the map ``suites/maps/rooms.yaml``, equal to
+:func:`manoa.experiments.fleet_scenes.rooms`), is a 22 m × 22 m map split by a 2 m thick cross wall into four rooms
+joined by 1.2 m passages (2 m long: two robots of r = 0.3 m cannot pass each other in one); 4 or 8 robots each
+cross to the diagonally opposite room, through two passages that robots use both ways; without and among 20
+moving obstacles.
 
-Arms (IDWA+ on Theta* guides, as in the ``fleet`` suite, whose trial code this suite runs):
+Arms (IDWA+ on Theta* guides, as in the ``fleet`` suite):
 
 * ``coordinated`` — ours: prioritized planning in space–time (``coordination: {}``);
 * ``reactive`` — the paper's priority coordination (priorities by path length, secondary and priority
@@ -15,10 +17,11 @@ Arms (IDWA+ on Theta* guides, as in the ``fleet`` suite, whose trial code this s
 * ``uncoordinated`` — the same robots, each seeing the others only as moving discs.
 
 Every arm of a trial meets the same moving obstacles (the seed comes from the master seed, the scene, the
-obstacle count and the trial index). Outputs in ``DIR/fig6-conflict``: ``runs.csv`` (the ``fleet`` suite's
-columns), ``table.md`` / ``table.csv`` (per scene, obstacles and arm: the all-home rate — runs with every robot
-home without contact — with its 95 % Wilson interval, robots home per run as mean ± standard deviation, each
-robot's first event by class, makespan) and, with ``--trace``, ``traces/*.jsonl`` checked independently.
+obstacle count and the trial index). Outputs in ``DIR/fig6-conflict``: ``runs.csv`` (the suite files' columns:
+``reached`` robots, contacts by class, ``deadlock``, ``timeout``, ``makespan_s``, each robot's first event),
+``table.md`` / ``table.csv`` (per scene, obstacles and arm: the all-home rate — runs with every robot home without
+contact — with its 95 % Wilson interval, robots home per run as mean ± standard deviation, each robot's first
+event by class, makespan) and, with ``--trace``, ``traces/*.jsonl`` checked independently.
 
 Example::
 
@@ -30,16 +33,18 @@ from __future__ import annotations
 import math
 import statistics
 from pathlib import Path
-from typing import Any, Dict, List, Optional
+from typing import Dict, List
 
 from ..report import mean, write_table
-from . import fleet
-from .runner import Suite, Trial, numeric
+from .runner import numeric
+from .user_suite import builtin_spec, builtin_suite, check_traces, variation_labels
 
 NAME = "fig6-conflict"
-SCENES = ["rooms-4", "rooms-8"]
-SETTINGS = [0, 20]
-ARMS = ["coordinated", "reactive", "uncoordinated"]
+#: The suite file's scenes, obstacle counts and arms.
+SPEC = builtin_spec(NAME)
+SCENES = variation_labels(SPEC, "scene")
+SETTINGS = [int(x) for x in variation_labels(SPEC, "obstacles")]
+ARMS = variation_labels(SPEC, "arm")
 
 
 def wilson_interval(successes: int, n: int, z: float = 1.96) -> tuple:
@@ -57,19 +62,6 @@ def wilson_interval(successes: int, n: int, z: float = 1.96) -> tuple:
     return max(0.0, centre - half), min(1.0, centre + half)
 
 
-def _make_trials(runs: int, master: int, trace: bool = False, folder: Optional[Path] = None) -> List[Trial]:
-    return fleet.scene_trials(NAME, SCENES, SETTINGS, ARMS, runs, master, trace, folder)
-
-
-def _config(runs: int) -> Dict[str, Any]:
-    from . import fleet_scenes
-
-    return {"scenes": SCENES, "obstacles": SETTINGS, "arms": ARMS, "robot_radius_m": fleet_scenes.ROBOT_RADIUS_M,
-            "wall_m": fleet_scenes.WALL_M, "passage_m": fleet_scenes.PASSAGE_M,
-            "obstacle_radius_m": fleet.OBSTACLE_RADIUS_M, "obstacle_speed_mps": list(fleet.OBSTACLE_SPEED_MPS),
-            "local_planner": "idwa-plus", "global_planner": "theta", "seed_from": ["scene", "obstacles", "trial"]}
-
-
 def table_rows(rows: List[Dict[str, str]]) -> List[list]:
     """The table's rows (see the module docs)."""
     out = []
@@ -80,15 +72,15 @@ def table_rows(rows: List[Dict[str, str]]) -> List[list]:
                 if not rs:
                     continue
                 n = len(rs)
-                all_home = sum(r["status"] == "all_home" for r in rs)
+                all_home = sum(r["status"] == "reached" for r in rs)
                 lo, hi = wilson_interval(all_home, n)
-                homes = [int(r["home"]) for r in rs]
+                homes = [int(r["reached"]) for r in rs]
                 sd = statistics.stdev(homes) if n > 1 else 0.0
                 out.append([name, setting, arm, n, f"{all_home}/{n}", all_home / n, f"[{lo:.2f}, {hi:.2f}]",
-                            f"{statistics.fmean(homes):.2f} ± {sd:.2f} of {rs[0]['robots']}",
+                            f"{statistics.fmean(homes):.2f} ± {sd:.2f} of {rs[0]['robot_count']}",
                             sum(int(r["collision_robot"]) for r in rs), sum(int(r["collision_obstacle"]) for r in rs),
-                            sum(int(r["collision_static"]) for r in rs), sum(int(r["deadlocks"]) for r in rs),
-                            sum(int(r["timeouts"]) for r in rs), mean(numeric(rs, "makespan_s"))])
+                            sum(int(r["collision_static"]) for r in rs), sum(int(r["deadlock"]) for r in rs),
+                            sum(int(r["timeout"]) for r in rs), mean(numeric(rs, "makespan_s"))])
     return out
 
 
@@ -103,14 +95,20 @@ def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
              "guides and see the moving obstacles within their sensing range at constant velocity.",
              "A run is all home when every robot reached its goal without touching anything; the interval is the "
              "95 % Wilson score interval of the all-home rate over the runs. Contacts are each robot's first event.",
-             f"Moving obstacles r = {fleet.OBSTACLE_RADIUS_M} m at {fleet.OBSTACLE_SPEED_MPS[0]}–"
-             f"{fleet.OBSTACLE_SPEED_MPS[1]} m/s; they do not yield."]
-    outputs = fleet.write_trace_check(folder, rows, notes)
+             "Moving obstacles r = 0.25 m at 0.2–0.4 m/s, 1.5 m from every start and goal; they do not yield. The "
+             "scene, the arms and the seed rule are the suite file `suites/fig6-conflict.yaml`."]
+    outputs: List[Path] = []
+    if (folder / "traces").is_dir():
+        chk = check_traces(SPEC, folder, rows)
+        p = folder / "trace-check.md"
+        p.write_text("# Independent trace check\n\n" + f"{chk['checked']} traces checked; {len(chk['failures'])} "
+                     "disagreements.\n\n" + "".join(f"- {f['run']}: {'; '.join(f['problems'])}\n"
+                                                      for f in chk["failures"]), encoding="utf-8")
+        notes.append(f"Trace check (`manoa.simulate.check_trace`, independent geometry): {chk['checked']} traces, "
+                     f"{len(chk['failures'])} disagreements with the rows.")
+        outputs.append(p)
     return write_table(folder, header, table_rows(rows), title="Experiment 4 where coordination can show",
                        notes="\n\n".join(notes), digits=3) + outputs
 
 
-SUITE = Suite(name=NAME, description="Experiment 4 where coordination can show: four rooms joined by 1.2 m "
-              "passages, 4 and 8 robots, coordinated against reactive and uncoordinated",
-              columns=fleet.COLUMNS, key_columns=fleet.KEY, make_trials=_make_trials, config=_config,
-              report=_report, default_runs=10, options={"trace": False, "folder": None})
+SUITE = builtin_suite(NAME, _report)

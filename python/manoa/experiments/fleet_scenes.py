@@ -10,9 +10,10 @@ blocked, at a resolution) and robots (start ``[x, y, θ]``, goal ``[x, y]``, wor
 - ``crossing``: two 2 m corridors crossing in a 16 m × 16 m plus; 4 robots, one at each arm's end, to the
   opposite end.
 - ``rooms-N`` (Experiment 4's conflict scene, suite ``fig6-conflict``; not in the ``fleet`` suite): a 22 m × 22 m
-  map split by a 0.4 m cross wall into four rooms, each wall arm with a 1.4 m door half way; N = 4 robots, one
-  in each room's outer corner, or N = 8, two, each to the diagonally opposite room, so every path goes through
-  two doors and every door is shared by robots going both ways.
+  map split by a 2 m thick cross wall into four rooms, each wall arm with a 1.2 m passage half way; N = 4 robots,
+  one in each room's outer corner, or N = 8, two, each to the diagonally opposite room, so every path goes
+  through two passages and every passage is shared by robots going both ways (the suite file
+  ``suites/fig6-conflict.yaml`` holds the same map and robots; a test keeps them equal).
 - ``warehouse-N``: the Moving AI map ``warehouse-10-20-10-2-1`` (1 m cells, read from
   ``../shared/benchmarks/movingai``), N robots from the first rows of its ``even`` scenario file whose
   starts and goals are distinct; its 1 m aisles leave 0.2 m beside a robot, so its robots keep a safety
@@ -148,7 +149,7 @@ PASSAGE_M = 1.2
 
 
 def rooms(n: int) -> Scene:
-    """``rooms-N``: N = 4 or 8 robots across four rooms joined by 1.4 m doors (see the module docs)."""
+    """``rooms-N``: N = 4 or 8 robots across four rooms joined by 1.2 m passages (see the module docs)."""
     if n not in (4, 8):
         raise ValueError(f"rooms-{n}: 4 or 8 robots")
     res, side, c = 0.2, 22.0, 11.0
@@ -165,7 +166,7 @@ def rooms(n: int) -> Scene:
     if n == 8:  # a second robot in each room, 3 m along its wall from the first
         seconds = [(5.0, 2.0), (side - 2.0, 5.0), (side - 5.0, side - 2.0), (2.0, side - 5.0)]
         robots += [_robot(p, seconds[(k + 2) % 4]) for k, p in enumerate(seconds)]
-    return Scene(f"rooms-{n}", a, res, robots, "four rooms joined by 1.4 m doors")
+    return Scene(f"rooms-{n}", a, res, robots, "four rooms joined by 1.2 m passages")
 
 
 def movingai_dir() -> Path:
