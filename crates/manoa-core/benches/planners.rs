@@ -2,7 +2,9 @@
 //! maps (20/50/100 cells, 35% coverage, corner-to-corner queries), and of `astar` (jump point
 //! search) on a warehouse-size map beside the plain A* and the `pathfinding` crate's A* with the
 //! same no-corner-cutting moves, `theta` and `optimal` (`warehouse13/…`: Moving AI's warehouse-10-20-10-2-1 with every
-//! cell split into 13 × 13, 2093 × 819 = 1.7 M cells; skipped when `../shared/benchmarks` is absent).
+//! cell split into 13 × 13, 2093 × 819 = 1.7 M cells; skipped when `../shared/benchmarks` is absent),
+//! and `optimal` beside the `polyanya` crate's Polyanya on a navigation mesh made of the same
+//! free rectangles (`warehouse13/q…/polyanya-crate`).
 //!
 //! The maps come from a small local generator (not the project's official one): square blocks
 //! of 1–3 cells in seeded random order, skipping any block that would disconnect the start
@@ -202,8 +204,83 @@ fn pathfinding_astar(m: &GridMap, s: (i64, i64), g: (i64, i64)) -> Option<u64> {
     .map(|(_, c)| c)
 }
 
+/// The `polyanya` crate's navigation mesh of `m`'s free space, made of manoa's own rectangle
+/// mesh (grid units, the map's lower-left corner at the origin): one polygon per free rectangle,
+/// its vertices counter-clockwise with the ends of every piece shared with a neighbour, so that
+/// rectangles meeting along a horizontal line with T-junctions share whole edges. Each vertex
+/// lists its polygons counter-clockwise with `u32::MAX` (the crate's "outside") in every gap
+/// between two of them that do not share an edge there: a wall, or the blocked pair of a
+/// diagonal pinch, whose two rectangles touch only at the vertex and are not neighbours.
+fn polyanya_mesh(m: &GridMap, rm: &manoa_core::grid::mesh::RectMesh) -> polyanya::Mesh {
+    let w1 = m.width() + 1;
+    let mut id = vec![u32::MAX; w1 * (m.height() + 1)];
+    let mut coords: Vec<(u32, u32)> = Vec::new();
+    // per vertex: the polygons around it as (first side, last side, polygon), the sides as
+    // counter-clockwise quarter turns from +x (0 = +x, 1 = +y, 2 = -x, 3 = -y)
+    let mut around: Vec<Vec<(u8, u8, u32)>> = Vec::new();
+    let mut polygons = Vec::with_capacity(rm.rects.len());
+    let mut ring: Vec<(u32, u32)> = Vec::new();
+    for (r, rect) in rm.rects.iter().enumerate() {
+        let (top, bottom) = (rm.top(r as u32), rm.bottom(r as u32));
+        ring.clear();
+        ring.push((rect.x0, rect.y0));
+        for p in bottom {
+            ring.extend([(p.x0, rect.y0), (p.x1, rect.y0)]);
+        }
+        ring.extend([(rect.x1, rect.y0), (rect.x1, rect.y1)]);
+        for p in top.iter().rev() {
+            ring.extend([(p.x1, rect.y1), (p.x0, rect.y1)]);
+        }
+        ring.push((rect.x0, rect.y1));
+        ring.dedup();
+        let n = ring.len();
+        let mut verts = Vec::with_capacity(n);
+        for k in 0..n {
+            let (v, prev, next) = (ring[k], ring[(k + n - 1) % n], ring[(k + 1) % n]);
+            let side = |a: (u32, u32)| match (a.0.cmp(&v.0), a.1.cmp(&v.1)) {
+                (std::cmp::Ordering::Greater, _) => 0u8,
+                (_, std::cmp::Ordering::Greater) => 1,
+                (std::cmp::Ordering::Less, _) => 2,
+                _ => 3,
+            };
+            let key = v.1 as usize * w1 + v.0 as usize;
+            if id[key] == u32::MAX {
+                id[key] = coords.len() as u32;
+                coords.push(v);
+                around.push(Vec::new());
+            }
+            // the polygon's interior at v runs counter-clockwise from the side towards the
+            // next vertex to the side towards the previous one
+            around[id[key] as usize].push((side(next), side(prev), r as u32));
+            verts.push(id[key]);
+        }
+        // a rectangle with one neighbour is a dead end (the crate prunes it unless it is the goal's)
+        polygons.push(polyanya::Polygon::new(verts, top.len() + bottom.len() == 1));
+    }
+    let vertices = coords
+        .iter()
+        .zip(&mut around)
+        .map(|(&(x, y), sectors)| {
+            sectors.sort_unstable();
+            let n = sectors.len();
+            let turns: u32 = sectors.iter().map(|s| (s.1 + 4 - s.0) as u32 % 4).sum();
+            assert!(turns <= 4, "overlapping polygons at ({x}, {y})");
+            let mut list = Vec::with_capacity(2 * n);
+            for k in 0..n {
+                list.push(sectors[k].2);
+                if sectors[k].1 != sectors[(k + 1) % n].0 {
+                    list.push(u32::MAX);
+                }
+            }
+            polyanya::Vertex::new([x as f32, y as f32].into(), list)
+        })
+        .collect();
+    polyanya::Mesh::new(vertices, polygons).expect("a valid polyanya mesh")
+}
+
 /// Long queries (35–45 m) on the warehouse-size map: manoa `astar` (JPS), the plain A* and the
-/// `pathfinding` crate's A*, each query timed separately.
+/// `pathfinding` crate's A*, `theta`, and `optimal` beside the `polyanya` crate (its length
+/// checked against `optimal`'s, printed once per query), each query timed separately.
 fn bench_large(c: &mut Criterion) {
     let Some(m) = warehouse(13) else {
         eprintln!("skipped warehouse13: ../shared/benchmarks/movingai is absent");
@@ -253,6 +330,64 @@ fn bench_large(c: &mut Criterion) {
         );
         queries.push((a, b, req));
     }
+    // the `polyanya` crate's mesh from the same free rectangles; each build timed on its own
+    // (best of 3; manoa's is built once per map and cached on it)
+    let best_of_3 = |f: &mut dyn FnMut()| {
+        (0..3)
+            .map(|_| {
+                let t = std::time::Instant::now();
+                f();
+                t.elapsed().as_secs_f64() * 1e3
+            })
+            .fold(f64::INFINITY, f64::min)
+    };
+    let rects = manoa_core::grid::mesh::RectMesh::new(&m);
+    let t_rects = best_of_3(&mut || {
+        black_box(manoa_core::grid::mesh::RectMesh::new(&m));
+    });
+    let t_pmesh = best_of_3(&mut || {
+        black_box(polyanya_mesh(&m, &rects));
+    });
+    let pmesh = polyanya_mesh(&m, &rects);
+    let layer = &pmesh.layers[0];
+    eprintln!(
+        "warehouse13 mesh: manoa RectMesh::new {} rectangles {t_rects:.2} ms; polyanya crate \
+         mesh from them ({} vertices, {} polygons, incl. Mesh::new's baking) {t_pmesh:.2} ms more",
+        rects.rects.len(),
+        layer.vertices.len(),
+        layer.polygons.len()
+    );
+    let res = m.resolution_m();
+    let coords =
+        |c: (i64, i64)| polyanya::Coords::on_mesh([c.0 as f32 + 0.5, c.1 as f32 + 0.5].into());
+    for (k, (a, b, req)) in queries.iter().enumerate() {
+        let (from, to) = (coords(*a), coords(*b));
+        let o = optimal.plan(&m, req, &mut rng).unwrap();
+        let p = pmesh.path(from, to).expect("the crate finds a path");
+        // its length again in f64 from its (integer-vertex) turning points
+        let mut at = (a.0 as f64 + 0.5, a.1 as f64 + 0.5);
+        let mut len = 0.0;
+        for q in &p.path {
+            let q = (q.x as f64, q.y as f64);
+            len += (q.0 - at.0).hypot(q.1 - at.1);
+            at = q;
+        }
+        let rel = (len * res - o.length_m) / o.length_m;
+        eprintln!(
+            "warehouse13 q{k}: optimal {:.6} m ({} points), polyanya crate {:.6} m ({} points; \
+             its f32 length {:.6} m), relative difference {rel:.1e}{}",
+            o.length_m,
+            o.path.points.len(),
+            len * res,
+            p.path.len() + 1,
+            p.length as f64 * res,
+            if rel.abs() > 1e-6 {
+                " -- THE LENGTHS DIFFER"
+            } else {
+                ""
+            }
+        );
+    }
     for (k, (a, b, req)) in queries.iter().enumerate() {
         c.bench_function(&format!("warehouse13/q{k}/astar-jps"), |bch| {
             bch.iter(|| black_box(jps.plan(&m, req, &mut rng).unwrap()))
@@ -268,6 +403,10 @@ fn bench_large(c: &mut Criterion) {
         });
         c.bench_function(&format!("warehouse13/q{k}/pathfinding-crate"), |bch| {
             bch.iter(|| black_box(pathfinding_astar(&m, *a, *b)))
+        });
+        let (from, to) = (coords(*a), coords(*b));
+        c.bench_function(&format!("warehouse13/q{k}/polyanya-crate"), |bch| {
+            bch.iter(|| black_box(pmesh.path(from, to)))
         });
     }
     // a fresh map per iteration (no cached distance field): the transform is timed too
