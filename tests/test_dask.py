@@ -9,6 +9,7 @@ distributed = pytest.importorskip("distributed", reason='Dask distributed not in
 
 from manoa.experiments import SUITES  # noqa: E402
 from manoa.experiments.runner import read_rows, run_suite  # noqa: E402
+from manoa.experiments.suite_file import TIMING_COLUMNS  # noqa: E402
 
 SUITE = SUITES["table3"]
 
@@ -16,7 +17,8 @@ SUITE = SUITES["table3"]
 def _rows(folder):
     rows = read_rows(folder / "table3" / "runs.csv", SUITE.columns)
     for r in rows:
-        r.pop("wall_ms")  # a wall time
+        for k in TIMING_COLUMNS:  # wall times
+            r.pop(k)
     return sorted(rows, key=lambda r: (r["planner"], r["obstacles"], r["trial"]))
 
 

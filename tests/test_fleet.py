@@ -1,17 +1,28 @@
-"""Suite ``fleet``: the standard scenes as data, failure classes from traces, the ORCA arm, one smoke run."""
+"""Suite ``fleet``: the standard scenes as data (the suite file ``suites/fleet.yaml`` holds them), failure classes
+from traces, the ORCA arm (``planner: {name: orca}``), benchmark maps that are absent, one smoke run. The rows of the
+suite file are those of the Python suite it replaced, value for value (compared on every scene, master seed 0, one
+run, when it was written; here on ``circle-4`` against ``tests/data/golden/fleet-circle-4-seed0-runs1.csv``)."""
 
 from __future__ import annotations
 
 import csv
 import json
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
 
+import manoa
 from manoa import _native
-from manoa.experiments import SUITES, fleet, fleet_scenes
+from manoa.experiments import SUITES, fleet, fleet_scenes, orca
 from manoa.experiments.runner import run_suite
+from manoa.experiments.suite_file import load_suite_file
+from manoa.experiments.user_suite import SUITES_DIR
+from manoa.scenario import parse_scenario
+from manoa.simulate import check_trace
+
+GOLDEN = Path(__file__).parent / "data" / "golden" / "fleet-circle-4-seed0-runs1.csv"
 
 
 def test_scenes_have_the_documented_geometry():
@@ -47,9 +58,117 @@ def test_warehouse_scene_reads_the_benchmark_or_is_absent():
     assert len(w.robots) == 8 and w.resolution_m == 1.0
 
 
-def test_obstacle_count_follows_the_free_space():
-    assert fleet.obstacle_count(fleet_scenes.circle(4), 20) == 20
-    assert fleet.obstacle_count(fleet_scenes.corridor_bay(), 20) < 20
+def _max_time_s(scene) -> float:
+    longest = max(math.dist(st[:2], g) for st, g in scene.robots)
+    return min(600.0, round(longest / 0.1 + 60.0))
+
+
+def test_the_suite_file_holds_the_standard_scenes():
+    spec = load_suite_file(SUITES_DIR / "fleet.yaml")  # every combination validated, each distinct world built
+    assert fleet.SCENES == fleet_scenes.SCENE_NAMES and fleet.SETTINGS == [0, 20]
+    assert fleet.ARMS == ["coordinated", "reactive", "uncoordinated", "orca"] and spec.runs == 5
+    for c in spec.combinations:
+        scene = fleet_scenes.scene(c.labels["scene"])
+        d = c.scenario.data
+        assert d["sim"]["max_time_s"] == _max_time_s(scene or fleet_scenes.circle(4)) or scene is None
+        if scene is None:  # the warehouse without the benchmark folder
+            assert d["map"].startswith("movingai:")
+            continue
+        m = c.scenario.map
+        assert np.array_equal(m.to_array(), scene.blocked) and m.resolution == scene.resolution_m
+        assert [(r["start"], r["goal"]) for r in d["robots"]] == [(list(a), list(b)) for a, b in scene.robots]
+        assert all(r["radius_m"] == fleet_scenes.ROBOT_RADIUS_M and r.get("safety_distance_m") == scene.safety_m
+                   for r in d["robots"])
+        assert d["obstacles"]["count"] == int(c.labels["obstacles"]) and d["obstacles"]["radius_m"] == 0.25
+        arm = c.labels["arm"]
+        assert d["planner"]["name"] == ("orca" if arm == "orca" else "idwa-plus")
+        assert d.get("coordination") == {"coordinated": {}, "reactive": {"mode": "reactive"}}.get(arm)
+
+
+def test_obstacles_are_capped_by_the_free_area():
+    corridor = fleet_scenes.corridor_bay()
+    free_m2 = float((~corridor.blocked).sum()) * corridor.resolution_m ** 2
+    text = (SUITES_DIR / "fleet.yaml").read_text()
+    assert "free_area_per_obstacle_m2: 4" in text
+    s = parse_scenario(f"""
+map: maps/corridor-bay.yaml
+robots: [{{start: [1.0, 1.7, 0.0], goal: [11.0, 1.7], radius_m: 0.3}}]
+obstacles: {{count: 20, radius_m: 0.25, speed_mps: 0.3, seed: 2, min_spawn_distance_m: 1.5,
+            free_area_per_obstacle_m2: 4}}
+planner: {{name: idwa-plus}}
+sim: {{max_time_s: 1}}
+""", base_dir=SUITES_DIR)
+    r = manoa.simulate(s, trace=True)
+    assert len(r.trace()[1]["obstacles"]) == int(free_m2 // 4) < 20
+    with pytest.raises(manoa.Error, match="free_area_per_obstacle_m2"):
+        parse_scenario("""
+map: {width: 10, height: 10, coverage: 0, seed: 1}
+robots: [{start: [1.5, 1.5, 0.0], goal: [8.5, 8.5]}]
+obstacles: {count: 2, free_area_per_obstacle_m2: 0}
+planner: {name: idwa}
+""")
+
+
+def test_orca_is_a_planner_of_any_scenario():
+    pytest.importorskip("pyrvo", reason='pyrvo not installed (pip install "manoa[orca]")')
+    s = parse_scenario("""
+map: maps/doorway.yaml
+robots:
+  - {start: [2.0, 4.0, 0.0], goal: [10.0, 4.0], radius_m: 0.3}
+  - {start: [10.0, 3.0, 3.14159], goal: [2.0, 3.0], radius_m: 0.3}
+obstacles: {count: 0}
+planner: {name: orca}
+global_planner: {name: theta}
+coordination: {}
+sim: {max_time_s: 60}
+""", base_dir=SUITES_DIR)
+    assert s.is_orca and s.planner == "orca"
+    r = manoa.simulate(s, trace=True)
+    assert r.planner == "ORCA" and r.robot_steps > 0 and r.trace()[0]["planner"] == "ORCA"
+    v = manoa.simulate(s, trace=True)
+    assert [x.to_dict() for x in v.robots] == [x.to_dict() for x in r.robots]  # deterministic
+    verdicts = check_trace(r.trace_lines)
+    assert [x.status == "reached" for x in r.robots] == [bool(x["reached"]) for x in verdicts]
+    with pytest.raises(manoa.Error, match="planner.weights: the planner orca takes no other keys"):
+        parse_scenario("""
+map: {width: 10, height: 10, coverage: 0, seed: 1}
+robots: [{start: [1.5, 1.5, 0.0], goal: [8.5, 8.5]}]
+planner: {name: orca, weights: {heading: 1}}
+""")
+
+
+def test_rows_say_skipped_without_pyrvo_or_the_benchmark_maps(tmp_path, monkeypatch):
+    monkeypatch.setattr(orca, "available", lambda: "pyrvo not installed (test); pip install \"manoa[orca]\"")
+    monkeypatch.setenv("MANOA_MOVINGAI", str(tmp_path / "absent"))
+    s = run_suite(SUITES["fleet"], tmp_path, runs=1, seed=0, jobs=1, progress=False,
+                  options={"scenes": ["warehouse-8"]})
+    assert s["completed"] == s["trials"] == 8
+    with open(tmp_path / "fleet" / "runs.csv", newline="") as f:
+        rows = list(csv.DictReader(f))
+    assert all(r["status"] == "skipped" and r["robot_count"] == "8" for r in rows)
+    for r in rows:  # ORCA's own reason comes first
+        assert ("pyrvo not installed (test)" if r["arm"] == "orca" else "benchmark map is absent") in r["note"]
+    assert "skipped" in (tmp_path / "fleet" / "table.md").read_text()
+
+
+def test_the_suite_gives_the_rows_of_the_suite_it_replaced(tmp_path):
+    pytest.importorskip("pyrvo", reason='pyrvo not installed (pip install "manoa[orca]")')
+    with open(GOLDEN, newline="") as f:
+        old = list(csv.DictReader(f))
+    s = run_suite(SUITES["fleet"], tmp_path, runs=1, seed=0, jobs=2, progress=False,
+                  options={"scenes": ["circle-4"]})
+    assert s["completed"] == s["trials"] == len(old) == 8
+    with open(tmp_path / "fleet" / "runs.csv", newline="") as f:
+        new = {(r["scene"], r["obstacles"], r["arm"], r["trial"]): r for r in csv.DictReader(f)}
+    for o in old:
+        n = new[(o["scene"], o["obstacles"], o["arm"], o["trial"])]
+        for col, value in o.items():
+            assert n[col] == value, ({k: o[k] for k in ("scene", "obstacles", "arm")}, col)
+
+
+def test_an_unknown_scene_is_refused(tmp_path):
+    with pytest.raises(manoa.Error, match="--scenes: unknown scene 'circle-5'"):
+        run_suite(SUITES["fleet"], tmp_path, runs=1, seed=0, progress=False, options={"scenes": ["circle-5"]})
 
 
 def test_smoke_run_rows_traces_and_replays(tmp_path):
@@ -65,12 +184,12 @@ def test_smoke_run_rows_traces_and_replays(tmp_path):
             assert r["arm"] == "orca" and "pyrvo" in r["note"]
             continue
         events = json.loads(r["events"])
-        assert len(events) == int(r["robots"]) == 4
+        assert len(events) == int(r["robot_count"]) == 4
         kinds = {"reached", "collision_obstacle", "collision_robot", "collision_static", "deadlock", "timeout",
                  "no_path"}
         assert all(e["event"] in kinds for e in events)
-        assert int(r["home"]) == sum(e["event"] == "reached" for e in events)
-        assert (r["status"] == "all_home") == (int(r["home"]) == 4)
+        assert int(r["reached"]) == sum(e["event"] == "reached" for e in events)
+        assert (r["status"] == "reached") == (int(r["reached"]) == 4)
     # the same obstacles for every arm of a trial
     for setting in ("0", "20"):
         assert len({r["seed"] for r in rows if r["obstacles"] == setting}) == 1

@@ -15,6 +15,7 @@ from manoa.cli import main
 from manoa.experiments.runner import read_rows, run_suite, trial_seed
 from manoa.experiments.suite_file import SuiteFileError, load_suite_file
 from manoa.experiments.user_suite import make_suite
+from manoa.experiments.suite_file import TIMING_COLUMNS
 
 ROOT = Path(__file__).resolve().parents[1]
 EXAMPLE = ROOT / "examples" / "suites" / "crowds.yaml"
@@ -46,7 +47,8 @@ def _write(tmp_path: Path, text: str, name: str = "suite.yaml") -> Path:
 def _rows(folder: Path, suite) -> list:
     rows = read_rows(folder / suite.name / "runs.csv", suite.columns)
     for r in rows:
-        r.pop("wall_ms")  # a wall time
+        for k in TIMING_COLUMNS:  # wall times
+            r.pop(k)
     return sorted(rows, key=lambda r: tuple(r[k] for k in suite.key_columns))
 
 

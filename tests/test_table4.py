@@ -10,6 +10,7 @@ import pytest
 import manoa
 from manoa.experiments import SUITES, table4
 from manoa.experiments.suite_file import RESULT_COLUMNS, SuiteFileError
+from manoa.experiments.suite_file import TIMING_COLUMNS
 
 COLUMNS = ["stack", "obstacles", "setting", *RESULT_COLUMNS]
 PAPER_SIX = ["MANOA-IDWA", "NOA-DWA", "HHO-DWA", "WOABAT-DWA", "FHO-DWA", "SO-DWA"]
@@ -79,7 +80,7 @@ def test_smoke_traces_follow_the_global_path_and_share_obstacles(smoke):
 def test_trial_is_deterministic_and_bad_stacks_are_errors():
     a = table4.run_one("SO-DWA", 20, "near", 11)
     b = table4.run_one("SO-DWA", 20, "near", 11)
-    for k in ("global_ms", "wall_ms"):  # wall times
+    for k in TIMING_COLUMNS:  # wall times
         a.pop(k), b.pop(k)
     assert json.dumps(a) == json.dumps(b)  # NaN included
     with pytest.raises(SuiteFileError, match="stack: MANOA-IDWA"):

@@ -45,6 +45,22 @@ class ScenarioError(Error):
     """A scenario file that cannot be used; the message names the file, the line and the key."""
 
 
+class BenchmarkMapMissing(ScenarioError):
+    """A scenario's ``movingai:NAME`` map is absent: the benchmark folder is not on this machine (a suite's
+    rows say ``skipped`` with this message)."""
+
+    def __init__(self, error: ScenarioError) -> None:
+        super().__init__(str(error))
+
+
+#: The local planner name of ORCA, the peer the Python front runs (:attr:`Scenario.is_orca`).
+ORCA = "orca"
+#: The core planner of the world an ORCA scenario is built from (guides and obstacle tracks; not driven).
+ORCA_REFERENCE = "idwa-plus"
+#: The prefix of a map in the Moving AI benchmark folder: ``map: movingai:warehouse-10-20-10-2-1.map``.
+MOVINGAI_PREFIX = "movingai:"
+
+
 def _key_text(path: PathKey) -> str:
     out = ""
     for p in path:
@@ -229,8 +245,20 @@ class Scenario:
         return self._map
 
     def to_json(self) -> str:
-        """The scenario as JSON, as ``Scenario::from_json`` reads it."""
-        return self._json()[0]
+        """The scenario's data as JSON (the data itself: ``planner: {name: orca}`` included; see
+        :attr:`is_orca`)."""
+        w = _JsonWriter()
+        w.write(self.data, (), 0)
+        return w.text()
+
+    @property
+    def is_orca(self) -> bool:
+        """Whether the scenario's local planner is ``orca``: ORCA (RVO2 via the optional ``pyrvo``,
+        :mod:`manoa.experiments.orca`), a peer the Python front runs, not a planner of the core. The core
+        sees such a scenario with IDWA+ and no coordination in its place: the world it builds (guides,
+        moving obstacles' tracks) is the one ORCA drives in."""
+        p = self.data.get("planner")
+        return isinstance(p, dict) and p.get("name") == ORCA
 
     def with_seed(self, seed: int) -> "Scenario":
         """A copy whose obstacles use ``seed``."""
@@ -276,8 +304,17 @@ class Scenario:
 
     # -- building --------------------------------------------------------------------------
     def _json(self) -> Tuple[str, List[PathKey]]:
+        """The JSON the core reads (``orca``: the reference world, see :attr:`is_orca`) and each line's key path."""
+        data = self.data
+        if self.is_orca:
+            extra = [k for k in data["planner"] if k != "name"]
+            if extra:
+                raise self.error(("planner", extra[0]), f"planner.{extra[0]}: the planner orca takes no other keys "
+                                                        f"(its parameters are manoa.experiments.orca's)")
+            data = {k: ({"name": ORCA_REFERENCE} if k == "planner" else v) for k, v in data.items()
+                    if k != "coordination"}
         w = _JsonWriter()
-        w.write(self.data, (), 0)
+        w.write(data, (), 0)
         return w.text(), w.line_paths
 
     def _check_map_key(self) -> None:
@@ -321,13 +358,29 @@ class Scenario:
             raise self.remap(e, paths) from None
         return self
 
+    def map_path(self) -> Optional[Path]:
+        """The map file (``None`` for a generated map): a relative path is relative to the scenario's folder;
+        ``movingai:NAME`` is ``NAME`` in the Moving AI benchmark folder (``MANOA_MOVINGAI``, else
+        ``../shared/benchmarks/movingai`` beside the working folder or the package)."""
+        m = self.data.get("map")
+        if not isinstance(m, str):
+            return None
+        if m.startswith(MOVINGAI_PREFIX):
+            from .experiments.table2 import movingai_dir
+
+            return movingai_dir() / m[len(MOVINGAI_PREFIX):]
+        p = Path(m)
+        return p if p.is_absolute() else self.base_dir / p
+
     def _load_map(self) -> GridMap:
         m = self.data["map"]
         text, paths = self._json()
         if isinstance(m, str):
-            p = Path(m)
-            if not p.is_absolute():
-                p = self.base_dir / p
+            p = self.map_path()
+            assert p is not None
+            if m.startswith(MOVINGAI_PREFIX) and not p.exists():
+                raise BenchmarkMapMissing(self.error(("map",), f"map = {json.dumps(m)}: the Moving AI benchmark "
+                                                               f"map is absent ({p}; set MANOA_MOVINGAI)"))
             if not p.exists():
                 raise self.error(("map",), f"map = {json.dumps(m)}: no such file ({p})")
             try:

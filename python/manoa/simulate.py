@@ -151,6 +151,9 @@ def simulate(scenario: Union[Scenario, str, os.PathLike], seed: Optional[int] = 
         moving obstacles); the same seed gives the same run.
     trace : keep the trace (JSON lines: a header, then the initial state and every step).
 
+    A scenario whose ``planner`` is ``{name: orca}`` runs ORCA (RVO2, the optional ``pyrvo``:
+    :func:`manoa.experiments.orca.simulate_orca`) in the world the core builds for it.
+
     Returns
     -------
     SimulationResult
@@ -177,6 +180,10 @@ def simulate(scenario: Union[Scenario, str, os.PathLike], seed: Optional[int] = 
         scenario = load_scenario(scenario)
     if seed is not None:
         scenario = scenario.with_seed(seed)
+    if scenario.is_orca:
+        from .experiments.orca import simulate_orca
+
+        return simulate_orca(scenario, trace)
     text, paths = scenario._json()
     grid = scenario.map
     try:

@@ -1,5 +1,6 @@
-"""The ORCA arm of the ``fleet`` suite: RVO2 (Optimal Reciprocal Collision Avoidance, van den Berg et al. 2011)
-through the optional ``pyrvo`` package.
+"""ORCA, the peer local planner: RVO2 (Optimal Reciprocal Collision Avoidance, van den Berg et al. 2011) through
+the optional ``pyrvo`` package, as a scenario's ``planner: {name: orca}`` (the ``fleet`` suite's ``orca`` arm; any
+suite file or ``manoa.simulate`` can use it).
 
 Each robot is an ORCA agent (radius 0.3 m + ``MARGIN_M``, the manoa robots' top speed) whose preferred velocity points at
 the next node of its Theta* guide (the same guides as the manoa arms, keeping radius + safety distance);
@@ -8,6 +9,12 @@ blocked cells in a row, plus the border). The moving obstacles replay the tracks
 the same seed (they do not yield; each step they are placed where the track says, with its velocity, so
 ORCA sees their motion). The run is written as a manoa trace and judged by the independent checker, like
 the other arms.
+
+What it knows: every robot's Theta* guide (the scenario's ``global_planner``) and every moving obstacle's true
+position and velocity at each step (an oracle of their motion, where manoa's planners see them within their
+sensing range and predict them at constant velocity); ORCA's agents also see each other's velocities. The world
+is the one the core builds for the scenario with IDWA+ and no coordination in place of ORCA (the same guides and
+obstacle tracks as the manoa arms of a trial); ``coordination`` is ignored.
 """
 
 from __future__ import annotations
@@ -16,7 +23,9 @@ import json
 import math
 import time
 from pathlib import Path
-from typing import Any, Dict, List, Optional, Tuple
+from typing import Any, List, Optional, Tuple
+
+from ..exceptions import Error
 
 #: ORCA's parameters (RVO2's examples: neighbour distance 15 m → 5 m here, 10 neighbours, horizons 5 s / 5 s).
 NEIGHBOR_DIST_M = 5.0
@@ -59,35 +68,52 @@ def _polygons(blocked, res: float) -> List[List[Tuple[float, float]]]:
     return out
 
 
-def run(scene, setting: int, seed: int, folder: Optional[Path] = None):
-    """One ORCA run of ``scene``; returns the row's values and the trace lines."""
-    from . import fleet
-    from .events import first_events
+class PeerUnavailable(Error):
+    """A peer planner's optional package is not installed (a suite's rows say ``skipped`` with this message)."""
+
+
+def simulate_orca(scenario: Any, trace: bool = False) -> Any:
+    """Runs a scenario whose planner is ``orca`` (:attr:`manoa.scenario.Scenario.is_orca`); returns a
+    :class:`~manoa.simulate.SimulationResult` (``wall_ms``: ORCA's steps alone, ``robot_steps``: the running robots
+    summed over the steps; ``min_clearance_m`` and ``smoothness`` measured from the logged states as for manoa's
+    robots, the statuses by the independent checker). Raises :class:`PeerUnavailable` without ``pyrvo``."""
+    import numpy as np
+
+    from .. import _native
+    from ..simulate import RobotResult, SimulationResult, check_trace
 
     reason = available()
     if reason is not None:
-        return fleet._skipped(len(scene.robots), reason), None
+        raise PeerUnavailable(reason)
     import pyrvo
 
-    # the same world as the manoa arms: their guides and the obstacles' tracks (a run with no coordination)
-    ref_row, ref_lines = fleet.run_manoa(scene, setting, "uncoordinated", seed, folder)
+    # the world of the manoa arms: their guides and the obstacles' tracks (the core's run with IDWA+, uncoordinated)
+    text, paths = scenario._json()
+    grid = scenario.map
+    try:
+        _ref, ref_lines = _native.simulate_scenario(text, grid, True)
+    except Error as e:
+        raise scenario.remap(e, paths) from None
+    assert ref_lines is not None  # asked for
     head = json.loads(ref_lines[0])
     obs_tracks = [json.loads(x)["obstacles"] for x in ref_lines[1:]]
+    robots_in = scenario.robots
     guides = head["guides"]
     goals = head["goals"]
     dt = float(head["dt_s"])
     tol = float(head["goal_tolerance_m"])
     r = float(head["robot_radius_m"])
     ro = float(head["obstacle_radius_m"])
-    vmax = 0.5  # the manoa robots' default top speed
-    steps = int(round(fleet.max_time_s(scene) / dt))
+    vmax = float(robots_in[0].get("max_speed_mps", 0.5))
+    steps = int(round(float(scenario.data.get("sim", {}).get("max_time_s", 300.0)) / dt))
+    start_state = [json.loads(ref_lines[1])["robots"][i][:3] for i in range(len(robots_in))]
     sim = pyrvo.RVOSimulator(dt, NEIGHBOR_DIST_M, MAX_NEIGHBORS, TIME_HORIZON_S, TIME_HORIZON_OBST_S, r + MARGIN_M,
                              vmax)
-    for poly in _polygons(scene.blocked, scene.resolution_m):
+    for poly in _polygons(np.asarray(grid.to_array(), dtype=bool), float(grid.resolution)):
         sim.add_obstacle([(float(x), float(y)) for x, y in poly])
     sim.process_obstacles()
-    n = len(scene.robots)
-    ids = [sim.add_agent((s[0], s[1])) for s, _ in scene.robots]
+    n = len(robots_in)
+    ids = [sim.add_agent((s[0], s[1])) for s in start_state]
     obs0 = obs_tracks[0] if obs_tracks else []
     oids = [sim.add_agent((o[0], o[1]), NEIGHBOR_DIST_M, MAX_NEIGHBORS, TIME_HORIZON_S,
                           TIME_HORIZON_OBST_S, ro + MARGIN_M, 1.0) for o in obs0]
@@ -96,13 +122,16 @@ def run(scene, setting: int, seed: int, folder: Optional[Path] = None):
     lines = [json.dumps({**head, "planner": "ORCA"})]
     t0 = time.perf_counter()
     robot_steps = 0
-    state = [[s[0], s[1], s[2], 0.0, 0.0] for s, _ in scene.robots]
+    state = [[s[0], s[1], s[2], 0.0, 0.0] for s in start_state]
     lines.append(json.dumps({"t": 0.0, "robots": state, "obstacles": obs0}))
     arrived = [math.nan] * n
-    heading = [s[2] for s, _ in scene.robots]
-    path: List[List[Tuple[float, float]]] = [[tuple(s[:2])] for s, _ in scene.robots]
+    heading = [s[2] for s in start_state]
+    path: List[List[Tuple[float, float]]] = [[(s[0], s[1])] for s in start_state]
+    turn = [0.0] * n
     window = int(round(10.0 / dt))  # the simulator's stuck rule: < 5 cm in the last 10 s
+    last_k = 0
     for k in range(1, steps + 1):
+        last_k = k
         track = obs_tracks[min(k, len(obs_tracks) - 1)] if obs_tracks else []
         prev = obs_tracks[min(k - 1, len(obs_tracks) - 1)] if obs_tracks else []
         for j, oid in enumerate(oids):
@@ -113,7 +142,7 @@ def run(scene, setting: int, seed: int, folder: Optional[Path] = None):
                 sim.set_agent_pref_velocity(aid, (0.0, 0.0))
                 continue
             p = sim.get_agent_position(aid).to_tuple()
-            g = guides[i] if guides and guides[i] else [scene.robots[i][0][:2], goals[i]]
+            g = guides[i] if guides and guides[i] else [start_state[i][:2], goals[i]]
             while node[i] < len(g) - 1 and math.dist(p, g[node[i]]) < NODE_TOLERANCE_M:
                 node[i] += 1
             tx, ty = g[min(node[i], len(g) - 1)]
@@ -134,7 +163,10 @@ def run(scene, setting: int, seed: int, folder: Optional[Path] = None):
             v = sim.get_agent_velocity(aid).to_tuple()
             speed = math.hypot(*v)
             if speed > 1e-9:
-                heading[i] = math.atan2(v[1], v[0])
+                new = math.atan2(v[1], v[0])
+                if not done[i]:
+                    turn[i] += abs(math.remainder(new - heading[i], math.tau))
+                heading[i] = new
             state.append([p[0], p[1], heading[i], speed, 0.0])
             path[i].append(p)
         active = [not d for d in done]
@@ -146,21 +178,21 @@ def run(scene, setting: int, seed: int, folder: Optional[Path] = None):
         if all(done):
             break
     wall_ms = (time.perf_counter() - t0) * 1e3
-    from ..simulate import check_trace
-
     verdicts = check_trace(lines)
-    statuses = []
+    out = []
     for i, v in enumerate(verdicts):
         if v["first_collision_step"] is not None:
-            statuses.append("collision")
+            status, end = "collision", v["first_collision_step"] * dt
         elif done[i]:
-            statuses.append("reached")
+            status, end = "reached", arrived[i]
         elif len(path[i]) > window and math.dist(path[i][-1], path[i][-1 - window]) < 0.05:
-            statuses.append("deadlock")
+            status, end = "deadlock", last_k * dt
         else:
-            statuses.append("timeout")
-    events = first_events(lines, statuses)
-    times = [a for a in arrived if a == a]
-    row = fleet._row(n, statuses, events, times, wall_ms, robot_steps, ref_row["moving_obstacles"],
-                     note="RVO2 (pyrvo)")
-    return row, lines
+            status, end = "timeout", last_k * dt
+        length = float(v["path_length_m"])
+        out.append(RobotResult(status=status, moving_time_s=float(end), path_length_m=length,
+                               smoothness=turn[i] / length if length > 0 else 0.0,
+                               min_clearance_m=math.nan))
+    return SimulationResult(robots=out, seed=scenario.seed, planner="ORCA", steps=last_k, time_s=last_k * dt,
+                            scenario=scenario, trace_lines=lines if trace else None, wall_ms=wall_ms,
+                            robot_steps=robot_steps, global_ms=float(_ref.get("global_ms", 0.0)))

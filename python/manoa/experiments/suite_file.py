@@ -39,7 +39,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Dict, List, Optional, Tuple, Union
 
-from ..scenario import (PathKey, Scenario, ScenarioError, _check_json_values, _compose, _convert, _key_text,
+from ..scenario import (BenchmarkMapMissing, PathKey, Scenario, ScenarioError, _check_json_values, _compose, _convert, _key_text,
                         line_at, load_scenario, read_limited)
 from .runner import ExperimentError
 
@@ -52,7 +52,11 @@ RESULT_COLUMNS = ["trial", "seed", "status", "robot_count", "reached", "collisio
                   "robot_success_rate", "path_length_m", "moving_time_s", "smoothness", "min_clearance_m",
                   "makespan_s", "global_length_m", "growth_rate", "mean_deviation_m", "max_deviation_m", "yields",
                   "wait_time_s", "recoveries", "collision_obstacle", "collision_robot", "collision_static", "events",
-                  "robot_steps", "global_ms", "wall_ms"]
+                  "moving_obstacles", "robot_steps", "us_per_robot_step", "global_ms", "wall_ms", "note"]
+
+#: The result columns that are wall times (they differ between runs of the same trial; every other column is the
+#: same for the same seed).
+TIMING_COLUMNS = ["us_per_robot_step", "global_ms", "wall_ms"]
 
 _TOP_KEYS = ("name", "description", "runs", "seed", "scenario", "vary", "seeds", "figures")
 _NAME = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._+-]*$")
@@ -476,6 +480,7 @@ def load_suite_file(path: Union[str, Path], check_world: bool = True, validate: 
     if count > MAX_COMBINATIONS:
         raise r.fail(("vary",), f"{count} combinations: more than the limit of {MAX_COMBINATIONS}")
     combos = []
+    built: set = set()
     for picks in itertools.product(*[range(len(v.labels)) for v in variations]):
         labels = {v.name: v.labels[i] for v, i in zip(variations, picks)}
         where = ", ".join(f"{k}={x}" for k, x in labels.items()) or "the template"
@@ -498,7 +503,17 @@ def load_suite_file(path: Union[str, Path], check_world: bool = True, validate: 
             if validate:
                 s.validate()
             if validate and check_world:
-                s.check_world()
+                # the world of the map, robots and obstacles, once per distinct one: planners and coordination
+                # do not change whether it can be built (prioritized coordination plans every robot in
+                # space-time, minutes for 64 robots: that is done when a trial runs)
+                world = {k: v for k, v in data.items() if k not in ("coordination", "planner")}
+                key = json.dumps(world, sort_keys=True)
+                if key not in built:
+                    built.add(key)
+                    Scenario({**world, "planner": {"name": "idwa"}}, s.source, s.base_dir, s.lines,
+                             s.ends).check_world()
+        except BenchmarkMapMissing:
+            pass  # its trials' rows say `skipped` with the reason (the benchmark folder is not here)
         except ScenarioError as e:
             raise SuiteFileError(str(e)) from None
         combos.append(Combination(labels=labels, scenario=s))

@@ -109,7 +109,17 @@ def row_values(result: Any, trace_lines: Optional[List[str]] = None) -> Dict[str
             "recoveries": sum(r.recoveries for r in rs),
             **{c: (count(events, c) if events is not None else "") for c in CONTACTS},
             "events": json.dumps(events, separators=(",", ":")) if events is not None else "",
-            "robot_steps": result.robot_steps, "global_ms": round(result.global_ms, 6)}
+            "moving_obstacles": _obstacle_count(trace_lines),
+            "robot_steps": result.robot_steps,
+            "us_per_robot_step": round(1e3 * result.wall_ms / result.robot_steps, 3) if result.robot_steps else math.nan,
+            "global_ms": round(result.global_ms, 6), "note": ""}
+
+
+def _obstacle_count(trace_lines: Optional[List[str]]) -> Any:
+    """The moving obstacles of a run (its trace's first step), or ``""`` without a trace."""
+    if not trace_lines or len(trace_lines) < 2:
+        return ""
+    return len(json.loads(trace_lines[1]).get("obstacles") or [])
 
 
 def _seeded(data: Dict[str, Any], seed_rule: List[Tuple[str, Optional[List[str]]]], seed: int) -> Dict[str, Any]:
@@ -154,12 +164,24 @@ def _row_and_trace(scenario_json: str, source: str, base_dir: str,
                    seed_rule: List[Tuple[str, Optional[List[str]]]], seed: int):
     """A trial's row values (``wall_ms``: the simulation with its set-up and planning, not the metrics) and its
     trace lines (always kept: the failure classes read them)."""
+    from ..scenario import BenchmarkMapMissing
+    from .orca import PeerUnavailable
+
     t0 = time.perf_counter()
-    result = _simulate(scenario_json, source, base_dir, seed_rule, seed, trace=True)
+    try:
+        result = _simulate(scenario_json, source, base_dir, seed_rule, seed, trace=True)
+    except (BenchmarkMapMissing, PeerUnavailable) as e:
+        return skipped_row(len(json.loads(scenario_json).get("robots") or []), str(e)), None
     wall_ms = (time.perf_counter() - t0) * 1e3
     out = row_values(result, result.trace_lines)
     out["wall_ms"] = round(wall_ms, 3)
     return out, result.trace_lines
+
+
+def skipped_row(robots: int, note: str) -> Dict[str, Any]:
+    """The row of a trial that could not run here — a peer's optional package or a benchmark map is absent:
+    ``status`` ``skipped``, the reason in ``note``, no values."""
+    return {"status": "skipped", "robot_count": robots, "note": note}
 
 
 def tag_trace(lines: List[str], trial: Trial) -> List[str]:

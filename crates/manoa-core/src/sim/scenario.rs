@@ -161,6 +161,27 @@ pub struct ObstacleSpec {
     /// Minimum distance of a spawn from every start and goal, m (default 2).
     #[serde(default = "two")]
     pub min_spawn_distance_m: f64,
+    /// At most one obstacle per this much free space, m² (default: no cap): the world gets
+    /// `min(count, ⌊free area / this⌋)` obstacles, the free area being the map's free cells
+    /// ([`ObstacleSpec::capped_count`]). One count for maps of every size, e.g. the `fleet`
+    /// suite's "20, or one per 4 m² where the free space is small".
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub free_area_per_obstacle_m2: Option<f64>,
+}
+
+impl ObstacleSpec {
+    /// The number of obstacles on `map`: `count`, capped by
+    /// [`ObstacleSpec::free_area_per_obstacle_m2`].
+    pub fn capped_count(&self, map: &GridMap) -> usize {
+        match self.free_area_per_obstacle_m2 {
+            Some(a) if a > 0.0 => {
+                let free = map.width() * map.height() - map.blocked_count();
+                let area_m2 = free as f64 * map.resolution_m() * map.resolution_m();
+                self.count.min((area_m2 / a).floor() as usize)
+            }
+            _ => self.count,
+        }
+    }
 }
 
 fn two() -> f64 {
@@ -184,6 +205,7 @@ impl Default for ObstacleSpec {
             speed_mps: default_obstacle_speed(),
             seed: 0,
             min_spawn_distance_m: two(),
+            free_area_per_obstacle_m2: None,
         }
     }
 }
@@ -403,6 +425,15 @@ impl Scenario {
                 "obstacles.min_spawn_distance_m",
                 o.min_spawn_distance_m,
                 "must be ≥ 0",
+            ));
+        }
+        if let Some(a) = o.free_area_per_obstacle_m2
+            && !(a.is_finite() && a > 0.0)
+        {
+            return Err(Error::param(
+                "obstacles.free_area_per_obstacle_m2",
+                a,
+                "must be > 0",
             ));
         }
         if PlannerKind::parse(&self.planner.name).is_none() {
@@ -760,7 +791,7 @@ impl Scenario {
         }
         let o = &self.obstacles;
         let spec = SpawnSpec {
-            count: o.count,
+            count: o.capped_count(map),
             radius_m: o.radius_m,
             speed_mps: o.speed_mps.range(),
             min_spawn_distance_m: o.min_spawn_distance_m,
