@@ -1,7 +1,7 @@
 //! The blocked cells of a map packed into bits, by rows and by columns, for scanning a straight
 //! line 64 cells at a time (jump point search). Built once per map, on first use.
 
-use super::map::GridMap;
+use super::cells::Cells;
 
 /// Blocked bits of the padded grid (`(width + 2) × (height + 2)`, the border ring blocked): one
 /// bit line per padded row (bit `x` = cell `x` of the row) and one per padded column (bit `y`).
@@ -16,7 +16,7 @@ pub struct BitGrid {
 
 impl BitGrid {
     /// Packs `map` (O(cells)).
-    pub fn new(map: &GridMap) -> BitGrid {
+    pub fn new(map: &impl Cells) -> BitGrid {
         let (pw, ph) = (map.width() + 2, map.height() + 2);
         let (row_words, col_words) = (pw.div_ceil(64), ph.div_ceil(64));
         let mut rows = vec![u64::MAX; row_words * ph];
@@ -127,6 +127,7 @@ pub fn scan(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::grid::GridMap;
     use crate::rng_from_seed;
     use rand::RngExt;
 

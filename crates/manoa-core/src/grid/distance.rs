@@ -16,7 +16,7 @@
 //! pillar or a door frame is at most four rectangles at any resolution, where it is hundreds of
 //! squares on a fine map.
 
-use super::map::GridMap;
+use super::cells::Cells;
 
 /// √2/2: the distance from a cell centre to its corners, in grid units.
 const HALF_DIAG: f64 = std::f64::consts::FRAC_1_SQRT_2;
@@ -40,7 +40,7 @@ pub struct DistanceField {
 /// The boundary squares of `map` (blocked, with a free 4-neighbour inside the map) as
 /// rectangles `[i0, j0, i1, j1]` (inclusive): each row's maximal runs, a run extending the
 /// rectangle of the row below when that one spans the same columns.
-fn boundary_rects(map: &GridMap) -> Vec<[u32; 4]> {
+fn boundary_rects(map: &impl Cells) -> Vec<[u32; 4]> {
     let (w, h) = (map.width() as i64, map.height() as i64);
     let free = |i: i64, j: i64| i >= 0 && j >= 0 && i < w && j < h && !map.is_blocked(i, j);
     rects_of(map, |i, j| {
@@ -52,7 +52,7 @@ fn boundary_rects(map: &GridMap) -> Vec<[u32; 4]> {
 /// The cells of `map` where `on` holds, as rectangles `[i0, j0, i1, j1]` (inclusive): each row's
 /// maximal runs, a run extending the rectangle of the row below when that one spans the same
 /// columns; sorted by `(j0, i0)`.
-fn rects_of(map: &GridMap, on: impl Fn(i64, i64) -> bool) -> Vec<[u32; 4]> {
+fn rects_of(map: &impl Cells, on: impl Fn(i64, i64) -> bool) -> Vec<[u32; 4]> {
     let (w, h) = (map.width() as i64, map.height() as i64);
     let mut done: Vec<[u32; 4]> = Vec::new();
     let mut open: Vec<[u32; 4]> = Vec::new(); // ending at the previous row, by i0
@@ -132,7 +132,7 @@ fn edt_1d(f: &[f64], out: &mut [f64], v: &mut [usize], z: &mut [f64]) {
 
 impl DistanceField {
     /// Computes the field of `map` (O(cells)).
-    pub fn compute(map: &GridMap) -> DistanceField {
+    pub fn compute(map: &impl Cells) -> DistanceField {
         // Work on the padded grid so the outside ring counts as blocked.
         let (pw, ph) = (map.width() + 2, map.height() + 2);
         let pad = map.padded();
@@ -232,7 +232,7 @@ impl DistanceField {
 
     /// Exact clearance in grid units of the point `(gx, gy)` (grid units): the distance to the
     /// nearest blocked square or to the map border; 0 inside a blocked cell or outside the map.
-    pub fn clearance(&self, map: &GridMap, gx: f64, gy: f64) -> f64 {
+    pub fn clearance(&self, map: &impl Cells, gx: f64, gy: f64) -> f64 {
         let Some((i, j)) = self.cell_of(gx, gy) else {
             return 0.0;
         };
@@ -253,7 +253,7 @@ impl DistanceField {
 
     /// `min(clearance(gx, gy), cap)`, exact, in grid units; cheap when the point is far from
     /// every obstacle (one look-up) or `cap` is small (a scan of the cells within `cap`).
-    pub fn clearance_capped(&self, map: &GridMap, gx: f64, gy: f64, cap: f64) -> f64 {
+    pub fn clearance_capped(&self, map: &impl Cells, gx: f64, gy: f64, cap: f64) -> f64 {
         let Some((ci, cj)) = self.cell_of(gx, gy) else {
             return 0.0;
         };
@@ -307,7 +307,7 @@ impl DistanceField {
 
 #[cfg(test)]
 mod tests {
-    use super::*;
+    use crate::grid::GridMap;
     use rand::RngExt;
 
     fn d2_to(q: &[u32; 4], x: f64, y: f64) -> f64 {

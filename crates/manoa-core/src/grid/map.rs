@@ -453,3 +453,18 @@ impl GridMap {
         Ok(out)
     }
 }
+
+impl super::cells::Cells for GridMap {
+    #[inline]
+    fn width(&self) -> usize {
+        self.width
+    }
+    #[inline]
+    fn height(&self) -> usize {
+        self.height
+    }
+    #[inline]
+    fn padded(&self) -> &[bool] {
+        &self.padded
+    }
+}

@@ -8,7 +8,7 @@
 //! are not neighbours, which is the no-squeezing rule of [`crate::geom::segment_valid`]. Built
 //! once per map on first use (linear in the cells) and cached on the map.
 
-use super::GridMap;
+use super::cells::Cells;
 
 /// A rectangle of free cells: columns `x0..x1`, rows `y0..y1` (its closure is
 /// `[x0, x1] × [y0, y1]` in grid units).
@@ -71,7 +71,7 @@ impl RectMesh {
     /// assert_eq!(mesh.rects.len(), 4);
     /// assert_eq!(mesh.top(0).len(), 2);
     /// ```
-    pub fn new(map: &GridMap) -> RectMesh {
+    pub fn new(map: &impl Cells) -> RectMesh {
         let (w, h) = (map.width(), map.height());
         let mut rects: Vec<Rect> = Vec::new();
         let mut cell_rect = vec![u32::MAX; w * h];
