@@ -110,8 +110,13 @@ impl TimedPath {
     }
 }
 
+/// The side of a bucket of [`Reservations`] over the largest gap (ours, chosen by timing the
+/// circle swaps: smaller buckets hold fewer pieces far from a point a search asks about).
+pub const BUCKET_PER_PAD: f64 = 0.5;
+
 /// The reserved pieces, bucketed by the squares of side `bucket_m` their swept boxes (padded
-/// by the largest gap) touch.
+/// by the largest gap) touch; each bucket lists its pieces by end time, so that a question about
+/// a time window skips the pieces that ended before it.
 #[derive(Debug, Clone)]
 pub struct Reservations {
     pieces: Vec<Piece>,
@@ -129,7 +134,7 @@ pub struct Reservations {
 impl Reservations {
     /// An empty table over a `width_m × height_m` map whose gaps are at most `pad_m`.
     pub fn new(width_m: f64, height_m: f64, pad_m: f64) -> Self {
-        let bucket_m = pad_m.max(0.5) * 2.0;
+        let bucket_m = pad_m.max(0.25) * BUCKET_PER_PAD;
         let nx = ((width_m / bucket_m).ceil() as usize).max(1);
         let ny = ((height_m / bucket_m).ceil() as usize).max(1);
         Reservations {
@@ -167,9 +172,13 @@ impl Reservations {
             piece.p0[1].max(piece.p1[1]) + self.pad_m,
         ];
         let (i0, i1, j0, j1) = self.bucket_range(lo, hi);
+        let pieces = &self.pieces;
         for j in j0..=j1 {
             for i in i0..=i1 {
-                self.buckets[j * self.nx + i].push(k);
+                let bucket = &mut self.buckets[j * self.nx + i];
+                // after every piece that ends no later (equal ends keep the order of adding)
+                let at = bucket.partition_point(|&q| pieces[q as usize].t1_s <= piece.t1_s);
+                bucket.insert(at, k);
             }
         }
         if piece.t1_s.is_finite() {
@@ -182,7 +191,19 @@ impl Reservations {
     }
 
     /// Calls `f` once for every piece whose padded box may meet the box `lo..hi`.
-    fn for_near(&mut self, lo: [f64; 2], hi: [f64; 2], mut f: impl FnMut(&Piece)) {
+    fn for_near(&mut self, lo: [f64; 2], hi: [f64; 2], f: impl FnMut(&Piece)) {
+        self.for_near_from(lo, hi, f64::NEG_INFINITY, f);
+    }
+
+    /// Calls `f` once for every piece whose padded box may meet the box `lo..hi` and that ends
+    /// at or after `from_s`.
+    fn for_near_from(
+        &mut self,
+        lo: [f64; 2],
+        hi: [f64; 2],
+        from_s: f64,
+        mut f: impl FnMut(&Piece),
+    ) {
         self.epoch = self.epoch.wrapping_add(1);
         if self.epoch == 0 {
             self.stamp.iter_mut().for_each(|s| *s = 0);
@@ -191,7 +212,9 @@ impl Reservations {
         let (i0, i1, j0, j1) = self.bucket_range(lo, hi);
         for j in j0..=j1 {
             for i in i0..=i1 {
-                for &k in &self.buckets[j * self.nx + i] {
+                let bucket = &self.buckets[j * self.nx + i];
+                let first = bucket.partition_point(|&q| self.pieces[q as usize].t1_s < from_s);
+                for &k in &bucket[first..] {
                     let k = k as usize;
                     if self.stamp[k] != self.epoch {
                         self.stamp[k] = self.epoch;
@@ -218,6 +241,33 @@ impl Reservations {
         complement(unsafe_)
     }
 
+    /// The reserved pieces a move between `a` and `b` may meet while it runs within
+    /// `[from_s, to_s]`, each with its gap (`gap(piece)` > 0; the others are ignored), into `out`
+    /// (cleared first): those of the pieces [`Reservations::move_conflicts`] tests that exist
+    /// in that window, gathered once for the departure times a search tries on one edge
+    /// ([`near_conflicts`]).
+    pub fn near_move(
+        &mut self,
+        a: [f64; 2],
+        b: [f64; 2],
+        window_s: (f64, f64),
+        gap: &dyn Fn(&Piece) -> f64,
+        out: &mut Vec<(Piece, f64)>,
+    ) {
+        out.clear();
+        let lo = [a[0].min(b[0]), a[1].min(b[1])];
+        let hi = [a[0].max(b[0]), a[1].max(b[1])];
+        let (from_s, to_s) = window_s;
+        self.for_near_from(lo, hi, from_s, |p| {
+            if p.t0_s <= to_s {
+                let g = gap(p);
+                if g > 0.0 {
+                    out.push((*p, g));
+                }
+            }
+        });
+    }
+
     /// Whether the move from `a` (leaving at `t0_s`) to `b` (arriving at `t1_s`) comes closer
     /// than `gap(piece)` to any reserved disc (a gap ≤ 0 ignores the piece).
     pub fn move_conflicts(
@@ -239,6 +289,20 @@ impl Reservations {
         });
         hit
     }
+}
+
+/// Whether the move from `a` (leaving at `t0_s`) to `b` (arriving at `t1_s`) comes closer than
+/// its gap to any of the pieces `near` ([`Reservations::near_move`] of the same `a`, `b`): the
+/// answer of [`Reservations::move_conflicts`], bit for bit.
+pub fn near_conflicts(
+    near: &[(Piece, f64)],
+    a: [f64; 2],
+    b: [f64; 2],
+    t0_s: f64,
+    t1_s: f64,
+) -> bool {
+    near.iter()
+        .any(|(p, g)| p.t0_s <= t1_s && t0_s <= p.t1_s && move_meets(p, a, b, t0_s, t1_s, *g))
 }
 
 /// The open time interval during which piece `p` is closer than `gap` to the point `c`.
@@ -287,6 +351,15 @@ fn move_meets(p: &Piece, a: [f64; 2], b: [f64; 2], t0: f64, t1: f64, gap: f64) -
         0.0
     };
     let closest = [q[0] + dv[0] * tau, q[1] + dv[1] * tau];
+    // the squared distance decides unless it is within 1e-9 of the gap's square (hypot is
+    // within an ulp of the distance: the same answer as `dist(…) < gap`, without its cost)
+    let (d2, g2) = (closest[0] * closest[0] + closest[1] * closest[1], gap * gap);
+    if d2 < g2 * (1.0 - 1e-9) {
+        return true;
+    }
+    if d2 > g2 * (1.0 + 1e-9) {
+        return false;
+    }
     dist(closest, [0.0, 0.0]) < gap
 }
 

@@ -14,7 +14,7 @@
 //! lattice distance to the goal, less `goal_radius_m`, at the planning speed.
 
 use super::lattice::Lattice;
-use super::reservation::{Piece, Reservations, TimedPath};
+use super::reservation::{Piece, Reservations, TimedPath, near_conflicts};
 use crate::grid::GridMap;
 use crate::local::context::dist;
 use std::cmp::Ordering;
@@ -183,6 +183,8 @@ pub fn plan(
     }];
     // best arrival per (node, interval)
     let mut best: Vec<Vec<(usize, f64)>> = vec![Vec::new(); n + 2];
+    // the pieces an edge's moves may meet, gathered once for its departure times
+    let mut near: Vec<(Piece, f64)> = Vec::new();
     let get = |b: &Vec<Vec<(usize, f64)>>, u: usize, k: usize| {
         b[u].iter().find(|e| e.0 == k).map(|e| e.1)
     };
@@ -237,8 +239,10 @@ pub fn plan(
                 let latest = here.1.min(hi - tau);
                 let limit = latest.min(res.settled_s + tau + DEPART_STEP_S);
                 let mut found = None;
+                // every move tried below runs within [t, latest + tau]
+                res.near_move(a, b, (t, latest.max(t) + tau), gap, &mut near);
                 loop {
-                    if !res.move_conflicts(a, b, t, t + tau, gap) {
+                    if !near_conflicts(&near, a, b, t, t + tau) {
                         found = Some(t);
                         break;
                     }
