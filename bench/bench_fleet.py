@@ -1,6 +1,6 @@
 """Benchmark: one fleet step, per robot, in the circle swap — manoa beside ORCA (RVO2 via ``pyrvo``).
 
-    python bench/bench_fleet.py [--sizes 4,8,16,32,64] [--planner idwa-plus] [--coordination]
+    python bench/bench_fleet.py [--sizes 4,8,16,32,64] [--planner idwa-plus] [--coordination | --prioritized]
                                 [--max-time 120] [--resolution 1.0] [--window "refine: {…}"] [--json]
 
 The scene: N robots (radius 0.3 m, 0.5 m/s) evenly on a circle of radius ``max(4, N / 2π)`` m (neighbours
@@ -8,7 +8,9 @@ about 1 m apart) in an open square map of 1 m cells (``--resolution``: the same 
 going to the antipodal point; no moving obstacles. (Static obstacles at several resolutions:
 ``cargo run --release -p manoa-core --example fleet_timing -- 8 0.05 pillars``.)
 manoa runs it as a scenario (``manoa.simulate``; the local planner ``--planner``, optionally with
-``coordination: {}``); ORCA (RVO2's solver through ``pyrvo``: neighbour distance 5 m as manoa's sensing
+``coordination: {}`` — without a global planner, the reactive priority coordination — or, with ``--prioritized``,
+``global_planner: {name: theta}`` beside it: prioritized planning in space–time, whose schedule is part of the
+CPU column and not of the wall column); ORCA (RVO2's solver through ``pyrvo``: neighbour distance 5 m as manoa's sensing
 range, 10 neighbours, time horizons 5 s, the same radius, speed and 0.1 s step; preferred velocity toward
 the goal) runs the same starts and goals in the same process, in the same run.
 
@@ -56,14 +58,16 @@ def circle(n: int):
 
 
 def scenario_yaml(n: int, planner: str, coordination: bool, max_time_s: float, resolution_m: float = 1.0,
-                  window: str = "") -> str:
+                  window: str = "", prioritized: bool = False) -> str:
     starts, goals, side = circle(n)
     cells = int(round(side / resolution_m))
     robots = "\n".join(
         f"  - {{start: [{x:.6f}, {y:.6f}, {t:.6f}], goal: [{gx:.6f}, {gy:.6f}], radius_m: {RADIUS_M}, "
         f"max_speed_mps: {SPEED_MPS}}}"
         for (x, y, t), (gx, gy) in zip(starts, goals))
-    coord = "coordination: {}\n" if coordination else ""
+    coord = "coordination: {}\n" if coordination or prioritized else ""
+    if prioritized:
+        coord += "global_planner: {name: theta}\n"
     return (f"map: {{width: {cells}, height: {cells}, coverage: 0.0, seed: 1, resolution_m: {resolution_m}}}\n"
             f"robots:\n{robots}\n"
             f"obstacles: {{count: 0, radius_m: 0.3, speed_mps: 0.3, seed: 1}}\n"
@@ -72,11 +76,11 @@ def scenario_yaml(n: int, planner: str, coordination: bool, max_time_s: float, r
 
 
 def run_manoa(n: int, planner: str, coordination: bool, max_time_s: float, resolution_m: float = 1.0,
-              window: str = "") -> dict:
+              window: str = "", prioritized: bool = False) -> dict:
     import manoa
     from manoa.scenario import parse_scenario
 
-    s = parse_scenario(scenario_yaml(n, planner, coordination, max_time_s, resolution_m, window))
+    s = parse_scenario(scenario_yaml(n, planner, coordination, max_time_s, resolution_m, window, prioritized))
     t0 = time.process_time()
     r = manoa.simulate(s)
     cpu = time.process_time() - t0
@@ -131,6 +135,8 @@ def main(argv=None) -> int:
     ap.add_argument("--sizes", default="4,8,16,32,64")
     ap.add_argument("--planner", default="idwa-plus")
     ap.add_argument("--coordination", action="store_true", help="add coordination: {} to manoa's scenario")
+    ap.add_argument("--prioritized", action="store_true", help="prioritized planning in space-time: coordination: {} "
+                    "with global_planner: {name: theta}")
     ap.add_argument("--max-time", type=float, default=120.0, help="time limit of each run, s")
     ap.add_argument("--resolution", type=float, default=1.0, help="manoa's map cell size, m (the same open map)")
     ap.add_argument("--window", default="", help="manoa's planner.window keys, e.g. 'refine: {v_resolution_mps: "
@@ -139,12 +145,12 @@ def main(argv=None) -> int:
     a = ap.parse_args(argv)
     sizes = [int(x) for x in a.sizes.split(",")]
     print(f"circle swap, r = {RADIUS_M} m, {SPEED_MPS} m/s, dt {DT_S} s, planner {a.planner}"
-          f"{' + coordination' if a.coordination else ''}{', window {' + a.window + '}' if a.window else ''}, "
+          f"{' + coordination' if a.coordination else ''}{' + prioritized' if a.prioritized else ''}{', window {' + a.window + '}' if a.window else ''}, "
           f"{a.resolution:g} m cells, time limit {a.max_time:g} s")
     print(f"{'N':>4} | {'manoa CPU µs/r-step':>20} {'(wall, sim alone)':>19} {'home':>7} {'all':>4} {'dl':>3}"
           f" | {'ORCA CPU µs/r-step':>19} {'home':>7} {'all':>4} | {'ratio':>7}")
     for n in sizes:
-        m = run_manoa(n, a.planner, a.coordination, a.max_time, a.resolution, a.window)
+        m = run_manoa(n, a.planner, a.coordination, a.max_time, a.resolution, a.window, a.prioritized)
         o = run_orca(n, a.max_time)
         if "skipped" in o:
             orca, ratio = f"{'skipped':>19} {'':>7} {'':>4}", "   -"

@@ -75,18 +75,42 @@ def test_the_suite_file_holds_the_rooms_scenes():
         assert ("coordination" in c.scenario.data) == (c.labels["arm"] != "uncoordinated")
 
 
+def full_lattice_copy(name: str, tmp_path: Path) -> Path:
+    """A copy of the package's suite file ``NAME.yaml`` (and its maps) whose ``coordinated`` arm scores the window's
+    full lattice (``planner.window.refine: false``): IDWA+ as it was when the golden rows were written, before it
+    refined on timed plans (``refine: auto``, its default since)."""
+    import shutil
+
+    d = tmp_path / "copy"
+    shutil.copytree(SUITES_DIR / "maps", d / "maps")
+    text = (SUITES_DIR / f"{name}.yaml").read_text()
+    arm = "coordinated: {coordination: {}}"
+    assert text.count(arm) == 1
+    (d / f"{name}.yaml").write_text(text.replace(arm, "coordinated: {coordination: {}, planner.window.refine: false}"))
+    return d / f"{name}.yaml"
+
+
 def test_the_suite_gives_the_rows_of_the_suite_it_replaced(tmp_path):
+    """Every arm but ``coordinated`` as the built-in suite runs it; ``coordinated`` (the only arm whose robots drive
+    timed plans, where IDWA+ now refines) with the full lattice, as when the golden rows were written."""
+    from manoa.experiments.user_suite import make_suite
+
     with open(GOLDEN, newline="") as f:
         old = list(csv.DictReader(f))
-    s = run_suite(SUITES["fig6-conflict"], tmp_path, runs=1, seed=0, jobs=2, progress=False,
+    s = run_suite(SUITES["fig6-conflict"], tmp_path / "a", runs=1, seed=0, jobs=2, progress=False,
                   options={"trace": True})
     assert not s["interrupted"] and s["completed"] == s["trials"] == len(old) == 12
-    folder = tmp_path / "fig6-conflict"
-    with open(folder / "runs.csv", newline="") as f:
-        new = {(r["scene"], r["obstacles"], r["arm"], r["trial"]): r for r in csv.DictReader(f)}
+    full = make_suite(load_suite_file(full_lattice_copy("fig6-conflict", tmp_path)))
+    assert run_suite(full, tmp_path / "b", runs=1, seed=0, jobs=2, progress=False)["completed"] == 12
+    rows = {}
+    for sub in ("a", "b"):
+        with open(tmp_path / sub / "fig6-conflict" / "runs.csv", newline="") as f:
+            rows[sub] = {(r["scene"], r["obstacles"], r["arm"], r["trial"]): r for r in csv.DictReader(f)}
     for o in old:
-        n = new[(o["scene"], o["obstacles"], o["arm"], o["trial"])]
+        key = (o["scene"], o["obstacles"], o["arm"], o["trial"])
+        n = rows["b" if o["arm"] == "coordinated" else "a"][key]
         for col, value in o.items():
             assert n[col] == value, ({k: o[k] for k in ("scene", "obstacles", "arm")}, col)
+    folder = tmp_path / "a" / "fig6-conflict"
     assert "12 traces checked; 0 disagreements" in (folder / "trace-check.md").read_text()
     assert "95 % interval" in (folder / "table.md").read_text()

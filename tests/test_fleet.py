@@ -6,6 +6,7 @@ run, when it was written; here on ``circle-4`` against ``tests/data/golden/fleet
 from __future__ import annotations
 
 import csv
+import dataclasses
 import json
 import math
 from pathlib import Path
@@ -152,16 +153,28 @@ def test_rows_say_skipped_without_pyrvo_or_the_benchmark_maps(tmp_path, monkeypa
 
 
 def test_the_suite_gives_the_rows_of_the_suite_it_replaced(tmp_path):
+    """As in ``test_fig6_conflict``: the ``coordinated`` rows with IDWA+ on the full lattice (as when the golden rows
+    were written), the others as the built-in suite runs them."""
+    from manoa.experiments.user_suite import make_suite
+    from test_fig6_conflict import full_lattice_copy
+
     pytest.importorskip("pyrvo", reason='pyrvo not installed (pip install "manoa[orca]")')
     with open(GOLDEN, newline="") as f:
         old = list(csv.DictReader(f))
-    s = run_suite(SUITES["fleet"], tmp_path, runs=1, seed=0, jobs=2, progress=False,
+    s = run_suite(SUITES["fleet"], tmp_path / "a", runs=1, seed=0, jobs=2, progress=False,
                   options={"scenes": ["circle-4"]})
     assert s["completed"] == s["trials"] == len(old) == 8
-    with open(tmp_path / "fleet" / "runs.csv", newline="") as f:
-        new = {(r["scene"], r["obstacles"], r["arm"], r["trial"]): r for r in csv.DictReader(f)}
+    base = make_suite(load_suite_file(full_lattice_copy("fleet", tmp_path), check_world=False))
+    full = dataclasses.replace(base, make_trials=lambda runs, master, **o: [
+        t for t in base.make_trials(runs, master, **o) if t.key["scene"] == "circle-4" and t.key["arm"] == "coordinated"])
+    assert run_suite(full, tmp_path / "b", runs=1, seed=0, jobs=2, progress=False)["completed"] == 2
+    rows = {}
+    for sub in ("a", "b"):
+        with open(tmp_path / sub / "fleet" / "runs.csv", newline="") as f:
+            rows[sub] = {(r["scene"], r["obstacles"], r["arm"], r["trial"]): r for r in csv.DictReader(f)}
     for o in old:
-        n = new[(o["scene"], o["obstacles"], o["arm"], o["trial"])]
+        key = (o["scene"], o["obstacles"], o["arm"], o["trial"])
+        n = rows["b" if o["arm"] == "coordinated" else "a"][key]
         for col, value in o.items():
             assert n[col] == value, ({k: o[k] for k in ("scene", "obstacles", "arm")}, col)
 

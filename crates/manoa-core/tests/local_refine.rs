@@ -200,7 +200,7 @@ fn refine_is_off_unless_asked_for() {
             .refine()
     };
     let on = Some(manoa_core::local::DEFAULT_REFINE);
-    assert_eq!(p(PlannerKind::IdwaPlus, None), None);
+    assert_eq!(p(PlannerKind::IdwaPlus, None), None); // auto, and no timed plan
     assert_eq!(
         p(PlannerKind::IdwaPlus, Some(RefineSetting::Switch(true))),
         on
@@ -218,6 +218,51 @@ fn refine_is_off_unless_asked_for() {
     let json = r#"{"refine": {"v_resolution_mps": 0.05, "yaw_rate_resolution_rps": 0.1}}"#;
     let w: WindowParams = serde_json::from_str(json).unwrap();
     assert!(matches!(w.refine, Some(RefineSetting::Steps(_))));
+    let w: WindowParams = serde_json::from_str(r#"{"refine": "auto"}"#).unwrap();
+    assert_eq!(w.refine, Some(RefineSetting::Auto));
+    assert_eq!(serde_json::to_string(&w.refine).unwrap(), r#""auto""#);
+}
+
+#[test]
+fn auto_refines_only_while_the_robot_drives_a_timed_plan() {
+    let planner = |kind: PlannerKind, refine: Option<RefineSetting>| {
+        let params = PlannerParams {
+            window: WindowParams {
+                refine,
+                ..Default::default()
+            },
+            ..Default::default()
+        };
+        LocalPlanner::new(kind, RobotLimits::default(), &params).unwrap()
+    };
+    let on = Some(manoa_core::local::DEFAULT_REFINE);
+    // IDWA+'s default is auto; the paper's IDWA and DWA keep the full lattice
+    for (kind, setting, on_plan, off_plan) in [
+        (PlannerKind::IdwaPlus, None, on, None),
+        (PlannerKind::IdwaPlus, Some(RefineSetting::Auto), on, None),
+        (PlannerKind::Idwa, Some(RefineSetting::Auto), on, None),
+        (PlannerKind::Idwa, None, None, None),
+        (PlannerKind::Dwa, None, None, None),
+        (
+            PlannerKind::IdwaPlus,
+            Some(RefineSetting::Switch(true)),
+            on,
+            on,
+        ),
+        (
+            PlannerKind::IdwaPlus,
+            Some(RefineSetting::Switch(false)),
+            None,
+            None,
+        ),
+    ] {
+        let mut p = planner(kind, setting);
+        assert_eq!(p.refine(), off_plan, "{kind:?} {setting:?} at the start");
+        p.follow_plan(true);
+        assert_eq!(p.refine(), on_plan, "{kind:?} {setting:?} on a plan");
+        p.follow_plan(false);
+        assert_eq!(p.refine(), off_plan, "{kind:?} {setting:?} off the plan");
+    }
 }
 
 #[test]
@@ -226,7 +271,7 @@ fn a_refine_that_is_neither_a_switch_nor_steps_is_refused_with_the_spellings() {
         .unwrap_err()
         .to_string();
     assert!(
-        e.contains("true, false or {v_resolution_mps, yaw_rate_resolution_rps}"),
+        e.contains("true, false, \"auto\" or {v_resolution_mps, yaw_rate_resolution_rps}"),
         "{e}"
     );
     let e = serde_json::from_str::<WindowParams>(r#"{"refine": {"v_resolution_mps": 0.03}}"#)

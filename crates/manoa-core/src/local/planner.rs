@@ -382,8 +382,10 @@ pub struct LocalPlanner {
     clearance_cap_m: f64,
     /// [`GateOptions::escape`].
     escape: bool,
-    /// Coarse-to-fine sampling's coarse steps, if on ([`WindowParams::resolve_refine`]).
+    /// Coarse-to-fine sampling's coarse steps this cycle, if on ([`WindowParams::resolve_refine`]).
     refine: Option<crate::local::Refine>,
+    /// When coarse-to-fine sampling is on ([`LocalPlanner::follow_plan`] sets `refine` from it).
+    refine_mode: crate::local::RefineMode,
 }
 
 impl LocalPlanner {
@@ -409,6 +411,7 @@ impl LocalPlanner {
             Some(c) => GateOptions::from_params(&c.params)?.reflect,
             None => false,
         };
+        let refine_mode = params.window.resolve_refine(kind.preset().refine);
         let mut p = LocalPlanner {
             kind,
             limits,
@@ -423,7 +426,8 @@ impl LocalPlanner {
             prediction_poses: 0,
             clearance_cap_m: cap,
             escape,
-            refine: params.window.resolve_refine(kind.preset().refine),
+            refine: refine_mode.always,
+            refine_mode,
         };
         p.set_prediction(predict, reflect);
         Ok(p)
@@ -477,6 +481,15 @@ impl LocalPlanner {
     /// The coarse steps of coarse-to-fine sampling, if on ([`crate::local::Refine`]).
     pub fn refine(&self) -> Option<crate::local::Refine> {
         self.refine
+    }
+
+    /// Tells the planner whether its robot drives a timed plan this cycle (prioritized
+    /// coordination): with [`crate::local::RefineSetting::Auto`] coarse-to-fine sampling is on
+    /// exactly then; otherwise nothing changes.
+    pub fn follow_plan(&mut self, on_plan: bool) {
+        if let Some(r) = self.refine_mode.on_plan {
+            self.refine = on_plan.then_some(r);
+        }
     }
 
     /// Whether the planner escapes when threatened ([`GateOptions::escape`]).

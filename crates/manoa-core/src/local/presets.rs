@@ -18,7 +18,7 @@
 
 use super::critics::{CriticParams, ParamValue};
 use super::predict::Predict;
-use super::window::Refine;
+use super::window::RefineSetting;
 
 /// One line of a preset: a critic by registry name, its weight and the parameters that differ
 /// from the critic's defaults.
@@ -44,9 +44,10 @@ pub struct Preset {
     /// The critics, in evaluation order.
     pub critics: &'static [PresetCritic],
     /// Coarse-to-fine sampling of the window when the scenario does not say
-    /// (`planner.window.refine`; [`crate::local::Refine`]): off in every preset (see
-    /// `docs/paper-notes.md`, "Coarse-to-fine sampling", for why IDWA+'s is off too).
-    pub refine: Option<Refine>,
+    /// (`planner.window.refine`; [`crate::local::Refine`]): off for DWA and IDWA (the paper's
+    /// full lattice), `auto` for IDWA+ — on while a robot drives a timed plan, off otherwise
+    /// (`docs/paper-notes.md`, "Coarse-to-fine sampling" and "… on timed plans").
+    pub refine: Option<RefineSetting>,
 }
 
 impl Preset {
@@ -135,7 +136,7 @@ pub const IDWA_PLUS: Preset = Preset {
         line("goal_distance", 1.0, &[]),
         line("danger_zone", 3.0, &[]),
     ],
-    refine: None,
+    refine: Some(RefineSetting::Auto),
 };
 
 /// Every preset.

@@ -16,8 +16,9 @@ pub struct WindowParams {
     /// Control period and rollout sampling step, s (0.1 s, usual).
     pub dt_s: f64,
     /// Coarse-to-fine sampling (ours, [`Refine`]): `true` (the preset's steps or
-    /// [`DEFAULT_REFINE`]), `false` or the coarse steps; when not given, the preset's
-    /// ([`crate::local::presets::Preset::refine`]: off in every preset).
+    /// [`DEFAULT_REFINE`]), `false`, the coarse steps or `"auto"` ([`RefineSetting::Auto`]); when
+    /// not given, the preset's ([`crate::local::presets::Preset::refine`]: `auto` for IDWA+, off
+    /// for DWA and IDWA).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub refine: Option<RefineSetting>,
 }
@@ -30,14 +31,39 @@ pub const DEFAULT_REFINE: Refine = Refine {
     yaw_rate_resolution_rps: 5.0 * std::f64::consts::PI / 180.0,
 };
 
-/// `planner.window.refine` as a scenario spells it: `true` / `false`, or the coarse steps.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize)]
-#[serde(untagged)]
+/// `planner.window.refine` as a scenario spells it: `true` / `false`, the coarse steps, or
+/// `"auto"`.
+#[derive(Debug, Clone, Copy, PartialEq)]
 pub enum RefineSetting {
     /// On with the preset's steps (or [`DEFAULT_REFINE`]), or off.
     Switch(bool),
     /// On with these steps.
     Steps(Refine),
+    /// `"auto"`: on ([`DEFAULT_REFINE`]'s steps) while the robot drives a timed plan of
+    /// prioritized coordination — its conflicts with the other robots are resolved by the plans,
+    /// so the window's coarse lattice is enough — and off otherwise, where the fine lattice is
+    /// what lets two robots negotiate a head-on meeting (`docs/paper-notes.md`, "Coarse-to-fine
+    /// sampling on timed plans"). IDWA+'s default.
+    Auto,
+}
+
+impl Serialize for RefineSetting {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        match self {
+            RefineSetting::Switch(b) => s.serialize_bool(*b),
+            RefineSetting::Steps(r) => r.serialize(s),
+            RefineSetting::Auto => s.serialize_str("auto"),
+        }
+    }
+}
+
+/// Coarse-to-fine sampling as a planner applies it ([`WindowParams::resolve_refine`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct RefineMode {
+    /// The coarse steps in every cycle, if on.
+    pub always: Option<Refine>,
+    /// The coarse steps while the robot drives a timed plan ([`RefineSetting::Auto`]), if on.
+    pub on_plan: Option<Refine>,
 }
 
 /// Coarse-to-fine sampling of the window (ours, `planner.window.refine`): far fewer candidates
@@ -76,14 +102,32 @@ impl Default for WindowParams {
 }
 
 impl WindowParams {
-    /// The coarse steps of coarse-to-fine sampling, if on: [`WindowParams::refine`] over the
-    /// preset's `preset` (its default when `refine` is not given or `true`).
-    pub fn resolve_refine(&self, preset: Option<Refine>) -> Option<Refine> {
-        match self.refine {
-            None => preset,
-            Some(RefineSetting::Switch(false)) => None,
-            Some(RefineSetting::Switch(true)) => Some(preset.unwrap_or(DEFAULT_REFINE)),
-            Some(RefineSetting::Steps(r)) => Some(r),
+    /// When coarse-to-fine sampling is on and with which coarse steps: [`WindowParams::refine`]
+    /// over the preset's `preset` (the preset's when `refine` is not given; `true` and `"auto"`
+    /// take the preset's steps, else [`DEFAULT_REFINE`]).
+    pub fn resolve_refine(&self, preset: Option<RefineSetting>) -> RefineMode {
+        let steps = match preset {
+            Some(RefineSetting::Steps(r)) => r,
+            _ => DEFAULT_REFINE,
+        };
+        let off = RefineMode {
+            always: None,
+            on_plan: None,
+        };
+        match self.refine.or(preset) {
+            None | Some(RefineSetting::Switch(false)) => off,
+            Some(RefineSetting::Switch(true)) => RefineMode {
+                always: Some(steps),
+                ..off
+            },
+            Some(RefineSetting::Steps(r)) => RefineMode {
+                always: Some(r),
+                ..off
+            },
+            Some(RefineSetting::Auto) => RefineMode {
+                on_plan: Some(steps),
+                ..off
+            },
         }
     }
 
@@ -260,10 +304,17 @@ impl<'de> Deserialize<'de> for RefineSetting {
         impl<'de> serde::de::Visitor<'de> for V {
             type Value = RefineSetting;
             fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str("true, false or {v_resolution_mps, yaw_rate_resolution_rps}")
+                f.write_str("true, false, \"auto\" or {v_resolution_mps, yaw_rate_resolution_rps}")
             }
             fn visit_bool<E: serde::de::Error>(self, b: bool) -> Result<Self::Value, E> {
                 Ok(RefineSetting::Switch(b))
+            }
+            fn visit_str<E: serde::de::Error>(self, v: &str) -> Result<Self::Value, E> {
+                if v == "auto" {
+                    Ok(RefineSetting::Auto)
+                } else {
+                    Err(E::invalid_value(serde::de::Unexpected::Str(v), &self))
+                }
             }
             fn visit_map<M: serde::de::MapAccess<'de>>(
                 self,

@@ -747,6 +747,7 @@ impl World {
                 }
             }
             let plan = self.plan_cmds.get(i).copied().flatten();
+            robot.planner.follow_plan(plan.is_some());
             let (s_i, g_i) = match (&self.recovery[i].mode, plan) {
                 (Mode::Escape { guide, .. }, _) => guide.segment(),
                 (Mode::Normal | Mode::Wait { .. }, Some(c)) => (c.interim_start, c.interim_goal),
