@@ -90,6 +90,20 @@ def full_lattice_copy(name: str, tmp_path: Path) -> Path:
     return d / f"{name}.yaml"
 
 
+def assert_golden(old: list, tmp_path: Path, name: str) -> None:
+    """Every golden row ``old`` equals, column by column, its row in ``tmp_path/b`` (the full-lattice copy) for the
+    ``coordinated`` arm and in ``tmp_path/a`` (the built-in suite) for the others."""
+    rows = {}
+    for sub in ("a", "b"):
+        with open(tmp_path / sub / name / "runs.csv", newline="") as f:
+            rows[sub] = {(r["scene"], r["obstacles"], r["arm"], r["trial"]): r for r in csv.DictReader(f)}
+    for o in old:
+        key = (o["scene"], o["obstacles"], o["arm"], o["trial"])
+        n = rows["b" if o["arm"] == "coordinated" else "a"][key]
+        for col, value in o.items():
+            assert n[col] == value, ({k: o[k] for k in ("scene", "obstacles", "arm")}, col)
+
+
 def test_the_suite_gives_the_rows_of_the_suite_it_replaced(tmp_path):
     """Every arm but ``coordinated`` as the built-in suite runs it; ``coordinated`` (the only arm whose robots drive
     timed plans, where IDWA+ now refines) with the full lattice, as when the golden rows were written."""
@@ -102,15 +116,7 @@ def test_the_suite_gives_the_rows_of_the_suite_it_replaced(tmp_path):
     assert not s["interrupted"] and s["completed"] == s["trials"] == len(old) == 12
     full = make_suite(load_suite_file(full_lattice_copy("fig6-conflict", tmp_path)))
     assert run_suite(full, tmp_path / "b", runs=1, seed=0, jobs=2, progress=False)["completed"] == 12
-    rows = {}
-    for sub in ("a", "b"):
-        with open(tmp_path / sub / "fig6-conflict" / "runs.csv", newline="") as f:
-            rows[sub] = {(r["scene"], r["obstacles"], r["arm"], r["trial"]): r for r in csv.DictReader(f)}
-    for o in old:
-        key = (o["scene"], o["obstacles"], o["arm"], o["trial"])
-        n = rows["b" if o["arm"] == "coordinated" else "a"][key]
-        for col, value in o.items():
-            assert n[col] == value, ({k: o[k] for k in ("scene", "obstacles", "arm")}, col)
+    assert_golden(old, tmp_path, "fig6-conflict")
     folder = tmp_path / "a" / "fig6-conflict"
     assert "12 traces checked; 0 disagreements" in (folder / "trace-check.md").read_text()
     assert "95 % interval" in (folder / "table.md").read_text()

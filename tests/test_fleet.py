@@ -156,7 +156,7 @@ def test_the_suite_gives_the_rows_of_the_suite_it_replaced(tmp_path):
     """As in ``test_fig6_conflict``: the ``coordinated`` rows with IDWA+ on the full lattice (as when the golden rows
     were written), the others as the built-in suite runs them."""
     from manoa.experiments.user_suite import make_suite
-    from test_fig6_conflict import full_lattice_copy
+    from test_fig6_conflict import assert_golden, full_lattice_copy
 
     pytest.importorskip("pyrvo", reason='pyrvo not installed (pip install "manoa[orca]")')
     with open(GOLDEN, newline="") as f:
@@ -168,15 +168,7 @@ def test_the_suite_gives_the_rows_of_the_suite_it_replaced(tmp_path):
     full = dataclasses.replace(base, make_trials=lambda runs, master, **o: [
         t for t in base.make_trials(runs, master, **o) if t.key["scene"] == "circle-4" and t.key["arm"] == "coordinated"])
     assert run_suite(full, tmp_path / "b", runs=1, seed=0, jobs=2, progress=False)["completed"] == 2
-    rows = {}
-    for sub in ("a", "b"):
-        with open(tmp_path / sub / "fleet" / "runs.csv", newline="") as f:
-            rows[sub] = {(r["scene"], r["obstacles"], r["arm"], r["trial"]): r for r in csv.DictReader(f)}
-    for o in old:
-        key = (o["scene"], o["obstacles"], o["arm"], o["trial"])
-        n = rows["b" if o["arm"] == "coordinated" else "a"][key]
-        for col, value in o.items():
-            assert n[col] == value, ({k: o[k] for k in ("scene", "obstacles", "arm")}, col)
+    assert_golden(old, tmp_path, "fleet")
 
 
 def test_an_unknown_scene_is_refused(tmp_path):

@@ -37,7 +37,7 @@ from typing import Dict, List
 
 from ..report import mean, write_table
 from .runner import numeric
-from .user_suite import builtin_spec, builtin_suite, check_traces, variation_labels
+from .user_suite import builtin_spec, builtin_suite, variation_labels, write_trace_check
 
 NAME = "fig6-conflict"
 #: The suite file's scenes, obstacle counts and arms.
@@ -97,16 +97,7 @@ def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
              "95 % Wilson score interval of the all-home rate over the runs. Contacts are each robot's first event.",
              "Moving obstacles r = 0.25 m at 0.2–0.4 m/s, 1.5 m from every start and goal; they do not yield. The "
              "scene, the arms and the seed rule are the suite file `suites/fig6-conflict.yaml`."]
-    outputs: List[Path] = []
-    if (folder / "traces").is_dir():
-        chk = check_traces(SPEC, folder, rows)
-        p = folder / "trace-check.md"
-        p.write_text("# Independent trace check\n\n" + f"{chk['checked']} traces checked; {len(chk['failures'])} "
-                     "disagreements.\n\n" + "".join(f"- {f['run']}: {'; '.join(f['problems'])}\n"
-                                                      for f in chk["failures"]), encoding="utf-8")
-        notes.append(f"Trace check (`manoa.simulate.check_trace`, independent geometry): {chk['checked']} traces, "
-                     f"{len(chk['failures'])} disagreements with the rows.")
-        outputs.append(p)
+    outputs = write_trace_check(SPEC, folder, rows, notes)
     return write_table(folder, header, table_rows(rows), title="Experiment 4 where coordination can show",
                        notes="\n\n".join(notes), digits=3) + outputs
 

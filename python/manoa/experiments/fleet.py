@@ -37,7 +37,7 @@ from typing import Dict, List, Optional
 from ..report import mean, median, write_table
 from . import fleet_scenes
 from .runner import ExperimentError, Trial, numeric
-from .user_suite import builtin_spec, builtin_suite, check_traces, trace_name, variation_labels
+from .user_suite import builtin_spec, builtin_suite, trace_name, variation_labels, write_trace_check
 
 NAME = "fleet"
 #: The suite file's scenes (table order), obstacle settings and arms.
@@ -45,22 +45,6 @@ SPEC = builtin_spec(NAME)
 SCENES = variation_labels(SPEC, "scene")
 SETTINGS = [int(x) for x in variation_labels(SPEC, "obstacles")]
 ARMS = variation_labels(SPEC, "arm")
-
-
-def write_trace_check(folder: Path, rows: List[Dict[str, str]], notes: List[str]) -> List[Path]:
-    """With ``folder/traces``: checks every trace against its row (:func:`~manoa.experiments.user_suite.check_traces`:
-    the robots reached and in contact, the mean driven length), writes ``trace-check.md``, appends a note to
-    ``notes`` and returns ``[trace-check.md]``; else ``[]``."""
-    if not (folder / "traces").is_dir():
-        return []
-    chk = check_traces(SPEC, folder, rows)
-    p = folder / "trace-check.md"
-    p.write_text("# Independent trace check\n\n" + f"{chk['checked']} traces checked; {len(chk['failures'])} "
-                 "disagreements.\n\n" + "".join(f"- {f['run']}: {'; '.join(f['problems'])}\n"
-                                                  for f in chk["failures"]), encoding="utf-8")
-    notes.append(f"Trace check (`manoa.simulate.check_trace`, independent geometry): {chk['checked']} traces, "
-                 f"{len(chk['failures'])} disagreements with the rows.")
-    return [p]
 
 
 def _replays(folder: Path) -> List[Path]:
@@ -117,7 +101,7 @@ def _report(folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
              f"Robots r = {fleet_scenes.ROBOT_RADIUS_M} m; moving obstacles r = 0.25 m at 0.2–0.4 m/s, 20 or fewer "
              "where the free space is small (one per 4 m²). The scenes, arms and seed rule are the suite file "
              "`suites/fleet.yaml`."]
-    outputs = write_trace_check(folder, rows, notes)
+    outputs = write_trace_check(SPEC, folder, rows, notes)
     if outputs:
         outputs += _replays(folder)
     return write_table(folder, header, table, title="Fleets that share space: standard scenes",

@@ -311,6 +311,22 @@ def check_traces(spec: SuiteFile, folder: Path, rows: List[Dict[str, str]], tol_
     return {"checked": checked, "missing": missing, "failures": failures}
 
 
+def write_trace_check(spec: SuiteFile, folder: Path, rows: List[Dict[str, str]], notes: List[str]) -> List[Path]:
+    """With ``folder/traces``: checks every trace against its row (:func:`check_traces`), writes
+    ``trace-check.md``, appends a note to ``notes`` and returns ``[trace-check.md]``; else ``[]`` (the built-in
+    suites' reports)."""
+    if not (folder / "traces").is_dir():
+        return []
+    chk = check_traces(spec, folder, rows)
+    p = folder / "trace-check.md"
+    p.write_text("# Independent trace check\n\n" + f"{chk['checked']} traces checked; {len(chk['failures'])} "
+                 "disagreements.\n\n" + "".join(f"- {f['run']}: {'; '.join(f['problems'])}\n"
+                                                  for f in chk["failures"]), encoding="utf-8")
+    notes.append(f"Trace check (`manoa.simulate.check_trace`, independent geometry): {chk['checked']} traces, "
+                 f"{len(chk['failures'])} disagreements with the rows.")
+    return [p]
+
+
 def write_report(spec: SuiteFile, folder: Path, rows: List[Dict[str, str]]) -> List[Path]:
     """``table.md`` / ``table.csv`` (grouped by the variation columns) and, when traces were written,
     ``trace-check.md``; returns the paths."""
