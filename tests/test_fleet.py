@@ -130,6 +130,8 @@ sim: {max_time_s: 60}
     assert [x.to_dict() for x in v.robots] == [x.to_dict() for x in r.robots]  # deterministic
     verdicts = check_trace(r.trace_lines)
     assert [x.status == "reached" for x in r.robots] == [bool(x["reached"]) for x in verdicts]
+    # the clearance is measured as for manoa's robots: positive without contact, below 0.7 m through the 1.2 m door
+    assert all(0 < x.min_clearance_m <= 0.7 for x in r.robots if x.status == "reached")
     with pytest.raises(manoa.Error, match="planner.weights: the planner orca takes no other keys"):
         parse_scenario("""
 map: {width: 10, height: 10, coverage: 0, seed: 1}

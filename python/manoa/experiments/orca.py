@@ -68,6 +68,34 @@ def _polygons(blocked, res: float) -> List[List[Tuple[float, float]]]:
     return out
 
 
+def _min_clearances(steps: List[str], grid: Any, r: float, ro: float) -> List[float]:
+    """Each robot's smallest gap over the logged steps while it was active: its disc to the nearest blocked cell or
+    the border (the map's distance field), to another robot's disc and to a moving obstacle's disc, m — what
+    ``min_clearance_m`` is for manoa's robots."""
+    import numpy as np
+
+    ox, oy = grid.origin
+    out: List[float] = []
+    states = [json.loads(x) for x in steps]
+    n = len(states[0]["robots"]) if states else 0
+    out = [math.inf] * n
+    for st in states:
+        active = st.get("active") or [True] * n
+        pos = np.asarray([q[:2] for q in st["robots"]], dtype=float).reshape(n, 2)
+        obs = np.asarray([o[:2] for o in st["obstacles"]], dtype=float).reshape(-1, 2)
+        for i in range(n):
+            if not active[i]:
+                continue
+            g = grid.clearance(float(pos[i, 0]) + ox, float(pos[i, 1]) + oy) - r
+            if n > 1:
+                d = np.hypot(*(np.delete(pos, i, axis=0) - pos[i]).T)
+                g = min(g, float(d.min()) - 2 * r)
+            if len(obs):
+                g = min(g, float(np.hypot(*(obs - pos[i]).T).min()) - r - ro)
+            out[i] = min(out[i], g)
+    return out
+
+
 class PeerUnavailable(Error):
     """A peer planner's optional package is not installed (a suite's rows say ``skipped`` with this message)."""
 
@@ -179,6 +207,7 @@ def simulate_orca(scenario: Any, trace: bool = False) -> Any:
             break
     wall_ms = (time.perf_counter() - t0) * 1e3
     verdicts = check_trace(lines)
+    clearance = _min_clearances(lines[1:], grid, r, ro)
     out = []
     for i, v in enumerate(verdicts):
         if v["first_collision_step"] is not None:
@@ -192,7 +221,7 @@ def simulate_orca(scenario: Any, trace: bool = False) -> Any:
         length = float(v["path_length_m"])
         out.append(RobotResult(status=status, moving_time_s=float(end), path_length_m=length,
                                smoothness=turn[i] / length if length > 0 else 0.0,
-                               min_clearance_m=math.nan))
+                               min_clearance_m=clearance[i]))
     return SimulationResult(robots=out, seed=scenario.seed, planner="ORCA", steps=last_k, time_s=last_k * dt,
                             scenario=scenario, trace_lines=lines if trace else None, wall_ms=wall_ms,
                             robot_steps=robot_steps, global_ms=float(_ref.get("global_ms", 0.0)))
