@@ -154,6 +154,26 @@ def test_rows_say_skipped_without_pyrvo_or_the_benchmark_maps(tmp_path, monkeypa
     assert "skipped" in (tmp_path / "fleet" / "table.md").read_text()
 
 
+def test_a_skipped_trial_runs_when_its_peer_is_installed(tmp_path, monkeypatch):
+    pytest.importorskip("pyrvo", reason='pyrvo not installed (pip install "manoa[orca]")')
+    real = orca.available
+    monkeypatch.setattr(orca, "available", lambda: "pyrvo not installed (test)")
+    s = run_suite(SUITES["fleet"], tmp_path, runs=1, seed=0, jobs=2, progress=False,
+                  options={"scenes": ["corridor-bay"]})
+    path = tmp_path / "fleet" / "runs.csv"
+    with open(path, newline="") as f:
+        first = list(csv.DictReader(f))
+    assert s["completed"] == 8 and sum(r["status"] == "skipped" for r in first) == 2
+    monkeypatch.setattr(orca, "available", real)
+    s = run_suite(SUITES["fleet"], tmp_path, runs=1, seed=0, jobs=2, progress=False,
+                  options={"scenes": ["corridor-bay"]})
+    with open(path, newline="") as f:
+        second = list(csv.DictReader(f))
+    assert s["ran_now"] == 2 and s["completed"] == len(second) == 8  # the two ORCA trials, once each
+    assert not any(r["status"] == "skipped" for r in second)
+    assert [r for r in first if r["arm"] != "orca"] == [r for r in second if r["arm"] != "orca"]
+
+
 def test_the_suite_gives_the_rows_of_the_suite_it_replaced(tmp_path):
     """As in ``test_fig6_conflict``: the ``coordinated`` rows with IDWA+ on the full lattice (as when the golden rows
     were written), the others as the built-in suite runs them."""

@@ -66,6 +66,10 @@ class Suite:
 MAX_RUNS = 10_000
 
 
+#: The ``status`` of a row whose trial could not run on this machine; a later run of the folder tries it again.
+SKIPPED = "skipped"
+
+
 def trial_seed(master: int, suite: str, *names: Any) -> int:
     """The seed of a trial named ``names`` in ``suite`` (see ``manoa_optim::derive_seed``)."""
     return int(_native.derive_seed(int(master), [suite, *[str(n) for n in names]]))
@@ -223,6 +227,10 @@ def run_suite(
         opts["folder"] = folder
     trials = suite.make_trials(runs, int(seed), **opts) if opts else suite.make_trials(runs, int(seed))
     done_rows = read_rows(runs_path, suite.columns)
+    if any(r.get("status") == SKIPPED for r in done_rows):
+        # a trial that could not run here before (a peer's package or a benchmark map absent) is tried again
+        done_rows = [r for r in done_rows if r.get("status") != SKIPPED]
+        _rewrite_clean(runs_path, suite.columns, done_rows)
     done = {_key_of(r, suite.key_columns) for r in done_rows}
     if not runs_path.exists() or (runs_path.stat().st_size and not runs_path.read_text(encoding="utf-8").endswith("\n")):
         _rewrite_clean(runs_path, suite.columns, done_rows)
