@@ -21,7 +21,7 @@ use super::cells::Cells;
 /// √2/2: the distance from a cell centre to its corners, in grid units.
 const HALF_DIAG: f64 = std::f64::consts::FRAC_1_SQRT_2;
 
-/// Distance field of one [`GridMap`], in grid units (cell side = 1).
+/// Distance field of one [`GridMap`](crate::grid::GridMap), in grid units (cell side = 1).
 #[derive(Debug, Clone)]
 pub struct DistanceField {
     width: usize,
