@@ -12,7 +12,7 @@ use crate::path::Path;
 /// orthogonal neighbours free; with a clearance every step keeps it. Its lengths equal the
 /// Moving AI `.scen` optima.
 ///
-/// Without a clearance it searches by jump points ([`super::jps`]): the same optimal
+/// Without a clearance it searches by jump points (`global::jps`): the same optimal
 /// lengths as [`PlainAStar`], the path through every cell centre, far fewer expansions
 /// (`expansions` counts jump points).
 #[derive(Debug, Clone, Default)]

@@ -27,7 +27,7 @@ use std::collections::BinaryHeap;
 ///
 /// With a clearance `d > 0` polygonal paths cannot be exact (true optima contain arcs), so the
 /// default searches the tangent visibility graph of circles of radius `d` round the convex
-/// corners ([`super::tangent`]): the plan's `length_m` is the exact length of its segments and
+/// corners (`global::tangent`): the plan's `length_m` is the exact length of its segments and
 /// arcs and [`Plan::exact`] is true; the path gives each arc as a polygon of tangent lines at
 /// most 0.9 mm outside it. (With `mesh = false` the older polygonal search runs instead: the
 /// corners moved outward along their diagonal by `d·√2`, the better of that and A* + shortcut,
@@ -35,7 +35,7 @@ use std::collections::BinaryHeap;
 /// the plan is `NoPath` (a passage that no cell-centre path can pass is not searched).
 ///
 /// With clearance 0 (and [`Optimal::mesh`], the default) the search runs instead on the map's
-/// rectangle mesh ([`super::anyangle`]: Polyanya's interval search, no visibility graph and no
+/// rectangle mesh (`global::anyangle`: Polyanya's interval search, no visibility graph and no
 /// upper bound needed); the visibility-graph search stays as the reference it is tested against.
 #[derive(Debug, Clone)]
 pub struct Optimal {
@@ -270,7 +270,7 @@ impl Optimal {
     /// (+1e-9). Returns the polyline in grid units, the expansions and the segment tests.
     ///
     /// MANOA+'s corridor step uses it with the corners near its path (see
-    /// [`crate::global::meta::corridor`]); with every corner kept it is the optimum.
+    /// [`crate::global::meta::corridor`](mod@crate::global::meta::corridor)); with every corner kept it is the optimum.
     pub fn restricted(
         map: &GridMap,
         ends: &Endpoints,

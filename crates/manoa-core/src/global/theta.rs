@@ -18,7 +18,7 @@ use crate::grid::GridMap;
 /// With clearance 0 and `centres == false`:
 /// - `mesh == true` (the default): Lazy Theta* (Nash, Koenig & Tovey 2010, one line-of-sight
 ///   test per expansion) over the vertices of the map's cached rectangle mesh — the
-///   rectangles' corners and the ends of the pieces they share ([`super::theta_mesh`]);
+///   rectangles' corners and the ends of the pieces they share (`global::theta_mesh`);
 /// - `mesh == false`: Theta* over every grid vertex, as in the original Theta* (slow on large
 ///   maps: one exact segment test per neighbour of every expanded vertex).
 ///

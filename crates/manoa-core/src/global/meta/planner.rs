@@ -48,7 +48,7 @@ pub struct MetaConfig {
     /// Our corner refinement of the final path.
     pub refine: bool,
     /// Ours: the corridor step's radius, cells (0 = off): the final path becomes the shortest
-    /// path through the convex corners within this many cells of it ([`super::corridor`]).
+    /// path through the convex corners within this many cells of it ([`super::corridor`](mod@super::corridor)).
     pub corridor: usize,
     /// Ours: how many of the best distinct paths met during the run — and as many of the
     /// initial population's — go through the refinement and the corridor step, the shortest

@@ -16,7 +16,7 @@ pub fn manoa() -> MetaConfig {
     }
 }
 
-/// Default corridor radius of MANOA+, cells (see [`super::corridor`]).
+/// Default corridor radius of MANOA+, cells (see [`super::corridor`](mod@super::corridor)).
 pub const MANOA_PLUS_CORRIDOR: usize = 3;
 /// Default number of MANOA+'s candidates: the best distinct paths of the run that go through the
 /// refinement and the corridor step.
