@@ -22,7 +22,6 @@ from __future__ import annotations
 import json
 import math
 import time
-from pathlib import Path
 from typing import Any, List, Optional, Tuple
 
 from ..exceptions import Error
@@ -75,7 +74,6 @@ def _min_clearances(steps: List[str], grid: Any, r: float, ro: float) -> List[fl
     import numpy as np
 
     ox, oy = grid.origin
-    out: List[float] = []
     states = [json.loads(x) for x in steps]
     n = len(states[0]["robots"]) if states else 0
     out = [math.inf] * n
