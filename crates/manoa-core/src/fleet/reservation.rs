@@ -269,7 +269,9 @@ impl Reservations {
     }
 
     /// Whether the move from `a` (leaving at `t0_s`) to `b` (arriving at `t1_s`) comes closer
-    /// than `gap(piece)` to any reserved disc (a gap ≤ 0 ignores the piece).
+    /// than `gap(piece)` to any reserved disc (a gap ≤ 0 ignores the piece): one question of
+    /// [`Reservations::near_move`] and [`near_conflicts`], which a search asks for many
+    /// departure times at once.
     pub fn move_conflicts(
         &mut self,
         a: [f64; 2],
@@ -278,22 +280,15 @@ impl Reservations {
         t1_s: f64,
         gap: &dyn Fn(&Piece) -> f64,
     ) -> bool {
-        let lo = [a[0].min(b[0]), a[1].min(b[1])];
-        let hi = [a[0].max(b[0]), a[1].max(b[1])];
-        let mut hit = false;
-        self.for_near(lo, hi, |p| {
-            if !hit {
-                let g = gap(p);
-                hit = g > 0.0 && move_meets(p, a, b, t0_s, t1_s, g);
-            }
-        });
-        hit
+        let mut near = Vec::new();
+        self.near_move(a, b, (t0_s, t1_s), gap, &mut near);
+        near_conflicts(&near, a, b, t0_s, t1_s)
     }
 }
 
 /// Whether the move from `a` (leaving at `t0_s`) to `b` (arriving at `t1_s`) comes closer than
-/// its gap to any of the pieces `near` ([`Reservations::near_move`] of the same `a`, `b`): the
-/// answer of [`Reservations::move_conflicts`], bit for bit.
+/// its gap to any of the pieces `near` ([`Reservations::near_move`] of the same `a`, `b` over a
+/// time window holding `[t0_s, t1_s]`).
 pub fn near_conflicts(
     near: &[(Piece, f64)],
     a: [f64; 2],
