@@ -33,7 +33,7 @@ import json
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Dict, Iterable, List, Optional, Union
+from typing import Any, Dict, Iterable, List, Optional, Tuple, Union
 
 from . import _native
 from ._atomic import atomic_path
@@ -140,6 +140,17 @@ def write_lines_atomic(path: Union[str, os.PathLike], lines: Iterable[str]) -> P
     return p
 
 
+def run_native(scenario: Scenario, trace: bool) -> Tuple[Dict[str, Any], Optional[List[str]]]:
+    """The core's run of ``scenario`` (its outcome record and, with ``trace``, the trace lines); a core error is
+    mapped to the scenario's file, line and key."""
+    text, paths = scenario._json()
+    grid = scenario.map
+    try:
+        return _native.simulate_scenario(text, grid, trace)
+    except Error as e:
+        raise scenario.remap(e, paths) from None
+
+
 def simulate(scenario: Union[Scenario, str, os.PathLike], seed: Optional[int] = None,
              trace: bool = False) -> SimulationResult:
     """Runs a scenario (a :class:`~manoa.scenario.Scenario` or the path of a YAML file).
@@ -184,12 +195,8 @@ def simulate(scenario: Union[Scenario, str, os.PathLike], seed: Optional[int] = 
         from .experiments.orca import simulate_orca
 
         return simulate_orca(scenario, trace)
-    text, paths = scenario._json()
-    grid = scenario.map
-    try:
-        out, lines = _native.simulate_scenario(text, grid, trace)
-    except Error as e:
-        raise scenario.remap(e, paths) from None
+    out, lines = run_native(scenario, trace)
+
     def opt(r: Dict[str, Any], key: str) -> Optional[float]:
         v = r.get(key)
         return None if v is None else float(v)

@@ -67,14 +67,13 @@ def _polygons(blocked, res: float) -> List[List[Tuple[float, float]]]:
     return out
 
 
-def _min_clearances(steps: List[str], grid: Any, r: float, ro: float) -> List[float]:
-    """Each robot's smallest gap over the logged steps while it was active: its disc to the nearest blocked cell or
+def _min_clearances(states: List[dict], grid: Any, r: float, ro: float) -> List[float]:
+    """Each robot's smallest gap over the logged states (the trace's steps) while it was active: its disc to the nearest blocked cell or
     the border (the map's distance field), to another robot's disc and to a moving obstacle's disc, m — what
     ``min_clearance_m`` is for manoa's robots."""
     import numpy as np
 
     ox, oy = grid.origin
-    states = [json.loads(x) for x in steps]
     n = len(states[0]["robots"]) if states else 0
     out = [math.inf] * n
     for st in states:
@@ -105,8 +104,7 @@ def simulate_orca(scenario: Any, trace: bool = False) -> Any:
     robots, the statuses by the independent checker). Raises :class:`PeerUnavailable` without ``pyrvo``."""
     import numpy as np
 
-    from .. import _native
-    from ..simulate import RobotResult, SimulationResult, check_trace
+    from ..simulate import RobotResult, SimulationResult, check_trace, run_native
 
     reason = available()
     if reason is not None:
@@ -114,13 +112,9 @@ def simulate_orca(scenario: Any, trace: bool = False) -> Any:
     import pyrvo
 
     # the world of the manoa arms: their guides and the obstacles' tracks (the core's run with IDWA+, uncoordinated)
-    text, paths = scenario._json()
-    grid = scenario.map
-    try:
-        _ref, ref_lines = _native.simulate_scenario(text, grid, True)
-    except Error as e:
-        raise scenario.remap(e, paths) from None
+    _ref, ref_lines = run_native(scenario, True)
     assert ref_lines is not None  # asked for
+    grid = scenario.map
     head = json.loads(ref_lines[0])
     obs_tracks = [json.loads(x)["obstacles"] for x in ref_lines[1:]]
     robots_in = scenario.robots
@@ -149,7 +143,8 @@ def simulate_orca(scenario: Any, trace: bool = False) -> Any:
     t0 = time.perf_counter()
     robot_steps = 0
     state = [[s[0], s[1], s[2], 0.0, 0.0] for s in start_state]
-    lines.append(json.dumps({"t": 0.0, "robots": state, "obstacles": obs0}))
+    states: List[dict] = [{"t": 0.0, "robots": state, "obstacles": obs0}]
+    lines.append(json.dumps(states[0]))
     arrived = [math.nan] * n
     heading = [s[2] for s in start_state]
     path: List[List[Tuple[float, float]]] = [[(s[0], s[1])] for s in start_state]
@@ -200,12 +195,13 @@ def simulate_orca(scenario: Any, trace: bool = False) -> Any:
             if not done[i] and math.dist(path[i][-1], goals[i]) <= tol:
                 done[i] = True
                 arrived[i] = k * dt
-        lines.append(json.dumps({"t": round(k * dt, 10), "robots": state, "obstacles": track, "active": active}))
+        states.append({"t": round(k * dt, 10), "robots": state, "obstacles": track, "active": active})
+        lines.append(json.dumps(states[-1]))
         if all(done):
             break
     wall_ms = (time.perf_counter() - t0) * 1e3
     verdicts = check_trace(lines)
-    clearance = _min_clearances(lines[1:], grid, r, ro)
+    clearance = _min_clearances(states, grid, r, ro)
     out = []
     for i, v in enumerate(verdicts):
         if v["first_collision_step"] is not None:
