@@ -206,8 +206,11 @@ def test_the_seed_rule_names_labels_derives_per_key_and_per_robot(tmp_path):
     assert s["completed"] == 2
     with open(tmp_path / "out" / "suite" / "runs.csv", newline="") as f:
         rows = list(csv.DictReader(f))
-    # two robots with global paths: growth and deviation against them, the failure classes
-    assert all(r["global_length_m"] not in ("", "nan") and json.loads(r["events"]) for r in rows)
+    # two robots with global paths: growth and deviation against them (over the robots that arrive, so NaN
+    # exactly where none does), the failure classes
+    assert all(json.loads(r["events"]) for r in rows)
+    assert all((r["global_length_m"] not in ("", "nan")) == (int(r["reached"]) > 0) for r in rows)
+    assert any(int(r["reached"]) > 0 for r in rows)
     for bad, why in [("names: column", "seeds.names"), ("set: [{\"robots[*].global_seed\": 3}]", "a list of names"),
                      ("set: [\"robots[*].global_seed\"]", "needs its derivation names")]:
         text = body.replace("  names: labels\n", "  " + bad + "\n" if bad.startswith("names") else "")

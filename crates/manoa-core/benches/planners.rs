@@ -293,10 +293,7 @@ fn bench_large(c: &mut Criterion) {
     // call and cached on the map, so criterion's warm-up absorbs it)
     let optimal = manoa_core::global::Optimal::default();
     // Lazy Theta* over the same mesh's vertices (the registry's default `theta`)
-    let theta = manoa_core::global::ThetaStar {
-        centres: false,
-        mesh: true,
-    };
+    let theta = manoa_core::global::ThetaStar::default();
     use manoa_core::global::GlobalPlanner;
     let mut r = XorShift(12345);
     let mut queries = Vec::new();
@@ -408,6 +405,31 @@ fn bench_large(c: &mut Criterion) {
         c.bench_function(&format!("warehouse13/q{k}/polyanya-crate"), |bch| {
             bch.iter(|| black_box(pmesh.path(from, to)))
         });
+    }
+    // the same queries at clearance 0.15 m (5 cells), where their ends keep it: `astar` on the
+    // map's cached clearance space, `theta` on its dual, `optimal`'s tangent graph
+    for (k, (_, _, req)) in queries.iter().enumerate() {
+        let req = PlanRequest::new(req.start, req.goal, 0.15);
+        if jps.plan(&m, &req, &mut rng).is_err() {
+            eprintln!(
+                "warehouse13 q{k}: an end is closer than 0.15 m to a shelf; no clearance run"
+            );
+            continue;
+        }
+        for (name, p) in [
+            ("astar", &jps as &dyn GlobalPlanner),
+            ("theta", &theta),
+            ("optimal", &optimal),
+        ] {
+            let plan = p.plan(&m, &req, &mut rng).unwrap();
+            eprintln!(
+                "warehouse13 q{k} clearance 0.15 m: {name} {:.3} m",
+                plan.length_m
+            );
+            c.bench_function(&format!("warehouse13/q{k}/clearance-0.15/{name}"), |bch| {
+                bch.iter(|| black_box(p.plan(&m, &req, &mut rng).unwrap()))
+            });
+        }
     }
     // a fresh map per iteration (no cached distance field): the transform is timed too
     let fresh = || {

@@ -1,7 +1,7 @@
 //! 8-connected A* over cell centres (octile costs, no corner cutting: the Moving AI rule).
 
 use super::jps::jps_search;
-use super::search::{Mode, grid_search};
+use super::search::{Found, Mode, grid_search};
 use super::{Endpoints, GlobalPlanner, Plan, PlanRequest};
 use crate::Rng;
 use crate::error::Error;
@@ -9,12 +9,21 @@ use crate::grid::GridMap;
 use crate::path::Path;
 
 /// 8-connected A* on cell centres: steps of cost 1 and √2, a diagonal step needs both
-/// orthogonal neighbours free; with a clearance every step keeps it. Its lengths equal the
-/// Moving AI `.scen` optima.
+/// orthogonal neighbours free. Its lengths equal the Moving AI `.scen` optima.
 ///
-/// Without a clearance it searches by jump points (`global::jps`): the same optimal
-/// lengths as [`PlainAStar`], the path through every cell centre, far fewer expansions
-/// (`expansions` counts jump points).
+/// With a clearance `d` it is the same search on the configuration space of a disc of radius
+/// `d`: the cells whose centre keeps `d` from every blocked cell and the border
+/// ([`GridMap::inflate`], cached on the map), a diagonal step needing both orthogonal
+/// neighbours' centres clear too. Every such step keeps the clearance along its whole length
+/// (the nearest point of a blocked square to a step between clear centres is never nearer than
+/// to one of the four centres around it; property-tested against the exact segment test).
+///
+/// When the clearance space has no path, the search runs again over cell centres with the
+/// exact segment test per step, whose diagonal steps may pass beside a centre too close to an
+/// obstacle: the status (and then the path) is that of the exact steps.
+///
+/// It searches by jump points (`global::jps`): the same optimal lengths as [`PlainAStar`], the
+/// path through every cell centre, far fewer expansions (`expansions` counts jump points).
 #[derive(Debug, Clone, Default)]
 pub struct AStar;
 
@@ -30,11 +39,42 @@ impl GlobalPlanner for AStar {
         ends: &Endpoints,
         _rng: &mut Rng,
     ) -> Result<Plan, Error> {
-        let found = if ends.d == 0.0 {
-            jps_search(map, ends)
-        } else {
-            grid_search(map, ends, Mode::AStar)
-        };
+        let found = astar_search(map, ends)?;
+        Ok(finish(
+            map,
+            found.points,
+            found.expansions,
+            found.evaluations,
+        ))
+    }
+}
+
+/// `astar` with option `exact_steps`: with a clearance, the older graph — cell centres joined by
+/// every 8-connected step that passes the exact segment test at the clearance (a diagonal step
+/// may pass beside an orthogonal neighbour whose own centre is too close to an obstacle, which
+/// the clearance space of [`AStar`] does not allow), searched by the plain A*. Its paths are
+/// never longer than [`AStar`]'s (0–0.6 % shorter on Nav2-size maps at 5 cells' clearance, more
+/// on coarse maps) and its search visits every cell within the path's ellipse. Without a
+/// clearance it is [`AStar`].
+#[derive(Debug, Clone, Default)]
+pub struct ExactStepsAStar;
+
+impl GlobalPlanner for ExactStepsAStar {
+    fn name(&self) -> &str {
+        "astar"
+    }
+
+    fn search(
+        &self,
+        map: &GridMap,
+        req: &PlanRequest,
+        ends: &Endpoints,
+        rng: &mut Rng,
+    ) -> Result<Plan, Error> {
+        if ends.d == 0.0 {
+            return AStar.search(map, req, ends, rng);
+        }
+        let found = grid_search(map, ends, Mode::AStar);
         Ok(finish(
             map,
             found.points,
@@ -61,7 +101,12 @@ impl GlobalPlanner for PlainAStar {
         ends: &Endpoints,
         _rng: &mut Rng,
     ) -> Result<Plan, Error> {
-        let found = grid_search(map, ends, Mode::AStar);
+        let found = match clear_space(map, ends)? {
+            None => grid_search(map, ends, Mode::AStar),
+            Some((space, ends0)) => {
+                or_exact_steps(map, ends, grid_search(&space.cells, &ends0, Mode::AStar))
+            }
+        };
         Ok(finish(
             map,
             found.points,
@@ -69,6 +114,55 @@ impl GlobalPlanner for PlainAStar {
             found.evaluations,
         ))
     }
+}
+
+/// How much the clearance space is widened (grid units): a centre whose clearance equals `d`
+/// to the last bit may fail the exact segment test's squared comparison; such a centre is left
+/// out instead, so every step of the space passes that test.
+const SPACE_SLACK: f64 = 1e-9;
+
+/// With a clearance (`ends.d > 0`): the map inflated by it (cached on `map`) and the request
+/// with clearance 0 on it, its links restricted to the cells free there (the links of `ends`
+/// were checked at the clearance on `map`; only a centre within [`SPACE_SLACK`] of the
+/// clearance can drop out). `None` without a clearance.
+pub(crate) fn clear_space(
+    map: &GridMap,
+    ends: &Endpoints,
+) -> Result<Option<(std::sync::Arc<crate::grid::ClearSpace>, Endpoints)>, Error> {
+    if ends.d == 0.0 {
+        return Ok(None);
+    }
+    let space = map.inflated(ends.d + SPACE_SLACK)?;
+    let mut ends0 = ends.clone();
+    ends0.d = 0.0;
+    let free = |c: &((usize, usize), f64)| !space.cells.is_blocked(c.0.0 as i64, c.0.1 as i64);
+    ends0.start_cells.retain(free);
+    ends0.goal_cells.retain(free);
+    Ok(Some((space, ends0)))
+}
+
+/// [`AStar`]'s search: jump points on the map, or with a clearance on its clearance space
+/// (falling back to the exact steps).
+pub(crate) fn astar_search(map: &GridMap, ends: &Endpoints) -> Result<Found, Error> {
+    Ok(match clear_space(map, ends)? {
+        None => jps_search(map, ends),
+        Some((space, ends0)) => or_exact_steps(map, ends, jps_search(&space.cells, &ends0)),
+    })
+}
+
+/// `found` on the clearance space, or — when it has no path — the search over cell centres
+/// whose every step passes the exact segment test at the clearance (a diagonal step may then
+/// pass beside an orthogonal neighbour whose own centre is too close to an obstacle, which the
+/// clearance space does not allow): the status is that of the exact steps, as before the
+/// clearance space, at the cost of a search over every reachable cell.
+pub(crate) fn or_exact_steps(map: &GridMap, ends: &Endpoints, found: Found) -> Found {
+    if found.points.is_some() {
+        return found;
+    }
+    let mut exact = grid_search(map, ends, Mode::AStar);
+    exact.expansions += found.expansions;
+    exact.evaluations += found.evaluations;
+    exact
 }
 
 /// A plan from a polyline in grid units (or none).

@@ -38,12 +38,13 @@ mod search;
 mod shortcut;
 mod tangent;
 mod theta;
+mod theta_clear;
 mod theta_mesh;
 mod theta_sight;
 mod theta_vertex;
 mod visibility;
 
-pub use astar::{AStar, PlainAStar};
+pub use astar::{AStar, ExactStepsAStar, PlainAStar};
 pub use endpoints::{Endpoints, validate_request};
 pub use frame::{check_inside, path_to_map_frame, plan_in_map_frame};
 pub use meta::{MetaConfig, MetaheuristicPlanner};

@@ -3,10 +3,12 @@
 //! pruning.
 
 use super::anyangle::mesh_search;
+use super::astar::astar_search;
 use super::astar::finish;
 use super::search::Item;
 use super::shortcut::Shortcut;
 use super::tangent::tangent_search;
+use super::theta_clear::theta_clear;
 use super::theta_vertex::theta_vertices;
 use super::visibility::{Corner, convex_corners, tangent, taut};
 use super::{Endpoints, GlobalPlanner, Plan, PlanRequest};
@@ -31,8 +33,11 @@ use std::collections::BinaryHeap;
 /// arcs and [`Plan::exact`] is true; the path gives each arc as a polygon of tangent lines at
 /// most 0.9 mm outside it. (With `mesh = false` the older polygonal search runs instead: the
 /// corners moved outward along their diagonal by `d·√2`, the better of that and A* + shortcut,
-/// not exact.) The upper bound is A* + shortcut at the same clearance; when it finds no path
-/// the plan is `NoPath` (a passage that no cell-centre path can pass is not searched).
+/// not exact, bounded by A* + shortcut.) The tangent search is bounded by the shorter of
+/// `astar`'s and `theta`'s paths at the same clearance; when `astar` finds no path the plan is
+/// `NoPath` (a passage that no cell-centre path can pass is not searched). Where the tangent
+/// graph cannot pass (two corner circles that touch: a gap exactly `2d` wide) the plan is the
+/// bound's path, not exact, so `optimal` is never longer than `theta` or `astar`.
 ///
 /// With clearance 0 (and [`Optimal::mesh`], the default) the search runs instead on the map's
 /// rectangle mesh (`global::anyangle`: Polyanya's interval search, no visibility graph and no
@@ -73,14 +78,22 @@ impl GlobalPlanner for Optimal {
             plan.exact = plan.status == super::PlanStatus::Ok;
             return Ok(plan);
         }
-        let (upper, mut e0, mut v0) = Shortcut::solve(map, ends);
+        if ends.d > 0.0 && self.mesh {
+            // `astar`'s path bounds the search (and says when there is none); `theta`'s, shorter,
+            // bounds it more tightly (`with_clearance`)
+            let a = astar_search(map, ends)?;
+            let Some(mut upper) = a.points else {
+                return Ok(Plan::no_path(a.expansions, a.evaluations));
+            };
+            upper.dedup();
+            let ulen = len(&upper);
+            return Ok(self.with_clearance(map, ends, &upper, ulen, a.expansions, a.evaluations));
+        }
+        let (upper, mut e0, mut v0) = Shortcut::solve(map, ends)?;
         let Some(mut upper) = upper else {
             return Ok(Plan::no_path(e0, v0));
         };
         let mut ulen = len(&upper);
-        if ends.d > 0.0 && self.mesh {
-            return Ok(self.with_clearance(map, ends, &upper, ulen, e0, v0));
-        }
         if ends.d == 0.0 {
             // Theta* over grid vertices is typically within 0.3 % of the optimum: a bound that
             // tight confines the search to a thin ellipse around the answer.
@@ -112,11 +125,17 @@ const SAGITTA_M: f64 = 0.0009;
 
 impl Optimal {
     /// Clearance `d > 0`: the tangent visibility graph ([`super::tangent`]), bounded by the
-    /// A* + shortcut path `upper` (length `ulen`, grid units). The plan's length is the exact
-    /// length of the arcs and segments; its path gives each arc as the polygon of tangent lines
-    /// outside it (at most [`SAGITTA_M`] away). Should that polygon come closer than `d` to
-    /// another obstacle (an arc grazing a second obstacle's clearance boundary), the search is
-    /// repeated with the clearance plus the sagitta and the plan is not marked exact.
+    /// shorter of `astar`'s path `upper` (length `ulen`, grid units) and `theta`'s path
+    /// at the same clearance. The plan's length is the exact length of the arcs and segments;
+    /// its path gives each arc as the polygon of tangent lines outside it (at most
+    /// [`SAGITTA_M`] away). Should that polygon come closer than `d` to another obstacle (an arc
+    /// grazing a second obstacle's clearance boundary), the search is repeated with the
+    /// clearance plus the sagitta and the plan is not marked exact.
+    ///
+    /// The tangent graph cannot pass between two circles that touch (a passage exactly as wide
+    /// as the robot, common on grids: a gap of `2d` cells). Whenever its answer is not shorter
+    /// than the bound — or there is none — the plan is the bound's path, not exact: never
+    /// longer than `theta` or `astar` at the same clearance.
     #[allow(clippy::too_many_arguments)]
     fn with_clearance(
         &self,
@@ -127,20 +146,35 @@ impl Optimal {
         e0: u64,
         v0: u64,
     ) -> Plan {
+        let (mut e0, mut v0) = (e0, v0);
+        let (mut bound, mut blen) = (upper.to_vec(), ulen);
+        if let Ok(t) = theta_clear(map, ends, true) {
+            e0 += t.expansions;
+            v0 += t.evaluations;
+            if let Some(p) = t.points {
+                let l = len(&p);
+                if l < blen {
+                    (bound, blen) = (p, l);
+                }
+            }
+        }
         let sag = SAGITTA_M / map.resolution_m();
-        let mut found = tangent_search(map, ends, ulen, sag);
+        let mut found = tangent_search(map, ends, blen, sag);
         let mut exact = true;
         if let Some(p) = &found.points
             && !geom::polyline_clear(map, p, ends.d)
         {
             let mut wider = ends.clone();
             wider.d += sag;
-            found = tangent_search(map, &wider, f64::INFINITY.min(ulen * 1.01 + 1.0), sag);
+            found = tangent_search(map, &wider, f64::INFINITY.min(blen * 1.01 + 1.0), sag);
             exact = false;
         }
         let (e, v) = (e0 + found.expansions, v0 + found.evaluations);
         match found.points {
-            Some(p) if geom::polyline_clear(map, &p, ends.d) => {
+            Some(p)
+                if geom::polyline_clear(map, &p, ends.d)
+                    && found.length <= blen * (1.0 + 1e-12) =>
+            {
                 let mut plan = finish(map, Some(p), e, v);
                 if exact {
                     plan.length_m = found.length * map.resolution_m();
@@ -148,7 +182,7 @@ impl Optimal {
                 plan.exact = exact;
                 plan
             }
-            _ => finish(map, Some(upper.to_vec()), e, v),
+            _ => finish(map, Some(bound), e, v),
         }
     }
 }

@@ -17,7 +17,7 @@
 //! ```
 
 pub use super::options::{BoxedPlanner, OptionSpec, OptionValue, PlannerEntry, PlannerOptions};
-use super::{AStar, Optimal, Shortcut, ThetaStar};
+use super::{AStar, ExactStepsAStar, Optimal, Shortcut, ThetaStar};
 use crate::error::{Error, Result};
 
 /// A list of planners by name.
@@ -75,6 +75,15 @@ impl PlannerRegistry {
     }
 }
 
+const ASTAR_OPTIONS: &[OptionSpec] = &[OptionSpec {
+    name: "exact_steps",
+    default: OptionValue::Bool(false),
+    min: 0.0,
+    max: 0.0,
+    integer: false,
+    help: "with a clearance: every step that keeps it (the plain A*, slow on large maps) instead of jump points on the clearance space (the map inflated by it)",
+}];
+
 const THETA_OPTIONS: &[OptionSpec] = &[
     OptionSpec {
         name: "centres",
@@ -82,7 +91,7 @@ const THETA_OPTIONS: &[OptionSpec] = &[
         min: 0.0,
         max: 0.0,
         integer: false,
-        help: "search over cell centres instead of grid vertices (always so with a clearance)",
+        help: "search over cell centres instead of grid vertices (with a clearance: instead of the clearance space's dual; slow on large maps)",
     },
     OptionSpec {
         name: "mesh",
@@ -91,6 +100,14 @@ const THETA_OPTIONS: &[OptionSpec] = &[
         max: 0.0,
         integer: false,
         help: "clearance 0: Lazy Theta* over the rectangle mesh's vertices; off: Theta* over every grid vertex (the older, slow form)",
+    },
+    OptionSpec {
+        name: "both_ways",
+        default: OptionValue::Bool(true),
+        min: 0.0,
+        max: 0.0,
+        integer: false,
+        help: "clearance > 0: search from the goal to the start as well and keep the shorter path",
     },
 ];
 
@@ -119,18 +136,25 @@ pub fn builtin_entries() -> Vec<PlannerEntry> {
     let mut v = vec![
         PlannerEntry {
             name: "astar",
-            description: "8-connected A*, octile costs, no corner cutting (Moving AI rule)",
-            options: &[],
-            factory: |_| Ok(Box::new(AStar)),
+            description: "8-connected A*, octile costs, no corner cutting (Moving AI rule); with a clearance on the clearance space (the map inflated by it)",
+            options: ASTAR_OPTIONS,
+            factory: |o| {
+                Ok(if o.bool_or("exact_steps", false) {
+                    Box::new(ExactStepsAStar)
+                } else {
+                    Box::new(AStar)
+                })
+            },
         },
         PlannerEntry {
             name: "theta",
-            description: "Lazy Theta* over the rectangle mesh's vertices (or Theta* over all grid vertices, or cell centres) with the exact line of sight",
+            description: "Lazy Theta* over the rectangle mesh's vertices (with a clearance: of the clearance space's dual; or Theta* over all grid vertices, or cell centres) with the exact line of sight",
             options: THETA_OPTIONS,
             factory: |o| {
                 Ok(Box::new(ThetaStar {
                     centres: o.bool_or("centres", false),
                     mesh: o.bool_or("mesh", true),
+                    both_ways: o.bool_or("both_ways", true),
                 }))
             },
         },

@@ -1,6 +1,6 @@
 //! A* + greedy string pulling, and the reusable simplification.
 
-use super::astar::finish;
+use super::astar::{astar_search, finish};
 use super::search::{Mode, grid_search};
 use super::{Endpoints, GlobalPlanner, Plan, PlanRequest};
 use crate::Rng;
@@ -65,14 +65,22 @@ pub struct Shortcut;
 
 impl Shortcut {
     /// The shortcut path in grid units (or `None`) with the search counters.
-    pub(crate) fn solve(map: &GridMap, ends: &super::Endpoints) -> (Option<Vec<Point>>, u64, u64) {
-        let found = grid_search(map, ends, Mode::AStar);
+    pub(crate) fn solve(
+        map: &GridMap,
+        ends: &super::Endpoints,
+    ) -> Result<(Option<Vec<Point>>, u64, u64), Error> {
+        // with a clearance: `astar`'s search (jump points on the inflated map)
+        let found = if ends.d == 0.0 {
+            grid_search(map, ends, Mode::AStar)
+        } else {
+            astar_search(map, ends)?
+        };
         let pts = found.points.map(|p| {
             let mut p = p;
             p.dedup();
             simplify_grid(map, &p, ends.d)
         });
-        (pts, found.expansions, found.evaluations)
+        Ok((pts, found.expansions, found.evaluations))
     }
 }
 
@@ -88,7 +96,7 @@ impl GlobalPlanner for Shortcut {
         ends: &Endpoints,
         _rng: &mut Rng,
     ) -> Result<Plan, Error> {
-        let (pts, e, v) = Shortcut::solve(map, ends);
+        let (pts, e, v) = Shortcut::solve(map, ends)?;
         Ok(finish(map, pts, e, v))
     }
 }

@@ -23,7 +23,7 @@
 //! than `d` to their own corner.
 
 use super::endpoints::Endpoints;
-use super::visibility::{Corner, convex_corners};
+use super::visibility::{Corner, convex_corners_cached};
 use crate::geom::{self, Point, point_dist as dist};
 use crate::grid::GridMap;
 use std::cmp::Ordering;
@@ -230,7 +230,7 @@ pub(crate) fn tangent_search(
     let r = d * (1.0 + 1e-12);
     let bound = upper * (1.0 + 1e-12) + 1e-9;
     let mut circles: Vec<Circle> = Vec::new();
-    for Corner { at, quadrant } in convex_corners(map) {
+    for Corner { at, quadrant } in convex_corners_cached(map) {
         if dist(s0, at) + dist(at, t) - 2.0 * r > bound {
             continue;
         }

@@ -1,9 +1,11 @@
 //! Theta* with the exact line of sight: Lazy Theta* over the vertices of the rectangle mesh
 //! (the default), Theta* over all grid vertices (option `mesh = false`, Nash et al.'s original
-//! form), or over cell centres (option `centres`, and always when a clearance is asked for).
+//! form), over the dual of the clearance space when a clearance is asked for, or over cell centres
+//! (option `centres`).
 
 use super::astar::finish;
 use super::search::{Mode, grid_search};
+use super::theta_clear::theta_clear;
 use super::theta_mesh::theta_mesh;
 use super::theta_vertex::theta_vertices;
 use super::{Endpoints, GlobalPlanner, Plan, PlanRequest};
@@ -22,9 +24,13 @@ use crate::grid::GridMap;
 /// - `mesh == false`: Theta* over every grid vertex, as in the original Theta* (slow on large
 ///   maps: one exact segment test per neighbour of every expanded vertex).
 ///
-/// Otherwise (a clearance > 0, or `centres`) the nodes are cell centres with A*'s neighbours
-/// (vertices touch obstacles, so they cannot keep a clearance); this is the slow form on
-/// large maps.
+/// With a clearance `d > 0` (and `centres == false`): Lazy Theta* over the rectangle mesh of
+/// the clearance space's dual, whose vertices are the cell centres that keep `d` and whose
+/// free cells are squares of four of them (`global::theta_clear`), run from both ends when
+/// `both_ways`; it falls back to cell centres when the dual has no path.
+///
+/// With `centres`, the nodes are cell centres with A*'s neighbours and an exact segment test
+/// per neighbour (the original Theta* on centres; slow on large maps).
 #[derive(Debug, Clone)]
 pub struct ThetaStar {
     /// Search over cell centres instead of grid vertices.
@@ -32,6 +38,8 @@ pub struct ThetaStar {
     /// With clearance 0: Lazy Theta* over the rectangle mesh's vertices (default) instead of
     /// Theta* over every grid vertex.
     pub mesh: bool,
+    /// With a clearance: search from the goal to the start as well and keep the shorter path.
+    pub both_ways: bool,
 }
 
 impl Default for ThetaStar {
@@ -39,6 +47,7 @@ impl Default for ThetaStar {
         ThetaStar {
             centres: false,
             mesh: true,
+            both_ways: true,
         }
     }
 }
@@ -56,7 +65,11 @@ impl GlobalPlanner for ThetaStar {
         _rng: &mut Rng,
     ) -> Result<Plan, Error> {
         if self.centres || ends.d > 0.0 {
-            let found = grid_search(map, ends, Mode::Theta);
+            let found = if self.centres {
+                grid_search(map, ends, Mode::Theta)
+            } else {
+                theta_clear(map, ends, self.both_ways)?
+            };
             return Ok(finish(
                 map,
                 found.points,

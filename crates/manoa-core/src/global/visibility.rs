@@ -45,6 +45,26 @@ pub fn convex_corners(map: &GridMap) -> Vec<Corner> {
     out
 }
 
+/// The same corners as [`convex_corners`], in the same order, from the list the map's cached
+/// rectangle mesh keeps (no scan of the cells after the first use).
+pub(crate) fn convex_corners_cached(map: &GridMap) -> impl Iterator<Item = Corner> + '_ {
+    let mesh = map.rect_mesh();
+    (0..mesh.corner_count() as u32).map(move |id| {
+        let (x, y) = mesh.corner_at(id);
+        let (x, y) = (x as i64, y as i64);
+        let q = [
+            map.is_blocked(x, y),
+            map.is_blocked(x - 1, y),
+            map.is_blocked(x - 1, y - 1),
+            map.is_blocked(x, y - 1),
+        ];
+        Corner {
+            at: (x as f64, y as f64),
+            quadrant: q.iter().position(|&b| b).unwrap_or(0) as u8,
+        }
+    })
+}
+
 /// `r` rotated so that the blocked quadrant `q` becomes NE.
 #[inline]
 fn canon(q: u8, r: Point) -> Point {
@@ -100,4 +120,26 @@ pub(crate) fn taut(c: &Corner, from: Point, to: Point) -> bool {
     );
     // the orientation test is rotation invariant
     if sa == 1 { cr > 0.0 } else { cr < 0.0 }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_cached_corner_list_equals_the_scan() {
+        for seed in 0..20u64 {
+            let (w, h) = (9 + seed as usize, 7 + (seed as usize * 3) % 11);
+            let mut state = seed * 2654435761 + 1;
+            let map = GridMap::from_fn(w, h, 1.0, |_, _| {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                state % 4 == 0
+            })
+            .unwrap();
+            let cached: Vec<Corner> = convex_corners_cached(&map).collect();
+            assert_eq!(convex_corners(&map), cached, "seed {seed}");
+        }
+    }
 }

@@ -6,6 +6,7 @@ use std::sync::OnceLock;
 
 use super::bits::BitGrid;
 use super::distance::DistanceField;
+use super::inflated::{ClearSpace, InflatedCache};
 use super::mesh::RectMesh;
 
 /// A cell index `(i, j)`: column `i` from the left, row `j` from the **bottom**.
@@ -38,6 +39,7 @@ pub struct GridMap {
     distance: OnceLock<DistanceField>,
     bits: OnceLock<BitGrid>,
     mesh: OnceLock<RectMesh>,
+    inflated: InflatedCache,
 }
 
 impl PartialEq for GridMap {
@@ -78,6 +80,7 @@ impl GridMap {
             distance: OnceLock::new(),
             bits: OnceLock::new(),
             mesh: OnceLock::new(),
+            inflated: InflatedCache::default(),
         })
     }
 
@@ -124,6 +127,7 @@ impl GridMap {
     pub fn set_resolution_m(&mut self, resolution_m: f64) -> Result<()> {
         limits::check_resolution("resolution", resolution_m)?;
         self.resolution_m = resolution_m;
+        self.inflated.clear();
         Ok(())
     }
 
@@ -158,6 +162,7 @@ impl GridMap {
             }
         }
         self.origin_m = origin_m;
+        self.inflated.clear();
         Ok(())
     }
 
@@ -234,6 +239,7 @@ impl GridMap {
         self.distance = OnceLock::new();
         self.bits = OnceLock::new();
         self.mesh = OnceLock::new();
+        self.inflated.clear();
     }
 
     /// Number of blocked cells inside the map.
@@ -404,9 +410,26 @@ impl GridMap {
                 "must be a finite number ≥ 0 (metres)",
             ));
         }
+        self.inflate_grid(radius_m / self.resolution_m)
+    }
+
+    /// [`GridMap::inflate`] by `r` grid units, cached on the map (the last two radii): what the
+    /// cell-centre planners (`astar`, `theta`, `shortcut`) search when a clearance is asked for.
+    /// Editing the map ([`GridMap::set_blocked`]) forgets the copies.
+    pub(crate) fn inflated(&self, r: f64) -> Result<std::sync::Arc<ClearSpace>> {
+        self.inflated.get_or_build(r, || self.inflate_grid(r))
+    }
+
+    fn inflate_grid(&self, r: f64) -> Result<GridMap> {
+        if !(r.is_finite() && r >= 0.0) {
+            return Err(Error::param(
+                "radius",
+                r * self.resolution_m,
+                "must be a finite number ≥ 0 (metres)",
+            ));
+        }
         // the distance field and the copy scale with the cells: the limit in force now
         limits::check_cells("map", self.width, self.height)?;
-        let r = radius_m / self.resolution_m;
         let field = self.distance_field();
         // a copy of the cells only (cloning the map would copy its distance field too)
         let mut out = GridMap {
@@ -414,6 +437,7 @@ impl GridMap {
             distance: OnceLock::new(),
             bits: OnceLock::new(),
             mesh: OnceLock::new(),
+            inflated: InflatedCache::default(),
             ..*self
         };
         const EPS: f64 = 1e-9;

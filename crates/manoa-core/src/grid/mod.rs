@@ -4,9 +4,11 @@ pub mod bits;
 pub mod cells;
 pub mod distance;
 pub mod generate;
+mod inflated;
 pub mod io;
 mod map;
 pub mod mesh;
 
 pub use distance::DistanceField;
+pub(crate) use inflated::ClearSpace;
 pub use map::{Cell, GridMap};

@@ -1,0 +1,108 @@
+//! Theta* with a clearance `d > 0`: Lazy Theta* over the rectangle mesh of the clearance
+//! space's dual (`grid::ClearSpace::dual`), whose free cells are squares spanned by four clear
+//! cell centres, so that a path at clearance 0 there keeps `d` on the map. The same fast search
+//! as at clearance 0 (`global::theta_mesh`), on a map shifted by half a cell.
+//!
+//! The dual is a little narrower than the clear space (a corridor one clear centre wide has no
+//! free dual cell): when the dual has no path, or a start or goal cannot be joined to it, the
+//! search falls back to Theta* over the clear cell centres (the slow form).
+//!
+//! Why both ways: on a lattice of shelves, with many routes of nearly equal length, the lazy
+//! search's choice depends on its direction. On the warehouse×13 map at clearance 0.15 m one
+//! direction alone came out up to 1.9 % above the optimum and longer than `astar` on 2 of 5
+//! queries; the shorter of both ways was below `astar` on all of them (`docs/paper-notes.md`).
+
+use super::PlanRequest;
+use super::astar::clear_space;
+use super::endpoints::{Endpoints, validate_request};
+use super::search::{Found, Mode, grid_search};
+use super::shortcut::simplify_grid;
+use super::theta_mesh::theta_mesh;
+use crate::error::Error;
+use crate::geom::{self, Point};
+use crate::grid::GridMap;
+
+/// Theta* from `ends.start` to `ends.goal` keeping the clearance `ends.d > 0` (grid units);
+/// with `both_ways` also from the goal to the start, the shorter path kept.
+pub(crate) fn theta_clear(
+    map: &GridMap,
+    ends: &Endpoints,
+    both_ways: bool,
+) -> Result<Found, Error> {
+    if let Some(found) = on_dual(map, ends, both_ways)? {
+        return Ok(found);
+    }
+    Ok(grid_search(map, ends, Mode::Theta))
+}
+
+/// The search on the dual; `None` when it gives no path (the caller falls back).
+fn on_dual(map: &GridMap, ends: &Endpoints, both_ways: bool) -> Result<Option<Found>, Error> {
+    let Some((space, _)) = clear_space(map, ends)? else {
+        return Ok(None);
+    };
+    let Some(dual) = space.dual() else {
+        return Ok(None);
+    };
+    let (Some(s), Some(g)) = (
+        join(dual, ends.start, &ends.start_cells),
+        join(dual, ends.goal, &ends.goal_cells),
+    ) else {
+        return Ok(None);
+    };
+    let Ok(dual_ends) = validate_request(dual, &PlanRequest::new(s, g, 0.0)) else {
+        return Ok(None);
+    };
+    let mut found = theta_mesh(dual, &dual_ends);
+    if both_ways && let Ok(back_ends) = validate_request(dual, &PlanRequest::new(g, s, 0.0)) {
+        let back = theta_mesh(dual, &back_ends);
+        let len = |p: &Option<Vec<Point>>| p.as_ref().map_or(f64::INFINITY, |p| polyline_len(p));
+        let shorter = len(&back.points) < len(&found.points);
+        found.expansions += back.expansions;
+        found.evaluations += back.evaluations;
+        if shorter {
+            found.points = back.points.map(|mut p| {
+                p.reverse();
+                p
+            });
+        }
+    }
+    let Some(inner) = found.points else {
+        return Ok(None);
+    };
+    let mut pts: Vec<Point> = Vec::with_capacity(inner.len() + 2);
+    pts.push(ends.start);
+    pts.extend(inner.iter().map(|p| (p.0 + 0.5, p.1 + 0.5)));
+    pts.push(ends.goal);
+    pts.dedup();
+    let pts = simplify_grid(map, &pts, ends.d);
+    // The dual's lemma makes this hold; checked all the same (a few exact segment tests).
+    if !geom::polyline_clear(map, &pts, ends.d) {
+        return Ok(None);
+    }
+    Ok(Some(Found {
+        points: Some(pts),
+        expansions: found.expansions,
+        evaluations: found.evaluations,
+    }))
+}
+
+/// Where a start or goal point `p` (map grid units) joins the dual, in the dual's coordinates:
+/// `p` itself when it lies in the dual's free space, else the nearest centre it links to
+/// (`cells`, reached keeping the clearance) that does.
+fn polyline_len(p: &[Point]) -> f64 {
+    p.windows(2).map(|w| geom::point_dist(w[0], w[1])).sum()
+}
+
+fn join(dual: &GridMap, p: Point, cells: &[((usize, usize), f64)]) -> Option<Point> {
+    let on_dual = |q: Point| geom::point_in_free_space(dual, q);
+    let q = (p.0 - 0.5, p.1 - 0.5);
+    if on_dual(q) {
+        return Some(q);
+    }
+    let mut by_cost: Vec<&((usize, usize), f64)> = cells.iter().collect();
+    by_cost.sort_by(|a, b| a.1.total_cmp(&b.1));
+    by_cost
+        .into_iter()
+        .map(|&((i, j), _)| (i as f64, j as f64))
+        .find(|&c| on_dual(c))
+}

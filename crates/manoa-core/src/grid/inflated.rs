@@ -1,0 +1,93 @@
+//! A small cache of a map's inflated copies ([`super::GridMap::inflated`]): the configuration
+//! space of a disc robot, which the cell-centre planners search when a clearance is asked for.
+
+use super::GridMap;
+use std::sync::{Arc, Mutex, OnceLock};
+
+/// How many radii are kept (the most recently used first).
+const KEEP: usize = 2;
+
+/// A map inflated by a radius `d` (grid units): the cells whose centre keeps `d` from every
+/// blocked cell and the border are free.
+#[derive(Debug)]
+pub(crate) struct ClearSpace {
+    /// The inflated map (same size, resolution and origin).
+    pub(crate) cells: GridMap,
+    dual: OnceLock<Option<GridMap>>,
+}
+
+impl ClearSpace {
+    /// The **dual** of the space, built once on first use: a `(width − 1) × (height − 1)` map of
+    /// resolution 1 whose vertex `(i, j)` is the centre of cell `(i, j)` (its grid coordinates
+    /// are the map's minus ½), and whose cell `(i, j)` is free when the four centres at its
+    /// corners are free in the space. Every point of a free dual cell keeps the clearance (the
+    /// square spanned by four clear centres does; property-tested), so a path that keeps
+    /// clearance 0 on the dual keeps `d` on the map. `None` for a map 1 cell wide or high.
+    pub(crate) fn dual(&self) -> Option<&GridMap> {
+        self.dual
+            .get_or_init(|| {
+                let s = &self.cells;
+                let (w, h) = (s.width(), s.height());
+                if w < 2 || h < 2 {
+                    return None;
+                }
+                GridMap::from_fn(w - 1, h - 1, 1.0, |i, j| {
+                    let (i, j) = (i as i64, j as i64);
+                    s.is_blocked(i, j)
+                        || s.is_blocked(i + 1, j)
+                        || s.is_blocked(i, j + 1)
+                        || s.is_blocked(i + 1, j + 1)
+                })
+                .ok()
+            })
+            .as_ref()
+    }
+}
+
+/// Inflated copies of one map keyed by the radius in grid units (its bits). Cloning a map
+/// starts an empty cache (the copy may be edited).
+#[derive(Debug, Default)]
+pub(crate) struct InflatedCache(Mutex<Vec<(u64, Arc<ClearSpace>)>>);
+
+impl Clone for InflatedCache {
+    fn clone(&self) -> Self {
+        InflatedCache::default()
+    }
+}
+
+impl InflatedCache {
+    /// The copy for radius `r` (grid units), built by `make` on a miss.
+    pub(crate) fn get_or_build(
+        &self,
+        r: f64,
+        make: impl FnOnce() -> crate::error::Result<GridMap>,
+    ) -> crate::error::Result<Arc<ClearSpace>> {
+        let key = r.to_bits();
+        {
+            let mut kept = self.0.lock().unwrap_or_else(|e| e.into_inner());
+            if let Some(pos) = kept.iter().position(|e| e.0 == key) {
+                let hit = kept.remove(pos);
+                let out = hit.1.clone();
+                kept.insert(0, hit);
+                return Ok(out);
+            }
+        }
+        // built outside the lock: another thread asking for another radius is not held up
+        let built = Arc::new(ClearSpace {
+            cells: make()?,
+            dual: OnceLock::new(),
+        });
+        let mut kept = self.0.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(e) = kept.iter().find(|e| e.0 == key) {
+            return Ok(e.1.clone());
+        }
+        kept.insert(0, (key, built.clone()));
+        kept.truncate(KEEP);
+        Ok(built)
+    }
+
+    /// Forgets every copy (the map's cells changed).
+    pub(crate) fn clear(&mut self) {
+        self.0.get_mut().unwrap_or_else(|e| e.into_inner()).clear();
+    }
+}

@@ -1,0 +1,77 @@
+//! `theta` with a clearance (Lazy Theta* on the clearance space's dual): its paths keep the
+//! clearance, are never shorter than the exact optimum, and a corridor the dual cannot pass
+//! (one clear centre wide) is still planned (the fallback over cell centres).
+
+use manoa_core::global::{GlobalPlanner, Optimal, PlanRequest, PlanStatus, ThetaStar};
+use manoa_core::{GridMap, rng_from_seed};
+use rand::RngExt;
+
+mod planner_common;
+use planner_common::queries;
+
+fn random_map(seed: u64, w: usize, h: usize, coverage: f64) -> GridMap {
+    let mut rng = rng_from_seed(seed);
+    GridMap::from_fn(w, h, 1.0, |_, _| rng.random_range(0.0..1.0) < coverage).unwrap()
+}
+
+#[test]
+fn paths_keep_the_clearance_and_are_no_shorter_than_the_optimum() {
+    let mut rng = rng_from_seed(5);
+    let mut compared = 0;
+    for seed in 0..40u64 {
+        let (w, h) = (10 + (seed as usize * 7) % 40, 9 + (seed as usize * 11) % 35);
+        let map = random_map(seed, w, h, [0.02, 0.05, 0.1, 0.15][seed as usize % 4]);
+        for (q, s, g) in queries(&map, &mut rng, 12) {
+            let c_m = [0.2, 0.5, 0.9, 1.3][q as usize % 4];
+            let req = PlanRequest::new(s, g, c_m);
+            let Ok(t) = ThetaStar::default().plan(&map, &req, &mut rng_from_seed(0)) else {
+                continue; // a point closer than the clearance to an obstacle
+            };
+            let o = Optimal::default()
+                .plan(&map, &req, &mut rng_from_seed(0))
+                .unwrap();
+            if t.status != PlanStatus::Ok {
+                // theta searches cell centres: a passage no centre path passes is no path
+                assert_eq!(o.status, PlanStatus::NoPath, "seed {seed} query {q}");
+                continue;
+            }
+            assert!(
+                t.path.is_valid(&map, c_m),
+                "seed {seed} query {q}: {s:?} → {g:?}"
+            );
+            assert_eq!(t.path.points.first(), Some(&s));
+            assert_eq!(t.path.points.last(), Some(&g));
+            assert_eq!(o.status, PlanStatus::Ok, "seed {seed} query {q}");
+            assert!(
+                t.length_m >= o.length_m * (1.0 - 1e-9),
+                "seed {seed} query {q} {s:?} → {g:?} clearance {c_m}: theta {} below the optimum {} (exact {})",
+                t.length_m,
+                o.length_m,
+                o.exact
+            );
+            compared += 1;
+        }
+    }
+    assert!(compared > 100, "{compared} paths compared");
+}
+
+#[test]
+fn a_corridor_one_clear_centre_wide_is_planned_by_the_fallback() {
+    // a corridor 3 cells high: at clearance 1.0 only its middle row of centres is clear, so the
+    // dual (squares of four clear centres) has no free cell in it
+    let map = GridMap::from_ascii(&[
+        "##########",
+        "..........",
+        "..........",
+        "..........",
+        "##########",
+    ])
+    .unwrap();
+    let req = PlanRequest::new((1.5, 2.5), (8.5, 2.5), 1.0);
+    let t = ThetaStar::default()
+        .plan(&map, &req, &mut rng_from_seed(0))
+        .unwrap();
+    assert_eq!(t.status, PlanStatus::Ok);
+    assert!(t.path.is_valid(&map, 1.0));
+    assert!((t.length_m - 7.0).abs() < 1e-9, "{}", t.length_m);
+}
