@@ -78,20 +78,27 @@ def largest_region(free: np.ndarray) -> np.ndarray:
     return lab == best
 
 
-def queries(grid, n, min_dist_m, seed=1):
+def queries(grid, n, min_dist_m, seed=1, clearance=0.0):
     arr = grid.to_array()
     region = largest_region(~arr)
     rows, cols = np.nonzero(region)
     rng = np.random.default_rng(seed)
     res, h = grid.resolution, grid.height
+    world = lambda rc: ((rc[1] + 0.5) * res, (h - 1 - rc[0] + 0.5) * res)  # noqa: E731
     out = []
     while len(out) < n:
         a, b = rng.integers(len(rows), size=2)
         (ra, ca), (rb, cb) = (rows[a], cols[a]), (rows[b], cols[b])
         if math.hypot(float(ra) - float(rb), float(ca) - float(cb)) * res < min_dist_m:
             continue
-        out.append(((int(ra), int(ca)), (int(rb), int(cb))))
-    world = lambda rc: ((rc[1] + 0.5) * res, (h - 1 - rc[0] + 0.5) * res)  # noqa: E731
+        pa, pb = ((int(ra), int(ca)), (int(rb), int(cb)))
+        if clearance > 0:
+            # both ends keep the clearance, and a path keeping it joins them
+            if min(grid.clearance(*world(pa)), grid.clearance(*world(pb))) < clearance:
+                continue
+            if manoa.plan(grid, world(pa), world(pb), planner="astar", clearance=clearance).status != "ok":
+                continue
+        out.append((pa, pb))
     return [(world(a), world(b), a, b) for a, b in out]
 
 
@@ -131,7 +138,7 @@ def main() -> None:
             t_inf.append(time.perf_counter() - t0)
         print(f"inflate(0.35 m): median {statistics.median(t_inf) * 1e3:.1f} ms (distance transform included)")
         weights = np.where(grid.to_array(), np.inf, 1.0).astype(np.float32)
-        qs = queries(grid, args.queries, args.min_distance)
+        qs = queries(grid, args.queries, args.min_distance, clearance=args.clearance)
         others = [p for p in args.planners.split(",") if p and p != "astar"]
         # the first query on a fresh map builds what the planner caches on the map (astar: the
         # bit-packed grid; optimal: the rectangle mesh and its corners): timed alone

@@ -406,28 +406,41 @@ fn bench_large(c: &mut Criterion) {
             bch.iter(|| black_box(pmesh.path(from, to)))
         });
     }
-    // the same queries at clearance 0.15 m (5 cells), where their ends keep it: `astar` on the
-    // map's cached clearance space, `theta` on its dual, `optimal`'s tangent graph
-    for (k, (_, _, req)) in queries.iter().enumerate() {
-        let req = PlanRequest::new(req.start, req.goal, 0.15);
-        if jps.plan(&m, &req, &mut rng).is_err() {
-            eprintln!(
-                "warehouse13 q{k}: an end is closer than 0.15 m to a shelf; no clearance run"
-            );
-            continue;
+    // two other queries (35–45 m) whose ends keep 0.15 m (5 cells) from the shelves, at that
+    // clearance: `astar` on the map's cached clearance space, `theta` on its dual, `optimal`'s
+    // tangent graph
+    let mut clear_queries = Vec::new();
+    while clear_queries.len() < 2 {
+        let cell = |r: &mut XorShift| {
+            (
+                (r.next() as usize % m.width()) as i64,
+                (r.next() as usize % m.height()) as i64,
+            )
+        };
+        let (a, b) = (cell(&mut r), cell(&mut r));
+        let d_m = ((a.0 - b.0) as f64).hypot((a.1 - b.1) as f64) * 0.03;
+        let w = |c: (i64, i64)| ((c.0 as f64 + 0.5) * 0.03, (c.1 as f64 + 0.5) * 0.03);
+        let req = PlanRequest::new(w(a), w(b), 0.15);
+        if !(35.0..=45.0).contains(&d_m)
+            || !matches!(jps.plan(&m, &req, &mut rng), Ok(p) if p.status == manoa_core::global::PlanStatus::Ok)
+        {
+            continue; // an end in a shelf or closer than the clearance to one, or no path
         }
+        clear_queries.push(req);
+    }
+    for (k, req) in clear_queries.iter().enumerate() {
         for (name, p) in [
             ("astar", &jps as &dyn GlobalPlanner),
             ("theta", &theta),
             ("optimal", &optimal),
         ] {
-            let plan = p.plan(&m, &req, &mut rng).unwrap();
+            let plan = p.plan(&m, req, &mut rng).unwrap();
             eprintln!(
-                "warehouse13 q{k} clearance 0.15 m: {name} {:.3} m",
+                "warehouse13 clearance-0.15/q{k}: {name} {:.3} m",
                 plan.length_m
             );
-            c.bench_function(&format!("warehouse13/q{k}/clearance-0.15/{name}"), |bch| {
-                bch.iter(|| black_box(p.plan(&m, &req, &mut rng).unwrap()))
+            c.bench_function(&format!("warehouse13/clearance-0.15/q{k}/{name}"), |bch| {
+                bch.iter(|| black_box(p.plan(&m, req, &mut rng).unwrap()))
             });
         }
     }
