@@ -4,7 +4,8 @@ the map and the planner), each run checked by the independent trace checker.
 
     python bench/fleet_heldout.py [--planner idwa] [--kinds door,bay,bays2,cross,circle8,circle16]
                                   [--runs 10] [--offset 0] [--coordination "plan_margin_m: 0.45"]
-                                  [--obstacles 0] [--window "refine: {…}"] [--default-time] [--out DIR]
+                                  [--obstacles 0] [--window "refine: {…}"] [--theta "centres: true"]
+                                  [--default-time] [--out DIR]
 
 Kinds (robots r = 0.3 m; each run ``t`` draws its geometry from ``random.Random(kind, t)``):
 
@@ -102,10 +103,11 @@ KINDS = {"door": door, "bay": lambda r: corridor(r, 1), "bays2": lambda r: corri
          "circle8": lambda r: circle(8, r), "circle16": lambda r: circle(16, r)}
 
 
-def scenario_text(map_name, robots, planner, coordination, obstacles, seed, max_time_s, window=""):
+def scenario_text(map_name, robots, planner, coordination, obstacles, seed, max_time_s, window="", guide=""):
     rows = "\n".join(f"  - {{start: {json.dumps(s)}, goal: {json.dumps(g)}, radius_m: 0.3}}" for s, g in robots)
     win = f", window: {{{window}}}" if window else ""
-    text = (f"map: {map_name}\nrobots:\n{rows}\nplanner: {{name: {planner}{win}}}\nglobal_planner: {{name: theta}}\n"
+    extra = f", options: {{{guide}}}" if guide else ""
+    text = (f"map: {map_name}\nrobots:\n{rows}\nplanner: {{name: {planner}{win}}}\nglobal_planner: {{name: theta{extra}}}\n"
             f"coordination: {{{coordination}}}\n")
     if max_time_s is not None:
         text += f"sim: {{max_time_s: {max_time_s}}}\n"
@@ -122,6 +124,8 @@ def main(argv=None) -> int:
     ap.add_argument("--offset", type=int, default=0, help="first run index (0: the training seeds)")
     ap.add_argument("--coordination", default="", help="the coordination block's keys, e.g. 'plan_margin_m: 0.3'")
     ap.add_argument("--obstacles", type=int, default=0)
+    ap.add_argument("--theta", default="", help="the global planner's option keys, e.g. 'centres: true' (Theta* over "
+                    "cell centres, the guide before session 10)")
     ap.add_argument("--window", default="", help="the planner's window keys, e.g. 'refine: {v_resolution_mps: 0.03, "
                     "yaw_rate_resolution_rps: 0.0873}'")
     ap.add_argument("--default-time", action="store_true", help="no sim.max_time_s (the default, 300 s)")
@@ -139,7 +143,7 @@ def main(argv=None) -> int:
             _native.GridMap.from_array(blocked, resolution=res).save(str(mp))
             longest = max(math.dist(s[:2], g) for s, g in robots)
             limit = None if a.default_time else min(600, round(longest / 0.1 + 60))
-            text = scenario_text(mp.name, robots, a.planner, a.coordination, a.obstacles, t, limit, a.window)
+            text = scenario_text(mp.name, robots, a.planner, a.coordination, a.obstacles, t, limit, a.window, a.theta)
             (out / f"{kind}-{t}-scenario.yaml").write_text(text)
             r = manoa.simulate(parse_scenario(text, source=f"{kind}-{t}", base_dir=out), trace=True)
             tp = out / f"{kind}-{t}-{a.planner}.jsonl"

@@ -74,7 +74,10 @@ fn on_dual(map: &GridMap, ends: &Endpoints, both_ways: bool) -> Result<Option<Fo
     pts.extend(inner.iter().map(|p| (p.0 + 0.5, p.1 + 0.5)));
     pts.push(ends.goal);
     pts.dedup();
-    let pts = simplify_grid(map, &pts, ends.d);
+    let mut pts = simplify_grid(map, &pts, ends.d);
+    if relax_bends(map, &mut pts, ends.d) {
+        pts = simplify_grid(map, &pts, ends.d);
+    }
     // The dual's lemma makes this hold; checked all the same (a few exact segment tests).
     if !geom::polyline_clear(map, &pts, ends.d) {
         return Ok(None);
@@ -89,6 +92,58 @@ fn on_dual(map: &GridMap, ends: &Endpoints, both_ways: bool) -> Result<Option<Fo
 /// Where a start or goal point `p` (map grid units) joins the dual, in the dual's coordinates:
 /// `p` itself when it lies in the dual's free space, else the nearest centre it links to
 /// (`cells`, reached keeping the clearance) that does.
+/// At most this many passes of [`relax_bends`].
+const RELAX_PASSES: usize = 8;
+
+/// Moves each bend of `pts` (grid units, cell centres between the fixed ends) to a neighbouring
+/// centre whenever that shortens its two segments and both pass the exact test at clearance
+/// `d`, the shortest such move first, for at most [`RELAX_PASSES`] passes. The dual's free
+/// space meets a rounded clearance boundary (round an obstacle corner) in a staircase a little
+/// inside it, and the lazy search bends at the staircase's corners; this slides those bends
+/// out to the boundary. Returns whether a bend moved. Only ever shortens; every segment it
+/// keeps passed the exact test.
+fn relax_bends(map: &GridMap, pts: &mut [Point], d: f64) -> bool {
+    let n = pts.len();
+    // a bend is looked at again only when it or a neighbour moved in the last pass
+    let mut dirty = vec![true; n];
+    let mut any = false;
+    for _ in 0..RELAX_PASSES {
+        let mut next = vec![false; n];
+        let mut moved = false;
+        for i in 1..n.saturating_sub(1) {
+            if !dirty[i] {
+                continue;
+            }
+            let (a, b, c) = (pts[i - 1], pts[i], pts[i + 1]);
+            let base = geom::point_dist(a, b) + geom::point_dist(b, c);
+            let mut cands: Vec<(f64, Point)> = Vec::with_capacity(8);
+            for (dx, dy) in super::search::OFFSETS8 {
+                let q = (b.0 + dx as f64, b.1 + dy as f64);
+                let l = geom::point_dist(a, q) + geom::point_dist(q, c);
+                if l < base - 1e-12 {
+                    cands.push((l, q));
+                }
+            }
+            cands.sort_by(|x, y| x.0.total_cmp(&y.0));
+            let clear =
+                |q: Point| geom::segment_clear(map, a, q, d) && geom::segment_clear(map, q, c, d);
+            if let Some(&(_, q)) = cands.iter().find(|(_, q)| clear(*q)) {
+                pts[i] = q;
+                moved = true;
+                next[i - 1] = true;
+                next[i] = true;
+                next[i + 1] = true;
+            }
+        }
+        if !moved {
+            break;
+        }
+        any = true;
+        dirty = next;
+    }
+    any
+}
+
 fn polyline_len(p: &[Point]) -> f64 {
     p.windows(2).map(|w| geom::point_dist(w[0], w[1])).sum()
 }
