@@ -64,6 +64,26 @@ pub fn segment_clear(map: &GridMap, p: Point, q: Point, d: f64) -> bool {
     piece_clear(map, p, q, len, 0.0, 1.0, d)
 }
 
+/// [`segment_clear`] for `d > 0` by the blocked rectangles near the segment
+/// ([`crate::grid::DistanceField::blocked_rect_index`]) instead of a scan of the cells near it:
+/// the same predicate (squared distances to the blocked squares, whose union the rectangles
+/// cover, and to the border), faster for long segments that run close to walls. `d ≤ 0` or NaN
+/// defers to [`segment_clear`].
+pub fn segment_clear_rects(map: &GridMap, p: Point, q: Point, d: f64) -> bool {
+    if d.is_nan() || d <= 0.0 {
+        return segment_clear(map, p, q, d);
+    }
+    let (w, h) = (map.width() as f64, map.height() as f64);
+    for r in [p, q] {
+        if !(r.0 >= d && r.1 >= d && r.0 <= w - d && r.1 <= h - d) {
+            return false;
+        }
+    }
+    map.distance_field()
+        .blocked_rect_index()
+        .segment_far(p, q, d)
+}
+
 /// Clearance of the piece `t ∈ [t0, t1]` of `p → q`: quick accept from the distance field's
 /// per-cell lower bound at the piece's midpoint, bisection, then an exact band scan.
 fn piece_clear(map: &GridMap, p: Point, q: Point, len: f64, t0: f64, t1: f64, d: f64) -> bool {

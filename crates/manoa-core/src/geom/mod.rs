@@ -22,7 +22,7 @@ pub mod round;
 mod sector;
 mod segment;
 
-pub use clearance::{point_clear, segment_clear};
+pub use clearance::{point_clear, segment_clear, segment_clear_rects};
 pub use polyline::{polyline_clear, polyline_valid};
 pub use sector::{bend_ok, sector_ok};
 pub use segment::{

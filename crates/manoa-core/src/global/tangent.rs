@@ -296,7 +296,7 @@ pub(crate) fn tangent_search(
                 return false;
             }
             *evaluations += 1;
-            geom::segment_clear(map, st.q, st.p, d)
+            geom::segment_clear_rects(map, st.q, st.p, d)
         };
         if st.k == GOAL {
             if !valid(&mut circles, &mut evaluations) {

@@ -125,8 +125,9 @@ fn relax_bends(map: &GridMap, pts: &mut [Point], d: f64) -> bool {
                 }
             }
             cands.sort_by(|x, y| x.0.total_cmp(&y.0));
-            let clear =
-                |q: Point| geom::segment_clear(map, a, q, d) && geom::segment_clear(map, q, c, d);
+            let clear = |q: Point| {
+                geom::segment_clear_rects(map, a, q, d) && geom::segment_clear_rects(map, q, c, d)
+            };
             if let Some(&(_, q)) = cands.iter().find(|(_, q)| clear(*q)) {
                 pts[i] = q;
                 moved = true;

@@ -35,6 +35,8 @@ pub struct DistanceField {
     rects: Vec<[u32; 4]>,
     /// The blocked cells as rectangles, the same way.
     filled: Vec<[u32; 4]>,
+    /// `filled` in buckets, built on first use.
+    filled_index: std::sync::OnceLock<super::rect_index::RectIndex>,
 }
 
 /// The boundary squares of `map` (blocked, with a free 4-neighbour inside the map) as
@@ -177,6 +179,7 @@ impl DistanceField {
             cell_lower,
             rects: boundary_rects(map),
             filled: rects_of(map, |i, j| map.is_blocked(i, j)),
+            filled_index: std::sync::OnceLock::new(),
         }
     }
 
@@ -216,6 +219,13 @@ impl DistanceField {
     /// ```
     pub fn blocked_rects(&self) -> &[[u32; 4]] {
         &self.filled
+    }
+
+    /// [`DistanceField::blocked_rects`] in square buckets, built once on first use.
+    pub fn blocked_rect_index(&self) -> &super::rect_index::RectIndex {
+        self.filled_index.get_or_init(|| {
+            super::rect_index::RectIndex::new(self.width, self.height, &self.filled)
+        })
     }
 
     /// Distance in grid units from the centre of cell `(i, j)` to the nearest blocked cell

@@ -8,6 +8,7 @@ mod inflated;
 pub mod io;
 mod map;
 pub mod mesh;
+pub mod rect_index;
 
 pub use distance::DistanceField;
 pub(crate) use inflated::ClearSpace;
