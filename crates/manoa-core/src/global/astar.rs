@@ -40,12 +40,7 @@ impl GlobalPlanner for AStar {
         _rng: &mut Rng,
     ) -> Result<Plan, Error> {
         let found = astar_search(map, ends)?;
-        Ok(finish(
-            map,
-            found.points,
-            found.expansions,
-            found.evaluations,
-        ))
+        Ok(finish_found(map, found))
     }
 }
 
@@ -75,12 +70,7 @@ impl GlobalPlanner for ExactStepsAStar {
             return AStar.search(map, req, ends, rng);
         }
         let found = grid_search(map, ends, Mode::AStar);
-        Ok(finish(
-            map,
-            found.points,
-            found.expansions,
-            found.evaluations,
-        ))
+        Ok(finish_found(map, found))
     }
 }
 
@@ -107,12 +97,7 @@ impl GlobalPlanner for PlainAStar {
                 or_exact_steps(map, ends, grid_search(&space.cells, &ends0, Mode::AStar))
             }
         };
-        Ok(finish(
-            map,
-            found.points,
-            found.expansions,
-            found.evaluations,
-        ))
+        Ok(finish_found(map, found))
     }
 }
 
@@ -163,6 +148,11 @@ pub(crate) fn or_exact_steps(map: &GridMap, ends: &Endpoints, found: Found) -> F
     exact.expansions += found.expansions;
     exact.evaluations += found.evaluations;
     exact
+}
+
+/// A plan from a search's result.
+pub(crate) fn finish_found(map: &GridMap, found: Found) -> Plan {
+    finish(map, found.points, found.expansions, found.evaluations)
 }
 
 /// A plan from a polyline in grid units (or none).

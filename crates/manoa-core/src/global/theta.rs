@@ -3,7 +3,7 @@
 //! form), over the dual of the clearance space when a clearance is asked for, or over cell centres
 //! (option `centres`).
 
-use super::astar::finish;
+use super::astar::{finish, finish_found};
 use super::search::{Mode, grid_search};
 use super::theta_clear::theta_clear;
 use super::theta_mesh::theta_mesh;
@@ -70,12 +70,7 @@ impl GlobalPlanner for ThetaStar {
             } else {
                 theta_clear(map, ends, self.both_ways)?
             };
-            return Ok(finish(
-                map,
-                found.points,
-                found.expansions,
-                found.evaluations,
-            ));
+            return Ok(finish_found(map, found));
         }
         let found = if self.mesh {
             theta_mesh(map, ends)
