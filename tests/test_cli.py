@@ -31,6 +31,22 @@ def test_plan_no_path_is_exit_1(cli, tmp_path):
     assert d["status"] == "no_path" and d["path"] == []
 
 
+def test_plan_options_reach_the_planner_and_bad_ones_exit_2(cli, tmp_path):
+    # a diagonal step beside a cell that touches an obstacle: the clearance space forbids it at 0.6 cells,
+    # the exact steps (option exact_steps) allow it
+    p = tmp_path / "corner.txt"
+    p.write_text("........\n........\n........\n...#....\n........\n........\n........\n........\n")
+    args = ("plan", p, "--start", 1.5, 6.5, "--goal", 6.5, 1.5, "--clearance", 0.6, "--json")
+    space = json.loads(cli(*args).stdout)
+    exact = json.loads(cli(*args, "--option", "exact_steps=true").stdout)
+    assert space["status"] == exact["status"] == "ok"
+    assert exact["length_m"] <= space["length_m"] + 1e-9
+    for bad, needle in [("bogus=1", "bogus"), ("exact_steps", "KEY=VALUE"), ("exact_steps=maybe", "true, false")]:
+        r = cli("plan", p, "--start", 1.5, 6.5, "--goal", 6.5, 1.5, "--option", bad)
+        assert r.returncode == 2 and needle in r.stderr, (bad, r.stderr)
+        assert "Traceback" not in r.stderr
+
+
 def test_plan_plot(cli, small_map, tmp_path):
     out = tmp_path / "p.png"
     r = cli("plan", small_map, "--start", 0.5, 0.5, "--goal", 4.5, 3.5, "--plot", out)

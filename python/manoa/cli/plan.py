@@ -28,9 +28,32 @@ def add_plan(sub) -> None:
     p.add_argument("--clearance", type=_nonneg_float, default=0.0, help="safety distance in metres (default 0)")
     p.add_argument("--population", type=_pos_int, default=None, help="population of metaheuristic planners")
     p.add_argument("--fe-budget", type=_pos_int, default=None, help="fitness-evaluation budget of metaheuristics")
+    p.add_argument("--option", action="append", type=_option, default=[], metavar="KEY=VALUE",
+                   help="a planner option, e.g. exact_steps=true (astar), both_ways=false (theta), coarse_side=64 "
+                        "(metaheuristics); repeatable; unknown keys are refused by name")
     p.add_argument("--json", action="store_true", help="print one JSON object on stdout")
     p.add_argument("--plot", metavar="FILE.png", default=None, help="draw the map and the path")
     p.set_defaults(func=cmd_plan)
+
+
+def _option(text: str):
+    """``--option KEY=VALUE``: ``(key, value)`` with ``true`` / ``false`` as bools, else a number."""
+    import argparse
+    import math
+
+    key, sep, raw = text.partition("=")
+    key, raw = key.strip(), raw.strip()
+    if not sep or not key or not raw:
+        raise argparse.ArgumentTypeError(f"{text!r}: expected KEY=VALUE, e.g. exact_steps=true")
+    if raw.lower() in ("true", "false"):
+        return key, raw.lower() == "true"
+    try:
+        value = float(raw)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"{text!r}: the value must be true, false or a number") from None
+    if not math.isfinite(value):
+        raise argparse.ArgumentTypeError(f"{text!r}: the value must be finite")
+    return key, int(value) if value.is_integer() and "." not in raw and "e" not in raw.lower() else value
 
 
 def cmd_plan(args) -> int:
@@ -43,7 +66,7 @@ def cmd_plan(args) -> int:
         check_output(args.plot, "--plot", FIGURE_EXTENSIONS)
     with busy(f"loading {Path(args.map).name}"):
         m = load_map(args.map)
-    options = {}
+    options = dict(args.option)
     if args.population is not None:
         options["population"] = args.population
     if args.fe_budget is not None:
