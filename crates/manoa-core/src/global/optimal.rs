@@ -148,7 +148,7 @@ impl Optimal {
     ) -> Plan {
         let (mut e0, mut v0) = (e0, v0);
         let (mut bound, mut blen) = (upper.to_vec(), ulen);
-        if let Ok(t) = theta_clear(map, ends, true) {
+        if let Ok(t) = theta_clear(map, ends, true, false) {
             e0 += t.expansions;
             v0 += t.evaluations;
             if let Some(p) = t.points {

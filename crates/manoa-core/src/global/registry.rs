@@ -109,6 +109,14 @@ const THETA_OPTIONS: &[OptionSpec] = &[
         integer: false,
         help: "clearance > 0: search from the goal to the start as well and keep the shorter path",
     },
+    OptionSpec {
+        name: "slide_bends",
+        default: OptionValue::Bool(false),
+        min: 0.0,
+        max: 0.0,
+        integer: false,
+        help: "clearance > 0: slide the bends out to the clearance boundary (a little shorter; guides hug corners)",
+    },
 ];
 
 const OPTIMAL_OPTIONS: &[OptionSpec] = &[
@@ -155,6 +163,7 @@ pub fn builtin_entries() -> Vec<PlannerEntry> {
                     centres: o.bool_or("centres", false),
                     mesh: o.bool_or("mesh", true),
                     both_ways: o.bool_or("both_ways", true),
+                    slide_bends: o.bool_or("slide_bends", false),
                 }))
             },
         },

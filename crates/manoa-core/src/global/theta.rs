@@ -40,6 +40,10 @@ pub struct ThetaStar {
     pub mesh: bool,
     /// With a clearance: search from the goal to the start as well and keep the shorter path.
     pub both_ways: bool,
+    /// With a clearance: slide the path's bends out to the clearance boundary (shorter by
+    /// 0.01–0.6 %; off by default: guides that hug the door posts this tightly brought fewer
+    /// robots of a fleet through a doorway, `docs/paper-notes.md`).
+    pub slide_bends: bool,
 }
 
 impl Default for ThetaStar {
@@ -48,6 +52,7 @@ impl Default for ThetaStar {
             centres: false,
             mesh: true,
             both_ways: true,
+            slide_bends: false,
         }
     }
 }
@@ -68,7 +73,7 @@ impl GlobalPlanner for ThetaStar {
             let found = if self.centres {
                 grid_search(map, ends, Mode::Theta)
             } else {
-                theta_clear(map, ends, self.both_ways)?
+                theta_clear(map, ends, self.both_ways, self.slide_bends)?
             };
             return Ok(finish_found(map, found));
         }

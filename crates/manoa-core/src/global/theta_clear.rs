@@ -23,20 +23,27 @@ use crate::geom::{self, Point};
 use crate::grid::GridMap;
 
 /// Theta* from `ends.start` to `ends.goal` keeping the clearance `ends.d > 0` (grid units);
-/// with `both_ways` also from the goal to the start, the shorter path kept.
+/// with `both_ways` also from the goal to the start, the shorter path kept; with `slide_bends`
+/// the bends slid out to the clearance boundary ([`relax_bends`]).
 pub(crate) fn theta_clear(
     map: &GridMap,
     ends: &Endpoints,
     both_ways: bool,
+    slide_bends: bool,
 ) -> Result<Found, Error> {
-    if let Some(found) = on_dual(map, ends, both_ways)? {
+    if let Some(found) = on_dual(map, ends, both_ways, slide_bends)? {
         return Ok(found);
     }
     Ok(grid_search(map, ends, Mode::Theta))
 }
 
 /// The search on the dual; `None` when it gives no path (the caller falls back).
-fn on_dual(map: &GridMap, ends: &Endpoints, both_ways: bool) -> Result<Option<Found>, Error> {
+fn on_dual(
+    map: &GridMap,
+    ends: &Endpoints,
+    both_ways: bool,
+    slide_bends: bool,
+) -> Result<Option<Found>, Error> {
     let Some((space, _)) = clear_space(map, ends)? else {
         return Ok(None);
     };
@@ -75,7 +82,7 @@ fn on_dual(map: &GridMap, ends: &Endpoints, both_ways: bool) -> Result<Option<Fo
     pts.push(ends.goal);
     pts.dedup();
     let mut pts = simplify_grid(map, &pts, ends.d);
-    if relax_bends(map, &mut pts, ends.d) {
+    if slide_bends && relax_bends(map, &mut pts, ends.d) {
         pts = simplify_grid(map, &pts, ends.d);
     }
     // The dual's lemma makes this hold; checked all the same (a few exact segment tests).
