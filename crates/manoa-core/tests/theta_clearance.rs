@@ -56,8 +56,14 @@ fn paths_keep_the_clearance_and_are_no_shorter_than_the_optimum() {
             };
             let t2 = slid.plan(&map, &req, &mut rng_from_seed(0)).unwrap();
             assert!(t2.path.is_valid(&map, c_m), "seed {seed} query {q} (slid)");
-            assert!(t2.length_m <= t.length_m + 1e-9, "seed {seed} query {q} (slid)");
-            assert!(t2.length_m >= o.length_m * (1.0 - 1e-9), "seed {seed} query {q} (slid)");
+            assert!(
+                t2.length_m <= t.length_m + 1e-9,
+                "seed {seed} query {q} (slid)"
+            );
+            assert!(
+                t2.length_m >= o.length_m * (1.0 - 1e-9),
+                "seed {seed} query {q} (slid)"
+            );
             compared += 1;
         }
     }
