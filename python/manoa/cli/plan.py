@@ -39,7 +39,6 @@ def add_plan(sub) -> None:
 def _option(text: str):
     """``--option KEY=VALUE``: ``(key, value)`` with ``true`` / ``false`` as bools, else a number."""
     import argparse
-    import math
 
     key, sep, raw = text.partition("=")
     key, raw = key.strip(), raw.strip()
@@ -48,11 +47,9 @@ def _option(text: str):
     if raw.lower() in ("true", "false"):
         return key, raw.lower() == "true"
     try:
-        value = float(raw)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"{text!r}: the value must be true, false or a number") from None
-    if not math.isfinite(value):
-        raise argparse.ArgumentTypeError(f"{text!r}: the value must be finite")
+        value = _finite(raw)
+    except argparse.ArgumentTypeError:
+        raise argparse.ArgumentTypeError(f"{text!r}: the value must be true, false or a finite number") from None
     return key, int(value) if value.is_integer() and "." not in raw and "e" not in raw.lower() else value
 
 
