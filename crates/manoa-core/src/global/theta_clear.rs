@@ -11,6 +11,10 @@
 //! search's choice depends on its direction. On the warehouse×13 map at clearance 0.15 m one
 //! direction alone came out up to 1.9 % above the optimum and longer than `astar` on 2 of 5
 //! queries; the shorter of both ways was below `astar` on all of them (`docs/paper-notes.md`).
+//!
+//! Option `slide_bends` (off by default) slides the bends out to the clearance boundary
+//! ([`relax_bends`]): a little shorter, but guides that hug door posts brought fewer robots of a
+//! fleet through a doorway.
 
 use super::PlanRequest;
 use super::astar::clear_space;
@@ -96,9 +100,6 @@ fn on_dual(
     }))
 }
 
-/// Where a start or goal point `p` (map grid units) joins the dual, in the dual's coordinates:
-/// `p` itself when it lies in the dual's free space, else the nearest centre it links to
-/// (`cells`, reached keeping the clearance) that does.
 /// At most this many passes of [`relax_bends`].
 const RELAX_PASSES: usize = 8;
 
@@ -156,6 +157,9 @@ fn polyline_len(p: &[Point]) -> f64 {
     p.windows(2).map(|w| geom::point_dist(w[0], w[1])).sum()
 }
 
+/// Where a start or goal point `p` (map grid units) joins the dual, in the dual's coordinates:
+/// `p` itself when it lies in the dual's free space, else the nearest centre it links to
+/// (`cells`, reached keeping the clearance) that does.
 fn join(dual: &GridMap, p: Point, cells: &[((usize, usize), f64)]) -> Option<Point> {
     let on_dual = |q: Point| geom::point_in_free_space(dual, q);
     let q = (p.0 - 0.5, p.1 - 0.5);
