@@ -4,15 +4,9 @@
 
 use manoa_core::global::{GlobalPlanner, Optimal, PlanRequest, PlanStatus, ThetaStar};
 use manoa_core::{GridMap, rng_from_seed};
-use rand::RngExt;
 
 mod planner_common;
-use planner_common::queries;
-
-fn random_map(seed: u64, w: usize, h: usize, coverage: f64) -> GridMap {
-    let mut rng = rng_from_seed(seed);
-    GridMap::from_fn(w, h, 1.0, |_, _| rng.random_range(0.0..1.0) < coverage).unwrap()
-}
+use planner_common::{queries, random_map};
 
 #[test]
 fn paths_keep_the_clearance_and_are_no_shorter_than_the_optimum() {

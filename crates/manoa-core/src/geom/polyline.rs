@@ -23,6 +23,16 @@ pub fn polyline_valid(map: &GridMap, pts: &[Point]) -> bool {
     polyline_clear(map, pts, 0.0)
 }
 
+/// Length of the polyline `pts` (the sum of its segments; 0 for fewer than two points).
+///
+/// ```
+/// use manoa_core::geom::polyline_length;
+/// assert_eq!(polyline_length(&[(0.0, 0.0), (3.0, 4.0), (3.0, 5.0)]), 6.0);
+/// ```
+pub fn polyline_length(pts: &[Point]) -> f64 {
+    pts.windows(2).map(|w| super::point_dist(w[0], w[1])).sum()
+}
+
 /// Whether the polyline `pts` (grid units) keeps the safety distance `d` (grid units): every
 /// segment passes [`super::segment_clear`]; with `d = 0` this is [`polyline_valid`]. (With
 /// `d > 0` no node touches an obstacle, so the bend rule holds by itself.)

@@ -188,7 +188,7 @@ impl Optimal {
 }
 
 fn len(p: &[Point]) -> f64 {
-    p.windows(2).map(|w| dist(w[0], w[1])).sum()
+    geom::polyline_length(p)
 }
 
 const NONE: u32 = u32::MAX;

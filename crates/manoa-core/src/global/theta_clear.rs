@@ -66,7 +66,10 @@ fn on_dual(
     let mut found = theta_mesh(dual, &dual_ends);
     if both_ways && let Ok(back_ends) = validate_request(dual, &PlanRequest::new(g, s, 0.0)) {
         let back = theta_mesh(dual, &back_ends);
-        let len = |p: &Option<Vec<Point>>| p.as_ref().map_or(f64::INFINITY, |p| polyline_len(p));
+        let len = |p: &Option<Vec<Point>>| {
+            p.as_ref()
+                .map_or(f64::INFINITY, |p| geom::polyline_length(p))
+        };
         let shorter = len(&back.points) < len(&found.points);
         found.expansions += back.expansions;
         found.evaluations += back.evaluations;
@@ -151,10 +154,6 @@ fn relax_bends(map: &GridMap, pts: &mut [Point], d: f64) -> bool {
         dirty = next;
     }
     any
-}
-
-fn polyline_len(p: &[Point]) -> f64 {
-    p.windows(2).map(|w| geom::point_dist(w[0], w[1])).sum()
 }
 
 /// Where a start or goal point `p` (map grid units) joins the dual, in the dual's coordinates:

@@ -5,6 +5,12 @@
 use manoa_core::{GridMap, rng_from_seed};
 use rand::RngExt;
 
+/// A `w × h` map of 1 m cells, each blocked with probability `coverage` (seeded).
+pub fn random_map(seed: u64, w: usize, h: usize, coverage: f64) -> GridMap {
+    let mut rng = rng_from_seed(seed);
+    GridMap::from_fn(w, h, 1.0, |_, _| rng.random_range(0.0..1.0) < coverage).unwrap()
+}
+
 /// A `w × h` map of 1 m cells whose `block × block` squares are blocked with probability
 /// `coverage` (seeded).
 pub fn random_block_map(seed: u64, w: usize, h: usize, coverage: f64, block: usize) -> GridMap {
