@@ -12,7 +12,9 @@
 //! `/proc/thread-self/schedstat`; wall-clock elsewhere), wall µs, robots home, and a 64-bit
 //! digest of every robot's outcome (status, path length, smoothness, minimum clearance, times:
 //! any changed decision changes it). `window_json` is the planner's `window` block, e.g.
-//! `'{"refine": false}'` for IDWA+ on the window's full lattice.
+//! `'{"refine": false}'` for IDWA+ on the window's full lattice. With `prioritized` last, the
+//! robots plan their timed paths first (`coordination: {}` with `global_planner: {name: theta}`,
+//! as `bench_fleet.py --prioritized`); the schedule is outside `sim wall`, inside CPU.
 
 use manoa_core::grid::GridMap;
 use manoa_core::sim::scenario::{Scenario, run_scenario};
@@ -32,6 +34,7 @@ fn scene(
     planner: &str,
     max_time_s: f64,
     window_json: &str,
+    prioritized: bool,
 ) -> (Scenario, GridMap) {
     let r = (n as f64 / std::f64::consts::TAU).max(4.0);
     let side = (2.0 * r + 4.0).ceil();
@@ -67,12 +70,17 @@ fn scene(
             )
         })
         .collect();
+    let coord = if prioritized {
+        r#", "coordination": {}, "global_planner": {"name": "theta"}"#
+    } else {
+        ""
+    };
     let json = format!(
         r#"{{"map": {{"width": {cells}, "height": {cells}, "coverage": 0.0, "seed": 1, "resolution_m": {res_m}}},
 "robots": [{}],
 "obstacles": {{"count": 0, "radius_m": 0.3, "speed_mps": 0.3, "seed": 1}},
 "planner": {{"name": "{planner}", "window": {window_json}}},
-"sim": {{"dt_s": 0.1, "max_time_s": {max_time_s}, "goal_tolerance_m": 0.5}}}}"#,
+"sim": {{"dt_s": 0.1, "max_time_s": {max_time_s}, "goal_tolerance_m": 0.5}}{coord}}}"#,
         robots.join(", ")
     );
     (Scenario::from_json(&json).expect("scenario"), map)
@@ -95,12 +103,24 @@ fn main() {
         .get(4)
         .map_or(120.0, |s| s.parse().expect("max_time_s"));
     let window_json = args.get(5).map_or("{}", |s| s.as_str());
+    let prioritized = args.get(6).is_some_and(|s| s == "prioritized");
     println!(
         "circle swap, {planner}, window {window_json}, {res_m} m cells{}, limit {max_time_s} s",
         if pillars { ", 8 pillars" } else { "" }
     );
+    if prioritized {
+        println!("prioritized coordination, theta guides");
+    }
     for n in sizes {
-        let (s, map) = scene(n, res_m, pillars, planner, max_time_s, window_json);
+        let (s, map) = scene(
+            n,
+            res_m,
+            pillars,
+            planner,
+            max_time_s,
+            window_json,
+            prioritized,
+        );
         let _ = map.distance_field(); // built once per map, outside the timing
         let (c0, t0) = (cpu_ns(), Instant::now());
         let (out, _) = run_scenario(&s, &map, false).expect("run");

@@ -61,6 +61,15 @@ pub fn dist(a: [f64; 2], b: [f64; 2]) -> f64 {
     (a[0] - b[0]).hypot(a[1] - b[1])
 }
 
+/// Euclidean distance between two points, m, as `√(dx² + dy²)`: within an ulp or two of
+/// [`dist`] (which is `hypot`, guarded against overflow and a few times slower) for the
+/// coordinates of a map; the critics' per-candidate distances.
+#[inline]
+pub fn dist_fast(a: [f64; 2], b: [f64; 2]) -> f64 {
+    let (dx, dy) = (a[0] - b[0], a[1] - b[1]);
+    (dx * dx + dy * dy).sqrt()
+}
+
 /// The distance from `p` to the segment `a`–`b`, m.
 pub fn point_segment_m(p: [f64; 2], a: [f64; 2], b: [f64; 2]) -> f64 {
     dist(p, segment_foot(p, a, b))

@@ -97,12 +97,9 @@ impl Rollouts {
                     s = s2;
                 }
                 let k = self.tab_w.len() - 1;
-                self.tab_ext.push([
-                    arg_extreme(&self.tab_c[k * p..], |a, b| a < b),
-                    arg_extreme(&self.tab_c[k * p..], |a, b| a > b),
-                    arg_extreme(&self.tab_s[k * p..], |a, b| a < b),
-                    arg_extreme(&self.tab_s[k * p..], |a, b| a > b),
-                ]);
+                let (c0, c1) = arg_extremes(&self.tab_c[k * p..]);
+                let (s0, s1) = arg_extremes(&self.tab_s[k * p..]);
+                self.tab_ext.push([c0, c1, s0, s1]);
                 k
             };
             hint = slot + 1;
@@ -243,13 +240,17 @@ impl Rollouts {
     }
 }
 
-/// The index of the first element of a non-empty slice that no later element `better`s.
-fn arg_extreme(v: &[f64], better: impl Fn(f64, f64) -> bool) -> usize {
-    let mut k = 0;
-    for (i, &x) in v.iter().enumerate() {
-        if better(x, v[k]) {
-            k = i;
+/// The indices of the first smallest and the first largest element of a non-empty slice
+/// (non-NaN), in one pass.
+fn arg_extremes(v: &[f64]) -> (usize, usize) {
+    let (mut lo, mut hi) = ((v[0], 0), (v[0], 0));
+    for (i, &x) in v.iter().enumerate().skip(1) {
+        if x < lo.0 {
+            lo = (x, i);
+        }
+        if x > hi.0 {
+            hi = (x, i);
         }
     }
-    k
+    (lo.1, hi.1)
 }

@@ -37,7 +37,7 @@
 use super::clearance_gate::{GATE_PARAMS, GateOptions, HIT_GAP_M, keep_latest_tier};
 use super::extension::Extension;
 use super::params::{CriticParams, positive};
-use super::moving_gap::{Discs, GapParams, PRUNE_SLACK_M, Scratch, lower_gaps, lt_min};
+use super::moving_gap::{Discs, GapParams, PRUNE_SLACK_M, Scratch, lower_gaps, lt_min, min_of};
 use super::{Critic, CriticDef, Score};
 use crate::local::context::LocalContext;
 use std::sync::atomic::{AtomicBool, Ordering};
@@ -59,6 +59,32 @@ impl Clone for Flag {
     }
 }
 
+/// The buffers [`ClearanceCritic`]'s `score` fills per rollout (`score` takes `&self`).
+#[derive(Debug, Default)]
+struct Work {
+    px: Vec<f64>,
+    py: Vec<f64>,
+    rel: Vec<usize>,
+    rel_sq: Vec<[f64; 4]>,
+    gap: Vec<f64>,
+    sd2: Vec<f64>,
+    scratch: Scratch,
+    /// The discs near each group's box, and whether this call has found them yet.
+    group_rel: Vec<Vec<usize>>,
+    group_done: Vec<bool>,
+    tiers: Vec<(f64, f64, f64)>,
+}
+
+/// [`Work`] behind a lock; a clone starts with empty buffers.
+#[derive(Debug, Default)]
+struct WorkCell(std::sync::Mutex<Work>);
+
+impl Clone for WorkCell {
+    fn clone(&self) -> Self {
+        WorkCell::default()
+    }
+}
+
 /// The clearance critic (see the module docs).
 #[derive(Debug, Clone)]
 pub struct ClearanceCritic {
@@ -73,7 +99,8 @@ pub struct ClearanceCritic {
     /// The boundary rectangles within reach, the same way: the static gap of a pose inside a
     /// blocked square (the distance to the nearest boundary square, as ever).
     ring: Vec<[f64; 4]>,
-    rel_sq: Vec<[f64; 4]>,
+    /// The scratch of [`Critic::score`], reused between calls.
+    work: WorkCell,
     /// This cycle: the static gap comes from the map's distance field (one exact look-up per
     /// pose) instead of the list of nearby boundary rectangles — when the window around the
     /// robot holds more than [`FIELD_CELLS`] of them.
@@ -146,7 +173,7 @@ impl ClearanceCritic {
             near: Vec::new(),
             squares: Vec::new(),
             ring: Vec::new(),
-            rel_sq: Vec::new(),
+            work: WorkCell::default(),
             use_field: false,
             field_cells: FIELD_CELLS,
             margin_m: 0.0,
@@ -355,16 +382,32 @@ impl Critic for ClearanceCritic {
         let k0 = ro.poses().saturating_sub(1);
         let ke = self.extra_poses(dt);
         let kk = k0 + ke;
-        let mut px = vec![0.0f64; kk];
-        let mut py = vec![0.0f64; kk];
-        let mut rel: Vec<usize> = Vec::with_capacity(self.near_box.len());
-        let mut rel_sq = self.rel_sq.clone();
+        let mut work = self.work.0.lock().unwrap_or_else(|e| e.into_inner());
+        let Work {
+            px,
+            py,
+            rel,
+            rel_sq,
+            gap,
+            sd2,
+            scratch,
+            group_rel,
+            group_done,
+            tiers,
+        } = &mut *work;
+        px.resize(kk, 0.0);
+        py.resize(kk, 0.0);
         // per pose k ≥ 1 of the current rollout: the gap
-        let mut gap = vec![0.0f64; kk];
+        gap.resize(kk, 0.0);
         // per pose (scratch): the squared static distance
-        let mut sd2 = vec![0.0f64; k0];
-        let mut scratch = Scratch::default();
-        let mut group_rel: Vec<Option<Vec<usize>>> = vec![None; self.ext.groups.len()];
+        sd2.resize(k0, 0.0);
+        let (px, py, gap, sd2) = (&mut px[..kk], &mut py[..kk], &mut gap[..kk], &mut sd2[..k0]);
+        let groups = self.ext.groups.len();
+        if group_rel.len() < groups {
+            group_rel.resize_with(groups, Vec::new);
+        }
+        group_done.clear();
+        group_done.resize(groups, false);
         let gp = GapParams {
             robot_step_m: 0.0,
             floor_m: lt_max(margin, HIT_GAP_M),
@@ -376,8 +419,7 @@ impl Critic for ClearanceCritic {
         // whether some rollout so far is free of contact
         let mut any_free = false;
         // per rollout (tiered only): first contact time (∞ if none) and minimum gap
-        let mut tiers: Vec<(f64, f64, f64)> =
-            Vec::with_capacity(if self.tiered { out.len() } else { 0 });
+        tiers.clear();
         for (c, out_c) in out.iter_mut().enumerate() {
             // obstacles whose (swept) disc can come within `cap` of this rollout's box
             px[..k0].copy_from_slice(&ro.xs(c)[1..]);
@@ -387,21 +429,20 @@ impl Critic for ClearanceCritic {
             let bb = self.ext.bbox_m[c];
             // the discs near this rollout's group (the same arc at other speeds), then near it
             let g = self.ext.group_of[c];
-            if group_rel[g].is_none() {
+            if !group_done[g] {
                 let gb = self.ext.group_bbox_m[g];
-                group_rel[g] = Some(
+                group_rel[g].clear();
+                group_rel[g].extend(
                     self.order
                         .iter()
                         .copied()
-                        .filter(|&j| meets(&self.near_box[j].0, &gb))
-                        .collect(),
+                        .filter(|&j| meets(&self.near_box[j].0, &gb)),
                 );
+                group_done[g] = true;
             }
             rel.clear();
             rel.extend(
                 group_rel[g]
-                    .as_deref()
-                    .unwrap_or_default()
                     .iter()
                     .copied()
                     .filter(|&j| meets(&self.near_box[j].0, &bb)),
@@ -445,7 +486,7 @@ impl Critic for ClearanceCritic {
                 let (far, far2) = (cap + r, (cap + r) * (cap + r));
                 for ((d, &x), &y) in sd2.iter_mut().zip(xs).zip(ys) {
                     let border = lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
-                    *d = rect_d2(border * border, &rel_sq, x, y, res);
+                    *d = rect_d2(border * border, rel_sq, x, y, res);
                     if *d == 0.0 {
                         // inside (or on) a blocked square: the boundary squares, as ever
                         *d = rect_d2(border * border, &self.ring, x, y, res);
@@ -484,7 +525,7 @@ impl Critic for ClearanceCritic {
                 stop_below_m: if early { margin } else { f64::NEG_INFINITY },
                 ..step
             };
-            if lower_gaps(&mut gap, &px, &py, &self.discs, &rel, &stop, &mut scratch) {
+            if lower_gaps(gap, px, py, &self.discs, rel, &stop, scratch) {
                 *out_c = Score::Illegal("collision");
                 if self.tiered {
                     tiers.push((0.0, 0.0, 0.0)); // a contact (finite): no tier is kept
@@ -497,21 +538,19 @@ impl Critic for ClearanceCritic {
             } else {
                 ro.v_mps[c] / ctx.limits.max_accel_mps2 + dt
             };
-            let mut best = cap;
-            let mut illegal = false;
-            let mut contact = f64::INFINITY;
-            for (k, &g) in gap.iter().enumerate() {
-                if g < best {
-                    best = g;
-                    if best < margin {
-                        contact = (k + 1) as f64 * dt;
-                        illegal = contact <= commit_s + 1e-9;
-                        break;
-                    }
-                }
-            }
+            // the running minimum until the first pose below the margin: that pose is the
+            // first contact (the running minimum falls below the margin exactly there), and
+            // the minimum up to it the rollout's value
+            let first = gap.iter().position(|&g| g < margin);
+            let scanned = first.map_or(&gap[..], |k| &gap[..=k]);
+            let best = lt_min(cap, min_of(scanned));
+            let contact = first.map_or(f64::INFINITY, |k| (k + 1) as f64 * dt);
+            let illegal = first.is_some() && contact <= commit_s + 1e-9;
             if self.tiered {
-                let deep = gap.iter().fold(cap, |a, &g| lt_min(a, g));
+                let deep = match first {
+                    None => best,
+                    Some(k) => lt_min(best, min_of(&gap[k + 1..])),
+                };
                 let hit = gap
                     .iter()
                     .position(|&g| g <= HIT_GAP_M)
@@ -530,7 +569,7 @@ impl Critic for ClearanceCritic {
             .store(!out.is_empty() && !any_free, Ordering::Relaxed);
         if self.tiered {
             let brake_s = ctx.state.v_mps.max(0.0) / ctx.limits.max_accel_mps2 + dt;
-            keep_latest_tier(out, &tiers, brake_s, self.tier_tolerance_s, self.cap_m);
+            keep_latest_tier(out, tiers, brake_s, self.tier_tolerance_s, self.cap_m);
         }
     }
 }

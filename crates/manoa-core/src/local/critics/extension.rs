@@ -2,12 +2,15 @@
 //! at the candidate's command), computed once per cycle.
 //!
 //! Each extension pose is the one [`crate::local::RobotState::advanced`] gives, step after step, from the
-//! rollout's end — bit for bit: the chord headings (and so their sines and cosines) depend on the
-//! yaw rate and the end heading only, which every candidate sharing a yaw rate shares, so they
-//! are computed once per distinct yaw rate (a window has ~40) instead of once per candidate
-//! (~450), and each candidate only adds its own chord length times them.
+//! rollout's end, on the same exact arc: the chord headings (and so their sines and cosines) depend
+//! on the yaw rate and the end heading only, which every candidate sharing a yaw rate shares, so
+//! they are computed once per distinct yaw rate (a window has ~40) instead of once per candidate
+//! (~450), and each candidate only adds its own chord length times them. As in the rollouts
+//! ([`crate::local::Rollouts`]), the sines and cosines are advanced by a rotation by `ω·dt`
+//! rather than recomputed per pose (within a few ulps of `RobotState::advanced`'s; one `sin_cos`
+//! per pose was a tenth of a fleet step).
 
-use crate::local::robot::{sinc, wrap_angle};
+use crate::local::robot::sinc;
 use crate::local::rollout::Rollouts;
 
 /// Extension poses of every rollout of one cycle (struct of arrays, `poses_per` per rollout),
@@ -71,19 +74,20 @@ impl Extension {
             if poses_per == 0 {
                 break;
             }
-            // RobotState::advanced's headings: θ_end first (unwrapped), then wrapped; once per
-            // group
+            // RobotState::advanced's chord headings θ_end + ω·dt/2 + i·ω·dt, once per group
             let c0 = members[0];
             let (w, th) = (ro.omega_rps[c0], ro.theta_end_rad[c0]);
             let half = 0.5 * w * dt;
-            let mut theta = th;
             self.cos.clear();
             self.sin.clear();
+            let (mut s, mut co) = (th + half).sin_cos();
+            let (sr, cr) = (w * dt).sin_cos();
             for _ in 0..poses_per {
-                let (s, co) = (theta + half).sin_cos();
                 self.cos.push(co);
                 self.sin.push(s);
-                theta = wrap_angle(theta + w * dt);
+                let s2 = s * cr + co * sr;
+                co = co * cr - s * sr;
+                s = s2;
             }
             let sc = self.sincs[g];
             for &c in members {

@@ -4,7 +4,7 @@
 //! rollout end point. Units: metres. Stateless.
 
 use super::{Critic, CriticDef, Score, without_params};
-use crate::local::context::{LocalContext, dist};
+use crate::local::context::{LocalContext, dist_fast as dist};
 
 /// Eq. 31's factor on the current distance (`3/2`, paper).
 pub const GOAL_DISTANCE_FACTOR: f64 = 1.5;

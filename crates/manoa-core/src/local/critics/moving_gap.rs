@@ -201,7 +201,7 @@ pub fn lower_gaps(
     let kk = gap.len();
     let rr0 = discs.reach_m[first];
     let shared = rel.iter().all(|&j| discs.reach_m[j] == rr0);
-    let mut u = gap.iter().fold(f64::INFINITY, |a, &g| lt_min(a, g));
+    let mut u = min_of(gap);
     let Scratch {
         d2: d2o,
         touched,
@@ -350,6 +350,25 @@ pub fn lower_gaps(
         }
     }
     false
+}
+
+/// The smallest of `xs` (`∞` if empty) for non-NaN values: the value of a fold with
+/// [`lt_min`], in four independent lanes (a minimum does not depend on the order; only the
+/// sign of a zero could, and no caller tells `-0.0` from `0.0`).
+#[inline]
+pub fn min_of(xs: &[f64]) -> f64 {
+    let mut m = [f64::INFINITY; 4];
+    let mut chunks = xs.chunks_exact(4);
+    for c in &mut chunks {
+        for (a, &x) in m.iter_mut().zip(c) {
+            *a = lt_min(*a, x);
+        }
+    }
+    let tail = chunks
+        .remainder()
+        .iter()
+        .fold(f64::INFINITY, |a, &x| lt_min(a, x));
+    lt_min(lt_min(lt_min(m[0], m[1]), lt_min(m[2], m[3])), tail)
 }
 
 /// `a.max(b)` for non-NaN operands, as one `maxsd`/`maxpd`.

@@ -9,7 +9,7 @@
 //! Stateless.
 
 use super::{Critic, CriticDef, Score, without_params};
-use crate::local::context::{LocalContext, dist};
+use crate::local::context::{LocalContext, dist_fast as dist};
 
 /// Eq. 29's factor on `r_obstacle` when `x_end = start_i` (paper: 5).
 pub const START_PENALTY_FACTOR: f64 = 5.0;
