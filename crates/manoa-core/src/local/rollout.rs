@@ -85,21 +85,39 @@ impl Rollouts {
                 let (mut ax, mut ay) = (0.0, 0.0);
                 self.tab_w.push(w);
                 self.tab_sinc.push(sinc(0.5 * w * dt_s));
-                self.tab_c.push(0.0);
-                self.tab_s.push(0.0);
-                for _ in 1..p {
+                let k = self.tab_w.len() - 1;
+                self.tab_c.resize((k + 1) * p, 0.0);
+                self.tab_s.resize((k + 1) * p, 0.0);
+                let tc = &mut self.tab_c[k * p..];
+                let ts = &mut self.tab_s[k * p..];
+                // the first smallest and largest prefix sums, as the scan goes (the sums
+                // start at 0 at pose 0)
+                let (mut c_lo, mut c_hi, mut s_lo, mut s_hi) =
+                    ((0.0, 0), (0.0, 0), (0.0, 0), (0.0, 0));
+                for i in 1..p {
                     ax += co;
                     ay += s;
-                    self.tab_c.push(ax);
-                    self.tab_s.push(ay);
+                    tc[i] = ax;
+                    ts[i] = ay;
+                    if ax < c_lo.0 {
+                        c_lo = (ax, i);
+                    }
+                    if ax > c_hi.0 {
+                        c_hi = (ax, i);
+                    }
+                    if ay < s_lo.0 {
+                        s_lo = (ay, i);
+                    }
+                    if ay > s_hi.0 {
+                        s_hi = (ay, i);
+                    }
                     let s2 = s * cr + co * sr;
                     co = co * cr - s * sr;
                     s = s2;
                 }
-                let k = self.tab_w.len() - 1;
-                let (c0, c1) = arg_extremes(&self.tab_c[k * p..]);
-                let (s0, s1) = arg_extremes(&self.tab_s[k * p..]);
-                self.tab_ext.push([c0, c1, s0, s1]);
+                tc[0] = 0.0;
+                ts[0] = 0.0;
+                self.tab_ext.push([c_lo.1, c_hi.1, s_lo.1, s_hi.1]);
                 k
             };
             hint = slot + 1;
@@ -238,19 +256,4 @@ impl Rollouts {
         let i = (c + 1) * self.poses - 1;
         [self.x_m[i], self.y_m[i]]
     }
-}
-
-/// The indices of the first smallest and the first largest element of a non-empty slice
-/// (non-NaN), in one pass.
-fn arg_extremes(v: &[f64]) -> (usize, usize) {
-    let (mut lo, mut hi) = ((v[0], 0), (v[0], 0));
-    for (i, &x) in v.iter().enumerate().skip(1) {
-        if x < lo.0 {
-            lo = (x, i);
-        }
-        if x > hi.0 {
-            hi = (x, i);
-        }
-    }
-    (lo.1, hi.1)
 }
