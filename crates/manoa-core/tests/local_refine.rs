@@ -1,10 +1,11 @@
-//! Coarse-to-fine sampling (`planner.window.refine`, ours): stage 1 on a coarse lattice, stage 2
-//! on the fine lattice near its winner, both stages scored with stage 1's column scales.
+//! Coarse-to-fine sampling (`planner.window.refine`, ours): stage 1 on a coarse lattice, then an
+//! optional middle lattice and the fine one, each near the previous stage's winner, every stage
+//! scored with stage 1's column scales.
 
 use manoa_core::GridMap;
 use manoa_core::local::{
     LocalPlanner, Observation, ObstacleView, PlannerKind, PlannerParams, Refine, RefineSetting,
-    RobotLimits, RobotState, WindowParams,
+    RefineSteps, RobotLimits, RobotState, WindowParams,
 };
 use manoa_core::rng_from_seed;
 use rand::RngExt;
@@ -12,6 +13,7 @@ use rand::RngExt;
 const COARSE: Refine = Refine {
     v_resolution_mps: 0.03,
     yaw_rate_resolution_rps: 0.0873,
+    middle: None,
 };
 
 /// A planner with `refine` on at those steps, or off (the full lattice).
@@ -85,6 +87,7 @@ fn coarse_equal_to_fine_changes_nothing() {
     let same = Refine {
         v_resolution_mps: fine.v_resolution_mps,
         yaw_rate_resolution_rps: fine.yaw_rate_resolution_rps,
+        middle: None,
     };
     for kind in [PlannerKind::Dwa, PlannerKind::Idwa, PlannerKind::IdwaPlus] {
         let (mut a, mut b) = (planner(kind, None), planner(kind, Some(same)));
@@ -104,13 +107,56 @@ fn coarse_equal_to_fine_changes_nothing() {
 
 #[test]
 fn refined_commands_are_fine_and_the_best_of_both_stages() {
+    refined_commands_are_fine_and_the_best(COARSE);
+}
+
+#[test]
+fn three_stages_give_fine_commands_the_best_of_every_stage() {
+    refined_commands_are_fine_and_the_best(Refine {
+        v_resolution_mps: 0.06,
+        yaw_rate_resolution_rps: 15f64.to_radians(),
+        middle: Some(RefineSteps {
+            v_resolution_mps: 0.03,
+            yaw_rate_resolution_rps: 5f64.to_radians(),
+        }),
+    });
+}
+
+#[test]
+fn a_middle_stage_equal_to_the_coarse_one_changes_nothing() {
+    let (map, cs) = cycles(40);
+    let middle = Refine {
+        middle: Some(RefineSteps {
+            v_resolution_mps: COARSE.v_resolution_mps,
+            yaw_rate_resolution_rps: COARSE.yaw_rate_resolution_rps,
+        }),
+        ..COARSE
+    };
+    let (mut a, mut b) = (
+        planner(PlannerKind::IdwaPlus, Some(COARSE)),
+        planner(PlannerKind::IdwaPlus, Some(middle)),
+    );
+    for c in &cs {
+        let (da, db) = (
+            a.command(&observe(&map, c), false),
+            b.command(&observe(&map, c), false),
+        );
+        assert_eq!(
+            (da.v_mps, da.omega_rps, da.candidates),
+            (db.v_mps, db.omega_rps, db.candidates)
+        );
+    }
+}
+
+/// The commands of coarse-to-fine sampling at `steps` against the full lattice's.
+fn refined_commands_are_fine_and_the_best(steps: Refine) {
     let (map, cs) = cycles(60);
     let fine = WindowParams::default();
     let lim = RobotLimits::default();
     let mut refined_off_coarse = 0;
     let mut fallbacks = 0;
     for kind in [PlannerKind::Idwa, PlannerKind::IdwaPlus] {
-        let (mut full, mut fast) = (planner(kind, None), planner(kind, Some(COARSE)));
+        let (mut full, mut fast) = (planner(kind, None), planner(kind, Some(steps)));
         for c in &cs {
             let df = full.command(&observe(&map, c), false);
             let d = fast.command(&observe(&map, c), true);
@@ -147,8 +193,8 @@ fn refined_commands_are_fine_and_the_best_of_both_stages() {
             let win = manoa_core::local::DynamicWindow::new(&c.0, &lim, fine.dt_s);
             let v_ends = [win.v_min_mps, win.v_max_mps];
             let w_ends = [win.omega_min_rps, win.omega_max_rps];
-            let coarse = on_fine_lattice(d.v_mps, COARSE.v_resolution_mps, v_ends)
-                && on_fine_lattice(d.omega_rps, COARSE.yaw_rate_resolution_rps, w_ends);
+            let coarse = on_fine_lattice(d.v_mps, steps.v_resolution_mps, v_ends)
+                && on_fine_lattice(d.omega_rps, steps.yaw_rate_resolution_rps, w_ends);
             let finer = on_fine_lattice(d.v_mps, fine.v_resolution_mps, v_ends)
                 && on_fine_lattice(d.omega_rps, fine.yaw_rate_resolution_rps, w_ends);
             assert!(coarse || finer, "{} {}", d.v_mps, d.omega_rps);
@@ -166,6 +212,7 @@ fn a_coarse_step_below_the_fine_one_is_refused_by_name() {
         refine: Some(RefineSetting::Steps(Refine {
             v_resolution_mps: 0.005,
             yaw_rate_resolution_rps: 0.1,
+            middle: None,
         })),
         ..WindowParams::default()
     };
@@ -178,6 +225,7 @@ fn a_coarse_step_below_the_fine_one_is_refused_by_name() {
         refine: Some(RefineSetting::Steps(Refine {
             v_resolution_mps: 0.03,
             yaw_rate_resolution_rps: f64::NAN,
+            middle: None,
         })),
         ..WindowParams::default()
     };
@@ -271,11 +319,48 @@ fn a_refine_that_is_neither_a_switch_nor_steps_is_refused_with_the_spellings() {
         .unwrap_err()
         .to_string();
     assert!(
-        e.contains("true, false, \"auto\" or {v_resolution_mps, yaw_rate_resolution_rps}"),
+        e.contains(
+            "true, false, \"auto\" or {v_resolution_mps, yaw_rate_resolution_rps[, middle]}"
+        ),
         "{e}"
     );
     let e = serde_json::from_str::<WindowParams>(r#"{"refine": {"v_resolution_mps": 0.03}}"#)
         .unwrap_err()
         .to_string();
     assert!(e.contains("yaw_rate_resolution_rps"), "{e}");
+}
+
+#[test]
+fn a_middle_step_outside_fine_and_coarse_is_refused_by_name() {
+    let with_middle = |v: f64| WindowParams {
+        refine: Some(RefineSetting::Steps(Refine {
+            middle: Some(RefineSteps {
+                v_resolution_mps: v,
+                yaw_rate_resolution_rps: 0.05,
+            }),
+            ..COARSE
+        })),
+        ..WindowParams::default()
+    };
+    assert!(with_middle(0.02).validate("planner.window.").is_ok());
+    for bad in [0.005, 0.04, f64::NAN] {
+        let e = with_middle(bad)
+            .validate("planner.window.")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.starts_with("planner.window.refine.middle.v_resolution_mps"),
+            "{e}"
+        );
+    }
+    // and as a scenario spells it
+    let w: WindowParams = serde_json::from_str(
+        r#"{"refine": {"v_resolution_mps": 0.06, "yaw_rate_resolution_rps": 0.26,
+            "middle": {"v_resolution_mps": 0.03, "yaw_rate_resolution_rps": 0.087}}}"#,
+    )
+    .unwrap();
+    let Some(RefineSetting::Steps(r)) = w.refine else {
+        panic!("steps")
+    };
+    assert_eq!(r.middle.map(|m| m.v_resolution_mps), Some(0.03));
 }

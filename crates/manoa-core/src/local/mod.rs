@@ -34,4 +34,6 @@ pub use presets::{Preset, PresetCritic};
 pub use robot::{RobotLimits, RobotState, wrap_angle};
 pub use rollout::Rollouts;
 pub use step_bench::StepBench;
-pub use window::{DEFAULT_REFINE, DynamicWindow, Refine, RefineMode, RefineSetting, WindowParams};
+pub use window::{
+    DEFAULT_REFINE, DynamicWindow, Refine, RefineMode, RefineSetting, RefineSteps, WindowParams,
+};

@@ -370,9 +370,11 @@ pub struct LocalPlanner {
     pub evaluator: Evaluator,
     cmds: Vec<(f64, f64)>,
     rollouts: Rollouts,
-    /// Stage 2 of [`crate::local::Refine`]: its commands and rollouts.
+    /// The later stages of [`crate::local::Refine`]: one stage's commands and rollouts, and
+    /// the commands scored so far this cycle.
     fine_cmds: Vec<(f64, f64)>,
     fine: Rollouts,
+    seen_cmds: Vec<(f64, f64)>,
     /// How the moving obstacles are predicted: the scenario's `predict` (or the preset's),
     /// `reflect` when the gate's [`GateOptions::reflect`] is on and obstacles are predicted.
     predict: Predict,
@@ -421,6 +423,7 @@ impl LocalPlanner {
             rollouts: Rollouts::default(),
             fine_cmds: Vec::new(),
             fine: Rollouts::default(),
+            seen_cmds: Vec::new(),
             predict,
             prediction: Prediction::default(),
             prediction_poses: 0,
@@ -536,9 +539,7 @@ impl LocalPlanner {
             self.window.v_resolution_mps,
             self.window.yaw_rate_resolution_rps,
         ];
-        let coarse = self.refine.map_or(fine_res, |r| {
-            [r.v_resolution_mps, r.yaw_rate_resolution_rps]
-        });
+        let coarse = self.refine.map_or(fine_res, |r| r.coarse());
         win.sample(coarse[0], coarse[1], &mut self.cmds);
         self.rollouts
             .generate(&obs.state, &self.cmds, self.window.steps(), dt);
@@ -580,38 +581,53 @@ impl LocalPlanner {
             }
         }
         let mut candidates = self.cmds.len();
-        let mut fine_best = None;
+        let mut fine_best: Option<(f64, f64)> = None;
         if let (Some(_), Some(c), false, false, false) =
             (self.refine, out.best, ramped, threatened, fell_back)
         {
-            // stage 2 of coarse-to-fine sampling: the fine lattice near the stage-1 winner
-            let centre = (self.rollouts.v_mps[c], self.rollouts.omega_rps[c]);
-            self.fine_cmds.clear();
-            self.fine_cmds.push(centre);
-            let half = [coarse[0] / 2.0, coarse[1] / 2.0];
-            win.sample_near(centre, half, fine_res, &mut self.fine_cmds);
-            // none that stage 1 scored already
-            let stage1 = &self.cmds;
-            let mut k = 0;
-            self.fine_cmds.retain(|c| {
-                k += 1;
-                k == 1 || !stage1.contains(c)
-            });
-            if self.fine_cmds.len() > 1 {
-                candidates += self.fine_cmds.len() - 1;
-                self.fine
-                    .generate(&obs.state, &self.fine_cmds, self.window.steps(), dt);
-                let scales = self.evaluator.scales().to_vec();
-                let ctx = context(obs, self.limits, &self.prediction, &self.fine);
-                let fine = self.evaluator.evaluate_scaled(&ctx, record, Some(&scales));
-                if fine.best.is_some() {
-                    out = merge_stages(out, fine);
-                    fine_best = out.best;
+            // the later stages of coarse-to-fine sampling (Refine): each the next lattice within
+            // half the previous stage's step of its winner, scored with stage 1's scales
+            let refine = self.refine.expect("refining");
+            let mut centre = (self.rollouts.v_mps[c], self.rollouts.omega_rps[c]);
+            let mut prev = coarse;
+            let mut seen = std::mem::take(&mut self.seen_cmds);
+            seen.clear();
+            seen.extend_from_slice(&self.cmds);
+            let scales = self.evaluator.scales().to_vec();
+            for res in refine.later_stages(fine_res) {
+                self.fine_cmds.clear();
+                self.fine_cmds.push(centre);
+                let half = [prev[0] / 2.0, prev[1] / 2.0];
+                prev = res;
+                win.sample_near(centre, half, res, &mut self.fine_cmds);
+                // none that an earlier stage scored already
+                let mut k = 0;
+                self.fine_cmds.retain(|c| {
+                    k += 1;
+                    k == 1 || !seen.contains(c)
+                });
+                if self.fine_cmds.len() > 1 {
+                    candidates += self.fine_cmds.len() - 1;
+                    seen.extend_from_slice(&self.fine_cmds[1..]);
+                    self.fine
+                        .generate(&obs.state, &self.fine_cmds, self.window.steps(), dt);
+                    let ctx = context(obs, self.limits, &self.prediction, &self.fine);
+                    let fine = self.evaluator.evaluate_scaled(&ctx, record, Some(&scales));
+                    if fine.best.is_some() {
+                        out = merge_stages(out, fine);
+                        let b = out.best.expect("a winner");
+                        centre = (self.fine.v_mps[b], self.fine.omega_rps[b]);
+                        fine_best = Some(centre);
+                    }
                 }
             }
+            self.seen_cmds = seen;
         }
         let (v, w, braking) = match out.best {
-            Some(c) if fine_best.is_some() => (self.fine.v_mps[c], self.fine.omega_rps[c], false),
+            Some(_) if fine_best.is_some() => {
+                let (v, w) = fine_best.expect("a later stage's winner");
+                (v, w, false)
+            }
             // a ramped target: its first step (the window's nearest speed)
             Some(c) if ramped => (
                 self.rollouts.v_mps[c].clamp(win.v_min_mps, win.v_max_mps),
@@ -637,10 +653,11 @@ impl LocalPlanner {
     }
 }
 
-/// The outcome of coarse-to-fine sampling from its two stages: stage 2's winner (an index into
-/// its candidates, the stage-1 winner being its first), both stages' admissible candidates and
-/// rejections (the stage-1 winner once), and the record's rows of both (stage 2's after stage
-/// 1's, without the repeated winner).
+/// The outcome of coarse-to-fine sampling after one more stage, from the outcome so far
+/// (`first`: stage 1's, or the stages' before merged) and the next stage's (`second`): the next
+/// stage's winner (an index into its candidates, the previous winner being its first), both
+/// outcomes' admissible candidates and rejections (the previous winner once), and the record's
+/// rows of both (the next stage's after the earlier ones, without the repeated winner).
 fn merge_stages(first: Outcome, second: Outcome) -> Outcome {
     let mut rejections = first.rejections;
     for (name, reason, n) in second.rejections {

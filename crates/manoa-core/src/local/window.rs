@@ -23,12 +23,14 @@ pub struct WindowParams {
     pub refine: Option<RefineSetting>,
 }
 
-/// The coarse steps of [`Refine`] that `refine: true` means when the preset gives none:
-/// 0.03 m/s and 5°/s (chosen; with the fine defaults about 60 candidates a cycle instead of
-/// about 450, `docs/paper-notes.md`, "Coarse-to-fine sampling").
+/// The steps of [`Refine`] that `refine: true` (and `"auto"`) mean when the preset gives none:
+/// 0.03 m/s and 5°/s, two stages (chosen; with the fine defaults about 60 candidates a cycle
+/// instead of about 450, `docs/paper-notes.md`, "Coarse-to-fine sampling"; three stages, the
+/// option [`Refine::middle`], cost fewer but lost doorway runs, "… in three stages").
 pub const DEFAULT_REFINE: Refine = Refine {
     v_resolution_mps: 0.03,
     yaw_rate_resolution_rps: 5.0 * std::f64::consts::PI / 180.0,
+    middle: None,
 };
 
 /// `planner.window.refine` as a scenario spells it: `true` / `false`, the coarse steps, or
@@ -73,13 +75,14 @@ pub struct RefineMode {
 /// end points, as [`DynamicWindow::sample`]) and scores them as usual. When no stage-1
 /// candidate is free of contact over the horizon, or none is admissible, the full fine lattice
 /// decides the cycle (the planner's escape and braking included), as without refinement.
-/// Otherwise stage 2 samples the fine lattice
-/// ([`WindowParams::v_resolution_mps`], [`WindowParams::yaw_rate_resolution_rps`]) within half a
-/// coarse step of the stage-1 winner (each axis), scores those candidates together with the
-/// winner (first, so it keeps a tie), normalizing each column with stage 1's scales (the
-/// window's spread, not the neighbourhood's), and the best of them is the command. The result
-/// differs from the full lattice's only where the full lattice's best lies outside the stage-1
-/// winner's neighbourhood (`docs/paper-notes.md`, "Coarse-to-fine sampling").
+/// Otherwise each later stage — the [`Refine::middle`] steps if given, then the fine lattice
+/// ([`WindowParams::v_resolution_mps`], [`WindowParams::yaw_rate_resolution_rps`]) — samples its
+/// lattice within half of the previous stage's step of that stage's winner (each axis), scores
+/// those candidates (none an earlier stage scored) together with the winner (first, so it keeps
+/// a tie), normalizing each column with stage 1's scales (the window's spread, not the
+/// neighbourhood's), and the best of them is the next stage's centre; the last stage's is the
+/// command. The result differs from the full lattice's only where the full lattice's best lies
+/// outside the neighbourhoods searched (`docs/paper-notes.md`, "Coarse-to-fine sampling").
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct Refine {
@@ -87,6 +90,36 @@ pub struct Refine {
     pub v_resolution_mps: f64,
     /// Stage 1's yaw-rate step, rad/s (≥ the fine step).
     pub yaw_rate_resolution_rps: f64,
+    /// The steps of a stage between stage 1 and the fine lattice (each between the two), if
+    /// any: three stages instead of two.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub middle: Option<RefineSteps>,
+}
+
+/// The lattice steps of one stage of [`Refine`].
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RefineSteps {
+    /// Linear-speed step, m/s.
+    pub v_resolution_mps: f64,
+    /// Yaw-rate step, rad/s.
+    pub yaw_rate_resolution_rps: f64,
+}
+
+impl Refine {
+    /// Stage 1's steps `[m/s, rad/s]`.
+    pub fn coarse(&self) -> [f64; 2] {
+        [self.v_resolution_mps, self.yaw_rate_resolution_rps]
+    }
+
+    /// The steps of the stages after stage 1, `[m/s, rad/s]` each: the middle one if any, then
+    /// `fine`.
+    pub fn later_stages(&self, fine: [f64; 2]) -> impl Iterator<Item = [f64; 2]> {
+        self.middle
+            .map(|m| [m.v_resolution_mps, m.yaw_rate_resolution_rps])
+            .into_iter()
+            .chain([fine])
+    }
 }
 
 impl Default for WindowParams {
@@ -154,24 +187,29 @@ impl WindowParams {
             }
         }
         if let Some(RefineSetting::Steps(r)) = self.refine {
-            for (k, v, fine) in [
-                (
-                    "v_resolution_mps",
-                    r.v_resolution_mps,
-                    self.v_resolution_mps,
-                ),
-                (
-                    "yaw_rate_resolution_rps",
-                    r.yaw_rate_resolution_rps,
-                    self.yaw_rate_resolution_rps,
-                ),
-            ] {
-                if !(v.is_finite() && v >= fine) {
+            let names = ["v_resolution_mps", "yaw_rate_resolution_rps"];
+            let fine = [self.v_resolution_mps, self.yaw_rate_resolution_rps];
+            for a in 0..2 {
+                let (k, v) = (names[a], r.coarse()[a]);
+                if !(v.is_finite() && v >= fine[a]) {
                     return Err(crate::Error::param(
                         format!("{prefix}refine.{k}"),
                         v,
-                        format!("must be ≥ {prefix}{k} ({fine})"),
+                        format!("must be ≥ {prefix}{k} ({})", fine[a]),
                     ));
+                }
+                if let Some(m) = r.middle {
+                    let mv = [m.v_resolution_mps, m.yaw_rate_resolution_rps][a];
+                    if !(mv.is_finite() && mv >= fine[a] && mv <= v) {
+                        return Err(crate::Error::param(
+                            format!("{prefix}refine.middle.{k}"),
+                            mv,
+                            format!(
+                                "must be between {prefix}{k} ({}) and {prefix}refine.{k} ({v})",
+                                fine[a]
+                            ),
+                        ));
+                    }
                 }
             }
         }
@@ -254,7 +292,7 @@ impl DynamicWindow {
 }
 
 impl DynamicWindow {
-    /// Stage 2 of [`Refine`]: appends to `out` (not cleared) the fine samples of the window —
+    /// A later stage of [`Refine`]: appends to `out` (not cleared) the samples of the window —
     /// multiples of `res` inside each range plus its end points, as [`DynamicWindow::sample`] —
     /// within `half` (`[m/s, rad/s]`) of `centre` on each axis, except `centre` itself.
     ///
@@ -304,7 +342,9 @@ impl<'de> Deserialize<'de> for RefineSetting {
         impl<'de> serde::de::Visitor<'de> for V {
             type Value = RefineSetting;
             fn expecting(&self, f: &mut std::fmt::Formatter) -> std::fmt::Result {
-                f.write_str("true, false, \"auto\" or {v_resolution_mps, yaw_rate_resolution_rps}")
+                f.write_str(
+                    "true, false, \"auto\" or {v_resolution_mps, yaw_rate_resolution_rps[, middle]}",
+                )
             }
             fn visit_bool<E: serde::de::Error>(self, b: bool) -> Result<Self::Value, E> {
                 Ok(RefineSetting::Switch(b))

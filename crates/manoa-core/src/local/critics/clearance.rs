@@ -283,7 +283,7 @@ impl Critic for ClearanceCritic {
         rollout_poses + self.extra_poses(dt_s)
     }
 
-    /// Stage 2 of [`crate::local::Refine`]: the discs, squares and margin of the window's
+    /// A later stage of [`crate::local::Refine`]: the discs, squares and margin of the window's
     /// prepare (a superset of what these rollouts can meet within the cap: their speeds are
     /// inside the window's, so the terms left out are beyond the cap and change no verdict or
     /// value); only the extension and the discs' order follow the new rollouts.

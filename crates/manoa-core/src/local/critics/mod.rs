@@ -107,7 +107,7 @@ pub trait Critic: Send + Sync {
     /// Called once per control cycle before scoring (precompute per-cycle data here).
     fn prepare(&mut self, _ctx: &LocalContext<'_>) {}
     /// Called instead of [`Critic::prepare`] when the same cycle's candidates are scored again
-    /// on new rollouts inside the window already prepared for (stage 2 of
+    /// on new rollouts inside the window already prepared for (a later stage of
     /// [`crate::local::Refine`]: the same observation, no faster speed, the same horizon).
     /// Default: prepare again.
     fn prepare_refined(&mut self, ctx: &LocalContext<'_>) {
