@@ -15,9 +15,16 @@
 //! `'{"refine": false}'` for IDWA+ on the window's full lattice. With `prioritized` last, the
 //! robots plan their timed paths first (`coordination: {}` with `global_planner: {name: theta}`,
 //! as `bench_fleet.py --prioritized`); the schedule is outside `sim wall`, inside CPU.
+//!
+//! With `REPLAY=K` in the environment, every local-planner command of the run is recorded
+//! ([`manoa_core::sim::world::World::recorder`]) and replayed K times through fresh planners:
+//! the best µs per command and a digest of the replayed commands. The inputs are the same for
+//! any build that leaves the digest alone, so two builds compare without the run's own spread
+//! (alternate them, best of several: the machine is shared). Recording adds to the run's own times.
 
 use manoa_core::grid::GridMap;
-use manoa_core::sim::scenario::{Scenario, run_scenario};
+use manoa_core::sim::episode::run_episode;
+use manoa_core::sim::scenario::Scenario;
 use std::collections::hash_map::DefaultHasher;
 use std::hash::{Hash, Hasher};
 use std::time::Instant;
@@ -122,8 +129,15 @@ fn main() {
             prioritized,
         );
         let _ = map.distance_field(); // built once per map, outside the timing
+        let replay: Option<usize> = std::env::var("REPLAY")
+            .ok()
+            .map(|k| k.parse().expect("REPLAY=K"));
         let (c0, t0) = (cpu_ns(), Instant::now());
-        let (out, _) = run_scenario(&s, &map, false).expect("run");
+        let mut world = s.build_world(&map).expect("world");
+        if replay.is_some() {
+            world.recorder = Some(Vec::new());
+        }
+        let (out, _) = run_episode(&mut world, None);
         let wall_s = t0.elapsed().as_secs_f64();
         let steps = out.robot_steps.max(1) as f64;
         let cpu_us = match (c0, cpu_ns()) {
@@ -144,5 +158,30 @@ fn main() {
             out.robot_steps,
             h.finish()
         );
+        if let (Some(reps), Some(calls)) = (replay, world.recorder.take()) {
+            let (mut best, mut digest) = (f64::INFINITY, 0);
+            for _ in 0..reps {
+                let mut planners: Vec<_> = s
+                    .build_world(&map)
+                    .expect("world")
+                    .robots
+                    .into_iter()
+                    .map(|r| r.planner)
+                    .collect();
+                let mut h = DefaultHasher::new();
+                let t = Instant::now();
+                for c in &calls {
+                    let d = c.replay(&mut planners[c.robot], &world.map);
+                    (d.v_mps.to_bits(), d.omega_rps.to_bits()).hash(&mut h);
+                }
+                best = best.min(t.elapsed().as_secs_f64());
+                digest = h.finish();
+            }
+            println!(
+                "replay: {} commands, best {:.2} µs per command, commands digest {digest:016x}",
+                calls.len(),
+                best * 1e6 / calls.len().max(1) as f64
+            );
+        }
     }
 }

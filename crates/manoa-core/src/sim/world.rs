@@ -199,6 +199,11 @@ pub struct World {
     /// Under prioritized coordination, what plans the robots again when they are off their
     /// plans ([`Replanner`]).
     pub replanning: Option<Box<dyn Replanner>>,
+    /// When `Some`, every step appends here the inputs of each robot's local-planner command
+    /// ([`PlannerCall`]): recorded runs replay through fresh planners with the same inputs, a
+    /// benchmark of the local planner that does not depend on what the decisions do to the run
+    /// (`examples/fleet_timing.rs`, `replay`). `None` (the default): nothing is kept.
+    pub recorder: Option<Vec<PlannerCall>>,
     /// The prioritized coordination's lattices of this world's map, kept between its plannings.
     pub lattices: crate::fleet::schedule::Lattices,
     /// Wall time of the global planning that built this world (every robot's route), ms; set by
@@ -214,6 +219,46 @@ pub struct World {
     /// Per robot on a timed plan, whether it is turning in place toward its interim goal
     /// (see [`PLAN_SPIN_ABOVE_RAD`]).
     plan_spin: Vec<bool>,
+}
+
+/// The inputs of one local-planner command in a step ([`World::recorder`]): replaying them
+/// through a planner of the same kind, in order per robot, gives the same commands.
+#[derive(Debug, Clone)]
+pub struct PlannerCall {
+    /// The robot (index into [`World::robots`]).
+    pub robot: usize,
+    /// The planner's limits for this command (a timed plan's speed cap applied).
+    pub limits: crate::local::RobotLimits,
+    /// Whether the robot drove a timed plan ([`LocalPlanner::follow_plan`]).
+    pub on_plan: bool,
+    /// The robot's state.
+    pub state: RobotState,
+    /// The interim start, m.
+    pub interim_start_m: [f64; 2],
+    /// The interim goal, m.
+    pub interim_goal_m: [f64; 2],
+    /// What the robot sensed (moving obstacles, the other robots, keep-out discs).
+    pub obstacles: Vec<ObstacleView>,
+    /// The planner's command `(v, ω)` (m/s, rad/s), before the world's own adjustments.
+    pub command: (f64, f64),
+}
+
+impl PlannerCall {
+    /// Replays this command on `planner` (of the recording's kind) over `map`.
+    pub fn replay(&self, planner: &mut LocalPlanner, map: &GridMap) -> crate::local::Decision {
+        planner.limits = self.limits;
+        planner.follow_plan(self.on_plan);
+        planner.command(
+            &Observation {
+                map,
+                state: self.state,
+                interim_start_m: self.interim_start_m,
+                interim_goal_m: self.interim_goal_m,
+                obstacles: &self.obstacles,
+            },
+            false,
+        )
+    }
 }
 
 impl World {
@@ -238,6 +283,7 @@ impl World {
             clearance_caps_m: Vec::new(),
             executor: None,
             replanning: None,
+            recorder: None,
             lattices: Default::default(),
             plan_cmds: Vec::new(),
             plan_stale_s: Vec::new(),
@@ -824,6 +870,18 @@ impl World {
             };
             robot.planner.limits.max_speed_mps = cap;
             let mut d = robot.planner.command(&obs, false);
+            if let Some(rec) = &mut self.recorder {
+                rec.push(PlannerCall {
+                    robot: i,
+                    limits: robot.planner.limits,
+                    on_plan: plan.is_some(),
+                    state: robot.state,
+                    interim_start_m: s_i,
+                    interim_goal_m: g_i,
+                    obstacles: seen.clone(),
+                    command: (d.v_mps, d.omega_rps),
+                });
+            }
             robot.planner.limits.max_speed_mps = full;
             if cap < full && escapes && d.threatened {
                 d = robot.planner.command(&obs, false);
