@@ -55,7 +55,8 @@ fn recorded_commands_replay_to_the_same_commands() {
             let d = c.replay(&mut planners[c.robot], &world.map);
             assert_eq!((d.v_mps, d.omega_rps), c.command, "call {k} {coordination}");
         }
-        assert!(calls.iter().any(|c| c.on_plan) == !coordination.is_empty());
+        // timed plans exactly when the robots are coordinated
+        assert_eq!(calls.iter().any(|c| c.on_plan), !coordination.is_empty());
     }
 }
 
