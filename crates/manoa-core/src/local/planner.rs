@@ -582,12 +582,11 @@ impl LocalPlanner {
         }
         let mut candidates = self.cmds.len();
         let mut fine_best: Option<(f64, f64)> = None;
-        if let (Some(_), Some(c), false, false, false) =
+        if let (Some(refine), Some(c), false, false, false) =
             (self.refine, out.best, ramped, threatened, fell_back)
         {
             // the later stages of coarse-to-fine sampling (Refine): each the next lattice within
             // half the previous stage's step of its winner, scored with stage 1's scales
-            let refine = self.refine.expect("refining");
             let mut centre = (self.rollouts.v_mps[c], self.rollouts.omega_rps[c]);
             let mut prev = coarse;
             let mut seen = std::mem::take(&mut self.seen_cmds);
@@ -623,19 +622,16 @@ impl LocalPlanner {
             }
             self.seen_cmds = seen;
         }
-        let (v, w, braking) = match out.best {
-            Some(_) if fine_best.is_some() => {
-                let (v, w) = fine_best.expect("a later stage's winner");
-                (v, w, false)
-            }
+        let (v, w, braking) = match (fine_best, out.best) {
+            (Some((v, w)), _) => (v, w, false),
             // a ramped target: its first step (the window's nearest speed)
-            Some(c) if ramped => (
+            (None, Some(c)) if ramped => (
                 self.rollouts.v_mps[c].clamp(win.v_min_mps, win.v_max_mps),
                 self.rollouts.omega_rps[c],
                 false,
             ),
-            Some(c) => (self.rollouts.v_mps[c], self.rollouts.omega_rps[c], false),
-            None => {
+            (None, Some(c)) => (self.rollouts.v_mps[c], self.rollouts.omega_rps[c], false),
+            (None, None) => {
                 let (v, w) = self.limits.brake(&obs.state, dt);
                 (v, w, true)
             }

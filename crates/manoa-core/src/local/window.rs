@@ -106,6 +106,13 @@ pub struct RefineSteps {
     pub yaw_rate_resolution_rps: f64,
 }
 
+impl RefineSteps {
+    /// The steps `[m/s, rad/s]`.
+    pub fn steps(&self) -> [f64; 2] {
+        [self.v_resolution_mps, self.yaw_rate_resolution_rps]
+    }
+}
+
 impl Refine {
     /// Stage 1's steps `[m/s, rad/s]`.
     pub fn coarse(&self) -> [f64; 2] {
@@ -115,10 +122,7 @@ impl Refine {
     /// The steps of the stages after stage 1, `[m/s, rad/s]` each: the middle one if any, then
     /// `fine`.
     pub fn later_stages(&self, fine: [f64; 2]) -> impl Iterator<Item = [f64; 2]> {
-        self.middle
-            .map(|m| [m.v_resolution_mps, m.yaw_rate_resolution_rps])
-            .into_iter()
-            .chain([fine])
+        self.middle.map(|m| m.steps()).into_iter().chain([fine])
     }
 }
 
@@ -199,7 +203,7 @@ impl WindowParams {
                     ));
                 }
                 if let Some(m) = r.middle {
-                    let mv = [m.v_resolution_mps, m.yaw_rate_resolution_rps][a];
+                    let mv = m.steps()[a];
                     if !(mv.is_finite() && mv >= fine[a] && mv <= v) {
                         return Err(crate::Error::param(
                             format!("{prefix}refine.middle.{k}"),

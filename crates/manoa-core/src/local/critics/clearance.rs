@@ -538,10 +538,11 @@ impl Critic for ClearanceCritic {
             } else {
                 ro.v_mps[c] / ctx.limits.max_accel_mps2 + dt
             };
-            // the running minimum until the first pose below the margin: that pose is the
-            // first contact (the running minimum falls below the margin exactly there), and
-            // the minimum up to it the rollout's value
-            let first = gap.iter().position(|&g| g < margin);
+            // the running minimum from the cap until it first falls below the margin: that
+            // happens at the first pose below both (below the margin when the cap is above it)
+            // — the first contact — and the minimum up to it is the rollout's value
+            let meet = lt_min(margin, cap);
+            let first = gap.iter().position(|&g| g < meet);
             let scanned = first.map_or(&gap[..], |k| &gap[..=k]);
             let best = lt_min(cap, min_of(scanned));
             let contact = first.map_or(f64::INFINITY, |k| (k + 1) as f64 * dt);
