@@ -92,32 +92,20 @@ impl Rollouts {
                 let ts = &mut self.tab_s[k * p..];
                 // the first smallest and largest prefix sums, as the scan goes (the sums
                 // start at 0 at pose 0)
-                let (mut c_lo, mut c_hi, mut s_lo, mut s_hi) =
-                    ((0.0, 0), (0.0, 0), (0.0, 0), (0.0, 0));
+                let mut ext = Extremes::starting(0.0, 0.0, 0);
                 for i in 1..p {
                     ax += co;
                     ay += s;
                     tc[i] = ax;
                     ts[i] = ay;
-                    if ax < c_lo.0 {
-                        c_lo = (ax, i);
-                    }
-                    if ax > c_hi.0 {
-                        c_hi = (ax, i);
-                    }
-                    if ay < s_lo.0 {
-                        s_lo = (ay, i);
-                    }
-                    if ay > s_hi.0 {
-                        s_hi = (ay, i);
-                    }
+                    ext.see(ax, ay, i);
                     let s2 = s * cr + co * sr;
                     co = co * cr - s * sr;
                     s = s2;
                 }
                 tc[0] = 0.0;
                 ts[0] = 0.0;
-                self.tab_ext.push([c_lo.1, c_hi.1, s_lo.1, s_hi.1]);
+                self.tab_ext.push(ext.at(true));
                 k
             };
             hint = slot + 1;
@@ -134,12 +122,7 @@ impl Rollouts {
             }
             // rounding is monotone: the extremes of x0 + chord·a lie at a's (swapped when the
             // chord is negative), the same values as a scan of the poses
-            let [i0, i1, j0, j1] = self.tab_ext[slot];
-            let (i0, i1, j0, j1) = if chord >= 0.0 {
-                (i0, i1, j0, j1)
-            } else {
-                (i1, i0, j1, j0)
-            };
+            let [i0, i1, j0, j1] = Extremes::swapped(self.tab_ext[slot], chord >= 0.0);
             self.bbox_m.push([xs[i0], ys[j0], xs[i1], ys[j1]]);
         }
     }
@@ -255,5 +238,69 @@ impl Rollouts {
     pub fn end(&self, c: usize) -> [f64; 2] {
         let i = (c + 1) * self.poses - 1;
         [self.x_m[i], self.y_m[i]]
+    }
+}
+
+/// The first smallest and largest of two running sequences (a scan's prefix sums) and where
+/// they are, found without branches (the comparisons of prefix sums of sines and cosines are
+/// unpredictable: as branches they were a fifth of the extension's time).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Extremes {
+    lo: [f64; 2],
+    hi: [f64; 2],
+    at_lo: [usize; 2],
+    at_hi: [usize; 2],
+}
+
+impl Default for Extremes {
+    /// Nothing seen yet.
+    fn default() -> Self {
+        Extremes {
+            lo: [f64::INFINITY; 2],
+            hi: [f64::NEG_INFINITY; 2],
+            at_lo: [0; 2],
+            at_hi: [0; 2],
+        }
+    }
+}
+
+impl Extremes {
+    /// Having seen `(a, b)` at `i`.
+    pub(crate) fn starting(a: f64, b: f64, i: usize) -> Self {
+        Extremes {
+            lo: [a, b],
+            hi: [a, b],
+            at_lo: [i; 2],
+            at_hi: [i; 2],
+        }
+    }
+
+    /// Sees `(a, b)` at `i` (after every earlier index): a strictly smaller or larger value
+    /// moves the extreme, so each is the first.
+    #[inline(always)]
+    pub(crate) fn see(&mut self, a: f64, b: f64, i: usize) {
+        for (k, x) in [a, b].into_iter().enumerate() {
+            let lt = x < self.lo[k];
+            let gt = x > self.hi[k];
+            self.lo[k] = if lt { x } else { self.lo[k] };
+            self.at_lo[k] = if lt { i } else { self.at_lo[k] };
+            self.hi[k] = if gt { x } else { self.hi[k] };
+            self.at_hi[k] = if gt { i } else { self.at_hi[k] };
+        }
+    }
+
+    /// `[argmin a, argmax a, argmin b, argmax b]`, or, when `!up` (a negative factor turns
+    /// them round), `[argmax a, argmin a, argmax b, argmin b]`.
+    pub(crate) fn at(&self, up: bool) -> [usize; 4] {
+        Self::swapped(
+            [self.at_lo[0], self.at_hi[0], self.at_lo[1], self.at_hi[1]],
+            up,
+        )
+    }
+
+    /// `e` as given when `up`, else each pair swapped.
+    #[inline]
+    pub(crate) fn swapped(e: [usize; 4], up: bool) -> [usize; 4] {
+        if up { e } else { [e[1], e[0], e[3], e[2]] }
     }
 }

@@ -440,13 +440,14 @@ impl Critic for ClearanceCritic {
                 );
                 group_done[g] = true;
             }
-            rel.clear();
-            rel.extend(
-                group_rel[g]
-                    .iter()
-                    .copied()
-                    .filter(|&j| meets(&self.near_box[j].0, &bb)),
-            );
+            // (kept without a branch per disc: whether a box meets is unpredictable)
+            rel.resize(group_rel[g].len(), 0);
+            let mut n = 0;
+            for &j in &group_rel[g] {
+                rel[n] = j;
+                n += usize::from(meets(&self.near_box[j].0, &bb));
+            }
+            rel.truncate(n);
             rel_sq.clear();
             let pad = r + cap;
             for sq in &self.squares {
@@ -514,7 +515,8 @@ impl Critic for ClearanceCritic {
             // without tiers (any contact within Δt), and with tiers once some rollout is free
             // of contact (then no tier is kept)
             let early = self.full_horizon && (!self.tiered || any_free);
-            if early && gap[..k0].iter().any(|&g| g < margin) {
+            // (a four-lane minimum, not a scan that stops: its compare-and-branch per pose cost more)
+            if early && min_of(&gap[..k0]) < margin {
                 *out_c = Score::Illegal("collision");
                 if self.tiered {
                     tiers.push((0.0, 0.0, 0.0));
@@ -541,21 +543,30 @@ impl Critic for ClearanceCritic {
             // the running minimum from the cap until it first falls below the margin: that
             // happens at the first pose below both (below the margin when the cap is above it)
             // — the first contact — and the minimum up to it is the rollout's value
+            // (the scans for a first pose run only when the four-lane minimum says there is one)
             let meet = lt_min(margin, cap);
-            let first = gap.iter().position(|&g| g < meet);
-            let scanned = first.map_or(&gap[..], |k| &gap[..=k]);
-            let best = lt_min(cap, min_of(scanned));
+            let low = min_of(gap);
+            let first = if low < meet {
+                gap.iter().position(|&g| g < meet)
+            } else {
+                None
+            };
+            let best = match first {
+                None => lt_min(cap, low),
+                Some(k) => lt_min(cap, min_of(&gap[..=k])),
+            };
             let contact = first.map_or(f64::INFINITY, |k| (k + 1) as f64 * dt);
             let illegal = first.is_some() && contact <= commit_s + 1e-9;
             if self.tiered {
-                let deep = match first {
-                    None => best,
-                    Some(k) => lt_min(best, min_of(&gap[k + 1..])),
+                // the minimum over the whole horizon: min(best, the rest) = min(cap, low)
+                let deep = lt_min(cap, low);
+                let hit = if low <= HIT_GAP_M {
+                    gap.iter()
+                        .position(|&g| g <= HIT_GAP_M)
+                        .map_or(f64::INFINITY, |k| (k + 1) as f64 * dt)
+                } else {
+                    f64::INFINITY
                 };
-                let hit = gap
-                    .iter()
-                    .position(|&g| g <= HIT_GAP_M)
-                    .map_or(f64::INFINITY, |k| (k + 1) as f64 * dt);
                 tiers.push((contact, hit, deep));
             }
             any_free |= contact.is_infinite();
@@ -578,7 +589,7 @@ impl Critic for ClearanceCritic {
 /// Whether a padded disc box `[x_lo, x_hi, y_lo, y_hi]` meets a box `[x_min, y_min, x_max, y_max]`.
 #[inline]
 fn meets(b: &[f64; 4], bb: &[f64; 4]) -> bool {
-    b[1] >= bb[0] && b[0] <= bb[2] && b[3] >= bb[1] && b[2] <= bb[3]
+    (b[1] >= bb[0]) & (b[0] <= bb[2]) & (b[3] >= bb[1]) & (b[2] <= bb[3])
 }
 
 /// `min(d2, squared distance from (x, y) to each rectangle)`; a rectangle

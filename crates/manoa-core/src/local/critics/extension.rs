@@ -11,7 +11,7 @@
 //! per pose was a tenth of a fleet step).
 
 use crate::local::robot::sinc;
-use crate::local::rollout::Rollouts;
+use crate::local::rollout::{Extremes, Rollouts};
 
 /// Extension poses of every rollout of one cycle (struct of arrays, `poses_per` per rollout),
 /// and the rollouts grouped by yaw rate.
@@ -32,8 +32,9 @@ pub struct Extension {
     pub groups: Vec<Vec<usize>>,
     /// The bounding box of each group's `bbox_m`, m.
     pub group_bbox_m: Vec<[f64; 4]>,
-    /// Per group (scratch): its key's bits, `sinc(ω·dt/2)`, and the cosines and sines of the
-    /// extension's chord headings, `poses_per` each.
+    /// Per group (scratch): its key's bits, `sinc(ω·dt/2)`, and the prefix sums
+    /// `Σ_{i≤k} cos φ_i`, `Σ_{i≤k} sin φ_i` of the extension's chord headings `φ_i`, `poses_per`
+    /// each.
     keys: Vec<(u64, u64)>,
     sincs: Vec<f64>,
     cos: Vec<f64>,
@@ -74,7 +75,8 @@ impl Extension {
             if poses_per == 0 {
                 break;
             }
-            // RobotState::advanced's chord headings θ_end + ω·dt/2 + i·ω·dt, once per group
+            // RobotState::advanced's chord headings θ_end + ω·dt/2 + i·ω·dt, once per group, and
+            // the prefix sums of their cosines and sines with the first smallest and largest
             let c0 = members[0];
             let (w, th) = (ro.omega_rps[c0], ro.theta_end_rad[c0]);
             let half = 0.5 * w * dt;
@@ -82,9 +84,14 @@ impl Extension {
             self.sin.clear();
             let (mut s, mut co) = (th + half).sin_cos();
             let (sr, cr) = (w * dt).sin_cos();
-            for _ in 0..poses_per {
-                self.cos.push(co);
-                self.sin.push(s);
+            let (mut ax, mut ay) = (0.0, 0.0);
+            let mut ext = Extremes::default();
+            for i in 0..poses_per {
+                ax += co;
+                ay += s;
+                self.cos.push(ax);
+                self.sin.push(ay);
+                ext.see(ax, ay, i);
                 let s2 = s * cr + co * sr;
                 co = co * cr - s * sr;
                 s = s2;
@@ -93,18 +100,24 @@ impl Extension {
             for &c in members {
                 let chord = ro.v_mps[c] * dt * sc;
                 let e = ro.end(c);
-                let (mut x, mut y) = (e[0], e[1]);
-                let mut bb = ro.bbox_m[c];
                 let xs = &mut self.x_m[c * poses_per..(c + 1) * poses_per];
                 let ys = &mut self.y_m[c * poses_per..(c + 1) * poses_per];
-                for (((xo, yo), &co), &si) in xs.iter_mut().zip(ys).zip(&self.cos).zip(&self.sin) {
-                    x += chord * co;
-                    y += chord * si;
-                    *xo = x;
-                    *yo = y;
-                    bb = [bb[0].min(x), bb[1].min(y), bb[2].max(x), bb[3].max(y)];
+                for (xo, &a) in xs.iter_mut().zip(&self.cos) {
+                    *xo = e[0] + chord * a;
                 }
-                self.bbox_m[c] = bb;
+                for (yo, &a) in ys.iter_mut().zip(&self.sin) {
+                    *yo = e[1] + chord * a;
+                }
+                // rounding is monotone: the extremes of e + chord·a lie at a's (swapped when the
+                // chord is negative), the same values as a scan of the poses
+                let [i0, i1, j0, j1] = ext.at(chord >= 0.0);
+                let b = ro.bbox_m[c];
+                self.bbox_m[c] = [
+                    b[0].min(xs[i0]),
+                    b[1].min(ys[j0]),
+                    b[2].max(xs[i1]),
+                    b[3].max(ys[j1]),
+                ];
             }
         }
         self.all_m = self.bbox_m.iter().fold(EMPTY, |a, &b| union(a, b));

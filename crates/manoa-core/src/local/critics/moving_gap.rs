@@ -245,7 +245,7 @@ pub fn lower_gaps(
     mid_x.extend(blocks.iter().map(|b| px[b.mid]));
     mid_y.extend(blocks.iter().map(|b| py[b.mid]));
     if shared {
-        d2o.clear();
+        // (each block's part is set to ∞ when the block is first touched)
         d2o.resize(kk, f64::INFINITY);
     }
     // pass 1: the middle pose of every block of every disc that can come within reach of the
@@ -282,6 +282,7 @@ pub fn lower_gaps(
         u = lt_min(u, at_mid);
     }
     // pass 2: the poses of the blocks whose bound does not clear `t`
+    let stops = p.stop_below_m > f64::NEG_INFINITY;
     for (n, &j) in live.iter().enumerate() {
         let rr = discs.reach_m[j];
         let st = p.robot_step_m + discs.step_m[j];
@@ -302,8 +303,11 @@ pub fn lower_gaps(
                 let bi = chunk + mask.trailing_zeros() as usize;
                 mask &= mask - 1;
                 let b = &blocks[bi];
-                touched[bi] = true;
                 let r = b.start..b.end;
+                if shared && !touched[bi] {
+                    d2o[r.clone()].fill(f64::INFINITY);
+                }
+                touched[bi] = true;
                 let poses = px[r.clone()].iter().zip(&py[r.clone()]);
                 let centres = ox[r.clone()].iter().zip(&oy[r.clone()]);
                 let mut blow = f64::INFINITY;
@@ -326,8 +330,7 @@ pub fn lower_gaps(
                     (low, low_at) = (blow, b.mid);
                 }
                 // the block's smallest term is at most this (growth ≥ 0)
-                let term = if shared { blow.sqrt() - rr } else { blow };
-                if term < p.stop_below_m {
+                if stops && (if shared { blow.sqrt() - rr } else { blow }) < p.stop_below_m {
                     return true;
                 }
             }
@@ -343,9 +346,16 @@ pub fn lower_gaps(
         *seed = nearest.1;
     }
     if shared {
+        // the square roots of the terms that can count: below `t` now (the pass-2 argument
+        // with the final bound; a block's growth is largest at its end)
+        let t = if u > p.floor_m { u } else { p.floor_m };
         for (b, _) in blocks.iter().zip(touched.iter()).filter(|(_, t)| **t) {
+            let lim = t + rr0 + b.grow + PRUNE_SLACK_M;
+            let lim2 = lim * lim;
             for k in b.start..b.end {
-                gap[k] = lt_min(gap[k], d2o[k].sqrt() - rr0 - p.growth(k));
+                if d2o[k] <= lim2 {
+                    gap[k] = lt_min(gap[k], d2o[k].sqrt() - rr0 - p.growth(k));
+                }
             }
         }
     }
