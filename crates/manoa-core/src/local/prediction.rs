@@ -71,10 +71,14 @@ impl Prediction {
                     self.y_m.push(m.y_m);
                 }
             } else {
-                for k in 1..=poses {
-                    let p = o.at(k as f64 * dt_s, predict);
-                    self.x_m.push(p[0]);
-                    self.y_m.push(p[1]);
+                // (written in place: a push per pose was a tenth of the prediction's time)
+                let at = self.x_m.len();
+                self.x_m.resize(at + poses, 0.0);
+                self.y_m.resize(at + poses, 0.0);
+                let xs = &mut self.x_m[at..];
+                let ys = &mut self.y_m[at..];
+                for (k, (x, y)) in xs.iter_mut().zip(ys.iter_mut()).enumerate() {
+                    [*x, *y] = o.at((k + 1) as f64 * dt_s, predict);
                 }
             }
         }

@@ -65,10 +65,16 @@ impl Discs {
             f64::NEG_INFINITY,
             f64::NEG_INFINITY,
         ];
+        // (`lt_min`/`lt_max`: the same values for these finite ones, without the NaN checks)
         for (&x, &y) in self.x_m[start..].iter().zip(&self.y_m[start..]) {
-            d2 = d2.max((x - px) * (x - px) + (y - py) * (y - py));
+            d2 = lt_max(d2, (x - px) * (x - px) + (y - py) * (y - py));
             (px, py) = (x, y);
-            b = [b[0].min(x), b[1].min(y), b[2].max(x), b[3].max(y)];
+            b = [
+                lt_min(b[0], x),
+                lt_min(b[1], y),
+                lt_max(b[2], x),
+                lt_max(b[3], y),
+            ];
         }
         for m in Blocks::new(self.poses) {
             self.mid_x.push(self.x_m[start + m.mid]);
@@ -251,18 +257,22 @@ pub fn lower_gaps(
     // pass 1: the middle pose of every block of every disc that can come within reach of the
     // rollout's box: its squared distance, and its term (an actual gap, so a bound on the minimum)
     let rb = p.bbox_m;
-    live.clear();
     dmid.clear();
+    // the discs whose box comes within reach of the rollout's, with the bound `t` of the start
+    // (kept without a branch per disc: whether a box is near is unpredictable)
+    let t = if u > p.floor_m { u } else { p.floor_m };
+    live.resize(rel.len(), 0);
+    let mut n_live = 0;
     for &j in rel {
         let ob = discs.bbox_m[j];
         let bx = lt_max(lt_max(ob[0] - rb[2], rb[0] - ob[2]), 0.0);
         let by = lt_max(lt_max(ob[1] - rb[3], rb[1] - ob[3]), 0.0);
-        let t = if u > p.floor_m { u } else { p.floor_m };
         let reach = t + discs.reach_m[j] + p.growth(kk - 1) + PRUNE_SLACK_M;
-        if bx * bx + by * by > reach * reach {
-            continue;
-        }
-        live.push(j);
+        live[n_live] = j;
+        n_live += usize::from(bx * bx + by * by <= reach * reach);
+    }
+    live.truncate(n_live);
+    for &j in live.iter() {
         let (mx, my) = discs.mids(j);
         let start = dmid.len();
         dmid.extend(mid_x.iter().zip(mid_y.iter()).zip(mx.iter().zip(my)).map(
