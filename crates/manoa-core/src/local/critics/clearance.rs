@@ -39,7 +39,7 @@ use super::extension::Extension;
 use super::params::{CriticParams, positive};
 use super::moving_gap::{Discs, GapParams, PRUNE_SLACK_M, Scratch, lower_gaps, lt_min, min_of};
 use super::{Critic, CriticDef, Score};
-use crate::local::context::LocalContext;
+use crate::local::context::{LocalContext, dist_fast};
 use std::sync::atomic::{AtomicBool, Ordering};
 
 /// Boundary rectangles (runs of blocked cells with a free 4-neighbour, see
@@ -305,7 +305,7 @@ impl Critic for ClearanceCritic {
         let g0_cap = r + ctx.limits.safety_distance_m + 1e-6;
         let mut g0 = ctx.map.clearance_capped_m(x0[0], x0[1], g0_cap) - r;
         for (j, o) in ctx.obstacles.iter().enumerate() {
-            let d = (o.x_m - x0[0]).hypot(o.y_m - x0[1]);
+            let d = dist_fast([o.x_m, o.y_m], x0);
             g0 = g0.min(d - r - o.radius_m);
             let travel = if ctx.predicts() {
                 (o.speed_mps() + self.growth_mps) * horizon
