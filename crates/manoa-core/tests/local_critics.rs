@@ -154,6 +154,26 @@ fn clearance_hand_values_and_gate() {
 }
 
 #[test]
+fn a_growing_disc_counts_once_it_comes_within_the_cap() {
+    // 2.1 m beyond the cap's reach without growth; 0.1 m/s of growth over 3 s brings it to 1.8 m
+    for predict in [false, true] {
+        let mut s = Setup::new(RobotState::at_rest(5.0, 5.0, 0.0), &[(0.0, 0.0)]);
+        s.predict = predict;
+        s.obstacles.push(ObstacleView {
+            x_m: 7.9,
+            y_m: 5.0,
+            vx_mps: 0.0,
+            vy_mps: 0.0,
+            radius_m: 0.5,
+        });
+        let mut c = ClearanceCritic::new(2.0);
+        close(val(s.score(&mut c)[0]), 2.0);
+        c.growth_mps = 0.1;
+        close(val(s.score(&mut c)[0]), 2.9 - 0.8 - 0.3);
+    }
+}
+
+#[test]
 fn prediction_sees_what_the_snapshot_misses() {
     let mut s = Setup::new(RobotState::at_rest(5.0, 5.0, 0.0), &[(0.5, 0.0)]);
     s.obstacles.push(ObstacleView {

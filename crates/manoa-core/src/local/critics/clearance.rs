@@ -109,8 +109,8 @@ pub struct ClearanceCritic {
     /// [`FIELD_CELLS`]).
     pub field_cells: i64,
     margin_m: f64,
-    /// Per near obstacle (this cycle): swept box padded by `r + r_j + cap`
-    /// `[x_lo, x_hi, y_lo, y_hi]` and `r + r_j`.
+    /// Per near obstacle (this cycle): swept box padded by `r + r_j + growth + cap` (the growth
+    /// over the whole horizon) `[x_lo, x_hi, y_lo, y_hi]` and `r + r_j`.
     near_box: Vec<([f64; 4], f64)>,
     /// Centres of the near obstacles at poses 1..poses (struct of arrays, `poses − 1` per
     /// obstacle): predicted at each pose's time, or now (snapshot). Shared by all rollouts.
@@ -307,11 +307,9 @@ impl Critic for ClearanceCritic {
         for (j, o) in ctx.obstacles.iter().enumerate() {
             let d = dist_fast([o.x_m, o.y_m], x0);
             g0 = g0.min(d - r - o.radius_m);
-            let travel = if ctx.predicts() {
-                (o.speed_mps() + self.growth_mps) * horizon
-            } else {
-                0.0
-            };
+            // (the disc's growth applies to a snapshot's terms too)
+            let speed = if ctx.predicts() { o.speed_mps() } else { 0.0 };
+            let travel = (speed + self.growth_mps) * horizon;
             if d <= reach + travel + r + o.radius_m + cap {
                 self.near.push(j);
             }
@@ -326,7 +324,9 @@ impl Critic for ClearanceCritic {
             // the cycle's shared prediction (snapshot, constant velocity or reflected)
             self.discs.x_m.extend_from_slice(&ctx.prediction.xs(j)[..kk]);
             self.discs.y_m.extend_from_slice(&ctx.prediction.ys(j)[..kk]);
-            let (mut b, pad) = ([o.x_m, o.x_m, o.y_m, o.y_m], r + o.radius_m + cap);
+            // (the pad covers the disc's growth too: a term beyond it is above the cap)
+            let grown = self.growth_mps * kk as f64 * dt;
+            let (mut b, pad) = ([o.x_m, o.x_m, o.y_m, o.y_m], r + o.radius_m + grown + cap);
             for (&x, &y) in self.discs.x_m[start..].iter().zip(&self.discs.y_m[start..]) {
                 b = [b[0].min(x), b[1].max(x), b[2].min(y), b[3].max(y)];
             }

@@ -66,8 +66,11 @@ impl Extension {
         let n = ro.len();
         let dt = ro.dt_s();
         self.poses_per = poses_per;
-        self.x_m.resize(n * poses_per, 0.0);
-        self.y_m.resize(n * poses_per, 0.0);
+        // (grown only: the coarse and the fine stage alternate sizes, and a resize up refills)
+        if self.x_m.len() < n * poses_per {
+            self.x_m.resize(n * poses_per, 0.0);
+            self.y_m.resize(n * poses_per, 0.0);
+        }
         self.bbox_m.clear();
         self.bbox_m.extend_from_slice(&ro.bbox_m);
         self.group(ro);
