@@ -305,17 +305,17 @@ impl Evaluator {
             }
         }
         let weights: Vec<f64> = active.iter().map(|&k| self.critics[k].1).collect();
-        let mut best: Option<(usize, f64)> = None;
-        let mut totals = Vec::with_capacity(if record { na } else { 0 });
-        for r in 0..na {
-            let g: f64 = weights
-                .iter()
-                .enumerate()
-                .map(|(a, w)| w * self.norm[a * na + r])
-                .sum();
-            if record {
-                totals.push(g);
+        // every candidate's weighted sum, column by column: the same additions in the same
+        // order as a sum per candidate (from -0.0, as `Iterator::sum`), bit for bit, but the
+        // candidates side by side instead of one chain of dependent additions each
+        let mut totals = vec![-0.0f64; na];
+        for (a, w) in weights.iter().enumerate() {
+            for (t, &x) in totals.iter_mut().zip(&self.norm[a * na..(a + 1) * na]) {
+                *t += w * x;
             }
+        }
+        let mut best: Option<(usize, f64)> = None;
+        for (r, &g) in totals.iter().enumerate() {
             if best.is_none_or(|(_, b)| g > b) {
                 best = Some((r, g));
             }
