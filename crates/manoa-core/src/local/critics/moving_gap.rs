@@ -149,8 +149,10 @@ pub struct Scratch {
     d2: Vec<f64>,
     touched: Vec<bool>,
     blocks: Vec<Block>,
-    /// `(growth_mps, dt_s)` of `blocks`' growth.
+    /// `(growth_mps, dt_s)` of `blocks`' growth and of `growth`.
     grown: (f64, f64),
+    /// The discs' growth at each pose, m ([`GapParams::growth`]).
+    growth: Vec<f64>,
     mid_x: Vec<f64>,
     mid_y: Vec<f64>,
     live: Vec<usize>,
@@ -213,6 +215,7 @@ pub fn lower_gaps(
         touched,
         blocks,
         grown,
+        growth,
         mid_x,
         mid_y,
         live,
@@ -241,6 +244,8 @@ pub fn lower_gaps(
             grow: p.growth(b.end - 1),
             ..b
         }));
+        growth.clear();
+        growth.extend((0..kk).map(|k| p.growth(k)));
         *grown = (p.growth_mps, p.dt_s);
     }
     let nb = blocks.len();
@@ -331,7 +336,7 @@ pub fn lower_gaps(
                 } else {
                     for (k, ((&x, &y), (&cx, &cy))) in r.clone().zip(poses.zip(centres)) {
                         let (dx, dy) = (x - cx, y - cy);
-                        let g = (dx * dx + dy * dy).sqrt() - rr - p.growth(k);
+                        let g = (dx * dx + dy * dy).sqrt() - rr - growth[k];
                         gap[k] = lt_min(gap[k], g);
                         blow = lt_min(blow, g);
                     }
@@ -364,7 +369,7 @@ pub fn lower_gaps(
             let lim2 = lim * lim;
             for k in b.start..b.end {
                 if d2o[k] <= lim2 {
-                    gap[k] = lt_min(gap[k], d2o[k].sqrt() - rr0 - p.growth(k));
+                    gap[k] = lt_min(gap[k], d2o[k].sqrt() - rr0 - growth[k]);
                 }
             }
         }
