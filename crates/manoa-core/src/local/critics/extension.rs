@@ -1,14 +1,17 @@
 //! The clearance gate's extension of every rollout past its end (the robot continuing its arc
 //! at the candidate's command), computed once per cycle.
 //!
-//! Each extension pose is the one [`crate::local::RobotState::advanced`] gives, step after step, from the
-//! rollout's end, on the same exact arc: the chord headings (and so their sines and cosines) depend
-//! on the yaw rate and the end heading only, which every candidate sharing a yaw rate shares, so
-//! they are computed once per distinct yaw rate (a window has ~40) instead of once per candidate
-//! (~450), and each candidate only adds its own chord length times them. As in the rollouts
-//! ([`crate::local::Rollouts`]), the sines and cosines are advanced by a rotation by `ω·dt`
-//! rather than recomputed per pose (within a few ulps of `RobotState::advanced`'s; one `sin_cos`
-//! per pose was a tenth of a fleet step).
+//! Each extension pose lies on the rollout's exact arc continued, in the chord form of
+//! [`crate::local::RobotState::advanced`]: the chord headings (and so their sines and cosines)
+//! depend on the yaw rate and the end heading only, which every candidate sharing a yaw rate
+//! shares, so they and their prefix sums are computed once per distinct yaw rate (a window has
+//! ~40) instead of once per candidate (~450), and each candidate's pose `k` is its end plus its
+//! own chord length times the `k`-th prefix sum — the form of [`crate::local::Rollouts`] — with
+//! its bounding box from where the prefix sums are smallest and largest. As in the rollouts, the
+//! sines and cosines are advanced by a rotation by `ω·dt` rather than recomputed per pose; the
+//! poses are within a few ulps of `RobotState::advanced`'s step after step (one `sin_cos` per
+//! pose was a tenth of a fleet step; a running sum per candidate, with a branch per extreme, a
+//! tenth of what was left).
 
 use crate::local::robot::sinc;
 use crate::local::rollout::{Extremes, Rollouts};
