@@ -123,7 +123,9 @@ pub struct Reservations {
     bucket_m: f64,
     nx: usize,
     ny: usize,
-    buckets: Vec<Vec<u32>>,
+    /// Per bucket: its pieces' end times and indices, by end time (the end time kept beside
+    /// the index, so that the search for a time window reads no piece).
+    buckets: Vec<Vec<(f64, u32)>>,
     pad_m: f64,
     /// Latest finite time of any piece, s: after it nothing moves.
     pub settled_s: f64,
@@ -172,13 +174,12 @@ impl Reservations {
             piece.p0[1].max(piece.p1[1]) + self.pad_m,
         ];
         let (i0, i1, j0, j1) = self.bucket_range(lo, hi);
-        let pieces = &self.pieces;
         for j in j0..=j1 {
             for i in i0..=i1 {
                 let bucket = &mut self.buckets[j * self.nx + i];
                 // after every piece that ends no later (equal ends keep the order of adding)
-                let at = bucket.partition_point(|&q| pieces[q as usize].t1_s <= piece.t1_s);
-                bucket.insert(at, k);
+                let at = bucket.partition_point(|q| q.0 <= piece.t1_s);
+                bucket.insert(at, (piece.t1_s, k));
             }
         }
         if piece.t1_s.is_finite() {
@@ -210,11 +211,20 @@ impl Reservations {
             self.epoch = 1;
         }
         let (i0, i1, j0, j1) = self.bucket_range(lo, hi);
+        if i0 == i1 && j0 == j1 {
+            // one bucket: each piece once without the stamps
+            let bucket = &self.buckets[j0 * self.nx + i0];
+            let first = bucket.partition_point(|q| q.0 < from_s);
+            for &(_, k) in &bucket[first..] {
+                f(&self.pieces[k as usize]);
+            }
+            return;
+        }
         for j in j0..=j1 {
             for i in i0..=i1 {
                 let bucket = &self.buckets[j * self.nx + i];
-                let first = bucket.partition_point(|&q| self.pieces[q as usize].t1_s < from_s);
-                for &k in &bucket[first..] {
+                let first = bucket.partition_point(|q| q.0 < from_s);
+                for &(_, k) in &bucket[first..] {
                     let k = k as usize;
                     if self.stamp[k] != self.epoch {
                         self.stamp[k] = self.epoch;

@@ -164,13 +164,18 @@ pub fn plan(
         }
     };
     let ends = |u: usize| u == goal || (u < n && dist(lat.point(u), q.goal) <= q.goal_radius_m);
+    // each node's safe intervals, computed on first use (borrowed, not cloned, by each use)
     let mut intervals: Vec<Option<Vec<(f64, f64)>>> = vec![None; n + 2];
-    let mut safe = |u: usize, res: &mut Reservations| -> Vec<(f64, f64)> {
-        intervals[u]
-            .get_or_insert_with(|| res.safe_intervals(pos(u), gap))
-            .clone()
-    };
-    let s0 = safe(start, res);
+    fn safe<'a>(
+        intervals: &'a mut [Option<Vec<(f64, f64)>>],
+        u: usize,
+        res: &mut Reservations,
+        at: [f64; 2],
+        gap: &dyn Fn(&Piece) -> f64,
+    ) -> &'a [(f64, f64)] {
+        intervals[u].get_or_insert_with(|| res.safe_intervals(at, gap))
+    }
+    let s0 = safe(&mut intervals, start, res, pos(start), gap);
     if s0.first().is_none_or(|iv| iv.0 > 0.0) {
         return Err(Failure::NoPath); // a reserved disc covers the start now
     }
@@ -198,14 +203,18 @@ pub fn plan(
         if get(&best, s.node, s.interval).is_some_and(|b| b < g) {
             continue;
         }
-        if ends(s.node) && safe(s.node, res)[s.interval].1.is_infinite() {
+        if ends(s.node)
+            && safe(&mut intervals, s.node, res, pos(s.node), gap)[s.interval]
+                .1
+                .is_infinite()
+        {
             return Ok(unwind(&states, si, &pos));
         }
         expansions += 1;
         if expansions > q.max_expansions {
             break;
         }
-        let here = safe(s.node, res)[s.interval];
+        let here = safe(&mut intervals, s.node, res, pos(s.node), gap)[s.interval];
         succ.clear();
         if s.node == start {
             succ.extend(start_join.iter().copied());
@@ -222,7 +231,7 @@ pub fn plan(
             let tau = len / v;
             let a = pos(s.node);
             let b = pos(u);
-            for (k, &(lo, hi)) in safe(u, res).iter().enumerate() {
+            for (k, &(lo, hi)) in safe(&mut intervals, u, res, b, gap).iter().enumerate() {
                 if u == goal && hi.is_finite() {
                     continue;
                 }
