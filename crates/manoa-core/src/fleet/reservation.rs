@@ -126,6 +126,9 @@ pub struct Reservations {
     /// Per bucket: its pieces' end times and indices, by end time (the end time kept beside
     /// the index, so that the search for a time window reads no piece).
     buckets: Vec<Vec<(f64, u32)>>,
+    /// Per bucket: the longest finite piece, s (`t1 − t0`): a piece ending later than a window's
+    /// end by more starts after it.
+    longest_s: Vec<f64>,
     pad_m: f64,
     /// Latest finite time of any piece, s: after it nothing moves.
     pub settled_s: f64,
@@ -145,6 +148,7 @@ impl Reservations {
             nx,
             ny,
             buckets: vec![Vec::new(); nx * ny],
+            longest_s: vec![0.0; nx * ny],
             pad_m,
             settled_s: 0.0,
             stamp: Vec::new(),
@@ -180,6 +184,10 @@ impl Reservations {
                 // after every piece that ends no later (equal ends keep the order of adding)
                 let at = bucket.partition_point(|q| q.0 <= piece.t1_s);
                 bucket.insert(at, (piece.t1_s, k));
+                if piece.t1_s.is_finite() {
+                    let l = &mut self.longest_s[j * self.nx + i];
+                    *l = l.max(piece.t1_s - piece.t0_s);
+                }
             }
         }
         if piece.t1_s.is_finite() {
@@ -193,18 +201,31 @@ impl Reservations {
 
     /// Calls `f` once for every piece whose padded box may meet the box `lo..hi`.
     fn for_near(&mut self, lo: [f64; 2], hi: [f64; 2], f: impl FnMut(&Piece)) {
-        self.for_near_from(lo, hi, f64::NEG_INFINITY, f);
+        self.for_near_from(lo, hi, (f64::NEG_INFINITY, f64::INFINITY), f);
     }
 
     /// Calls `f` once for every piece whose padded box may meet the box `lo..hi` and that ends
-    /// at or after `from_s`.
+    /// at or after `window_s.0`, leaving out only pieces that start after `window_s.1`.
     fn for_near_from(
         &mut self,
         lo: [f64; 2],
         hi: [f64; 2],
-        from_s: f64,
+        window_s: (f64, f64),
         mut f: impl FnMut(&Piece),
     ) {
+        let (from_s, to_s) = window_s;
+        // the entries of a bucket to visit: those ending in `[from_s, to_s + longest + slack]`
+        // (one ending later started after `to_s`: `t0 = t1 − (t1 − t0) > to_s`, the slack
+        // covering the rounding of `t1 − t0`), and those that never end
+        let span = |bucket: &[(f64, u32)], longest: f64| {
+            let first = bucket.partition_point(|q| q.0 < from_s);
+            let last = bucket.partition_point(|q| q.0 <= to_s + longest + 1e-6);
+            let never = bucket.partition_point(|q| q.0 < f64::INFINITY);
+            (
+                first..last.max(first),
+                never.max(last.max(first))..bucket.len(),
+            )
+        };
         self.epoch = self.epoch.wrapping_add(1);
         if self.epoch == 0 {
             self.stamp.iter_mut().for_each(|s| *s = 0);
@@ -213,18 +234,20 @@ impl Reservations {
         let (i0, i1, j0, j1) = self.bucket_range(lo, hi);
         if i0 == i1 && j0 == j1 {
             // one bucket: each piece once without the stamps
-            let bucket = &self.buckets[j0 * self.nx + i0];
-            let first = bucket.partition_point(|q| q.0 < from_s);
-            for &(_, k) in &bucket[first..] {
+            let b = j0 * self.nx + i0;
+            let bucket = &self.buckets[b];
+            let (ends, never) = span(bucket, self.longest_s[b]);
+            for &(_, k) in bucket[ends].iter().chain(&bucket[never]) {
                 f(&self.pieces[k as usize]);
             }
             return;
         }
         for j in j0..=j1 {
             for i in i0..=i1 {
-                let bucket = &self.buckets[j * self.nx + i];
-                let first = bucket.partition_point(|q| q.0 < from_s);
-                for &(_, k) in &bucket[first..] {
+                let b = j * self.nx + i;
+                let bucket = &self.buckets[b];
+                let (ends, never) = span(bucket, self.longest_s[b]);
+                for &(_, k) in bucket[ends].iter().chain(&bucket[never]) {
                     let k = k as usize;
                     if self.stamp[k] != self.epoch {
                         self.stamp[k] = self.epoch;
@@ -267,8 +290,8 @@ impl Reservations {
         out.clear();
         let lo = [a[0].min(b[0]), a[1].min(b[1])];
         let hi = [a[0].max(b[0]), a[1].max(b[1])];
-        let (from_s, to_s) = window_s;
-        self.for_near_from(lo, hi, from_s, |p| {
+        let (_, to_s) = window_s;
+        self.for_near_from(lo, hi, window_s, |p| {
             if p.t0_s <= to_s {
                 let g = gap(p);
                 if g > 0.0 {
