@@ -439,4 +439,59 @@ mod tests {
         assert!(!r.move_conflicts([5.0, 0.0], [5.0, 4.0], 0.0, 10.0, &gap));
         assert!(!r.move_conflicts([5.0, 4.0], [5.0, 6.0], 7.0, 8.0, &gap));
     }
+
+    #[test]
+    fn the_buckets_answer_as_a_scan_of_every_piece() {
+        use rand::RngExt;
+        let mut rng = crate::rng_from_seed(5);
+        for trial in 0..40 {
+            let mut r = Reservations::new(12.0, 12.0, 0.7);
+            let mut all = Vec::new();
+            for owner in 0..8 {
+                // a timed path with moves and waits of random lengths, then a stay
+                let mut t = 0.0;
+                let mut p = [rng.random_range(0.0..12.0), rng.random_range(0.0..12.0)];
+                let (mut points, mut times_s) = (vec![p], vec![0.0]);
+                for _ in 0..rng.random_range(1..12) {
+                    if rng.random_range(0..3) > 0 {
+                        p = [rng.random_range(0.0..12.0), rng.random_range(0.0..12.0)];
+                    }
+                    t += rng.random_range(0.1..(if trial % 2 == 0 { 3.0 } else { 30.0 }));
+                    points.push(p);
+                    times_s.push(t);
+                }
+                for pc in (TimedPath { points, times_s }).pieces(owner) {
+                    r.add(pc);
+                    all.push(pc);
+                }
+            }
+            let gap = |pc: &Piece| if pc.owner == 3 { 0.0 } else { 0.6 };
+            for _ in 0..200 {
+                let a = [rng.random_range(0.0..12.0), rng.random_range(0.0..12.0)];
+                let b = if rng.random_range(0..4) == 0 {
+                    a
+                } else {
+                    [rng.random_range(0.0..12.0), rng.random_range(0.0..12.0)]
+                };
+                let t0 = rng.random_range(0.0..60.0);
+                let t1 = t0 + rng.random_range(0.0..5.0);
+                let scan = all
+                    .iter()
+                    .any(|pc| gap(pc) > 0.0 && move_meets(pc, a, b, t0, t1, gap(pc)));
+                assert_eq!(r.move_conflicts(a, b, t0, t1, &gap), scan, "trial {trial}");
+            }
+            // and a point's safe intervals are those of every piece
+            let c = [rng.random_range(0.0..12.0), rng.random_range(0.0..12.0)];
+            let unsafe_: Vec<_> = all
+                .iter()
+                .filter(|pc| gap(pc) > 0.0)
+                .filter_map(|pc| unsafe_interval(pc, c, gap(pc)))
+                .collect();
+            assert_eq!(
+                r.safe_intervals(c, &gap),
+                complement(unsafe_),
+                "trial {trial}"
+            );
+        }
+    }
 }
