@@ -263,7 +263,17 @@ impl Reservations {
     /// piece), ascending.
     pub fn safe_intervals(&mut self, c: [f64; 2], gap: &dyn Fn(&Piece) -> f64) -> Vec<(f64, f64)> {
         let mut unsafe_: Vec<(f64, f64)> = Vec::new();
+        // a piece whose box, grown by the largest gap, leaves `c` out is farther than any gap
+        // from it all the time (by more than the rounding of the interval's roots)
+        let reach = self.pad_m + 1e-9;
         self.for_near(c, c, |p| {
+            if c[0] < p.p0[0].min(p.p1[0]) - reach
+                || c[0] > p.p0[0].max(p.p1[0]) + reach
+                || c[1] < p.p0[1].min(p.p1[1]) - reach
+                || c[1] > p.p0[1].max(p.p1[1]) + reach
+            {
+                return;
+            }
             let g = gap(p);
             if g > 0.0
                 && let Some(iv) = unsafe_interval(p, c, g)
