@@ -16,6 +16,9 @@
 //! robots plan their timed paths first (`coordination: {}` with `global_planner: {name: theta}`,
 //! as `bench_fleet.py --prioritized`); the schedule is outside `sim wall`, inside CPU.
 //!
+//! With `PLAN_ONLY=1` in the environment, only the world is made (with coordination, every
+//! robot's timed plan) and timed, with a digest of the robots' guides and timed plans.
+//!
 //! With `REPLAY=K` in the environment, every local-planner command of the run is recorded
 //! ([`manoa_core::sim::world::World::recorder`]) and replayed K times through fresh planners:
 //! the best µs per command and a digest of the replayed commands. The inputs are the same for
@@ -134,6 +137,20 @@ fn main() {
             .map(|k| k.parse().expect("REPLAY=K"));
         let (c0, t0) = (cpu_ns(), Instant::now());
         let mut world = s.build_world(&map).expect("world");
+        if std::env::var_os("PLAN_ONLY").is_some() {
+            // the world's making alone: with coordination, the timed plans of every robot
+            let c1 = cpu_ns();
+            let mut h = DefaultHasher::new();
+            let guides: Vec<_> = world.robots.iter().map(|r| &r.guide).collect();
+            format!("{guides:?} {:?}", world.executor).hash(&mut h);
+            println!(
+                "N {n:>3}: plans {:.0} ms CPU ({:.0} ms wall), plans digest {:016x}",
+                c0.zip(c1).map_or(f64::NAN, |(a, b)| (b - a) as f64 * 1e-6),
+                t0.elapsed().as_secs_f64() * 1e3,
+                h.finish()
+            );
+            continue;
+        }
         if replay.is_some() {
             world.recorder = Some(Vec::new());
         }
