@@ -219,12 +219,11 @@ impl Reservations {
         // covering the rounding of `t1 − t0`), and those that never end
         let span = |bucket: &[(f64, u32)], longest: f64| {
             let first = bucket.partition_point(|q| q.0 < from_s);
-            let last = bucket.partition_point(|q| q.0 <= to_s + longest + 1e-6);
-            let never = bucket.partition_point(|q| q.0 < f64::INFINITY);
-            (
-                first..last.max(first),
-                never.max(last.max(first))..bucket.len(),
-            )
+            let last = bucket
+                .partition_point(|q| q.0 <= to_s + longest + 1e-6)
+                .max(first);
+            let never = bucket.partition_point(|q| q.0 < f64::INFINITY).max(last);
+            (first..last, never..bucket.len())
         };
         self.epoch = self.epoch.wrapping_add(1);
         if self.epoch == 0 {

@@ -318,14 +318,14 @@ impl Critic for ClearanceCritic {
         let kk = ctx.rollouts.poses().saturating_sub(1) + ke;
         self.near_box.clear();
         self.discs.clear(kk);
+        // (the boxes' pad covers the discs' growth too: a term beyond it is above the cap)
+        let grown = self.growth_mps * kk as f64 * dt;
         for &j in &self.near {
             let o = &ctx.obstacles[j];
             let start = self.discs.x_m.len();
             // the cycle's shared prediction (snapshot, constant velocity or reflected)
             self.discs.x_m.extend_from_slice(&ctx.prediction.xs(j)[..kk]);
             self.discs.y_m.extend_from_slice(&ctx.prediction.ys(j)[..kk]);
-            // (the pad covers the disc's growth too: a term beyond it is above the cap)
-            let grown = self.growth_mps * kk as f64 * dt;
             let (mut b, pad) = ([o.x_m, o.x_m, o.y_m, o.y_m], r + o.radius_m + grown + cap);
             for (&x, &y) in self.discs.x_m[start..].iter().zip(&self.discs.y_m[start..]) {
                 b = [b[0].min(x), b[1].max(x), b[2].min(y), b[3].max(y)];
