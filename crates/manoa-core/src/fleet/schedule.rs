@@ -8,7 +8,9 @@
 //! - **re-scheduling**: a robot that finds no timed path moves to the top of the order and all
 //!   are planned again, at most `max_reschedules` times (an order tried before ends it); the
 //!   attempt that planned the most robots is kept, and a robot left without a timed path
-//!   drives on its global guide, reactively.
+//!   drives on its global guide, reactively. An attempt stops as soon as its failures leave it
+//!   unable to plan more robots than the kept one (what it would plan after that decides
+//!   nothing: the next attempt needs only its first failure), which gives the same schedule.
 //! - **delayed departures** (ours): when the failing robot has been at the top before (a
 //!   symmetric conflict, e.g. two robots head-on in a corridor whose bay neither can reach
 //!   before the other passes it), the robots ahead of it in the order instead leave their
@@ -188,7 +190,14 @@ pub fn schedule_cached(
         let mut planned = vec![false; n];
         let mut plans: Vec<Option<Plan>> = vec![None; n];
         let mut first_failure = None;
+        let mut failures = 0;
+        let best = kept.as_ref().map_or(0, |k| k.0);
         for &i in &order {
+            if n - failures <= best {
+                // this attempt can no longer plan more robots than the kept one: the rest of
+                // it decides nothing (the next attempt needs only its first failure)
+                break;
+            }
             let a = &agents[i];
             let q = Query {
                 map,
@@ -223,6 +232,7 @@ pub fn schedule_cached(
                 }
                 Err(_) => {
                     first_failure.get_or_insert(i);
+                    failures += 1;
                 }
             }
         }
