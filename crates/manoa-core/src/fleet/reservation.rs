@@ -129,6 +129,8 @@ pub struct Reservations {
     /// Per bucket: the longest finite piece, s (`t1 − t0`): a piece ending later than a window's
     /// end by more starts after it.
     longest_s: Vec<f64>,
+    /// Per bucket: its pieces' indices in the order they were added (for [`KeptIntervals`]).
+    added: Vec<Vec<u32>>,
     pad_m: f64,
     /// Latest finite time of any piece, s: after it nothing moves.
     pub settled_s: f64,
@@ -149,6 +151,7 @@ impl Reservations {
             ny,
             buckets: vec![Vec::new(); nx * ny],
             longest_s: vec![0.0; nx * ny],
+            added: vec![Vec::new(); nx * ny],
             pad_m,
             settled_s: 0.0,
             stamp: Vec::new(),
@@ -184,6 +187,7 @@ impl Reservations {
                 // after every piece that ends no later (equal ends keep the order of adding)
                 let at = bucket.partition_point(|q| q.0 <= piece.t1_s);
                 bucket.insert(at, (piece.t1_s, k));
+                self.added[j * self.nx + i].push(k);
                 if piece.t1_s.is_finite() {
                     let l = &mut self.longest_s[j * self.nx + i];
                     *l = l.max(piece.t1_s - piece.t0_s);
@@ -280,6 +284,63 @@ impl Reservations {
                 unsafe_.push(iv);
             }
         });
+        complement(unsafe_)
+    }
+
+    /// [`Reservations::safe_intervals`] of lattice point `node` at `c`, with what was read of
+    /// the pieces kept in `kept` between calls: a later call about the same point reads only
+    /// the pieces added since, and from the kept ones only those that come within
+    /// `kept.gap_m` of it (the same intervals).
+    ///
+    /// The caller promises that every `gap(piece)` is at most `kept.gap_m` and that `c` is the
+    /// same point in every call about `node`.
+    pub fn safe_intervals_kept(
+        &mut self,
+        kept: &mut KeptIntervals,
+        node: usize,
+        c: [f64; 2],
+        gap: &dyn Fn(&Piece) -> f64,
+    ) -> Vec<(f64, f64)> {
+        let reach = self.pad_m + 1e-9;
+        let (i, _, j, _) = self.bucket_range(c, c);
+        let added = &self.added[j * self.nx + i];
+        if kept.nodes.len() <= node {
+            kept.nodes.resize_with(node + 1, Default::default);
+        }
+        let entry = &mut kept.nodes[node];
+        let new_at = added.partition_point(|&k| k < entry.seen);
+        for &k in &added[new_at..] {
+            let p = &self.pieces[k as usize];
+            if c[0] < p.p0[0].min(p.p1[0]) - reach
+                || c[0] > p.p0[0].max(p.p1[0]) + reach
+                || c[1] < p.p0[1].min(p.p1[1]) - reach
+                || c[1] > p.p0[1].max(p.p1[1]) + reach
+            {
+                continue;
+            }
+            if let Some(iv) = unsafe_interval(p, c, kept.gap_m) {
+                entry.near.push((iv, k));
+            }
+        }
+        if new_at < added.len() {
+            // by the intervals' starts, so that the complement's sort finds them in order
+            entry.near.sort_by(|x, y| x.0.0.total_cmp(&y.0.0));
+        }
+        entry.seen = self.pieces.len() as u32;
+        // a piece never within the largest gap is never within a smaller one (the interval's
+        // arithmetic is monotone in the gap, rounding included)
+        let mut unsafe_ = Vec::with_capacity(entry.near.len());
+        for &(iv, k) in &entry.near {
+            let p = &self.pieces[k as usize];
+            let g = gap(p);
+            if g == kept.gap_m {
+                unsafe_.push(iv);
+            } else if g > 0.0
+                && let Some(iv) = unsafe_interval(p, c, g)
+            {
+                unsafe_.push(iv);
+            }
+        }
         complement(unsafe_)
     }
 
@@ -401,6 +462,35 @@ fn move_meets(p: &Piece, a: [f64; 2], b: [f64; 2], t0: f64, t1: f64, gap: f64) -
 }
 
 /// The complement in `[0, ∞)` of a union of intervals, ascending.
+/// What [`Reservations::safe_intervals_kept`] keeps of the lattice's points between the
+/// searches of one planning attempt: per point, the pieces read so far that come within the
+/// largest gap of it, with their intervals at that gap.
+#[derive(Debug, Clone, Default)]
+pub struct KeptIntervals {
+    /// The largest gap any search will ask about, m.
+    pub gap_m: f64,
+    nodes: Vec<KeptNode>,
+}
+
+impl KeptIntervals {
+    /// Nothing kept yet; no gap asked about will exceed `gap_m`.
+    pub fn new(gap_m: f64) -> Self {
+        KeptIntervals {
+            gap_m,
+            nodes: Vec::new(),
+        }
+    }
+}
+
+#[derive(Debug, Clone, Default)]
+struct KeptNode {
+    /// Pieces read: those with a lower index.
+    seen: u32,
+    /// The pieces read that come within the largest gap, with that unsafe interval, by the
+    /// interval's start.
+    near: Vec<((f64, f64), u32)>,
+}
+
 fn complement(mut bad: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
     bad.sort_by(|x, y| x.0.total_cmp(&y.0));
     let mut out = Vec::new();
@@ -447,6 +537,65 @@ mod tests {
         assert!(r.move_conflicts([5.0, 0.0], [5.0, 10.0], 0.0, 10.0, &gap));
         assert!(!r.move_conflicts([5.0, 0.0], [5.0, 4.0], 0.0, 10.0, &gap));
         assert!(!r.move_conflicts([5.0, 4.0], [5.0, 6.0], 7.0, 8.0, &gap));
+    }
+
+    #[test]
+    fn kept_intervals_are_those_read_afresh_as_pieces_are_added() {
+        use rand::RngExt;
+        let mut rng = crate::rng_from_seed(9);
+        for _trial in 0..20 {
+            let mut r = Reservations::new(8.0, 8.0, 0.9);
+            // three start holds (their gaps depend on the robot asking), then timed paths
+            let holds = 3;
+            for owner in 0..holds {
+                let p = [rng.random_range(0.0..8.0), rng.random_range(0.0..8.0)];
+                r.add(Piece {
+                    p0: p,
+                    p1: p,
+                    t0_s: 0.0,
+                    t1_s: 10.0,
+                    owner,
+                    start_hold: true,
+                });
+            }
+            let points: Vec<[f64; 2]> = (0..30)
+                .map(|_| [rng.random_range(0.0..8.0), rng.random_range(0.0..8.0)])
+                .collect();
+            let mut kept = KeptIntervals::new(0.9);
+            let gap = |pc: &Piece| match pc.owner % 3 {
+                0 => 0.9,
+                1 => 0.0,
+                _ => 0.6,
+            };
+            for owner in holds..holds + 6 {
+                let mut t = rng.random_range(0.0..5.0);
+                let mut p = [rng.random_range(0.0..8.0), rng.random_range(0.0..8.0)];
+                let (mut pts, mut times_s) = (vec![p], vec![t]);
+                for _ in 0..rng.random_range(1..10) {
+                    p = [rng.random_range(0.0..8.0), rng.random_range(0.0..8.0)];
+                    t += rng.random_range(0.5..6.0);
+                    pts.push(p);
+                    times_s.push(t);
+                }
+                for pc in (TimedPath {
+                    points: pts,
+                    times_s,
+                })
+                .pieces(owner)
+                {
+                    r.add(pc);
+                }
+                // asked after each robot's path, some points not every time
+                for (node, &c) in points.iter().enumerate() {
+                    if rng.random_range(0..3) > 0 {
+                        assert_eq!(
+                            r.safe_intervals_kept(&mut kept, node, c, &gap),
+                            r.safe_intervals(c, &gap)
+                        );
+                    }
+                }
+            }
+        }
     }
 
     #[test]

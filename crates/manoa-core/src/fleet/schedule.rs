@@ -26,7 +26,7 @@
 //! stand at its start, or reach its goal).
 
 use super::lattice::Lattice;
-use super::reservation::{Piece, Reservations, TimedPath};
+use super::reservation::{KeptIntervals, Piece, Reservations, TimedPath};
 use super::sipp::{self, Query, Waypoint, timed_path};
 use crate::grid::GridMap;
 use crate::local::context::dist;
@@ -156,7 +156,8 @@ pub fn schedule_cached(
             (a.clearance_m.to_bits(), &cache.0[&key])
         })
         .collect();
-    let pad = gaps.iter().flatten().copied().fold(0.0, f64::max).max(0.1);
+    let largest = gaps.iter().flatten().copied().fold(0.0, f64::max);
+    let pad = largest.max(0.1);
     let (w, h) = map.size_m();
     let mut order = order.to_vec();
     let mut delays = vec![0.0f64; n];
@@ -187,6 +188,9 @@ pub fn schedule_cached(
                 start_hold: true,
             });
         }
+        // what the searches of this attempt read of the lattice points' safe intervals (no
+        // gap exceeds `largest`)
+        let mut known = KeptIntervals::new(largest);
         let mut planned = vec![false; n];
         let mut plans: Vec<Option<Plan>> = vec![None; n];
         let mut first_failure = None;
@@ -218,7 +222,7 @@ pub fn schedule_cached(
                     gaps[i][pc.owner]
                 }
             };
-            match sipp::plan(&q, &mut res, &gap) {
+            match sipp::plan_kept(&q, &mut res, &gap, Some(&mut known)) {
                 Ok(wps) => {
                     let path = timed_path(&wps);
                     for pc in path.pieces(i) {

@@ -14,7 +14,7 @@
 //! lattice distance to the goal, less `goal_radius_m`, at the planning speed.
 
 use super::lattice::Lattice;
-use super::reservation::{Piece, Reservations, TimedPath, near_conflicts};
+use super::reservation::{KeptIntervals, Piece, Reservations, TimedPath, near_conflicts};
 use crate::grid::GridMap;
 use crate::local::context::dist;
 use std::cmp::Ordering;
@@ -107,6 +107,18 @@ pub fn plan(
     res: &mut Reservations,
     gap: &dyn Fn(&Piece) -> f64,
 ) -> Result<Vec<Waypoint>, Failure> {
+    plan_kept(q, res, gap, None)
+}
+
+/// [`plan`], with the lattice points' safe intervals read through `kept`
+/// ([`Reservations::safe_intervals_kept`], whose promise about the gaps the caller keeps);
+/// the same path.
+pub fn plan_kept(
+    q: &Query<'_>,
+    res: &mut Reservations,
+    gap: &dyn Fn(&Piece) -> f64,
+    mut kept: Option<&mut KeptIntervals>,
+) -> Result<Vec<Waypoint>, Failure> {
     let lat = q.lattice;
     let n = lat.len();
     let (start, goal) = (n, n + 1);
@@ -168,14 +180,20 @@ pub fn plan(
     let mut intervals: Vec<Option<Vec<(f64, f64)>>> = vec![None; n + 2];
     fn safe<'a>(
         intervals: &'a mut [Option<Vec<(f64, f64)>>],
+        kept: &mut Option<&mut KeptIntervals>,
         u: usize,
         res: &mut Reservations,
         at: [f64; 2],
         gap: &dyn Fn(&Piece) -> f64,
     ) -> &'a [(f64, f64)] {
-        intervals[u].get_or_insert_with(|| res.safe_intervals(at, gap))
+        // the start and the goal (the last two nodes) are the robot's own
+        let lattice_point = u + 2 < intervals.len();
+        intervals[u].get_or_insert_with(|| match kept.as_deref_mut() {
+            Some(k) if lattice_point => res.safe_intervals_kept(k, u, at, gap),
+            _ => res.safe_intervals(at, gap),
+        })
     }
-    let s0 = safe(&mut intervals, start, res, pos(start), gap);
+    let s0 = safe(&mut intervals, &mut kept, start, res, pos(start), gap);
     if s0.first().is_none_or(|iv| iv.0 > 0.0) {
         return Err(Failure::NoPath); // a reserved disc covers the start now
     }
@@ -204,7 +222,7 @@ pub fn plan(
             continue;
         }
         if ends(s.node)
-            && safe(&mut intervals, s.node, res, pos(s.node), gap)[s.interval]
+            && safe(&mut intervals, &mut kept, s.node, res, pos(s.node), gap)[s.interval]
                 .1
                 .is_infinite()
         {
@@ -214,7 +232,7 @@ pub fn plan(
         if expansions > q.max_expansions {
             break;
         }
-        let here = safe(&mut intervals, s.node, res, pos(s.node), gap)[s.interval];
+        let here = safe(&mut intervals, &mut kept, s.node, res, pos(s.node), gap)[s.interval];
         succ.clear();
         if s.node == start {
             succ.extend(start_join.iter().copied());
@@ -231,7 +249,10 @@ pub fn plan(
             let tau = len / v;
             let a = pos(s.node);
             let b = pos(u);
-            for (k, &(lo, hi)) in safe(&mut intervals, u, res, b, gap).iter().enumerate() {
+            for (k, &(lo, hi)) in safe(&mut intervals, &mut kept, u, res, b, gap)
+                .iter()
+                .enumerate()
+            {
                 if u == goal && hi.is_finite() {
                     continue;
                 }
