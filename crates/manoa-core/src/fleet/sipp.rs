@@ -23,6 +23,10 @@ use std::collections::{BTreeMap, BinaryHeap};
 /// Departure times are tried this far apart when a move meets a reserved disc, s.
 pub const DEPART_STEP_S: f64 = 0.1;
 
+/// The departures of one move whose nearby pieces are gathered at once, s (speed only: every
+/// departure is tested against every piece that exists while it runs).
+const GATHER_S: f64 = 2.0;
+
 /// One visit of a node on a planned path: where, when the robot arrives, when it leaves.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Waypoint {
@@ -269,9 +273,15 @@ pub fn plan_kept(
                 let latest = here.1.min(hi - tau);
                 let limit = latest.min(res.settled_s + tau + DEPART_STEP_S);
                 let mut found = None;
-                // every move tried below runs within [t, latest + tau]
-                res.near_move(a, b, (t, latest.max(t) + tau), gap, &mut near);
+                // the pieces near the move are gathered for the departures up to `gathered`
+                // (a window of GATHER_S at a time: most moves leave at the first departure
+                // tried, and a wait long enough reads what it needs)
+                let mut gathered = f64::NEG_INFINITY;
                 loop {
+                    if t > gathered {
+                        gathered = (t + GATHER_S).min(latest.max(t));
+                        res.near_move(a, b, (t, gathered + tau), gap, &mut near);
+                    }
                     if !near_conflicts(&near, a, b, t, t + tau) {
                         found = Some(t);
                         break;
