@@ -292,50 +292,63 @@ impl Reservations {
     /// the pieces added since, and from the kept ones only those that come within
     /// `kept.gap_m` of it (the same intervals).
     ///
-    /// The caller promises that every `gap(piece)` is at most `kept.gap_m` and that `c` is the
-    /// same point in every call about `node`.
+    /// The caller promises that `c` is the same point in every call about `node`, that the
+    /// first `kept.holds` pieces are the only ones whose gap is not `row[owner]` (they are read
+    /// afresh, with `gap`), and that no gap exceeds `kept.gap_m`.
     pub fn safe_intervals_kept(
         &mut self,
         kept: &mut KeptIntervals,
         node: usize,
         c: [f64; 2],
         gap: &dyn Fn(&Piece) -> f64,
+        row: &[f64],
     ) -> Vec<(f64, f64)> {
         let reach = self.pad_m + 1e-9;
+        let near = |p: &Piece| {
+            !(c[0] < p.p0[0].min(p.p1[0]) - reach
+                || c[0] > p.p0[0].max(p.p1[0]) + reach
+                || c[1] < p.p0[1].min(p.p1[1]) - reach
+                || c[1] > p.p0[1].max(p.p1[1]) + reach)
+        };
         let (i, _, j, _) = self.bucket_range(c, c);
         let added = &self.added[j * self.nx + i];
         if kept.nodes.len() <= node {
             kept.nodes.resize_with(node + 1, Default::default);
         }
         let entry = &mut kept.nodes[node];
-        let new_at = added.partition_point(|&k| k < entry.seen);
+        let new_at = added.partition_point(|&k| k < entry.seen.max(kept.holds as u32));
         for &k in &added[new_at..] {
             let p = &self.pieces[k as usize];
-            if c[0] < p.p0[0].min(p.p1[0]) - reach
-                || c[0] > p.p0[0].max(p.p1[0]) + reach
-                || c[1] < p.p0[1].min(p.p1[1]) - reach
-                || c[1] > p.p0[1].max(p.p1[1]) + reach
+            if near(p)
+                && let Some(iv) = unsafe_interval(p, c, kept.gap_m)
             {
-                continue;
-            }
-            if let Some(iv) = unsafe_interval(p, c, kept.gap_m) {
-                entry.near.push((iv, k));
+                entry.near.push((iv.0, iv.1, k, p.owner as u32));
             }
         }
         if new_at < added.len() {
             // by the intervals' starts, so that the complement's sort finds them in order
-            entry.near.sort_by(|x, y| x.0.0.total_cmp(&y.0.0));
+            entry.near.sort_by(|x, y| x.0.total_cmp(&y.0));
         }
         entry.seen = self.pieces.len() as u32;
         // a piece never within the largest gap is never within a smaller one (the interval's
         // arithmetic is monotone in the gap, rounding included)
-        let mut unsafe_ = Vec::with_capacity(entry.near.len());
-        for &(iv, k) in &entry.near {
+        let mut unsafe_ = Vec::with_capacity(entry.near.len() + 4);
+        for &(lo, hi, k, owner) in &entry.near {
+            let g = row[owner as usize];
+            if g == kept.gap_m {
+                unsafe_.push((lo, hi));
+            } else if g > 0.0
+                && let Some(iv) = unsafe_interval(&self.pieces[k as usize], c, g)
+            {
+                unsafe_.push(iv);
+            }
+        }
+        let holds = added.partition_point(|&k| (k as usize) < kept.holds);
+        for &k in &added[..holds] {
             let p = &self.pieces[k as usize];
             let g = gap(p);
-            if g == kept.gap_m {
-                unsafe_.push(iv);
-            } else if g > 0.0
+            if g > 0.0
+                && near(p)
                 && let Some(iv) = unsafe_interval(p, c, g)
             {
                 unsafe_.push(iv);
@@ -467,15 +480,19 @@ fn move_meets(p: &Piece, a: [f64; 2], b: [f64; 2], t0: f64, t1: f64, gap: f64) -
 /// largest gap of it, with their intervals at that gap.
 #[derive(Debug, Clone, Default)]
 pub struct KeptIntervals {
+    /// The first `holds` pieces are read afresh at every call.
+    pub holds: usize,
     /// The largest gap any search will ask about, m.
     pub gap_m: f64,
     nodes: Vec<KeptNode>,
 }
 
 impl KeptIntervals {
-    /// Nothing kept yet; no gap asked about will exceed `gap_m`.
-    pub fn new(gap_m: f64) -> Self {
+    /// Nothing kept yet; the first `holds` pieces are read at every call; no gap asked about
+    /// will exceed `gap_m`.
+    pub fn new(holds: usize, gap_m: f64) -> Self {
         KeptIntervals {
+            holds,
             gap_m,
             nodes: Vec::new(),
         }
@@ -486,9 +503,9 @@ impl KeptIntervals {
 struct KeptNode {
     /// Pieces read: those with a lower index.
     seen: u32,
-    /// The pieces read that come within the largest gap, with that unsafe interval, by the
-    /// interval's start.
-    near: Vec<((f64, f64), u32)>,
+    /// The pieces read (after the holds) that come within the largest gap: that unsafe
+    /// interval (start, end), the piece and its owner, by the interval's start.
+    near: Vec<(f64, f64, u32, u32)>,
 }
 
 fn complement(mut bad: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
@@ -561,11 +578,15 @@ mod tests {
             let points: Vec<[f64; 2]> = (0..30)
                 .map(|_| [rng.random_range(0.0..8.0), rng.random_range(0.0..8.0)])
                 .collect();
-            let mut kept = KeptIntervals::new(0.9);
-            let gap = |pc: &Piece| match pc.owner % 3 {
-                0 => 0.9,
-                1 => 0.0,
-                _ => 0.6,
+            let mut kept = KeptIntervals::new(holds, 0.9);
+            // the paths' gaps by owner (0.9 the largest, 0 ignored); the holds' their own
+            let row: Vec<f64> = (0..holds + 6).map(|o| [0.9, 0.0, 0.6][o % 3]).collect();
+            let gap = |pc: &Piece| {
+                if pc.start_hold {
+                    [0.5, 0.0, 0.9][pc.owner]
+                } else {
+                    row[pc.owner]
+                }
             };
             for owner in holds..holds + 6 {
                 let mut t = rng.random_range(0.0..5.0);
@@ -589,7 +610,7 @@ mod tests {
                 for (node, &c) in points.iter().enumerate() {
                     if rng.random_range(0..3) > 0 {
                         assert_eq!(
-                            r.safe_intervals_kept(&mut kept, node, c, &gap),
+                            r.safe_intervals_kept(&mut kept, node, c, &gap, &row),
                             r.safe_intervals(c, &gap)
                         );
                     }

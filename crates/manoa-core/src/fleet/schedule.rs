@@ -188,9 +188,9 @@ pub fn schedule_cached(
                 start_hold: true,
             });
         }
-        // what the searches of this attempt read of the lattice points' safe intervals (no
-        // gap exceeds `largest`)
-        let mut known = KeptIntervals::new(largest);
+        // what the searches of this attempt read of the lattice points' safe intervals (the
+        // first n pieces are the start holds; no gap exceeds `largest`)
+        let mut known = KeptIntervals::new(n, largest);
         let mut planned = vec![false; n];
         let mut plans: Vec<Option<Plan>> = vec![None; n];
         let mut first_failure = None;
@@ -222,7 +222,8 @@ pub fn schedule_cached(
                     gaps[i][pc.owner]
                 }
             };
-            match sipp::plan_kept(&q, &mut res, &gap, Some(&mut known)) {
+            // every piece after the start holds is a planned robot's: its gap is gaps[i][owner]
+            match sipp::plan_kept(&q, &mut res, &gap, Some((&mut known, &gaps[i]))) {
                 Ok(wps) => {
                     let path = timed_path(&wps);
                     for pc in path.pieces(i) {

@@ -114,14 +114,14 @@ pub fn plan(
     plan_kept(q, res, gap, None)
 }
 
-/// [`plan`], with the lattice points' safe intervals read through `kept`
-/// ([`Reservations::safe_intervals_kept`], whose promise about the gaps the caller keeps);
-/// the same path.
+/// [`plan`], with the lattice points' safe intervals read through `kept` and the gaps by
+/// owner beside it ([`Reservations::safe_intervals_kept`], whose promise about the gaps the
+/// caller keeps); the same path.
 pub fn plan_kept(
     q: &Query<'_>,
     res: &mut Reservations,
     gap: &dyn Fn(&Piece) -> f64,
-    mut kept: Option<&mut KeptIntervals>,
+    mut kept: Option<(&mut KeptIntervals, &[f64])>,
 ) -> Result<Vec<Waypoint>, Failure> {
     let lat = q.lattice;
     let n = lat.len();
@@ -184,7 +184,7 @@ pub fn plan_kept(
     let mut intervals: Vec<Option<Vec<(f64, f64)>>> = vec![None; n + 2];
     fn safe<'a>(
         intervals: &'a mut [Option<Vec<(f64, f64)>>],
-        kept: &mut Option<&mut KeptIntervals>,
+        kept: &mut Option<(&mut KeptIntervals, &[f64])>,
         u: usize,
         res: &mut Reservations,
         at: [f64; 2],
@@ -192,8 +192,8 @@ pub fn plan_kept(
     ) -> &'a [(f64, f64)] {
         // the start and the goal (the last two nodes) are the robot's own
         let lattice_point = u + 2 < intervals.len();
-        intervals[u].get_or_insert_with(|| match kept.as_deref_mut() {
-            Some(k) if lattice_point => res.safe_intervals_kept(k, u, at, gap),
+        intervals[u].get_or_insert_with(|| match kept {
+            Some((k, row)) if lattice_point => res.safe_intervals_kept(k, u, at, gap, row),
             _ => res.safe_intervals(at, gap),
         })
     }
