@@ -160,7 +160,8 @@ impl Reservations {
     }
 
     fn bucket_range(&self, lo: [f64; 2], hi: [f64; 2]) -> (usize, usize, usize, usize) {
-        let c = |v: f64, n: usize| ((v / self.bucket_m).floor().max(0.0) as usize).min(n - 1);
+        // truncation of a non-negative value is its floor (and `floor` is a libm call here)
+        let c = |v: f64, n: usize| ((v / self.bucket_m).max(0.0) as usize).min(n - 1);
         (
             c(lo[0], self.nx),
             c(hi[0], self.nx),
