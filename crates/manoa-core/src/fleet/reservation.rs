@@ -129,6 +129,8 @@ pub struct Reservations {
     /// Per bucket: the longest finite piece, s (`t1 − t0`): a piece ending later than a window's
     /// end by more starts after it.
     longest_s: Vec<f64>,
+    /// Per bucket: how many of its pieces never end (the last ones of its list).
+    endless: Vec<u32>,
     /// Per bucket: its pieces' indices in the order they were added (for [`KeptIntervals`]).
     added: Vec<Vec<u32>>,
     pad_m: f64,
@@ -151,6 +153,7 @@ impl Reservations {
             ny,
             buckets: vec![Vec::new(); nx * ny],
             longest_s: vec![0.0; nx * ny],
+            endless: vec![0; nx * ny],
             added: vec![Vec::new(); nx * ny],
             pad_m,
             settled_s: 0.0,
@@ -192,6 +195,8 @@ impl Reservations {
                 if piece.t1_s.is_finite() {
                     let l = &mut self.longest_s[j * self.nx + i];
                     *l = l.max(piece.t1_s - piece.t0_s);
+                } else {
+                    self.endless[j * self.nx + i] += 1;
                 }
             }
         }
@@ -222,12 +227,12 @@ impl Reservations {
         // the entries of a bucket to visit: those ending in `[from_s, to_s + longest + slack]`
         // (one ending later started after `to_s`: `t0 = t1 − (t1 − t0) > to_s`, the slack
         // covering the rounding of `t1 − t0`), and those that never end
-        let span = |bucket: &[(f64, u32)], longest: f64| {
-            let first = bucket.partition_point(|q| q.0 < from_s);
-            let last = bucket
-                .partition_point(|q| q.0 <= to_s + longest + 1e-6)
-                .max(first);
-            let never = bucket.partition_point(|q| q.0 < f64::INFINITY).max(last);
+        let span = |bucket: &[(f64, u32)], longest: f64, endless: u32| {
+            // the endless ones are the last (`∞` sorts after every end)
+            let never = bucket.len() - endless as usize;
+            let first = bucket[..never].partition_point(|q| q.0 < from_s);
+            let last = first
+                + bucket[first..never].partition_point(|q| q.0 <= to_s + longest + 1e-6);
             (first..last, never..bucket.len())
         };
         self.epoch = self.epoch.wrapping_add(1);
@@ -240,7 +245,7 @@ impl Reservations {
             // one bucket: each piece once without the stamps
             let b = j0 * self.nx + i0;
             let bucket = &self.buckets[b];
-            let (ends, never) = span(bucket, self.longest_s[b]);
+            let (ends, never) = span(bucket, self.longest_s[b], self.endless[b]);
             for &(_, k) in bucket[ends].iter().chain(&bucket[never]) {
                 f(&self.pieces[k as usize]);
             }
@@ -250,7 +255,7 @@ impl Reservations {
             for i in i0..=i1 {
                 let b = j * self.nx + i;
                 let bucket = &self.buckets[b];
-                let (ends, never) = span(bucket, self.longest_s[b]);
+                let (ends, never) = span(bucket, self.longest_s[b], self.endless[b]);
                 for &(_, k) in bucket[ends].iter().chain(&bucket[never]) {
                     let k = k as usize;
                     if self.stamp[k] != self.epoch {
