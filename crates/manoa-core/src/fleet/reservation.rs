@@ -231,8 +231,8 @@ impl Reservations {
             // the endless ones are the last (`∞` sorts after every end)
             let never = bucket.len() - endless as usize;
             let first = bucket[..never].partition_point(|q| q.0 < from_s);
-            let last = first
-                + bucket[first..never].partition_point(|q| q.0 <= to_s + longest + 1e-6);
+            let last =
+                first + bucket[first..never].partition_point(|q| q.0 <= to_s + longest + 1e-6);
             (first..last, never..bucket.len())
         };
         self.epoch = self.epoch.wrapping_add(1);
