@@ -332,7 +332,7 @@ impl Reservations {
             }
         }
         if new_at < added.len() {
-            // by the intervals' starts, so that the complement's sort finds them in order
+            // by the intervals' starts (the complement's sort then finds them nearly in order)
             entry.near.sort_by(|x, y| x.0.total_cmp(&y.0));
         }
         entry.seen = self.pieces.len() as u32;
@@ -480,7 +480,6 @@ fn move_meets(p: &Piece, a: [f64; 2], b: [f64; 2], t0: f64, t1: f64, gap: f64) -
     dist(closest, [0.0, 0.0]) < gap
 }
 
-/// The complement in `[0, ∞)` of a union of intervals, ascending.
 /// What [`Reservations::safe_intervals_kept`] keeps of the lattice's points between the
 /// searches of one planning attempt: per point, the pieces read so far that come within the
 /// largest gap of it, with their intervals at that gap.
@@ -514,6 +513,7 @@ struct KeptNode {
     near: Vec<(f64, f64, u32, u32)>,
 }
 
+/// The complement in `[0, ∞)` of a union of intervals, ascending.
 fn complement(mut bad: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
     bad.sort_by(|x, y| x.0.total_cmp(&y.0));
     let mut out = Vec::new();
