@@ -376,13 +376,30 @@ impl Reservations {
         gap: &dyn Fn(&Piece) -> f64,
         out: &mut Vec<(Piece, f64)>,
     ) {
+        self.near_move_by(a, b, window_s, gap, None, out);
+    }
+
+    /// [`Reservations::near_move`], with the gap of every piece but the start holds read from
+    /// `row[owner]` when given (the caller promises that it is `gap(piece)`).
+    pub fn near_move_by(
+        &mut self,
+        a: [f64; 2],
+        b: [f64; 2],
+        window_s: (f64, f64),
+        gap: &dyn Fn(&Piece) -> f64,
+        row: Option<&[f64]>,
+        out: &mut Vec<(Piece, f64)>,
+    ) {
         out.clear();
         let lo = [a[0].min(b[0]), a[1].min(b[1])];
         let hi = [a[0].max(b[0]), a[1].max(b[1])];
         let (_, to_s) = window_s;
         self.for_near_from(lo, hi, window_s, |p| {
             if p.t0_s <= to_s {
-                let g = gap(p);
+                let g = match row {
+                    Some(row) if !p.start_hold => row[p.owner],
+                    _ => gap(p),
+                };
                 if g > 0.0 {
                     out.push((*p, g));
                 }

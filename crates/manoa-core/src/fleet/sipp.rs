@@ -115,8 +115,9 @@ pub fn plan(
 }
 
 /// [`plan`], with the lattice points' safe intervals read through `kept` and the gaps by
-/// owner beside it ([`Reservations::safe_intervals_kept`], whose promise about the gaps the
-/// caller keeps); the same path.
+/// owner beside it, which the moves' tests read too ([`Reservations::safe_intervals_kept`],
+/// [`Reservations::near_move_by`], whose promises about the gaps the caller keeps); the same
+/// path.
 pub fn plan_kept(
     q: &Query<'_>,
     res: &mut Reservations,
@@ -280,7 +281,8 @@ pub fn plan_kept(
                 loop {
                     if t > gathered {
                         gathered = (t + GATHER_S).min(latest.max(t));
-                        res.near_move(a, b, (t, gathered + tau), gap, &mut near);
+                        let row = kept.as_ref().map(|k| k.1);
+                        res.near_move_by(a, b, (t, gathered + tau), gap, row, &mut near);
                     }
                     if !near_conflicts(&near, a, b, t, t + tau) {
                         found = Some(t);
