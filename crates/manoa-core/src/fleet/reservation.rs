@@ -42,6 +42,16 @@ impl Piece {
         ]
     }
 
+    /// Whether `c` lies in the piece's swept box grown by `reach_m` (outside it, the piece is
+    /// farther than `reach_m` from `c` all the time).
+    #[inline]
+    fn box_reaches(&self, c: [f64; 2], reach_m: f64) -> bool {
+        !(c[0] < self.p0[0].min(self.p1[0]) - reach_m
+            || c[0] > self.p0[0].max(self.p1[0]) + reach_m
+            || c[1] < self.p0[1].min(self.p1[1]) - reach_m
+            || c[1] > self.p0[1].max(self.p1[1]) + reach_m)
+    }
+
     /// Position at `t_s` (clamped to the piece's times).
     fn at(&self, t_s: f64) -> [f64; 2] {
         let v = self.velocity();
@@ -276,11 +286,7 @@ impl Reservations {
         // from it all the time (by more than the rounding of the interval's roots)
         let reach = self.pad_m + 1e-9;
         self.for_near(c, c, |p| {
-            if c[0] < p.p0[0].min(p.p1[0]) - reach
-                || c[0] > p.p0[0].max(p.p1[0]) + reach
-                || c[1] < p.p0[1].min(p.p1[1]) - reach
-                || c[1] > p.p0[1].max(p.p1[1]) + reach
-            {
+            if !p.box_reaches(c, reach) {
                 return;
             }
             let g = gap(p);
@@ -310,12 +316,7 @@ impl Reservations {
         row: &[f64],
     ) -> Vec<(f64, f64)> {
         let reach = self.pad_m + 1e-9;
-        let near = |p: &Piece| {
-            !(c[0] < p.p0[0].min(p.p1[0]) - reach
-                || c[0] > p.p0[0].max(p.p1[0]) + reach
-                || c[1] < p.p0[1].min(p.p1[1]) - reach
-                || c[1] > p.p0[1].max(p.p1[1]) + reach)
-        };
+        let near = |p: &Piece| p.box_reaches(c, reach);
         let (i, _, j, _) = self.bucket_range(c, c);
         let added = &self.added[j * self.nx + i];
         if kept.nodes.len() <= node {
