@@ -3,13 +3,14 @@ Nav2-size maps, beside ``pyastar2d`` (a C++ A* on a weight grid, PyPI; bench-onl
 
     pip install pyastar2d            # bench-only, never a manoa dependency
     python bench/bench_realmaps.py [--queries 20] [--repeat 3] [--min-distance 35]
-                                   [--planners theta,optimal] [--clearance 0]
+                                   [--planners theta,optimal] [--clearance 0] [--map FILE ...]
 
 Maps (~1.7 M cells at 0.03 m, the size of Nav2's warehouse map: 1006 × 1674 cells):
 - ``warehouse×13``: Moving AI's warehouse-10-20-10-2-1 (161 × 63) with every cell split into 13 × 13;
 - ``depot×3``: the Nav2 depot SLAM map (604 × 307 at 0.05 m, unknown space blocked) with every cell
   split into 3 × 3.
-Both read from ``../shared/benchmarks`` (skipped with a note when absent). Queries: seeded free cell
+Both read from ``../shared/benchmarks`` (skipped with a note when absent). ``--map FILE`` (repeatable) times
+these maps instead, as loaded (a ROS ``map_server`` YAML, a Moving AI ``.map``; queries in the map frame). Queries: seeded free cell
 centres at least ``--min-distance`` metres apart, both in the largest connected region. Each query is
 timed ``--repeat`` times per planner (median); printed are the per-query medians, the median of the
 ratios ``pyastar2d / manoa`` and the path lengths (pyastar2d cuts corners, manoa does not: its lengths
@@ -39,8 +40,12 @@ def upscale(grid: "manoa.GridMap", k: int, resolution: float) -> "manoa.GridMap"
     return manoa.GridMap.from_array(np.kron(a, np.ones((k, k), dtype=bool)).astype(bool), resolution=resolution)
 
 
-def maps():
+def maps(files=()):
     out = {}
+    if files:
+        for f in files:
+            out[Path(f).name] = lambda f=f: manoa.GridMap.load(str(f))
+        return out
     wh = SHARED / "movingai" / "warehouse-10-20-10-2-1.map"
     if wh.is_file():
         out["warehouse×13"] = lambda: upscale(manoa.GridMap.load(str(wh)), 13, 0.03)
@@ -84,7 +89,8 @@ def queries(grid, n, min_dist_m, seed=1, clearance=0.0):
     rows, cols = np.nonzero(region)
     rng = np.random.default_rng(seed)
     res, h = grid.resolution, grid.height
-    world = lambda rc: ((rc[1] + 0.5) * res, (h - 1 - rc[0] + 0.5) * res)  # noqa: E731
+    ox, oy = grid.origin
+    world = lambda rc: (ox + (rc[1] + 0.5) * res, oy + (h - 1 - rc[0] + 0.5) * res)  # noqa: E731
     out = []
     while len(out) < n:
         a, b = rng.integers(len(rows), size=2)
@@ -119,13 +125,15 @@ def main() -> None:
     ap.add_argument("--planners", default="theta,optimal",
                     help="manoa planners timed beside astar (comma-separated; ratios to astar per query)")
     ap.add_argument("--clearance", type=float, default=0.0, help="clearance (m) of every manoa planner")
+    ap.add_argument("--map", action="append", default=[], metavar="FILE",
+                    help="time this map instead of the built-in two (repeatable; queries in its map frame)")
     args = ap.parse_args()
     try:
         import pyastar2d
     except ImportError:
         pyastar2d = None
         print("pyastar2d is not installed (pip install pyastar2d): manoa only")
-    for name, make in maps().items():
+    for name, make in maps(args.map).items():
         grid = make()
         cells = grid.width * grid.height
         print(f"\n== {name}: {grid.width} × {grid.height} = {cells / 1e6:.2f} M cells at {grid.resolution} m, "

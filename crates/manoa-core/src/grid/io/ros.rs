@@ -6,6 +6,18 @@
 //! between unknown. manoa treats **unknown as blocked** (a robot should not plan through space
 //! it has not seen). The image's top row is the map's top row.
 //!
+//! `mode: scale` reads the same way (map_server scales the in-between values to 1–99; manoa,
+//! which has only free and blocked, blocks them as it blocks unknown). `mode: raw` takes each
+//! grey value `v` as the occupancy itself (map_server's raw mode; `negate` and the thresholds
+//! do not apply): `v < 100` is free and `v = 100` occupied — the reading of Nav2's static
+//! costmap layer with its defaults (`trinary_costmap`, `lethal_cost_threshold: 100`) — and any
+//! other value unknown, so blocked.
+//!
+//! Keys manoa does not read are ignored, as map_server ignores them (Nav2's own maps carry
+//! e.g. `map_type`), except one that looks like a misspelt key manoa reads (the same letters
+//! up to case, or at most two edits away): that is an error naming both, since the misspelt
+//! key's value would otherwise be silently lost.
+//!
 //! The YAML `origin` `[x, y, yaw]` is the map frame: `x, y` (the lower-left pixel's corner in
 //! the map frame) become [`GridMap::origin_m`], applied wherever a coordinate comes in or goes
 //! out (planning, scenarios, traces, plots), and are written back on save. A rotated map frame
@@ -31,6 +43,54 @@ pub struct RosMapMeta {
     pub occupied_thresh: f64,
     /// Occupancy probability below which a pixel is free.
     pub free_thresh: f64,
+    /// `mode`: how grey values become occupancy (default [`MapMode::Trinary`]).
+    pub mode: MapMode,
+}
+
+/// map_server's `mode` key: how a pixel's grey value becomes occupancy.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum MapMode {
+    /// Occupied above `occupied_thresh`, free below `free_thresh`, unknown between (blocked).
+    #[default]
+    Trinary,
+    /// As trinary for manoa: the in-between values, which map_server scales to 1–99, are
+    /// blocked like unknown.
+    Scale,
+    /// The grey value is the occupancy: below 100 free, 100 occupied, anything else unknown.
+    Raw,
+}
+
+/// The keys [`parse_yaml`] reads (any other is ignored unless it looks like one of these
+/// misspelt).
+pub const KEYS: [&str; 7] = [
+    "image",
+    "resolution",
+    "origin",
+    "negate",
+    "occupied_thresh",
+    "free_thresh",
+    "mode",
+];
+
+/// The key of [`KEYS`] that `key` looks like a misspelling of: the same up to case, or at most
+/// two single-character edits away (insertions, deletions, substitutions).
+fn misspelt(key: &str) -> Option<&'static str> {
+    let k: Vec<char> = key.to_lowercase().chars().collect();
+    KEYS.iter().copied().find(|known| {
+        let t: Vec<char> = known.chars().collect();
+        // Levenshtein distance, one row at a time
+        let mut row: Vec<usize> = (0..=t.len()).collect();
+        for (i, &a) in k.iter().enumerate() {
+            let mut prev = row[0];
+            row[0] = i + 1;
+            for (j, &b) in t.iter().enumerate() {
+                let cur = row[j + 1];
+                row[j + 1] = (prev + usize::from(a != b)).min(row[j] + 1).min(cur + 1);
+                prev = cur;
+            }
+        }
+        row[t.len()] <= 2
+    })
 }
 
 impl Default for RosMapMeta {
@@ -42,6 +102,7 @@ impl Default for RosMapMeta {
             negate: false,
             occupied_thresh: 0.65,
             free_thresh: 0.196,
+            mode: MapMode::Trinary,
         }
     }
 }
@@ -165,20 +226,32 @@ pub fn parse_yaml(text: &str, source: &str) -> Result<RosMapMeta> {
                 }
             }
             "mode" => {
-                if value != "trinary" {
+                meta.mode = match value {
+                    "trinary" => MapMode::Trinary,
+                    "scale" => MapMode::Scale,
+                    "raw" => MapMode::Raw,
+                    _ => {
+                        return Err(Error::parse(
+                            source,
+                            Some(line),
+                            format!(
+                                "`mode: {value}` is not a map_server mode (trinary, scale or raw)"
+                            ),
+                        ));
+                    }
+                };
+            }
+            _ => {
+                if let Some(known) = misspelt(key) {
                     return Err(Error::parse(
                         source,
                         Some(line),
-                        format!("`mode: {value}` is not supported (only trinary)"),
+                        format!(
+                            "unknown key `{key}` in a map_server YAML: did you mean `{known}`?"
+                        ),
                     ));
                 }
-            }
-            _ => {
-                return Err(Error::parse(
-                    source,
-                    Some(line),
-                    format!("unknown key `{key}` in a map_server YAML"),
-                ));
+                // not a key manoa reads (map_server ignores it too)
             }
         }
     }
@@ -198,12 +271,16 @@ pub fn parse_yaml(text: &str, source: &str) -> Result<RosMapMeta> {
     Ok(meta)
 }
 
-/// Occupancy of a grey image under the thresholds of `meta` (unknown counts as blocked).
+/// Occupancy of a grey image under the mode and thresholds of `meta` (unknown counts as
+/// blocked; see the module docs).
 pub fn image_to_map(img: &GreyImage, meta: &RosMapMeta) -> Result<GridMap> {
     let flags: Vec<bool> = img
         .pixels
         .iter()
         .map(|&g| {
+            if meta.mode == MapMode::Raw {
+                return g >= 100; // occupied (100) or unknown (anything above): blocked
+            }
             let p = if meta.negate {
                 g as f64 / 255.0
             } else {
@@ -293,11 +370,66 @@ mod tests {
                 .to_string()
                 .contains("missing key `image`")
         );
+        assert_eq!(
+            parse_yaml("image: a\nresolution: 1\noccupied_tresh: 0.5\n", "m.yaml")
+                .unwrap_err()
+                .to_string(),
+            "m.yaml:3: unknown key `occupied_tresh` in a map_server YAML: did you mean `occupied_thresh`?"
+        );
         assert!(
-            parse_yaml("image: a\nresolution: 1\nfoo: 2\n", "m.yaml")
+            parse_yaml("image: a\nResolution: 1\n", "m.yaml")
                 .unwrap_err()
                 .to_string()
-                .contains("m.yaml:3: unknown key `foo`")
+                .contains("did you mean `resolution`?")
         );
+        assert!(
+            parse_yaml("image: a\nresolution: 1\nmode: trinery\n", "m.yaml")
+                .unwrap_err()
+                .to_string()
+                .contains("m.yaml:3: `mode: trinery` is not a map_server mode")
+        );
+    }
+
+    #[test]
+    fn keys_map_server_ignores_are_ignored() {
+        // Nav2's own `nav2_system_tests/maps/map_circular.yaml` carries `map_type: occupancy`
+        let meta = parse_yaml(
+            "image: m.pgm\nresolution: 0.05\norigin: [-10.0, -10.0, 0.0]\nnegate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmap_type: occupancy\nfoo: 2\n",
+            "m.yaml",
+        )
+        .unwrap();
+        assert_eq!(meta.resolution, 0.05);
+        assert_eq!(meta.mode, MapMode::Trinary);
+    }
+
+    #[test]
+    fn scale_blocks_the_in_between_values_and_raw_reads_occupancy() {
+        // free, occupied, unknown grey (205), an in-between grey
+        let img = GreyImage {
+            width: 4,
+            height: 1,
+            pixels: vec![254, 0, 205, 180],
+        };
+        let scale = RosMapMeta {
+            mode: MapMode::Scale,
+            ..RosMapMeta::default()
+        };
+        let m = image_to_map(&img, &scale).unwrap();
+        let blocked: Vec<bool> = (0..4).map(|i| m.is_blocked(i, 0)).collect();
+        assert_eq!(blocked, [false, true, true, true]);
+        // raw: 0 and 99 free, 100 occupied, 254 unknown
+        let img = GreyImage {
+            width: 4,
+            height: 1,
+            pixels: vec![0, 99, 100, 254],
+        };
+        let raw = RosMapMeta {
+            mode: MapMode::Raw,
+            negate: true, // ignored in raw mode, as by map_server
+            ..RosMapMeta::default()
+        };
+        let m = image_to_map(&img, &raw).unwrap();
+        let blocked: Vec<bool> = (0..4).map(|i| m.is_blocked(i, 0)).collect();
+        assert_eq!(blocked, [false, false, true, true]);
     }
 }
