@@ -2,7 +2,9 @@
 //! (warehouse×13, depot×3; skipped when `../shared/benchmarks` is absent), in Rust alone:
 //! `cargo run --release -p manoa-core --example realmap_timing -- [queries] [clearance_m] [planners]`.
 //! Each query is timed 3 times per planner (median); the first `optimal` call on each map is
-//! printed separately (it builds the map's cached corner data).
+//! printed separately (it builds the map's cached corner data). With `MAP=FILE[,FILE…]` in the
+//! environment, those maps are timed instead, as loaded (queries in their map frame, at least
+//! 35 m apart or a third of the map's diagonal on smaller maps).
 use manoa_core::global::{AStar, GlobalPlanner, PlanRequest, PlanStatus, planner_by_name};
 use manoa_core::{GridMap, rng_from_seed};
 use std::time::Instant;
@@ -28,15 +30,33 @@ fn main() {
         .get(3)
         .map(|s| s.split(',').map(str::to_string).collect())
         .unwrap_or_else(|| vec!["astar".into(), "theta".into(), "optimal".into()]);
-    for (label, rel, k) in [
-        ("warehouse×13", "movingai/warehouse-10-20-10-2-1.map", 13),
-        ("depot×3", "ros/depot.yaml", 3),
-    ] {
-        let Ok(small) = manoa_core::grid::io::load(&shared(rel)) else {
-            println!("skipped {label}: {rel} is absent");
+    let builtin = [
+        (
+            "warehouse×13".to_string(),
+            shared("movingai/warehouse-10-20-10-2-1.map"),
+            13,
+        ),
+        ("depot×3".to_string(), shared("ros/depot.yaml"), 3),
+    ];
+    let maps: Vec<(String, std::path::PathBuf, usize)> = match std::env::var("MAP") {
+        Ok(list) => list
+            .split(',')
+            .map(|f| (f.to_string(), std::path::PathBuf::from(f), 1))
+            .collect(),
+        Err(_) => builtin.into_iter().collect(),
+    };
+    for (label, path, k) in maps {
+        let Ok(small) = manoa_core::grid::io::load(&path) else {
+            println!(
+                "skipped {label}: {} is absent or unreadable",
+                path.display()
+            );
             continue;
         };
-        let m = upscale(&small, k);
+        let m = if k == 1 { small } else { upscale(&small, k) };
+        let (res, [ox, oy]) = (m.resolution_m(), m.origin_m());
+        let diag_m = (m.width() as f64).hypot(m.height() as f64) * res;
+        let min_m = 35.0f64.min(diag_m / 3.0);
         let mut state = 12345u64;
         let mut next = || {
             state ^= state << 13;
@@ -55,11 +75,11 @@ fn main() {
                 (next() as usize % m.width()) as i64,
                 (next() as usize % m.height()) as i64,
             );
-            let d_m = ((a.0 - b.0) as f64).hypot((a.1 - b.1) as f64) * 0.03;
-            if m.is_blocked(a.0, a.1) || m.is_blocked(b.0, b.1) || d_m < 35.0 {
+            let d_m = ((a.0 - b.0) as f64).hypot((a.1 - b.1) as f64) * res;
+            if m.is_blocked(a.0, a.1) || m.is_blocked(b.0, b.1) || d_m < min_m {
                 continue;
             }
-            let w = |c: (i64, i64)| ((c.0 as f64 + 0.5) * 0.03, (c.1 as f64 + 0.5) * 0.03);
+            let w = |c: (i64, i64)| (ox + (c.0 as f64 + 0.5) * res, oy + (c.1 as f64 + 0.5) * res);
             let req = PlanRequest::new(w(a), w(b), clearance);
             let (sa, sb) = (w(a), w(b));
             if m.clearance_m(sa.0, sa.1) < clearance || m.clearance_m(sb.0, sb.1) < clearance {
