@@ -92,7 +92,10 @@ fn main() {
             }
         }
     }
+    let t_run = std::time::Instant::now();
     let (out, _) = run_episode(&mut world, None);
+    // (stderr: the outcome on stdout stays comparable between builds)
+    eprintln!("run {:.1} ms", t_run.elapsed().as_secs_f64() * 1e3);
     for (i, r) in out.robots.iter().enumerate() {
         let p = world.robots[i].state.position();
         println!(

@@ -453,3 +453,70 @@ fn clearance_from_the_distance_field_equals_the_square_scan() {
     }
     assert!(illegal < scan.len(), "some rollouts are admissible");
 }
+
+#[test]
+fn clearance_bounded_by_the_distance_transform_equals_the_full_sum_bit_for_bit() {
+    // a 0.03 m map with ragged walls (a SLAM map's: every row of a wall ends a cell or two off)
+    // and a speckled block, a robot in the aisle between, rollouts of every kind
+    let mut rng = manoa_core::rng_from_seed(23);
+    use rand::RngExt;
+    for trial in 0..6 {
+        let mut map = GridMap::new(200, 160, 0.03).unwrap();
+        for j in 0..160 {
+            let (a, b) = (60 + rng.random_range(0..3), 140 - rng.random_range(0..3));
+            for i in 0..a {
+                map.set_blocked(i, j, true);
+            }
+            for i in b..200 {
+                map.set_blocked(i, j, true);
+            }
+        }
+        for _ in 0..40 {
+            map.set_blocked(rng.random_range(90..110), rng.random_range(100..120), true);
+        }
+        let state = RobotState {
+            x_m: 2.3 + 0.02 * trial as f64,
+            y_m: 1.2,
+            theta_rad: 1.2 + 0.1 * trial as f64,
+            v_mps: 0.4,
+            omega_rps: 0.1,
+        };
+        let cmds: Vec<(f64, f64)> = (0..9)
+            .flat_map(|a| (0..9).map(move |b| (0.1 * a as f64, -0.8 + 0.2 * b as f64)))
+            .collect();
+        let mut rollouts = Rollouts::default();
+        rollouts.generate(&state, &cmds, 30, 0.1);
+        let prediction = Prediction::new(&map, &[], Predict::ConstantVelocity, 30, 0.1);
+        let ctx = LocalContext {
+            map: &map,
+            state,
+            limits: RobotLimits::default(),
+            interim_start_m: [2.3, 1.2],
+            interim_goal_m: [2.3, 4.0],
+            obstacles: &[],
+            prediction: &prediction,
+            rollouts: &rollouts,
+        };
+        let run = |bounds_rects: usize| {
+            let mut c = ClearanceCritic::new(2.0);
+            c.bounds_rects = bounds_rects;
+            c.prepare(&ctx);
+            let mut out = vec![Score::Value(f64::NAN); rollouts.len()];
+            c.score(&ctx, &mut out);
+            out
+        };
+        let (full, bounded) = (run(usize::MAX), run(0));
+        let mut values = 0;
+        for (a, b) in full.iter().zip(&bounded) {
+            match (a, b) {
+                (Score::Value(x), Score::Value(y)) => {
+                    assert_eq!(x.to_bits(), y.to_bits(), "trial {trial}: {x} vs {y}");
+                    values += 1;
+                }
+                (Score::Illegal(p), Score::Illegal(q)) => assert_eq!(p, q),
+                other => panic!("trial {trial} differs: {other:?}"),
+            }
+        }
+        assert!(values > 0, "some rollouts are admissible");
+    }
+}

@@ -240,6 +240,27 @@ impl DistanceField {
         self.cell_lower[j * self.width + i]
     }
 
+    /// Bounds on the clearance of the point `(gx, gy)` (grid units) from the distance transform,
+    /// two look-ups: `(lower, centre_d2)`, or `None` outside the map. `lower` is
+    /// [`DistanceField::cell_lower_bound`] (0 in a blocked cell); `centre_d2` the squared distance
+    /// from the point's cell centre to the nearest blocked centre (the outside counted as
+    /// blocked), of which [`DistanceField::upper_bound`] makes an upper bound on the clearance.
+    #[inline]
+    pub fn cell_bounds(&self, gx: f64, gy: f64) -> Option<(f64, f64)> {
+        let (i, j) = self.cell_of(gx, gy)?;
+        let k = j * self.width + i;
+        Some((self.cell_lower[k], self.centre_d2[k]))
+    }
+
+    /// An upper bound (grid units) on the clearance of any point of a cell whose centre is
+    /// `√centre_d2` from the nearest blocked centre: the point is within √2/2 of its cell's
+    /// centre, and that blocked square (or the border, before an outside square) is no farther
+    /// than its centre; with a little slack for rounding.
+    #[inline]
+    pub fn upper_bound(centre_d2: f64) -> f64 {
+        centre_d2.sqrt() + HALF_DIAG + 1e-9
+    }
+
     /// Exact clearance in grid units of the point `(gx, gy)` (grid units): the distance to the
     /// nearest blocked square or to the map border; 0 inside a blocked cell or outside the map.
     pub fn clearance(&self, map: &impl Cells, gx: f64, gy: f64) -> f64 {
@@ -255,28 +276,43 @@ impl DistanceField {
         if !(gx >= 0.0 && gy >= 0.0 && gx <= self.width as f64 && gy <= self.height as f64) {
             return None;
         }
+        // (both are ≥ 0 here, so truncation is the floor: `floor` is a libm call on some targets)
         Some((
-            (gx.floor() as usize).min(self.width - 1),
-            (gy.floor() as usize).min(self.height - 1),
+            (gx as usize).min(self.width - 1),
+            (gy as usize).min(self.height - 1),
         ))
     }
 
-    /// `min(clearance(gx, gy), cap)`, exact, in grid units; cheap when the point is far from
-    /// every obstacle (one look-up) or `cap` is small (a scan of the cells within `cap`).
+    /// `min(clearance(gx, gy), cap)`, exact, in grid units; one look-up when the point is far
+    /// from every obstacle, else a scan of the ring of cells where the nearest blocked square
+    /// can be.
+    ///
+    /// The ring, from the distance transform: with `d` the distance from the point's cell centre
+    /// to the nearest blocked centre (the outside counted as blocked), no blocked centre lies
+    /// within `d − √2/2` of the point (the point is within √2/2 of its cell's centre), so those
+    /// cells are skipped unread; and the nearest blocked square (or the border) is within
+    /// `d + √2/2`, so the scan stops there. The ring is a few cells wide, so a point far from
+    /// every obstacle costs a scan in proportion to its clearance, not to its square. The result
+    /// is the minimum over the same squares as a scan of the whole disc, bit for bit.
     pub fn clearance_capped(&self, map: &impl Cells, gx: f64, gy: f64, cap: f64) -> f64 {
         let Some((ci, cj)) = self.cell_of(gx, gy) else {
             return 0.0;
         };
+        let k = cj * self.width + ci;
         if map.is_blocked(ci as i64, cj as i64) {
             return 0.0; // inside (or on the boundary of) a blocked square
-        } else if self.cell_lower[cj * self.width + ci] >= cap {
+        } else if self.cell_lower[k] >= cap {
             return cap;
         }
         let border = gx
             .min(gy)
             .min(self.width as f64 - gx)
             .min(self.height as f64 - gy);
-        let mut best2 = border.min(cap).powi(2);
+        let dc = self.centre_d2[k].sqrt();
+        // (the slack keeps the nearest square strictly inside, rounding included)
+        let upper = dc + HALF_DIAG + 1e-9;
+        let inner = dc - HALF_DIAG - 1e-9;
+        let mut best2 = border.min(cap).min(upper).powi(2);
         let r = best2.sqrt();
         let i0 = ((gx - r).floor() as i64).max(0);
         let i1 = ((gx + r).ceil() as i64).min(self.width as i64) - 1;
@@ -294,9 +330,20 @@ impl DistanceField {
             if dy2 >= best2 {
                 continue;
             }
-            for i in i0..=i1 {
+            // the cells of this row whose centre is within `inner` of the point: free, skipped
+            let dyc = (j as f64 + 0.5) - gy;
+            let (skip_lo, skip_hi) = if inner > 0.0 && dyc * dyc < inner * inner {
+                let half = (inner * inner - dyc * dyc).sqrt() - 1e-9;
+                (
+                    (gx - half - 0.5).ceil() as i64,
+                    (gx + half - 0.5).floor() as i64,
+                )
+            } else {
+                (i1 + 1, i1)
+            };
+            let mut scan = |i: i64| {
                 if !map.is_blocked(i, j) {
-                    continue;
+                    return;
                 }
                 let dx = if gx < i as f64 {
                     i as f64 - gx
@@ -309,6 +356,57 @@ impl DistanceField {
                 if d2 < best2 {
                     best2 = d2;
                 }
+            };
+            if skip_lo > skip_hi {
+                (i0..=i1).for_each(&mut scan);
+            } else {
+                (i0..=i1.min(skip_lo - 1)).for_each(&mut scan);
+                ((skip_hi + 1).max(i0)..=i1).for_each(&mut scan);
+            }
+        }
+        best2.sqrt()
+    }
+
+    /// [`DistanceField::clearance_capped`] by a scan of every cell within the cap (the
+    /// reference of the tests).
+    #[cfg(test)]
+    fn clearance_capped_scan(&self, map: &impl Cells, gx: f64, gy: f64, cap: f64) -> f64 {
+        let Some((ci, cj)) = self.cell_of(gx, gy) else {
+            return 0.0;
+        };
+        if map.is_blocked(ci as i64, cj as i64) {
+            return 0.0;
+        }
+        let border = gx
+            .min(gy)
+            .min(self.width as f64 - gx)
+            .min(self.height as f64 - gy);
+        let mut best2 = border.min(cap).powi(2);
+        let r = best2.sqrt();
+        let i0 = ((gx - r).floor() as i64).max(0);
+        let i1 = ((gx + r).ceil() as i64).min(self.width as i64) - 1;
+        let j0 = ((gy - r).floor() as i64).max(0);
+        let j1 = ((gy + r).ceil() as i64).min(self.height as i64) - 1;
+        for j in j0..=j1 {
+            for i in i0..=i1 {
+                if !map.is_blocked(i, j) {
+                    continue;
+                }
+                let dx = if gx < i as f64 {
+                    i as f64 - gx
+                } else if gx > (i + 1) as f64 {
+                    gx - (i + 1) as f64
+                } else {
+                    0.0
+                };
+                let dy = if gy < j as f64 {
+                    j as f64 - gy
+                } else if gy > (j + 1) as f64 {
+                    gy - (j + 1) as f64
+                } else {
+                    0.0
+                };
+                best2 = best2.min(dx * dx + dy * dy);
             }
         }
         best2.sqrt()
@@ -325,6 +423,43 @@ mod tests {
         let dx = (x0 - x).max(0.0).max(x - x1 - 1.0);
         let dy = (y0 - y).max(0.0).max(y - y1 - 1.0);
         dx * dx + dy * dy
+    }
+
+    #[test]
+    fn ring_scan_gives_the_whole_disc_scans_clearance_bit_for_bit() {
+        let mut rng = crate::rng_from_seed(17);
+        for trial in 0..60 {
+            let (w, h) = (rng.random_range(1..40usize), rng.random_range(1..40usize));
+            let p = [0.02, 0.1, 0.3][trial % 3];
+            let m = GridMap::from_fn(w, h, 1.0, |_, _| rng.random_bool(p)).unwrap();
+            let f = m.distance_field();
+            for _ in 0..200 {
+                let (x, y) = (
+                    rng.random_range(-0.5..w as f64 + 0.5),
+                    rng.random_range(-0.5..h as f64 + 0.5),
+                );
+                // points on cell lines and corners too
+                let (x, y) = match rng.random_range(0..4) {
+                    0 => (x.round(), y),
+                    1 => (x, y.round()),
+                    2 => (x.round(), y.round()),
+                    _ => (x, y),
+                };
+                for cap in [0.3, 1.0, 2.5, 7.0, 1e9] {
+                    let ring = f.clearance_capped(&m, x, y, cap);
+                    let disc = f.clearance_capped_scan(&m, x, y, cap);
+                    assert_eq!(
+                        ring.to_bits(),
+                        disc.to_bits(),
+                        "{w}×{h} ({x}, {y}) cap {cap}"
+                    );
+                }
+                assert_eq!(
+                    f.clearance(&m, x, y).to_bits(),
+                    f.clearance_capped_scan(&m, x, y, 1e9).to_bits()
+                );
+            }
+        }
     }
 
     #[test]

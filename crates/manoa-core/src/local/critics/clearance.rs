@@ -39,6 +39,7 @@ use super::extension::Extension;
 use super::params::{CriticParams, positive};
 use super::moving_gap::{Discs, GapParams, PRUNE_SLACK_M, Scratch, lower_gaps, lt_min, min_of};
 use super::{Critic, CriticDef, Score};
+use crate::grid::DistanceField;
 use crate::local::context::{LocalContext, dist_fast};
 use std::sync::atomic::{AtomicBool, Ordering};
 
@@ -48,6 +49,12 @@ use std::sync::atomic::{AtomicBool, Ordering};
 /// rectangles (walls and blocks are a few rectangles at any resolution; a diagonal wall is one
 /// per cell). Both give the exact distance; the list is faster while it is short.
 pub const FIELD_CELLS: i64 = 1024;
+
+/// Rectangles near a rollout above which its poses are first bounded by the distance transform
+/// ([`crate::grid::DistanceField::cell_bounds`]) and only those that can count summed over the
+/// rectangles: the same gaps either way; below it the two look-ups a pose cost more than they
+/// save (a map of a few straight walls and blocks).
+pub const BOUNDS_RECTS: usize = 8;
 
 /// A flag a critic sets while scoring (`score` takes `&self`).
 #[derive(Debug, Default)]
@@ -108,6 +115,9 @@ pub struct ClearanceCritic {
     /// Boundary rectangles in the window above which the distance field is used (default
     /// [`FIELD_CELLS`]).
     pub field_cells: i64,
+    /// Rectangles near a rollout above which its poses are bounded by the distance transform
+    /// first (default [`BOUNDS_RECTS`]; the same scores at any value).
+    pub bounds_rects: usize,
     margin_m: f64,
     /// Per near obstacle (this cycle): swept box padded by `r + r_j + growth + cap` (the growth
     /// over the whole horizon) `[x_lo, x_hi, y_lo, y_hi]` and `r + r_j`.
@@ -176,6 +186,7 @@ impl ClearanceCritic {
             work: WorkCell::default(),
             use_field: false,
             field_cells: FIELD_CELLS,
+            bounds_rects: BOUNDS_RECTS,
             margin_m: 0.0,
             near_box: Vec::new(),
             discs: Discs::default(),
@@ -485,7 +496,36 @@ impl Critic for ClearanceCritic {
                 // d² ≥ fl((cap + r)²) gives √d² ≥ cap + r (√fl(a²) = a, √ monotone): the capped
                 // value without the square root
                 let (far, far2) = (cap + r, (cap + r) * (cap + r));
+                let capped = |d2: f64| if d2 >= far2 { far } else { lt_min(d2.sqrt(), far) } - r;
+                // With many rectangles near, the distance transform's bounds first (two look-ups
+                // a pose): `upper`, the smallest upper bound, is at least the rollout's smallest
+                // static distance, so the limit below computed from it is at least the one
+                // computed from the exact minimum; a pose whose lower bound clears it gets the
+                // cap there, as it would below (its exact distance is above either limit), and
+                // is left out of the sum over the rectangles (∞ here). Every gap is the same,
+                // bit for bit, with or without (on a SLAM map's ragged walls: about a third of
+                // the poses summed).
+                let pre = if rel_sq.len() > self.bounds_rects {
+                    let field = map.distance_field();
+                    let inv = 1.0 / res;
+                    let mut near2 = f64::INFINITY;
+                    // (the lower bounds wait in `sd2`)
+                    for ((d, &x), &y) in sd2.iter_mut().zip(xs).zip(ys) {
+                        let (lb, c2) = field.cell_bounds(x * inv, y * inv).unwrap_or((0.0, 0.0));
+                        near2 = lt_min(near2, c2);
+                        *d = lb * res;
+                    }
+                    let upper = DistanceField::upper_bound(near2) * res;
+                    lt_max(lt_min(upper, far) - r, gp.floor_m) + r + PRUNE_SLACK_M + 1e-9
+                } else {
+                    sd2.fill(0.0);
+                    f64::INFINITY
+                };
                 for ((d, &x), &y) in sd2.iter_mut().zip(xs).zip(ys) {
+                    if *d > pre {
+                        *d = f64::INFINITY;
+                        continue;
+                    }
                     let border = lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
                     *d = rect_d2(border * border, rel_sq, x, y, res);
                     if *d == 0.0 {
@@ -497,7 +537,6 @@ impl Critic for ClearanceCritic {
                 // smallest static gap and the margin floor (the same argument as for the discs,
                 // `moving_gap`: a larger gap is never the minimum, a contact or a touch); the
                 // cap elsewhere (at least the exact gap, so it changes no verdict)
-                let capped = |d2: f64| if d2 >= far2 { far } else { lt_min(d2.sqrt(), far) } - r;
                 let low = sd2[..k0].iter().fold(f64::INFINITY, |a, &d| lt_min(a, d));
                 let lim = lt_max(capped(low), gp.floor_m) + r + PRUNE_SLACK_M;
                 let lim2 = lim * lim;
