@@ -56,6 +56,9 @@ pub const FIELD_CELLS: i64 = 1024;
 /// save (a map of a few straight walls and blocks).
 pub const BOUNDS_RECTS: usize = 8;
 
+/// Poses per block of the bounded sum ([`BOUNDS_RECTS`]): each block reads the rectangles near it.
+const BOUND_BLOCK: usize = 8;
+
 /// A flag a critic sets while scoring (`score` takes `&self`).
 #[derive(Debug, Default)]
 struct Flag(AtomicBool);
@@ -75,6 +78,10 @@ struct Work {
     rel_sq: Vec<[f64; 4]>,
     gap: Vec<f64>,
     sd2: Vec<f64>,
+    /// Per pose: the distance transform's upper bound on its static distance, capped, m.
+    ub: Vec<f64>,
+    /// The rectangles near one block of poses.
+    blk: Vec<[f64; 4]>,
     scratch: Scratch,
     /// The discs near each group's box, and whether this call has found them yet.
     group_rel: Vec<Vec<usize>>,
@@ -401,6 +408,8 @@ impl Critic for ClearanceCritic {
             rel_sq,
             gap,
             sd2,
+            ub,
+            blk,
             scratch,
             group_rel,
             group_done,
@@ -505,32 +514,76 @@ impl Critic for ClearanceCritic {
                 // is left out of the sum over the rectangles (∞ here). Every gap is the same,
                 // bit for bit, with or without (on a SLAM map's ragged walls: about a third of
                 // the poses summed).
-                let pre = if rel_sq.len() > self.bounds_rects {
+                if rel_sq.len() > self.bounds_rects {
                     let field = map.distance_field();
                     let inv = 1.0 / res;
                     let mut near2 = f64::INFINITY;
+                    ub.resize(k0, 0.0);
                     // (the lower bounds wait in `sd2`)
-                    for ((d, &x), &y) in sd2.iter_mut().zip(xs).zip(ys) {
+                    for (((d, u), &x), &y) in sd2.iter_mut().zip(ub.iter_mut()).zip(xs).zip(ys) {
                         let (lb, c2) = field.cell_bounds(x * inv, y * inv).unwrap_or((0.0, 0.0));
                         near2 = lt_min(near2, c2);
                         *d = lb * res;
+                        *u = lt_min(DistanceField::upper_bound(c2) * res, far);
                     }
                     let upper = DistanceField::upper_bound(near2) * res;
-                    lt_max(lt_min(upper, far) - r, gp.floor_m) + r + PRUNE_SLACK_M + 1e-9
-                } else {
-                    sd2.fill(0.0);
-                    f64::INFINITY
-                };
-                for ((d, &x), &y) in sd2.iter_mut().zip(xs).zip(ys) {
-                    if *d > pre {
-                        *d = f64::INFINITY;
-                        continue;
+                    let pre = lt_max(lt_min(upper, far) - r, gp.floor_m) + r + PRUNE_SLACK_M + 1e-9;
+                    // by blocks of poses: the poses that can count, summed over the rectangles
+                    // within their upper bounds of the block's box (every rectangle that can be
+                    // a pose's nearest within the cap; beyond the cap every sum gives the cap)
+                    for b in (0..k0).step_by(BOUND_BLOCK) {
+                        let e = (b + BOUND_BLOCK).min(k0);
+                        let mut bb = [
+                            f64::INFINITY,
+                            f64::INFINITY,
+                            f64::NEG_INFINITY,
+                            f64::NEG_INFINITY,
+                        ];
+                        let mut rho = f64::NEG_INFINITY;
+                        for k in b..e {
+                            if sd2[k] > pre {
+                                sd2[k] = f64::INFINITY;
+                                continue;
+                            }
+                            bb = [
+                                lt_min(bb[0], xs[k]),
+                                lt_min(bb[1], ys[k]),
+                                lt_max(bb[2], xs[k]),
+                                lt_max(bb[3], ys[k]),
+                            ];
+                            rho = lt_max(rho, ub[k]);
+                        }
+                        if rho < 0.0 {
+                            continue; // no pose of the block can count
+                        }
+                        let reach2 = (rho + 1e-9) * (rho + 1e-9);
+                        blk.clear();
+                        blk.extend(rel_sq.iter().copied().filter(|sq| {
+                            let dx = lt_max(lt_max(sq[0] - bb[2], bb[0] - sq[2] - res), 0.0);
+                            let dy = lt_max(lt_max(sq[1] - bb[3], bb[1] - sq[3] - res), 0.0);
+                            dx * dx + dy * dy <= reach2
+                        }));
+                        for k in b..e {
+                            if sd2[k] == f64::INFINITY {
+                                continue;
+                            }
+                            let (x, y) = (xs[k], ys[k]);
+                            let border = lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
+                            sd2[k] = rect_d2(border * border, blk, x, y, res);
+                            if sd2[k] == 0.0 {
+                                // inside (or on) a blocked square: the boundary squares, as ever
+                                sd2[k] = rect_d2(border * border, &self.ring, x, y, res);
+                            }
+                        }
                     }
-                    let border = lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
-                    *d = rect_d2(border * border, rel_sq, x, y, res);
-                    if *d == 0.0 {
-                        // inside (or on) a blocked square: the boundary squares, as ever
-                        *d = rect_d2(border * border, &self.ring, x, y, res);
+                } else {
+                    for ((d, &x), &y) in sd2.iter_mut().zip(xs).zip(ys) {
+                        let border = lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
+                        *d = rect_d2(border * border, rel_sq, x, y, res);
+                        if *d == 0.0 {
+                            // inside (or on) a blocked square: the boundary squares, as ever
+                            *d = rect_d2(border * border, &self.ring, x, y, res);
+                        }
                     }
                 }
                 // the exact gap where it can count: at or below the larger of the rollout's
