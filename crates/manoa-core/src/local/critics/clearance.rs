@@ -85,6 +85,8 @@ struct Work {
     scratch: Scratch,
     /// The discs near each group's box, and whether this call has found them yet.
     group_rel: Vec<Vec<usize>>,
+    /// The blocked rectangles near each group's box (found with its discs).
+    group_sq: Vec<Vec<[f64; 4]>>,
     group_done: Vec<bool>,
     tiers: Vec<(f64, f64, f64)>,
 }
@@ -412,6 +414,7 @@ impl Critic for ClearanceCritic {
             blk,
             scratch,
             group_rel,
+            group_sq,
             group_done,
             tiers,
         } = &mut *work;
@@ -425,6 +428,7 @@ impl Critic for ClearanceCritic {
         let groups = self.ext.groups.len();
         if group_rel.len() < groups {
             group_rel.resize_with(groups, Vec::new);
+            group_sq.resize_with(groups, Vec::new);
         }
         group_done.clear();
         group_done.resize(groups, false);
@@ -458,6 +462,13 @@ impl Critic for ClearanceCritic {
                         .copied()
                         .filter(|&j| meets(&self.near_box[j].0, &gb)),
                 );
+                group_sq[g].clear();
+                group_sq[g].extend(
+                    self.squares
+                        .iter()
+                        .copied()
+                        .filter(|sq| square_near(sq, &gb, r + cap, res)),
+                );
                 group_done[g] = true;
             }
             // (kept without a branch per disc: whether a box meets is unpredictable)
@@ -468,17 +479,15 @@ impl Critic for ClearanceCritic {
                 n += usize::from(meets(&self.near_box[j].0, &bb));
             }
             rel.truncate(n);
+            // the blocked rectangles near this rollout's box, from its group's (the same ones in
+            // the same order as from all: the group's box holds the rollout's)
             rel_sq.clear();
-            let pad = r + cap;
-            for sq in &self.squares {
-                if sq[2] + res + pad >= bb[0]
-                    && sq[0] - pad <= bb[2]
-                    && sq[3] + res + pad >= bb[1]
-                    && sq[1] - pad <= bb[3]
-                {
-                    rel_sq.push(*sq);
-                }
-            }
+            rel_sq.extend(
+                group_sq[g]
+                    .iter()
+                    .copied()
+                    .filter(|sq| square_near(sq, &bb, r + cap, res)),
+            );
             let (xs, ys) = (&px[..k0], &py[..k0]);
             gap[k0..].fill(cap);
             // static gap: exact distance to the border and the nearby blocked squares
@@ -676,6 +685,16 @@ impl Critic for ClearanceCritic {
             keep_latest_tier(out, tiers, brake_s, self.tier_tolerance_s, self.cap_m);
         }
     }
+}
+
+/// Whether blocked rectangle `sq` (`[x_lo, y_lo, x_hi − res, y_hi − res]`, m) comes within `pad`
+/// of box `bb` (`[x_min, y_min, x_max, y_max]`) along each axis.
+#[inline]
+fn square_near(sq: &[f64; 4], bb: &[f64; 4], pad: f64, res: f64) -> bool {
+    (sq[2] + res + pad >= bb[0])
+        & (sq[0] - pad <= bb[2])
+        & (sq[3] + res + pad >= bb[1])
+        & (sq[1] - pad <= bb[3])
 }
 
 /// Whether a padded disc box `[x_lo, x_hi, y_lo, y_hi]` meets a box `[x_min, y_min, x_max, y_max]`.
