@@ -267,8 +267,19 @@ def check_trace(source: Union[str, os.PathLike, Iterable[str]]) -> List[Dict[str
     rows = mp["rows"]
     if len(rows) != h or any(len(r) != w for r in rows):
         raise Error("trace header: map rows do not match width × height")
-    blocked = [(i, h - 1 - jt) for jt, r in enumerate(rows) for i, c in enumerate(r) if c != "."]
-    cells = np.array(blocked, dtype=float).reshape(-1, 2) * res  # lower-left corners
+    # blocked[j, i], row 0 at the bottom; a disc whose centre is in a free cell and that touches a
+    # blocked square touches one on the blocked region's boundary (a blocked cell with a free or
+    # outside 4-neighbour): only those are measured, near each chunk of steps
+    blocked = np.array([[c != "." for c in r] for r in reversed(rows)], dtype=bool).reshape(h, w)
+    open_nb = np.zeros_like(blocked)
+    open_nb[1:, :] |= ~blocked[:-1, :]
+    open_nb[:-1, :] |= ~blocked[1:, :]
+    open_nb[:, 1:] |= ~blocked[:, :-1]
+    open_nb[:, :-1] |= ~blocked[:, 1:]
+    if h and w:
+        open_nb[[0, -1], :] = True
+        open_nb[:, [0, -1]] = True
+    boundary = blocked & open_nb
     n = len(steps[0]["robots"]) if steps else 0
     pos = np.array([[r[:2] for r in s["robots"]] for s in steps], dtype=float).reshape(len(steps), n, 2)
     active = np.array([s.get("active") or [True] * n for s in steps], dtype=bool).reshape(len(steps), n)
@@ -277,10 +288,26 @@ def check_trace(source: Union[str, os.PathLike, Iterable[str]]) -> List[Dict[str
         r = _radius(head["robot_radius_m"], i)
         p = pos[:, i, :]
         hit = (p[:, 0] - r <= 0) | (p[:, 1] - r <= 0) | (p[:, 0] + r >= w * res) | (p[:, 1] + r >= h * res)
-        if len(cells):
-            dx = np.maximum(np.maximum(cells[None, :, 0] - p[:, None, 0], 0.0), p[:, None, 0] - cells[None, :, 0] - res)
-            dy = np.maximum(np.maximum(cells[None, :, 1] - p[:, None, 1], 0.0), p[:, None, 1] - cells[None, :, 1] - res)
-            hit |= (np.hypot(dx, dy) <= r).any(axis=1)
+        inside = ~hit
+        ci = np.clip(np.floor(p[:, 0] / res).astype(int), 0, max(w - 1, 0))
+        cj = np.clip(np.floor(p[:, 1] / res).astype(int), 0, max(h - 1, 0))
+        if h and w:
+            hit[inside] |= blocked[cj[inside], ci[inside]]  # the centre in a blocked square
+        for k0 in range(0, len(p), 256):
+            q = p[k0:k0 + 256]
+            lo = np.floor((q.min(axis=0) - r) / res).astype(int) - 1
+            hi = np.floor((q.max(axis=0) + r) / res).astype(int) + 1
+            i0, j0 = max(lo[0], 0), max(lo[1], 0)
+            i1, j1 = min(hi[0], w - 1), min(hi[1], h - 1)
+            if i0 > i1 or j0 > j1:
+                continue
+            jj, ii = np.nonzero(boundary[j0:j1 + 1, i0:i1 + 1])
+            if not len(ii):
+                continue
+            cells = np.stack([ii + i0, jj + j0], axis=1).astype(float) * res  # lower-left corners
+            dx = np.maximum(np.maximum(cells[None, :, 0] - q[:, None, 0], 0.0), q[:, None, 0] - cells[None, :, 0] - res)
+            dy = np.maximum(np.maximum(cells[None, :, 1] - q[:, None, 1], 0.0), q[:, None, 1] - cells[None, :, 1] - res)
+            hit[k0:k0 + 256] |= (np.hypot(dx, dy) <= r).any(axis=1)
         for k, s in enumerate(steps):
             if hit[k] or not active[k, i]:
                 continue

@@ -1,0 +1,127 @@
+"""Fleets on real maps: N robots with seeded start–goal pairs on a map as loaded (a ROS ``map_server`` YAML in
+its map frame, a Moving AI ``.map``), prioritized coordination on Theta* guides, each run checked by the
+independent trace checker; the CPU of a robot-step from ``wall_ms`` (the simulation alone) and the planning
+before the run (``global_ms``).
+
+    python bench/fleet_realmap.py --map FILE [--map FILE …] [--robots 8] [--runs 3] [--planner idwa-plus]
+                                  [--radius 0.25] [--seed 0] [--out DIR]
+
+Nothing ships with manoa: Nav2's ``warehouse.yaml`` (``nav2_bringup/maps``) or ``../shared/benchmarks/ros/depot.yaml``
+are the kind of map meant. Each run ``t`` draws its robots from ``numpy.random.default_rng([seed, t])``: starts
+and goals in the free cells' box, each keeping ``radius + 0.2`` m from every blocked cell, starts (and goals)
+at least 1.5 m apart, a start at least a quarter of the box's shorter side from its goal and joined to it by an
+``astar`` path at the robot's radius; headings along the straight line to the goal. The time limit is the
+longest start–goal distance at 0.1 m/s plus 60 s. Prints per map: runs with every robot home without contact,
+robots home, the mean makespan of those runs, µs per robot-step and the failed runs' statuses.
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+import sys
+import tempfile
+import time
+from pathlib import Path
+
+import numpy as np
+
+import manoa
+from manoa.experiments.events import home_and_contacts
+from manoa.scenario import parse_scenario
+
+
+def free_box(grid):
+    rows, cols = np.nonzero(~grid.to_array())  # row 0 is the top row
+    ox, oy, res, h = *grid.origin, grid.resolution, grid.height
+    return (ox + cols.min() * res, oy + (h - 1 - rows.max()) * res,
+            ox + (cols.max() + 1) * res, oy + (h - rows.min()) * res)
+
+
+def robots_for(grid, n, radius, rng):
+    x0, y0, x1, y1 = free_box(grid)
+    min_run = min(x1 - x0, y1 - y0) / 4
+    keep = radius + 0.2
+
+    def point():
+        for _ in range(100_000):
+            p = (round(float(rng.uniform(x0, x1)), 3), round(float(rng.uniform(y0, y1)), 3))
+            if grid.clearance(*p) >= keep:
+                return p
+        raise SystemExit("no free point keeps the clearance on this map")
+
+    starts, goals = [], []
+    tries = 0
+    while len(starts) < n:
+        tries += 1
+        if tries > 20_000:
+            raise SystemExit(f"found only {len(starts)} of {n} robots' start–goal pairs")
+        s, g = point(), point()
+        if math.dist(s, g) < min_run:
+            continue
+        if any(math.dist(s, q) < 1.5 for q in starts) or any(math.dist(g, q) < 1.5 for q in goals):
+            continue
+        if manoa.plan(grid, s, g, planner="astar", clearance=radius).status != "ok":
+            continue
+        starts.append(s)
+        goals.append(g)
+    return list(zip(starts, goals))
+
+
+def scenario_text(map_path, pairs, planner, radius, limit):
+    lines = [f"map: {map_path}", "robots:"]
+    for s, g in pairs:
+        yaw = math.atan2(g[1] - s[1], g[0] - s[0])
+        lines.append(f"  - {{start: [{s[0]}, {s[1]}, {yaw:.4f}], goal: [{g[0]}, {g[1]}], radius_m: {radius}}}")
+    lines += [f"planner: {{name: {planner}}}", "global_planner: {name: theta}", "coordination: {}",
+              f"sim: {{max_time_s: {limit}}}"]
+    return "\n".join(lines) + "\n"
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--map", action="append", required=True, metavar="FILE")
+    ap.add_argument("--robots", type=int, default=8)
+    ap.add_argument("--runs", type=int, default=3)
+    ap.add_argument("--planner", default="idwa-plus")
+    ap.add_argument("--radius", type=float, default=0.25, help="robot radius, m")
+    ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--out", default=None, help="folder for the scenarios and traces (default: a temp dir)")
+    a = ap.parse_args(argv)
+    out = Path(a.out or tempfile.mkdtemp(prefix="fleet-realmap-"))
+    out.mkdir(parents=True, exist_ok=True)
+    for path in a.map:
+        mp = Path(path).resolve()
+        grid = manoa.GridMap.load(str(mp))
+        all_home, home_sum, total, makespans, fails = 0, 0, 0, [], []
+        wall_ms, robot_steps, global_ms, t0 = 0.0, 0, 0.0, time.time()
+        for t in range(a.runs):
+            pairs = robots_for(grid, a.robots, a.radius, np.random.default_rng([a.seed, t]))
+            limit = round(max(math.dist(s, g) for s, g in pairs) / 0.1 + 60)
+            text = scenario_text(mp, pairs, a.planner, a.radius, limit)
+            (out / f"{mp.stem}-{t}.yaml").write_text(text)
+            r = manoa.simulate(parse_scenario(text, source=f"{mp.stem}-{t}", base_dir=out), trace=True)
+            tp = out / f"{mp.stem}-{t}-{a.planner}.jsonl"
+            tp.write_text("\n".join(r.trace_lines) + "\n")
+            wall_ms += r.wall_ms
+            robot_steps += r.robot_steps
+            global_ms += r.global_ms
+            home, contacts = home_and_contacts(tp)
+            ok = home == len(pairs) and contacts == 0
+            all_home += ok
+            home_sum += home
+            total += len(pairs)
+            if ok:
+                makespans.append(max(x.moving_time_s for x in r.robots))
+            else:
+                fails.append((t, [x.status for x in r.robots]))
+        mk = sum(makespans) / len(makespans) if makespans else math.nan
+        print(f"{mp.name} ({grid.width} × {grid.height} at {grid.resolution} m) {a.robots} robots, {a.planner}: "
+              f"runs all home {all_home}/{a.runs}  robots {home_sum}/{total}  makespan {mk:.1f} s  "
+              f"{1e3 * wall_ms / max(robot_steps, 1):.0f} µs/robot-step (wall_ms)  planning {global_ms / a.runs:.0f} ms "
+              f"a run  {time.time() - t0:.0f} s  failed {fails}", flush=True)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
