@@ -78,7 +78,8 @@ struct Work {
     rel_sq: Vec<[f64; 4]>,
     gap: Vec<f64>,
     sd2: Vec<f64>,
-    /// Per pose: the distance transform's upper bound on its static distance, capped, m.
+    /// Per pose: the squared distance from its cell's centre to the nearest blocked centre
+    /// ([`crate::grid::DistanceField::cell_bounds`]), grid units².
     ub: Vec<f64>,
     /// The rectangles near one block of poses.
     blk: Vec<[f64; 4]>,
@@ -533,7 +534,7 @@ impl Critic for ClearanceCritic {
                         let (lb, c2) = field.cell_bounds(x * inv, y * inv).unwrap_or((0.0, 0.0));
                         near2 = lt_min(near2, c2);
                         *d = lb * res;
-                        *u = lt_min(DistanceField::upper_bound(c2) * res, far);
+                        *u = c2;
                     }
                     let upper = DistanceField::upper_bound(near2) * res;
                     let pre = lt_max(lt_min(upper, far) - r, gp.floor_m) + r + PRUNE_SLACK_M + 1e-9;
@@ -548,7 +549,7 @@ impl Critic for ClearanceCritic {
                             f64::NEG_INFINITY,
                             f64::NEG_INFINITY,
                         ];
-                        let mut rho = f64::NEG_INFINITY;
+                        let mut c2_max = f64::NEG_INFINITY;
                         for k in b..e {
                             if sd2[k] > pre {
                                 sd2[k] = f64::INFINITY;
@@ -560,11 +561,14 @@ impl Critic for ClearanceCritic {
                                 lt_max(bb[2], xs[k]),
                                 lt_max(bb[3], ys[k]),
                             ];
-                            rho = lt_max(rho, ub[k]);
+                            c2_max = lt_max(c2_max, ub[k]);
                         }
-                        if rho < 0.0 {
+                        if c2_max < 0.0 {
                             continue; // no pose of the block can count
                         }
+                        // the largest of the block's upper bounds (one square root: the bound
+                        // grows with the centre distance), capped
+                        let rho = lt_min(DistanceField::upper_bound(c2_max) * res, far);
                         let reach2 = (rho + 1e-9) * (rho + 1e-9);
                         blk.clear();
                         blk.extend(rel_sq.iter().copied().filter(|sq| {
