@@ -36,11 +36,9 @@ from pathlib import Path
 
 import numpy as np
 
-import manoa
+from _fleet_common import Tally
 from manoa import _native
 from manoa.experiments import fleet_scenes as fs
-from manoa.experiments.events import home_and_contacts
-from manoa.scenario import parse_scenario
 
 
 def circle(n, rng):
@@ -134,8 +132,7 @@ def main(argv=None) -> int:
     out = Path(a.out or tempfile.mkdtemp(prefix="fleet-heldout-"))
     out.mkdir(parents=True, exist_ok=True)
     for kind in a.kinds.split(","):
-        all_home, home_sum, total, makespans, fails, t0 = 0, 0, 0, [], [], time.time()
-        wall_ms, robot_steps = 0.0, 0
+        tally, t0 = Tally(), time.time()
         for t in range(a.offset, a.offset + a.runs):
             rng = random.Random(sum(map(ord, kind)) * 1000 + t)
             blocked, res, robots = KINDS[kind](rng)
@@ -145,24 +142,10 @@ def main(argv=None) -> int:
             limit = None if a.default_time else min(600, round(longest / 0.1 + 60))
             text = scenario_text(mp.name, robots, a.planner, a.coordination, a.obstacles, t, limit, a.window, a.theta)
             (out / f"{kind}-{t}-scenario.yaml").write_text(text)
-            r = manoa.simulate(parse_scenario(text, source=f"{kind}-{t}", base_dir=out), trace=True)
-            tp = out / f"{kind}-{t}-{a.planner}.jsonl"
-            tp.write_text("\n".join(r.trace_lines) + "\n")
-            wall_ms += r.wall_ms
-            robot_steps += r.robot_steps
-            home, contacts = home_and_contacts(tp)
-            ok = home == len(robots) and contacts == 0
-            all_home += ok
-            home_sum += home
-            total += len(robots)
-            if ok:
-                makespans.append(max(x.moving_time_s for x in r.robots))
-            else:
-                fails.append((t, [x.status for x in r.robots]))
-        mk = sum(makespans) / len(makespans) if makespans else math.nan
-        print(f"{kind:9s} {a.planner:9s} runs all home {all_home}/{a.runs}  robots {home_sum}/{total}  "
-              f"makespan {mk:.1f} s  {1e3 * wall_ms / max(robot_steps, 1):.0f} µs/robot-step (wall_ms)  "
-              f"{time.time() - t0:.0f} s  failed {fails}", flush=True)
+            tally.run(text, f"{kind}-{t}", out, out / f"{kind}-{t}-{a.planner}.jsonl", t)
+        print(f"{kind:9s} {a.planner:9s} runs all home {tally.all_home}/{a.runs}  robots {tally.home}/{tally.robots}  "
+              f"makespan {tally.makespan_s:.1f} s  {tally.us_per_robot_step:.0f} µs/robot-step (wall_ms)  "
+              f"{time.time() - t0:.0f} s  failed {tally.fails}", flush=True)
     return 0
 
 

@@ -27,8 +27,7 @@ from pathlib import Path
 import numpy as np
 
 import manoa
-from manoa.experiments.events import home_and_contacts
-from manoa.scenario import parse_scenario
+from _fleet_common import Tally
 
 
 def free_box(grid):
@@ -93,33 +92,18 @@ def main(argv=None) -> int:
     for path in a.map:
         mp = Path(path).resolve()
         grid = manoa.GridMap.load(str(mp))
-        all_home, home_sum, total, makespans, fails = 0, 0, 0, [], []
-        wall_ms, robot_steps, global_ms, t0 = 0.0, 0, 0.0, time.time()
+        tally, t0 = Tally(), time.time()
         for t in range(a.runs):
             pairs = robots_for(grid, a.robots, a.radius, np.random.default_rng([a.seed, t]))
             limit = round(max(math.dist(s, g) for s, g in pairs) / 0.1 + 60)
             text = scenario_text(mp, pairs, a.planner, a.radius, limit)
             (out / f"{mp.stem}-{t}.yaml").write_text(text)
-            r = manoa.simulate(parse_scenario(text, source=f"{mp.stem}-{t}", base_dir=out), trace=True)
-            tp = out / f"{mp.stem}-{t}-{a.planner}.jsonl"
-            tp.write_text("\n".join(r.trace_lines) + "\n")
-            wall_ms += r.wall_ms
-            robot_steps += r.robot_steps
-            global_ms += r.global_ms
-            home, contacts = home_and_contacts(tp)
-            ok = home == len(pairs) and contacts == 0
-            all_home += ok
-            home_sum += home
-            total += len(pairs)
-            if ok:
-                makespans.append(max(x.moving_time_s for x in r.robots))
-            else:
-                fails.append((t, [x.status for x in r.robots]))
-        mk = sum(makespans) / len(makespans) if makespans else math.nan
+            tally.run(text, f"{mp.stem}-{t}", out, out / f"{mp.stem}-{t}-{a.planner}.jsonl", t)
         print(f"{mp.name} ({grid.width} × {grid.height} at {grid.resolution} m) {a.robots} robots, {a.planner}: "
-              f"runs all home {all_home}/{a.runs}  robots {home_sum}/{total}  makespan {mk:.1f} s  "
-              f"{1e3 * wall_ms / max(robot_steps, 1):.0f} µs/robot-step (wall_ms)  planning {global_ms / a.runs:.0f} ms "
-              f"a run  {time.time() - t0:.0f} s  failed {fails}", flush=True)
+              f"runs all home {tally.all_home}/{a.runs}  robots {tally.home}/{tally.robots}  "
+              f"makespan {tally.makespan_s:.1f} s  {tally.us_per_robot_step:.0f} µs/robot-step (wall_ms)  "
+              f"planning {tally.global_ms / a.runs:.0f} ms a run  {time.time() - t0:.0f} s  failed {tally.fails}",
+              flush=True)
     return 0
 
 

@@ -401,6 +401,36 @@ fn reflection_prediction_matches_the_simulator() {
     close(val(s.score(&mut c)[0]), want);
 }
 
+/// The clearance critic's scores (cap 2 m, set up by `configure`) of rollouts of `cmds` (3 s at
+/// 0.1 s) from `state` towards `goal`, with no moving obstacles.
+fn clearance_scores(
+    map: &GridMap,
+    state: RobotState,
+    goal: [f64; 2],
+    cmds: &[(f64, f64)],
+    configure: impl Fn(&mut ClearanceCritic),
+) -> Vec<Score> {
+    let mut rollouts = Rollouts::default();
+    rollouts.generate(&state, cmds, 30, 0.1);
+    let prediction = Prediction::new(map, &[], Predict::ConstantVelocity, 30, 0.1);
+    let ctx = LocalContext {
+        map,
+        state,
+        limits: RobotLimits::default(),
+        interim_start_m: [state.x_m, state.y_m],
+        interim_goal_m: goal,
+        obstacles: &[],
+        prediction: &prediction,
+        rollouts: &rollouts,
+    };
+    let mut c = ClearanceCritic::new(2.0);
+    configure(&mut c);
+    c.prepare(&ctx);
+    let mut out = vec![Score::Value(f64::NAN); rollouts.len()];
+    c.score(&ctx, &mut out);
+    out
+}
+
 #[test]
 fn clearance_from_the_distance_field_equals_the_square_scan() {
     // a 0.1 m map with walls and blocks near the robot, rollouts of every kind
@@ -421,26 +451,10 @@ fn clearance_from_the_distance_field_equals_the_square_scan() {
     let cmds: Vec<(f64, f64)> = (0..9)
         .flat_map(|a| (0..7).map(move |b| (0.1 * a as f64, -0.6 + 0.2 * b as f64)))
         .collect();
-    let mut rollouts = Rollouts::default();
-    rollouts.generate(&state, &cmds, 30, 0.1);
-    let prediction = Prediction::new(&map, &[], Predict::ConstantVelocity, 30, 0.1);
-    let ctx = LocalContext {
-        map: &map,
-        state,
-        limits: RobotLimits::default(),
-        interim_start_m: [4.0, 4.1],
-        interim_goal_m: [9.0, 4.1],
-        obstacles: &[],
-        prediction: &prediction,
-        rollouts: &rollouts,
-    };
     let run = |field_cells: i64| {
-        let mut c = ClearanceCritic::new(2.0);
-        c.field_cells = field_cells;
-        c.prepare(&ctx);
-        let mut out = vec![Score::Value(f64::NAN); rollouts.len()];
-        c.score(&ctx, &mut out);
-        out
+        clearance_scores(&map, state, [9.0, 4.1], &cmds, |c| {
+            c.field_cells = field_cells
+        })
     };
     let (scan, field) = (run(i64::MAX), run(0));
     let mut illegal = 0;
@@ -484,26 +498,10 @@ fn clearance_bounded_by_the_distance_transform_equals_the_full_sum_bit_for_bit()
         let cmds: Vec<(f64, f64)> = (0..9)
             .flat_map(|a| (0..9).map(move |b| (0.1 * a as f64, -0.8 + 0.2 * b as f64)))
             .collect();
-        let mut rollouts = Rollouts::default();
-        rollouts.generate(&state, &cmds, 30, 0.1);
-        let prediction = Prediction::new(&map, &[], Predict::ConstantVelocity, 30, 0.1);
-        let ctx = LocalContext {
-            map: &map,
-            state,
-            limits: RobotLimits::default(),
-            interim_start_m: [2.3, 1.2],
-            interim_goal_m: [2.3, 4.0],
-            obstacles: &[],
-            prediction: &prediction,
-            rollouts: &rollouts,
-        };
         let run = |bounds_rects: usize| {
-            let mut c = ClearanceCritic::new(2.0);
-            c.bounds_rects = bounds_rects;
-            c.prepare(&ctx);
-            let mut out = vec![Score::Value(f64::NAN); rollouts.len()];
-            c.score(&ctx, &mut out);
-            out
+            clearance_scores(&map, state, [2.3, 4.0], &cmds, |c| {
+                c.bounds_rects = bounds_rects
+            })
         };
         let (full, bounded) = (run(usize::MAX), run(0));
         let mut values = 0;
