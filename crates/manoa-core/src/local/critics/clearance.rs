@@ -590,11 +590,21 @@ impl Critic for ClearanceCritic {
                         }
                     }
                 } else {
+                    // rectangle by rectangle over all the poses (a loop the compiler vectorizes;
+                    // a minimum does not depend on the order)
                     for ((d, &x), &y) in sd2.iter_mut().zip(xs).zip(ys) {
                         let border = lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
-                        *d = rect_d2(border * border, rel_sq, x, y, res);
+                        *d = border * border;
+                    }
+                    for sq in rel_sq.iter() {
+                        for ((d, &x), &y) in sd2.iter_mut().zip(xs).zip(ys) {
+                            *d = lt_min(*d, sq_d2(sq, x, y, res));
+                        }
+                    }
+                    for ((d, &x), &y) in sd2.iter_mut().zip(xs).zip(ys) {
                         if *d == 0.0 {
                             // inside (or on) a blocked square: the boundary squares, as ever
+                            let border = lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
                             *d = rect_d2(border * border, &self.ring, x, y, res);
                         }
                     }
@@ -712,12 +722,18 @@ fn meets(b: &[f64; 4], bb: &[f64; 4]) -> bool {
 #[inline]
 fn rect_d2(mut d2: f64, rects: &[[f64; 4]], x: f64, y: f64, res: f64) -> f64 {
     for sq in rects {
-        // (`lt_max` for `f64::max`: the same value up to the sign of a zero, squared away)
-        let dx = lt_max(lt_max(sq[0] - x, 0.0), x - sq[2] - res);
-        let dy = lt_max(lt_max(sq[1] - y, 0.0), y - sq[3] - res);
-        d2 = lt_min(d2, dx * dx + dy * dy);
+        d2 = lt_min(d2, sq_d2(sq, x, y, res));
     }
     d2
+}
+
+/// The squared distance from `(x, y)` to rectangle `sq` (`[x_lo, y_lo, x_hi − res, y_hi − res]`, m).
+#[inline(always)]
+fn sq_d2(sq: &[f64; 4], x: f64, y: f64, res: f64) -> f64 {
+    // (`lt_max` for `f64::max`: the same value up to the sign of a zero, squared away)
+    let dx = lt_max(lt_max(sq[0] - x, 0.0), x - sq[2] - res);
+    let dy = lt_max(lt_max(sq[1] - y, 0.0), y - sq[3] - res);
+    dx * dx + dy * dy
 }
 
 /// Appends to `out` every rectangle of `rects` (cell ranges, sorted by `j0`) that meets the cell
