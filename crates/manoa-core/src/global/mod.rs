@@ -41,6 +41,7 @@ mod theta;
 mod theta_clear;
 mod theta_mesh;
 mod theta_sight;
+mod theta_taut;
 mod theta_vertex;
 mod visibility;
 

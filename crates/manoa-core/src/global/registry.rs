@@ -117,6 +117,14 @@ const THETA_OPTIONS: &[OptionSpec] = &[
         integer: false,
         help: "clearance > 0: slide the bends out to the clearance boundary (a little shorter; guides hug corners)",
     },
+    OptionSpec {
+        name: "taut",
+        default: OptionValue::Bool(true),
+        min: 0.0,
+        max: 0.0,
+        integer: false,
+        help: "clearance 0, mesh: pull the path taut through the rectangles it crosses (the funnel algorithm; never longer)",
+    },
 ];
 
 const OPTIMAL_OPTIONS: &[OptionSpec] = &[
@@ -164,6 +172,7 @@ pub fn builtin_entries() -> Vec<PlannerEntry> {
                     mesh: o.bool_or("mesh", true),
                     both_ways: o.bool_or("both_ways", true),
                     slide_bends: o.bool_or("slide_bends", false),
+                    taut: o.bool_or("taut", true),
                 }))
             },
         },

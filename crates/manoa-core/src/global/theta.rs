@@ -7,6 +7,7 @@ use super::astar::{finish, finish_found};
 use super::search::{Mode, grid_search};
 use super::theta_clear::theta_clear;
 use super::theta_mesh::theta_mesh;
+use super::theta_taut;
 use super::theta_vertex::theta_vertices;
 use super::{Endpoints, GlobalPlanner, Plan, PlanRequest};
 use crate::Rng;
@@ -44,6 +45,9 @@ pub struct ThetaStar {
     /// 0.01–0.6 %; off by default: guides that hug the door posts this tightly brought fewer
     /// robots of a fleet through a doorway, `docs/paper-notes.md`).
     pub slide_bends: bool,
+    /// With clearance 0 and `mesh`: pull the path taut through the rectangles it crosses
+    /// (`global::theta_taut`; ours, never longer): Lazy Theta* can bend at free mesh nodes.
+    pub taut: bool,
 }
 
 impl Default for ThetaStar {
@@ -53,6 +57,7 @@ impl Default for ThetaStar {
             mesh: true,
             both_ways: true,
             slide_bends: false,
+            taut: true,
         }
     }
 }
@@ -77,11 +82,18 @@ impl GlobalPlanner for ThetaStar {
             };
             return Ok(finish_found(map, found));
         }
-        let found = if self.mesh {
+        let mut found = if self.mesh {
             theta_mesh(map, ends)
         } else {
             theta_vertices(map, ends)
         };
+        if self.mesh
+            && self.taut
+            && let Some(pts) = &found.points
+            && let Some(t) = theta_taut::taut(map, map.rect_mesh(), pts)
+        {
+            found.points = Some(t);
+        }
         Ok(finish(
             map,
             found.points,
