@@ -26,7 +26,7 @@ pub(crate) fn taut(map: &GridMap, mesh: &RectMesh, pts: &[Point]) -> Option<Vec<
     let portals = channel(map, mesh, pts)?;
     let out = funnel(&portals);
     let (before, after) = (polyline_length(pts), polyline_length(&out));
-    if !(after < before - 1e-12) {
+    if after.is_nan() || after >= before - 1e-12 {
         return None;
     }
     if out.windows(2).all(|s| mesh_sight(map, mesh, s[0], s[1])) {
