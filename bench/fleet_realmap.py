@@ -28,13 +28,7 @@ import numpy as np
 
 import manoa
 from _fleet_common import Tally
-
-
-def free_box(grid):
-    rows, cols = np.nonzero(~grid.to_array())  # row 0 is the top row
-    ox, oy, res, h = *grid.origin, grid.resolution, grid.height
-    return (ox + cols.min() * res, oy + (h - 1 - rows.max()) * res,
-            ox + (cols.max() + 1) * res, oy + (h - rows.min()) * res)
+from realmap_heldout import free_box
 
 
 def robots_for(grid, n, radius, rng):

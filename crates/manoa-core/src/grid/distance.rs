@@ -268,8 +268,8 @@ impl DistanceField {
             return 0.0;
         };
         // The nearest blocked centre is within √(d2) + √2/2 of the point, and its square nearer.
-        let upper = self.centre_d2[j * self.width + i].sqrt() + HALF_DIAG;
-        self.clearance_capped(map, gx, gy, upper + 1e-9)
+        let upper = Self::upper_bound(self.centre_d2[j * self.width + i]);
+        self.clearance_capped(map, gx, gy, upper)
     }
 
     fn cell_of(&self, gx: f64, gy: f64) -> Option<(usize, usize)> {
@@ -310,7 +310,7 @@ impl DistanceField {
             .min(self.height as f64 - gy);
         let dc = self.centre_d2[k].sqrt();
         // (the slack keeps the nearest square strictly inside, rounding included)
-        let upper = dc + HALF_DIAG + 1e-9;
+        let upper = Self::upper_bound(self.centre_d2[k]);
         let inner = dc - HALF_DIAG - 1e-9;
         let mut best2 = border.min(cap).min(upper).powi(2);
         let r = best2.sqrt();
@@ -319,13 +319,7 @@ impl DistanceField {
         let j0 = ((gy - r).floor() as i64).max(0);
         let j1 = ((gy + r).ceil() as i64).min(self.height as i64) - 1;
         for j in j0..=j1 {
-            let dy = if gy < j as f64 {
-                j as f64 - gy
-            } else if gy > (j + 1) as f64 {
-                gy - (j + 1) as f64
-            } else {
-                0.0
-            };
+            let dy = axis_gap(gy, j);
             let dy2 = dy * dy;
             if dy2 >= best2 {
                 continue;
@@ -345,13 +339,7 @@ impl DistanceField {
                 if !map.is_blocked(i, j) {
                     return;
                 }
-                let dx = if gx < i as f64 {
-                    i as f64 - gx
-                } else if gx > (i + 1) as f64 {
-                    gx - (i + 1) as f64
-                } else {
-                    0.0
-                };
+                let dx = axis_gap(gx, i);
                 let d2 = dx * dx + dy2;
                 if d2 < best2 {
                     best2 = d2;
@@ -392,24 +380,24 @@ impl DistanceField {
                 if !map.is_blocked(i, j) {
                     continue;
                 }
-                let dx = if gx < i as f64 {
-                    i as f64 - gx
-                } else if gx > (i + 1) as f64 {
-                    gx - (i + 1) as f64
-                } else {
-                    0.0
-                };
-                let dy = if gy < j as f64 {
-                    j as f64 - gy
-                } else if gy > (j + 1) as f64 {
-                    gy - (j + 1) as f64
-                } else {
-                    0.0
-                };
+                let dx = axis_gap(gx, i);
+                let dy = axis_gap(gy, j);
                 best2 = best2.min(dx * dx + dy * dy);
             }
         }
         best2.sqrt()
+    }
+}
+
+/// The gap along one axis from coordinate `c` to the extent `[i, i + 1]` of cell `i` (0 inside).
+#[inline]
+fn axis_gap(c: f64, i: i64) -> f64 {
+    if c < i as f64 {
+        i as f64 - c
+    } else if c > (i + 1) as f64 {
+        c - (i + 1) as f64
+    } else {
+        0.0
     }
 }
 

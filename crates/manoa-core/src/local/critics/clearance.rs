@@ -395,6 +395,14 @@ impl Critic for ClearanceCritic {
         let map = ctx.map;
         let res = map.resolution_m();
         let (wm, hm) = map.size_m();
+        // the distance from a pose to the map border (0 outside the map), m
+        let border_at = |x: f64, y: f64| lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
+        // the squared static distance of a pose inside (or on) a blocked square: to the boundary
+        // squares, as ever
+        let inside_d2 = |x: f64, y: f64| {
+            let b = border_at(x, y);
+            rect_d2(b * b, &self.ring, x, y, res)
+        };
         let r = ctx.limits.radius_m;
         let cap = self.cap_eff(ctx);
         let margin = self.margin_m - 1e-9;
@@ -508,8 +516,7 @@ impl Critic for ClearanceCritic {
             } else if rel_sq.is_empty() {
                 // √(b²) = b exactly: the border alone needs no square root
                 for ((g, &x), &y) in gap.iter_mut().zip(xs).zip(ys) {
-                    let border = lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
-                    *g = lt_min(border, cap + r) - r;
+                    *g = lt_min(border_at(x, y), cap + r) - r;
                 }
             } else {
                 // d² ≥ fl((cap + r)²) gives √d² ≥ cap + r (√fl(a²) = a, √ monotone): the capped
@@ -581,11 +588,10 @@ impl Critic for ClearanceCritic {
                                 continue;
                             }
                             let (x, y) = (xs[k], ys[k]);
-                            let border = lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
-                            sd2[k] = rect_d2(border * border, blk, x, y, res);
+                            let b = border_at(x, y);
+                            sd2[k] = rect_d2(b * b, blk, x, y, res);
                             if sd2[k] == 0.0 {
-                                // inside (or on) a blocked square: the boundary squares, as ever
-                                sd2[k] = rect_d2(border * border, &self.ring, x, y, res);
+                                sd2[k] = inside_d2(x, y);
                             }
                         }
                     }
@@ -593,8 +599,8 @@ impl Critic for ClearanceCritic {
                     // rectangle by rectangle over all the poses (a loop the compiler vectorizes;
                     // a minimum does not depend on the order)
                     for ((d, &x), &y) in sd2.iter_mut().zip(xs).zip(ys) {
-                        let border = lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
-                        *d = border * border;
+                        let b = border_at(x, y);
+                        *d = b * b;
                     }
                     for sq in rel_sq.iter() {
                         for ((d, &x), &y) in sd2.iter_mut().zip(xs).zip(ys) {
@@ -603,9 +609,7 @@ impl Critic for ClearanceCritic {
                     }
                     for ((d, &x), &y) in sd2.iter_mut().zip(xs).zip(ys) {
                         if *d == 0.0 {
-                            // inside (or on) a blocked square: the boundary squares, as ever
-                            let border = lt_max(lt_min(lt_min(x, y), lt_min(wm - x, hm - y)), 0.0);
-                            *d = rect_d2(border * border, &self.ring, x, y, res);
+                            *d = inside_d2(x, y);
                         }
                     }
                 }
