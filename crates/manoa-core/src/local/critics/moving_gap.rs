@@ -36,6 +36,8 @@ pub struct Discs {
     pub step_m: Vec<f64>,
     /// Bounding box `[x_min, y_min, x_max, y_max]` of each disc's centres, m.
     pub bbox_m: Vec<[f64; 4]>,
+    /// Whether every disc has the same `reach_m`.
+    same_reach: bool,
     /// Centres at the middle pose of each block, per disc (`blocks` each), m.
     mid_x: Vec<f64>,
     mid_y: Vec<f64>,
@@ -81,6 +83,10 @@ impl Discs {
             self.mid_y.push(self.y_m[start + m.mid]);
         }
         self.bbox_m.push(b);
+        self.same_reach = self
+            .reach_m
+            .first()
+            .is_none_or(|&r| self.same_reach && r == reach_m);
         self.reach_m.push(reach_m);
         self.step_m.push(d2.sqrt() * (1.0 + 1e-12) + 1e-12);
         self.reach_m.len() - 1
@@ -147,12 +153,17 @@ impl Iterator for Blocks {
 #[derive(Debug, Clone, Default)]
 pub struct Scratch {
     d2: Vec<f64>,
-    touched: Vec<bool>,
+    /// The blocks whose poses are in `d2` (this call), as bits.
+    touched: Vec<u64>,
     blocks: Vec<Block>,
     /// `(growth_mps, dt_s)` of `blocks`' growth and of `growth`.
     grown: (f64, f64),
     /// The discs' growth at each pose, m ([`GapParams::growth`]).
     growth: Vec<f64>,
+    /// `blocks`' middle poses, largest index distances from them and growths, as arrays.
+    bmid: Vec<usize>,
+    bhalf: Vec<f64>,
+    bgrow: Vec<f64>,
     mid_x: Vec<f64>,
     mid_y: Vec<f64>,
     live: Vec<usize>,
@@ -208,7 +219,7 @@ pub fn lower_gaps(
     };
     let kk = gap.len();
     let rr0 = discs.reach_m[first];
-    let shared = rel.iter().all(|&j| discs.reach_m[j] == rr0);
+    let shared = discs.same_reach || rel.iter().all(|&j| discs.reach_m[j] == rr0);
     let mut u = min_of(gap);
     let Scratch {
         d2: d2o,
@@ -216,6 +227,9 @@ pub fn lower_gaps(
         blocks,
         grown,
         growth,
+        bmid,
+        bhalf,
+        bgrow,
         mid_x,
         mid_y,
         live,
@@ -246,17 +260,28 @@ pub fn lower_gaps(
         }));
         growth.clear();
         growth.extend((0..kk).map(|k| p.growth(k)));
+        bmid.clear();
+        bmid.extend(blocks.iter().map(|b| b.mid));
+        bhalf.clear();
+        bhalf.extend(blocks.iter().map(|b| b.half));
+        bgrow.clear();
+        bgrow.extend(blocks.iter().map(|b| b.grow));
         *grown = (p.growth_mps, p.dt_s);
     }
     let nb = blocks.len();
+    let (bhalf, bgrow) = (&bhalf[..nb], &bgrow[..nb]);
     touched.clear();
-    touched.resize(nb, false);
-    mid_x.clear();
-    mid_y.clear();
-    mid_x.extend(blocks.iter().map(|b| px[b.mid]));
-    mid_y.extend(blocks.iter().map(|b| py[b.mid]));
+    touched.resize(nb.div_ceil(64), 0);
+    mid_x.resize(nb, 0.0);
+    mid_y.resize(nb, 0.0);
+    let (mid_x, mid_y) = (&mut mid_x[..nb], &mut mid_y[..nb]);
+    let (px_, py_) = (&px[..kk], &py[..kk]);
+    for ((ox, oy), &m) in mid_x.iter_mut().zip(mid_y.iter_mut()).zip(&bmid[..nb]) {
+        *ox = px_[m];
+        *oy = py_[m];
+    }
     if shared {
-        // (each block's part is set to ∞ when the block is first touched)
+        // (each block's part is written when the block is first touched)
         d2o.resize(kk, f64::INFINITY);
     }
     // pass 1: the middle pose of every block of every disc that can come within reach of the
@@ -277,18 +302,16 @@ pub fn lower_gaps(
         n_live += usize::from(bx * bx + by * by <= reach * reach);
     }
     live.truncate(n_live);
-    for &j in live.iter() {
+    dmid.resize(live.len() * nb, 0.0);
+    for (&j, out) in live.iter().zip(dmid.chunks_exact_mut(nb)) {
         let (mx, my) = discs.mids(j);
-        let start = dmid.len();
-        dmid.extend(mid_x.iter().zip(mid_y.iter()).zip(mx.iter().zip(my)).map(
-            |((&ax, &ay), (&bx, &by))| {
-                let (dx, dy) = (ax - bx, ay - by);
-                dx * dx + dy * dy
-            },
-        ));
-        let d2 = dmid[start..]
-            .iter()
-            .fold(f64::INFINITY, |a, &d| lt_min(a, d));
+        let (mx, my) = (&mx[..nb], &my[..nb]);
+        let mut d2 = f64::INFINITY;
+        for i in 0..nb {
+            let (dx, dy) = (mid_x[i] - mx[i], mid_y[i] - my[i]);
+            out[i] = dx * dx + dy * dy;
+            d2 = lt_min(d2, out[i]);
+        }
         // a term at a middle pose is at most this (growth ≥ 0)
         let at_mid = d2.sqrt() - discs.reach_m[j];
         if at_mid < p.stop_below_m {
@@ -310,28 +333,39 @@ pub fn lower_gaps(
         for chunk in (0..nb).step_by(64) {
             let top = (chunk + 64).min(nb);
             let mut mask = 0u64;
-            for (i, (b, &d2)) in blocks[chunk..top].iter().zip(&d2s[chunk..top]).enumerate() {
-                let reach = base + b.grow + st * b.half;
-                mask |= u64::from(d2 <= reach * reach) << i;
+            let (gs, hs, ds) = (&bgrow[chunk..top], &bhalf[chunk..top], &d2s[chunk..top]);
+            for i in 0..ds.len() {
+                let reach = base + gs[i] + st * hs[i];
+                mask |= u64::from(ds[i] <= reach * reach) << i;
             }
             while mask != 0 {
                 let bi = chunk + mask.trailing_zeros() as usize;
                 mask &= mask - 1;
                 let b = &blocks[bi];
                 let r = b.start..b.end;
-                if shared && !touched[bi] {
-                    d2o[r.clone()].fill(f64::INFINITY);
-                }
-                touched[bi] = true;
+                let (word, bit) = (bi / 64, 1u64 << (bi % 64));
+                let first = touched[word] & bit == 0;
+                touched[word] |= bit;
                 let poses = px[r.clone()].iter().zip(&py[r.clone()]);
                 let centres = ox[r.clone()].iter().zip(&oy[r.clone()]);
                 let mut blow = f64::INFINITY;
                 if shared {
-                    for ((d, (&x, &y)), (&cx, &cy)) in d2o[r].iter_mut().zip(poses).zip(centres) {
-                        let (dx, dy) = (x - cx, y - cy);
-                        let d2 = dx * dx + dy * dy;
-                        *d = lt_min(*d, d2);
-                        blow = lt_min(blow, d2);
+                    // (the block's first disc writes its squared distances, the others lower them)
+                    let d2o = &mut d2o[r];
+                    if first {
+                        for ((d, (&x, &y)), (&cx, &cy)) in d2o.iter_mut().zip(poses).zip(centres) {
+                            let (dx, dy) = (x - cx, y - cy);
+                            let d2 = dx * dx + dy * dy;
+                            *d = d2;
+                            blow = lt_min(blow, d2);
+                        }
+                    } else {
+                        for ((d, (&x, &y)), (&cx, &cy)) in d2o.iter_mut().zip(poses).zip(centres) {
+                            let (dx, dy) = (x - cx, y - cy);
+                            let d2 = dx * dx + dy * dy;
+                            *d = lt_min(*d, d2);
+                            blow = lt_min(blow, d2);
+                        }
                     }
                 } else {
                     for (k, ((&x, &y), (&cx, &cy))) in r.clone().zip(poses.zip(centres)) {
@@ -364,12 +398,17 @@ pub fn lower_gaps(
         // the square roots of the terms that can count: below `t` now (the pass-2 argument
         // with the final bound; a block's growth is largest at its end)
         let t = if u > p.floor_m { u } else { p.floor_m };
-        for (b, _) in blocks.iter().zip(touched.iter()).filter(|(_, t)| **t) {
-            let lim = t + rr0 + b.grow + PRUNE_SLACK_M;
-            let lim2 = lim * lim;
-            for k in b.start..b.end {
-                if d2o[k] <= lim2 {
-                    gap[k] = lt_min(gap[k], d2o[k].sqrt() - rr0 - growth[k]);
+        for (w, &word) in touched.iter().enumerate() {
+            let mut bits = word;
+            while bits != 0 {
+                let b = &blocks[w * 64 + bits.trailing_zeros() as usize];
+                bits &= bits - 1;
+                let lim = t + rr0 + b.grow + PRUNE_SLACK_M;
+                let lim2 = lim * lim;
+                for k in b.start..b.end {
+                    if d2o[k] <= lim2 {
+                        gap[k] = lt_min(gap[k], d2o[k].sqrt() - rr0 - growth[k]);
+                    }
                 }
             }
         }
