@@ -314,11 +314,28 @@ impl DynamicWindow {
         res: [f64; 2],
         out: &mut Vec<(f64, f64)>,
     ) {
+        // `axis(lo, hi, res)`'s values within `h` of `c`, in its order: its multiples of `res`
+        // only from near `c - h` to near `c + h` (the same `k · res`, the same tests)
         let near = |lo: f64, hi: f64, c: f64, h: f64, res: f64| {
-            let mut all = Vec::new();
-            axis(lo, hi, res, &mut all);
             let eps = 1e-9 * res.max(1e-12);
-            all.retain(|&x| (x - c).abs() <= h + eps);
+            let keep = |x: f64| (x - c).abs() <= h + eps;
+            let k0 = (lo / res - 1e-9).ceil() as i64;
+            let k1 = (hi / res + 1e-9).floor() as i64;
+            let ka = k0.max(((c - h) / res).floor() as i64 - 1);
+            let kb = k1.min(((c + h) / res).ceil() as i64 + 1);
+            let mut all = Vec::with_capacity((kb - ka).clamp(0, 64) as usize + 3);
+            if keep(lo) {
+                all.push(lo);
+            }
+            for k in ka..=kb {
+                let x = k as f64 * res;
+                if x > lo + eps && x < hi - eps && keep(x) {
+                    all.push(x);
+                }
+            }
+            if hi > lo + eps && keep(hi) {
+                all.push(hi);
+            }
             all
         };
         let vs = near(self.v_min_mps, self.v_max_mps, centre.0, half[0], res[0]);
@@ -386,5 +403,63 @@ fn axis(lo: f64, hi: f64, res: f64, out: &mut Vec<f64>) {
     }
     if hi > lo + eps {
         out.push(hi);
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::RngExt;
+
+    #[test]
+    fn sample_near_gives_the_whole_axis_filtered_near_the_centre() {
+        let mut rng = crate::rng_from_seed(5);
+        for _ in 0..2000 {
+            let v_min = rng.random_range(-0.3..0.2);
+            let w_min = rng.random_range(-1.5..0.0);
+            let w = DynamicWindow {
+                v_min_mps: v_min,
+                v_max_mps: v_min + rng.random_range(0.0..0.6),
+                omega_min_rps: w_min,
+                omega_max_rps: w_min + rng.random_range(0.0..3.0),
+            };
+            let res = [rng.random_range(0.001..0.05), rng.random_range(0.005..0.2)];
+            let mut half = [
+                res[0] * rng.random_range(0.5..4.0),
+                res[1] * rng.random_range(0.5..4.0),
+            ];
+            let mut centre = (
+                rng.random_range(w.v_min_mps..=w.v_max_mps),
+                rng.random_range(w.omega_min_rps..=w.omega_max_rps),
+            );
+            if rng.random_bool(0.5) {
+                // as in the refine stage: a centre on the axis, a half-width of whole steps
+                let on = |x: f64, r: f64| (x / r).round() * r;
+                centre = (on(centre.0, res[0]), on(centre.1, res[1]));
+                half = [
+                    res[0] * rng.random_range(1..4) as f64,
+                    res[1] * rng.random_range(1..4) as f64,
+                ];
+            }
+            let mut got = Vec::new();
+            w.sample_near(centre, half, res, &mut got);
+            // the reference: every value of the axis, kept when near the centre
+            let near = |lo, hi, c: f64, h, res: f64| {
+                let mut all = Vec::new();
+                axis(lo, hi, res, &mut all);
+                let eps = 1e-9 * res.max(1e-12);
+                all.retain(|&x| (x - c).abs() <= h + eps);
+                all
+            };
+            let vs = near(w.v_min_mps, w.v_max_mps, centre.0, half[0], res[0]);
+            let ws = near(w.omega_min_rps, w.omega_max_rps, centre.1, half[1], res[1]);
+            let (ev, ew) = (1e-9 * res[0], 1e-9 * res[1]);
+            let want: Vec<(f64, f64)> = vs
+                .iter()
+                .flat_map(|&v| ws.iter().map(move |&w| (v, w)))
+                .filter(|&(v, w)| (v - centre.0).abs() > ev || (w - centre.1).abs() > ew)
+                .collect();
+            assert_eq!(got, want, "{w:?} {centre:?} {half:?} {res:?}");
+        }
     }
 }

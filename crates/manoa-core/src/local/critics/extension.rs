@@ -39,6 +39,8 @@ pub struct Extension {
     /// `Σ_{i≤k} cos φ_i`, `Σ_{i≤k} sin φ_i` of the extension's chord headings `φ_i`, `poses_per`
     /// each.
     keys: Vec<(u64, u64)>,
+    /// Emptied member lists of groups no longer in use, kept for their allocations.
+    spare: Vec<Vec<usize>>,
     sincs: Vec<f64>,
     cos: Vec<f64>,
     sin: Vec<f64>,
@@ -157,13 +159,15 @@ impl Extension {
                 self.keys.len() - 1
             };
             hint = g + 1;
-            if self.groups.len() <= g {
-                self.groups.resize_with(g + 1, Vec::new);
+            while self.groups.len() <= g {
+                let list = self.spare.pop().unwrap_or_default();
+                self.groups.push(list);
             }
             self.groups[g].push(c);
             self.group_of.push(g);
         }
-        self.groups.truncate(self.keys.len());
+        let keep = self.keys.len();
+        self.spare.extend(self.groups.drain(keep..));
     }
 
     /// Extension x coordinates of rollout `c`, m.
