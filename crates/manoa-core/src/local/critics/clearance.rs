@@ -448,6 +448,7 @@ impl Critic for ClearanceCritic {
             dt_s: dt,
             bbox_m: [0.0; 4],
             stop_below_m: f64::NEG_INFINITY,
+            gap_min_m: f64::INFINITY,
         };
         // whether some rollout so far is free of contact
         let mut any_free = false;
@@ -500,24 +501,28 @@ impl Critic for ClearanceCritic {
             let (xs, ys) = (&px[..k0], &py[..k0]);
             gap[k0..].fill(cap);
             // static gap: exact distance to the border and the nearby blocked squares
-            // (`lt_min` is `f64::min` for the finite values here, without the NaN checks)
-            if self.use_field {
+            // (`lt_min` is `f64::min` for the finite values here, without the NaN checks);
+            // `smin`, the smallest static gap
+            let smin = if self.use_field {
                 // the same gap from the distance field: the exact distance to the nearest blocked
                 // square or the border, capped as below (squares beyond the cap never count)
                 for ((g, &x), &y) in gap.iter_mut().zip(xs).zip(ys) {
                     *g = lt_min(map.clearance_m(x, y), cap + r) - r;
                 }
+                min_of(&gap[..k0])
             } else if rel_sq.is_empty()
                 && lt_min(lt_min(bb[0], bb[1]), lt_min(wm - bb[2], hm - bb[3])) >= cap + r
             {
                 // the box (so every pose) at least `cap + r` inside the border: the capped gap,
                 // the same value as below
                 gap[..k0].fill((cap + r) - r);
+                if k0 > 0 { (cap + r) - r } else { f64::INFINITY }
             } else if rel_sq.is_empty() {
                 // √(b²) = b exactly: the border alone needs no square root
                 for ((g, &x), &y) in gap.iter_mut().zip(xs).zip(ys) {
                     *g = lt_min(border_at(x, y), cap + r) - r;
                 }
+                min_of(&gap[..k0])
             } else {
                 // d² ≥ fl((cap + r)²) gives √d² ≥ cap + r (√fl(a²) = a, √ monotone): the capped
                 // value without the square root
@@ -623,7 +628,8 @@ impl Critic for ClearanceCritic {
                 for (g, &d2) in gap.iter_mut().zip(&sd2[..k0]) {
                     *g = if d2 > lim2 { far - r } else { capped(d2) };
                 }
-            }
+                min_of(&gap[..k0])
+            };
             // moving obstacles (exact, pruned: see `moving_gap`)
             let step = GapParams {
                 robot_step_m: ro.peak_speed_mps[c] * dt * (1.0 + 1e-12) + 1e-12,
@@ -635,7 +641,7 @@ impl Critic for ClearanceCritic {
             // of contact (then no tier is kept)
             let early = self.full_horizon && (!self.tiered || any_free);
             // (a four-lane minimum, not a scan that stops: its compare-and-branch per pose cost more)
-            if early && min_of(&gap[..k0]) < margin {
+            if early && smin < margin {
                 *out_c = Score::Illegal("collision");
                 if self.tiered {
                     tiers.push((0.0, 0.0, 0.0));
@@ -644,15 +650,16 @@ impl Critic for ClearanceCritic {
             }
             let stop = GapParams {
                 stop_below_m: if early { margin } else { f64::NEG_INFINITY },
+                gap_min_m: if kk > k0 { lt_min(smin, cap) } else { smin },
                 ..step
             };
-            if lower_gaps(gap, px, py, &self.discs, rel, &stop, scratch) {
+            let Some(low) = lower_gaps(gap, px, py, &self.discs, rel, &stop, scratch) else {
                 *out_c = Score::Illegal("collision");
                 if self.tiered {
                     tiers.push((0.0, 0.0, 0.0)); // a contact (finite): no tier is kept
                 }
                 continue;
-            }
+            };
             // the first contact ends the scan (Fox et al.: can the robot stop before it?)
             let commit_s = if self.full_horizon {
                 f64::INFINITY
@@ -664,7 +671,6 @@ impl Critic for ClearanceCritic {
             // — the first contact — and the minimum up to it is the rollout's value
             // (the scans for a first pose run only when the four-lane minimum says there is one)
             let meet = lt_min(margin, cap);
-            let low = min_of(gap);
             let first = if low < meet {
                 gap.iter().position(|&g| g < meet)
             } else {

@@ -189,6 +189,9 @@ pub struct GapParams {
     /// Stop as soon as a term is found below this, m (`-∞`: never): the caller needs to know
     /// only whether some pose is below it (see [`lower_gaps`]).
     pub stop_below_m: f64,
+    /// The smallest of the gaps on entry ([`min_of`] of them), m: the caller's, known while it
+    /// wrote them.
+    pub gap_min_m: f64,
 }
 
 impl GapParams {
@@ -203,8 +206,10 @@ impl GapParams {
 /// change the verdict (see the module docs). When the discs share a radius, the squared
 /// distances are reduced first and one square root taken per pose (√ of the min = min of √).
 ///
-/// Returns true, with `gap` unfinished, if it stopped because a term is below
-/// [`GapParams::stop_below_m`] (so some pose's gap is).
+/// Returns `None`, with `gap` unfinished, if it stopped because a term is below
+/// [`GapParams::stop_below_m`] (so some pose's gap is); otherwise the smallest gap after
+/// lowering (the value of [`min_of`] of `gap`, from [`GapParams::gap_min_m`] and the terms
+/// written).
 pub fn lower_gaps(
     gap: &mut [f64],
     px: &[f64],
@@ -213,14 +218,16 @@ pub fn lower_gaps(
     rel: &[usize],
     p: &GapParams,
     scratch: &mut Scratch,
-) -> bool {
+) -> Option<f64> {
     let Some(&first) = rel.first() else {
-        return false;
+        return Some(p.gap_min_m);
     };
     let kk = gap.len();
     let rr0 = discs.reach_m[first];
     let shared = discs.same_reach || rel.iter().all(|&j| discs.reach_m[j] == rr0);
-    let mut u = min_of(gap);
+    let mut u = p.gap_min_m;
+    // the smallest gap so far (the smallest term written and the entry's)
+    let mut low_all = p.gap_min_m;
     let Scratch {
         d2: d2o,
         touched,
@@ -315,7 +322,7 @@ pub fn lower_gaps(
         // a term at a middle pose is at most this (growth ≥ 0)
         let at_mid = d2.sqrt() - discs.reach_m[j];
         if at_mid < p.stop_below_m {
-            return true;
+            return None;
         }
         u = lt_min(u, at_mid);
     }
@@ -379,8 +386,11 @@ pub fn lower_gaps(
                     (low, low_at) = (blow, b.mid);
                 }
                 // the block's smallest term is at most this (growth ≥ 0)
+                if !shared {
+                    low_all = lt_min(low_all, blow);
+                }
                 if stops && (if shared { blow.sqrt() - rr } else { blow }) < p.stop_below_m {
-                    return true;
+                    return None;
                 }
             }
         }
@@ -407,13 +417,15 @@ pub fn lower_gaps(
                 let lim2 = lim * lim;
                 for k in b.start..b.end {
                     if d2o[k] <= lim2 {
-                        gap[k] = lt_min(gap[k], d2o[k].sqrt() - rr0 - growth[k]);
+                        let g = d2o[k].sqrt() - rr0 - growth[k];
+                        gap[k] = lt_min(gap[k], g);
+                        low_all = lt_min(low_all, g);
                     }
                 }
             }
         }
     }
-    false
+    Some(low_all)
 }
 
 /// The smallest of `xs` (`∞` if empty) for non-NaN values: the value of a fold with
@@ -527,18 +539,12 @@ mod tests {
                 bbox_m: bb,
                 dt_s: 0.1,
                 stop_below_m: f64::NEG_INFINITY,
+                gap_min_m: min_of(&stat),
             };
             let rel: Vec<usize> = (0..n).collect();
             let mut gap = stat.clone();
-            assert!(!lower_gaps(
-                &mut gap,
-                &px,
-                &py,
-                &discs,
-                &rel,
-                &p,
-                &mut scratch
-            ));
+            let low = lower_gaps(&mut gap, &px, &py, &discs, &rel, &p, &mut scratch);
+            assert_eq!(low, Some(min_of(&gap)), "trial {trial}");
             assert_eq!(
                 verdict(&gap, margin, hit),
                 verdict(&full, margin, hit),
@@ -550,10 +556,12 @@ mod tests {
                 stop_below_m: margin,
                 ..p
             };
-            if lower_gaps(&mut gap, &px, &py, &discs, &rel, &stop, &mut scratch) {
-                assert!(full.iter().any(|&g| g < margin), "trial {trial}");
-            } else {
-                assert_eq!(verdict(&gap, margin, hit), verdict(&full, margin, hit));
+            match lower_gaps(&mut gap, &px, &py, &discs, &rel, &stop, &mut scratch) {
+                None => assert!(full.iter().any(|&g| g < margin), "trial {trial}"),
+                Some(low) => {
+                    assert_eq!(low, min_of(&gap), "trial {trial}");
+                    assert_eq!(verdict(&gap, margin, hit), verdict(&full, margin, hit));
+                }
             }
         }
     }
