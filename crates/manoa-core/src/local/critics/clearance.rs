@@ -74,7 +74,6 @@ impl Clone for Flag {
 struct Work {
     px: Vec<f64>,
     py: Vec<f64>,
-    rel: Vec<usize>,
     rel_sq: Vec<[f64; 4]>,
     gap: Vec<f64>,
     sd2: Vec<f64>,
@@ -415,7 +414,6 @@ impl Critic for ClearanceCritic {
         let Work {
             px,
             py,
-            rel,
             rel_sq,
             gap,
             sd2,
@@ -461,7 +459,10 @@ impl Critic for ClearanceCritic {
             px[k0..].copy_from_slice(self.ext.xs(c));
             py[k0..].copy_from_slice(self.ext.ys(c));
             let bb = self.ext.bbox_m[c];
-            // the discs near this rollout's group (the same arc at other speeds), then near it
+            // the discs near this rollout's group (the same arc at other speeds); `lower_gaps`
+            // tests them against the rollout's own box (a disc whose padded box misses it gives
+            // terms above the cap at every pose, which change no verdict: every gap is at most
+            // the cap)
             let g = self.ext.group_of[c];
             if !group_done[g] {
                 let gb = self.ext.group_bbox_m[g];
@@ -481,14 +482,6 @@ impl Critic for ClearanceCritic {
                 );
                 group_done[g] = true;
             }
-            // (kept without a branch per disc: whether a box meets is unpredictable)
-            rel.resize(group_rel[g].len(), 0);
-            let mut n = 0;
-            for &j in &group_rel[g] {
-                rel[n] = j;
-                n += usize::from(meets(&self.near_box[j].0, &bb));
-            }
-            rel.truncate(n);
             // the blocked rectangles near this rollout's box, from its group's (the same ones in
             // the same order as from all: the group's box holds the rollout's)
             rel_sq.clear();
@@ -653,7 +646,7 @@ impl Critic for ClearanceCritic {
                 gap_min_m: if kk > k0 { lt_min(smin, cap) } else { smin },
                 ..step
             };
-            let Some(low) = lower_gaps(gap, px, py, &self.discs, rel, &stop, scratch) else {
+            let Some(low) = lower_gaps(gap, px, py, &self.discs, &group_rel[g], &stop, scratch) else {
                 *out_c = Score::Illegal("collision");
                 if self.tiered {
                     tiers.push((0.0, 0.0, 0.0)); // a contact (finite): no tier is kept
