@@ -68,6 +68,7 @@ fn walk(map: &GridMap, mesh: &RectMesh, p: Point, q: Point) -> Option<bool> {
     };
     let mut j = first(p.1, up);
     let (wi, hi) = (map.width() as i64, map.height() as i64);
+    let slope = dx / dy;
     loop {
         if i < 0 || j < 0 || i >= wi || j >= hi {
             return Some(false);
@@ -83,9 +84,25 @@ fn walk(map: &GridMap, mesh: &RectMesh, p: Point, q: Point) -> Option<bool> {
             return Some(x0 as f64 <= q.0 && q.0 <= x1 as f64);
         }
         // the crossing X of line y: column c with c ≤ X < c + 1, from a rounded guess
-        let guess = p.0 + (y - p.1) * (dx / dy);
+        let run = (y - p.1) * slope;
+        let guess = p.0 + run;
         if !guess.is_finite() {
             return None;
+        }
+        let next_row = if up { y as i64 } else { y as i64 - 1 };
+        // Fast path: a guess farther from every integer than its rounding error can be (a few
+        // ulps of the terms; `GUESS_TOL` is a million times that) is strictly inside column
+        // `floor(guess)`, which is what the orientation tests below would find.
+        let fl = guess.floor();
+        let tol = GUESS_TOL * (1.0 + p.0.abs() + run.abs());
+        if guess - fl > tol && fl + 1.0 - guess > tol {
+            let c = fl as i64;
+            if !pass_piece(mesh, r, up, c, x0, x1) {
+                return Some(false);
+            }
+            i = c;
+            j = next_row;
+            continue;
         }
         let mut c = round::floor(guess.clamp(-1.0, w + 1.0)) as i64;
         // the guess is off by at most one column; a few steps more are a safety margin
@@ -101,7 +118,6 @@ fn walk(map: &GridMap, mesh: &RectMesh, p: Point, q: Point) -> Option<bool> {
         if steps >= 4 && !(cmp(c as f64, y) >= 0 && cmp((c + 1) as f64, y) < 0) {
             return None;
         }
-        let next_row = if up { y as i64 } else { y as i64 - 1 };
         if cmp(c as f64, y) == 0 {
             // through the grid vertex (c, y): decided here only when its four cells are free
             if c < x0 || c > x1 {
@@ -116,19 +132,28 @@ fn walk(map: &GridMap, mesh: &RectMesh, p: Point, q: Point) -> Option<bool> {
             continue;
         }
         // strictly inside column c: through a shared piece, or into a wall
-        if c < x0 || c >= x1 {
-            return Some(false); // leaves through a side wall before the line
+        if !pass_piece(mesh, r, up, c, x0, x1) {
+            return Some(false);
         }
-        let pieces = if up { mesh.top(r) } else { mesh.bottom(r) };
-        let k = pieces.partition_point(|pc| (pc.x1 as i64) <= c);
-        match pieces.get(k) {
-            Some(pc) if pc.x0 as i64 <= c => {
-                i = c;
-                j = next_row;
-            }
-            _ => return Some(false),
-        }
+        i = c;
+        j = next_row;
     }
+}
+
+/// Relative bound of the fast path's rounding error (see [`walk`]).
+const GUESS_TOL: f64 = 1e-9;
+
+/// Whether a segment crossing rectangle `r`'s top (`up`) or bottom side strictly inside column
+/// `c` passes through a piece shared with the next rectangle (not a side wall, `c` outside
+/// `x0..x1`, nor a blocked stretch of the side).
+#[inline]
+fn pass_piece(mesh: &RectMesh, r: u32, up: bool, c: i64, x0: i64, x1: i64) -> bool {
+    if c < x0 || c >= x1 {
+        return false; // leaves through a side wall before the line
+    }
+    let pieces = if up { mesh.top(r) } else { mesh.bottom(r) };
+    let k = pieces.partition_point(|pc| (pc.x1 as i64) <= c);
+    pieces.get(k).is_some_and(|pc| pc.x0 as i64 <= c)
 }
 
 #[cfg(test)]
