@@ -88,8 +88,9 @@ impl Extension {
             let c0 = members[0];
             let (w, th) = (ro.omega_rps[c0], ro.theta_end_rad[c0]);
             let half = 0.5 * w * dt;
-            self.cos.clear();
-            self.sin.clear();
+            self.cos.resize(poses_per, 0.0);
+            self.sin.resize(poses_per, 0.0);
+            let (cs, ss) = (&mut self.cos[..poses_per], &mut self.sin[..poses_per]);
             let (mut s, mut co) = (th + half).sin_cos();
             let (sr, cr) = (w * dt).sin_cos();
             let (mut ax, mut ay) = (0.0, 0.0);
@@ -97,8 +98,8 @@ impl Extension {
             for i in 0..poses_per {
                 ax += co;
                 ay += s;
-                self.cos.push(ax);
-                self.sin.push(ay);
+                cs[i] = ax;
+                ss[i] = ay;
                 ext.see(ax, ay, i);
                 let s2 = s * cr + co * sr;
                 co = co * cr - s * sr;
