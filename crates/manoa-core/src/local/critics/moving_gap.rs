@@ -168,6 +168,10 @@ pub struct Scratch {
     mid_y: Vec<f64>,
     live: Vec<usize>,
     dmid: Vec<f64>,
+    /// The smallest of `dmid` per live disc.
+    dmin: Vec<f64>,
+    /// The largest of `bgrow` and of `bhalf`.
+    bmax: (f64, f64),
     /// The disc and pose of the smallest term of the last call: the previous rollout's
     /// nearest approach, a close neighbour of this one's, tried first for the bound.
     seed: Option<(usize, usize)>,
@@ -241,6 +245,8 @@ pub fn lower_gaps(
         mid_y,
         live,
         dmid,
+        dmin,
+        bmax,
         seed,
     } = scratch;
     if let Some((j, k)) = *seed
@@ -273,6 +279,10 @@ pub fn lower_gaps(
         bhalf.extend(blocks.iter().map(|b| b.half));
         bgrow.clear();
         bgrow.extend(blocks.iter().map(|b| b.grow));
+        *bmax = (
+            bgrow.iter().fold(0.0, |a, &g| lt_max(a, g)),
+            bhalf.iter().fold(0.0, |a, &h| lt_max(a, h)),
+        );
         *grown = (p.growth_mps, p.dt_s);
     }
     let nb = blocks.len();
@@ -310,6 +320,7 @@ pub fn lower_gaps(
     }
     live.truncate(n_live);
     dmid.resize(live.len() * nb, 0.0);
+    dmin.clear();
     for (&j, out) in live.iter().zip(dmid.chunks_exact_mut(nb)) {
         let (mx, my) = discs.mids(j);
         let (mx, my) = (&mx[..nb], &my[..nb]);
@@ -319,6 +330,7 @@ pub fn lower_gaps(
             out[i] = dx * dx + dy * dy;
             d2 = lt_min(d2, out[i]);
         }
+        dmin.push(d2);
         // a term at a middle pose is at most this (growth ≥ 0)
         let at_mid = d2.sqrt() - discs.reach_m[j];
         if at_mid < p.stop_below_m {
@@ -335,6 +347,12 @@ pub fn lower_gaps(
         let (ox, oy) = discs.path(j);
         let (mut low, mut low_at) = (f64::INFINITY, 0);
         let base = t + rr + PRUNE_SLACK_M;
+        // no block's bound reaches when the nearest middle is beyond the largest reach (the
+        // rounded sums are monotone in their terms, so each block's reach is at most this)
+        let reach_max = base + bmax.0 + st * bmax.1;
+        if dmin[n] > reach_max * reach_max {
+            continue;
+        }
         let d2s = &dmid[n * nb..(n + 1) * nb];
         // the blocks to do, as bits (a branch-free pass), 64 blocks at a time
         for chunk in (0..nb).step_by(64) {
