@@ -346,11 +346,16 @@ impl Critic for ClearanceCritic {
             // the cycle's shared prediction (snapshot, constant velocity or reflected)
             self.discs.x_m.extend_from_slice(&ctx.prediction.xs(j)[..kk]);
             self.discs.y_m.extend_from_slice(&ctx.prediction.ys(j)[..kk]);
-            let (mut b, pad) = ([o.x_m, o.x_m, o.y_m, o.y_m], r + o.radius_m + grown + cap);
-            for (&x, &y) in self.discs.x_m[start..].iter().zip(&self.discs.y_m[start..]) {
-                b = [b[0].min(x), b[1].max(x), b[2].min(y), b[3].max(y)];
-            }
-            self.discs.finish(start, r + o.radius_m, [o.x_m, o.y_m]);
+            let pad = r + o.radius_m + grown + cap;
+            let d = self.discs.finish(start, r + o.radius_m, [o.x_m, o.y_m]);
+            // the box of the centres and of the disc now (`[x_min, x_max, y_min, y_max]` here)
+            let c = self.discs.bbox_m[d];
+            let b = [
+                c[0].min(o.x_m),
+                c[2].max(o.x_m),
+                c[1].min(o.y_m),
+                c[3].max(o.y_m),
+            ];
             self.near_box.push((
                 [b[0] - pad, b[1] + pad, b[2] - pad, b[3] + pad],
                 r + o.radius_m,
