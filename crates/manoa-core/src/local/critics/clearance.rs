@@ -638,7 +638,8 @@ impl Critic for ClearanceCritic {
             // without tiers (any contact within Δt), and with tiers once some rollout is free
             // of contact (then no tier is kept)
             let early = self.full_horizon && (!self.tiered || any_free);
-            // (a four-lane minimum, not a scan that stops: its compare-and-branch per pose cost more)
+            // (the static minimum, known from writing the gaps: no scan that stops, whose
+            // compare-and-branch per pose cost more)
             if early && smin < margin {
                 *out_c = Score::Illegal("collision");
                 if self.tiered {
@@ -667,7 +668,8 @@ impl Critic for ClearanceCritic {
             // the running minimum from the cap until it first falls below the margin: that
             // happens at the first pose below both (below the margin when the cap is above it)
             // — the first contact — and the minimum up to it is the rollout's value
-            // (the scans for a first pose run only when the four-lane minimum says there is one)
+            // (the scans for a first pose run only when the minimum `low`, from `lower_gaps`,
+            // says there is one)
             let meet = lt_min(margin, cap);
             let first = if low < meet {
                 gap.iter().position(|&g| g < meet)
