@@ -376,21 +376,11 @@ pub fn lower_gaps(
                 let mut blow = f64::INFINITY;
                 if shared {
                     // (the block's first disc writes its squared distances, the others lower them)
-                    let d2o = &mut d2o[r];
-                    if first {
-                        for ((d, (&x, &y)), (&cx, &cy)) in d2o.iter_mut().zip(poses).zip(centres) {
-                            let (dx, dy) = (x - cx, y - cy);
-                            let d2 = dx * dx + dy * dy;
-                            *d = d2;
-                            blow = lt_min(blow, d2);
-                        }
-                    } else {
-                        for ((d, (&x, &y)), (&cx, &cy)) in d2o.iter_mut().zip(poses).zip(centres) {
-                            let (dx, dy) = (x - cx, y - cy);
-                            let d2 = dx * dx + dy * dy;
-                            *d = lt_min(*d, d2);
-                            blow = lt_min(blow, d2);
-                        }
+                    for ((d, (&x, &y)), (&cx, &cy)) in d2o[r].iter_mut().zip(poses).zip(centres) {
+                        let (dx, dy) = (x - cx, y - cy);
+                        let d2 = dx * dx + dy * dy;
+                        *d = if first { d2 } else { lt_min(*d, d2) };
+                        blow = lt_min(blow, d2);
                     }
                 } else {
                     for (k, ((&x, &y), (&cx, &cy))) in r.clone().zip(poses.zip(centres)) {
