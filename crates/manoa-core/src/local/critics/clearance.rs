@@ -465,9 +465,10 @@ impl Critic for ClearanceCritic {
             py[k0..].copy_from_slice(self.ext.ys(c));
             let bb = self.ext.bbox_m[c];
             // the discs near this rollout's group (the same arc at other speeds); `lower_gaps`
-            // tests them against the rollout's own box (a disc whose padded box misses it gives
-            // terms above the cap at every pose, which change no verdict: every gap is at most
-            // the cap)
+            // tests them against the rollout's own box (a disc whose padded box misses it is
+            // farther than the cap at every pose, and every gap is at most the cap, so it changes
+            // no verdict; only a disc within rounding of the padded box's edge could give a term a
+            // few ulps below the cap, which then counts as every other disc's terms do)
             let g = self.ext.group_of[c];
             if !group_done[g] {
                 let gb = self.ext.group_bbox_m[g];
