@@ -16,6 +16,7 @@ fn mesh_lengths_equal_visibility_graph() {
     let graph = Optimal {
         prune: true,
         mesh: false,
+        ..Optimal::default()
     };
     let mut compared = 0;
     for seed in 0..80u64 {

@@ -24,6 +24,7 @@
 //! assert!(best.path.is_valid(&map, 0.0));
 //! ```
 
+mod along;
 mod anyangle;
 mod astar;
 mod endpoints;

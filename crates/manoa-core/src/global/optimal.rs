@@ -2,6 +2,7 @@
 //! corners, with an upper bound from A* + shortcut and vertex Theta*, ellipse, taut and tangent
 //! pruning.
 
+use super::along::along_query;
 use super::anyangle::mesh_search;
 use super::astar::astar_search;
 use super::astar::finish;
@@ -49,6 +50,10 @@ pub struct Optimal {
     /// Search the rectangle mesh (clearance 0) and the tangent visibility graph (clearance > 0);
     /// on by default, off = the older visibility-graph searches (kept as the tests' reference).
     pub mesh: bool,
+    /// With clearance 0 and `mesh`: search a mostly vertical query on the map's transpose, whose
+    /// row mesh runs along it (`global::along`; ours; exact either way, often faster on maps with
+    /// ragged walls).
+    pub along_query: bool,
 }
 
 impl Default for Optimal {
@@ -56,6 +61,7 @@ impl Default for Optimal {
         Optimal {
             prune: true,
             mesh: true,
+            along_query: true,
         }
     }
 }
@@ -73,7 +79,9 @@ impl GlobalPlanner for Optimal {
         _rng: &mut Rng,
     ) -> Result<Plan, Error> {
         if ends.d == 0.0 && self.mesh {
-            let found = mesh_search(map, ends);
+            let found = along_query(map, ends, self.along_query, mesh_search, |f| {
+                f.points.as_mut()
+            });
             let mut plan = finish(map, found.points, found.expansions, found.generated);
             plan.exact = plan.status == super::PlanStatus::Ok;
             return Ok(plan);

@@ -125,6 +125,14 @@ const THETA_OPTIONS: &[OptionSpec] = &[
         integer: false,
         help: "clearance 0, mesh: pull the path taut through the rectangles it crosses (the funnel algorithm; never longer)",
     },
+    OptionSpec {
+        name: "along_query",
+        default: OptionValue::Bool(true),
+        min: 0.0,
+        max: 0.0,
+        integer: false,
+        help: "clearance 0, mesh: a mostly vertical query searches the map's transpose, whose mesh of rectangles runs along it (faster where ragged walls stack thin rectangles)",
+    },
 ];
 
 const OPTIMAL_OPTIONS: &[OptionSpec] = &[
@@ -143,6 +151,14 @@ const OPTIMAL_OPTIONS: &[OptionSpec] = &[
         max: 0.0,
         integer: false,
         help: "the rectangle mesh (clearance 0) and the tangent graph (clearance > 0); off: the older visibility-graph searches",
+    },
+    OptionSpec {
+        name: "along_query",
+        default: OptionValue::Bool(true),
+        min: 0.0,
+        max: 0.0,
+        integer: false,
+        help: "clearance 0, mesh: a mostly vertical query searches the map's transpose, whose mesh of rectangles runs along it (exact either way)",
     },
 ];
 
@@ -173,6 +189,7 @@ pub fn builtin_entries() -> Vec<PlannerEntry> {
                     both_ways: o.bool_or("both_ways", true),
                     slide_bends: o.bool_or("slide_bends", false),
                     taut: o.bool_or("taut", true),
+                    along_query: o.bool_or("along_query", true),
                 }))
             },
         },
@@ -190,6 +207,7 @@ pub fn builtin_entries() -> Vec<PlannerEntry> {
                 Ok(Box::new(Optimal {
                     prune: o.bool_or("prune", true),
                     mesh: o.bool_or("mesh", true),
+                    along_query: o.bool_or("along_query", true),
                 }))
             },
         },

@@ -3,6 +3,7 @@
 //! form), over the dual of the clearance space when a clearance is asked for, or over cell centres
 //! (option `centres`).
 
+use super::along::along_query;
 use super::astar::{finish, finish_found};
 use super::search::{Mode, grid_search};
 use super::theta_clear::theta_clear;
@@ -48,6 +49,10 @@ pub struct ThetaStar {
     /// With clearance 0 and `mesh`: pull the path taut through the rectangles it crosses
     /// (`global::theta_taut`; ours, never longer): Lazy Theta* can bend at free mesh nodes.
     pub taut: bool,
+    /// With clearance 0 and `mesh`: search a mostly vertical query on the map's transpose, whose
+    /// row mesh runs along it (`global::along`; ours): ragged side walls stack one-row rectangles
+    /// across a corridor, which a search along it would cross one by one.
+    pub along_query: bool,
 }
 
 impl Default for ThetaStar {
@@ -58,6 +63,7 @@ impl Default for ThetaStar {
             both_ways: true,
             slide_bends: false,
             taut: true,
+            along_query: true,
         }
     }
 }
@@ -82,18 +88,26 @@ impl GlobalPlanner for ThetaStar {
             };
             return Ok(finish_found(map, found));
         }
-        let mut found = if self.mesh {
-            theta_mesh(map, ends)
+        let found = if self.mesh {
+            along_query(
+                map,
+                ends,
+                self.along_query,
+                |m, e| {
+                    let mut found = theta_mesh(m, e);
+                    if self.taut
+                        && let Some(pts) = &found.points
+                        && let Some(t) = theta_taut::taut(m, m.rect_mesh(), pts)
+                    {
+                        found.points = Some(t);
+                    }
+                    found
+                },
+                |f| f.points.as_mut(),
+            )
         } else {
             theta_vertices(map, ends)
         };
-        if self.mesh
-            && self.taut
-            && let Some(pts) = &found.points
-            && let Some(t) = theta_taut::taut(map, map.rect_mesh(), pts)
-        {
-            found.points = Some(t);
-        }
         Ok(finish(
             map,
             found.points,

@@ -39,6 +39,7 @@ pub struct GridMap {
     distance: OnceLock<DistanceField>,
     bits: OnceLock<BitGrid>,
     mesh: OnceLock<RectMesh>,
+    transposed: OnceLock<Box<GridMap>>,
     inflated: InflatedCache,
 }
 
@@ -80,6 +81,7 @@ impl GridMap {
             distance: OnceLock::new(),
             bits: OnceLock::new(),
             mesh: OnceLock::new(),
+            transposed: OnceLock::new(),
             inflated: InflatedCache::default(),
         })
     }
@@ -127,6 +129,7 @@ impl GridMap {
     pub fn set_resolution_m(&mut self, resolution_m: f64) -> Result<()> {
         limits::check_resolution("resolution", resolution_m)?;
         self.resolution_m = resolution_m;
+        self.transposed = OnceLock::new();
         self.inflated.clear();
         Ok(())
     }
@@ -162,6 +165,7 @@ impl GridMap {
             }
         }
         self.origin_m = origin_m;
+        self.transposed = OnceLock::new();
         self.inflated.clear();
         Ok(())
     }
@@ -239,6 +243,7 @@ impl GridMap {
         self.distance = OnceLock::new();
         self.bits = OnceLock::new();
         self.mesh = OnceLock::new();
+        self.transposed = OnceLock::new();
         self.inflated.clear();
     }
 
@@ -373,6 +378,31 @@ impl GridMap {
         self.mesh.get_or_init(|| RectMesh::new(self))
     }
 
+    /// This map with rows and columns swapped, built once on first use (with caches of its own):
+    /// cell `(i, j)` of the copy is cell `(j, i)` of this map, and its origin is `[oy, ox]`, so a
+    /// point `(x, y)` here is the point `(y, x)` there, in grid units and in the map frame alike.
+    /// The any-angle mesh searches run a mostly vertical query on it (`along_query`): the row
+    /// mesh of the copy is this map's mesh of columns.
+    ///
+    /// ```
+    /// use manoa_core::GridMap;
+    /// let m = GridMap::from_ascii(&["..#", "...",]).unwrap();
+    /// let t = m.transposed();
+    /// assert_eq!((t.width(), t.height()), (2, 3));
+    /// assert!(t.is_blocked(1, 2) && m.is_blocked(2, 1));
+    /// assert!(!t.is_blocked(0, 2));
+    /// ```
+    pub fn transposed(&self) -> &GridMap {
+        self.transposed.get_or_init(|| {
+            let mut t = GridMap::from_fn(self.height, self.width, self.resolution_m, |i, j| {
+                self.is_blocked(j as i64, i as i64)
+            })
+            .expect("the transpose of a valid map is valid");
+            t.origin_m = [self.origin_m[1], self.origin_m[0]];
+            Box::new(t)
+        })
+    }
+
     /// The Euclidean distance field of this map, computed once on first use.
     pub fn distance_field(&self) -> &DistanceField {
         self.distance.get_or_init(|| DistanceField::compute(self))
@@ -437,6 +467,7 @@ impl GridMap {
             distance: OnceLock::new(),
             bits: OnceLock::new(),
             mesh: OnceLock::new(),
+            transposed: OnceLock::new(),
             inflated: InflatedCache::default(),
             ..*self
         };
