@@ -32,8 +32,11 @@
 //! are connected round it and no bend squeezes (as in [`super::theta_vertex`]); a pinch is
 //! never the end of a shared piece, so leaving it out keeps the graph connected.
 //!
-//! Per-node state lives in a thread-local scratch indexed by grid vertex and stamped per query
-//! (one `u64` per vertex), with the nodes a query touches in a dense list.
+//! The nodes of every rectangle side (their columns and dense indices) are computed once per
+//! mesh and kept with it ([`crate::grid::mesh::SideTable`]). Per-node state lives in a
+//! thread-local scratch indexed by those dense indices and stamped per query (one `u64` per
+//! node: small enough to stay in cache, where one per grid vertex did not), with the nodes a
+//! query touches in a dense list.
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
@@ -43,16 +46,16 @@ use super::theta_sight::mesh_sight;
 use super::theta_vertex::VertexFound;
 use crate::geom::{Point, point_dist as dist};
 use crate::grid::GridMap;
-use crate::grid::mesh::RectMesh;
+use crate::grid::mesh::{RectMesh, SideTable};
 
-/// The start's and goal's ids (grid vertices are `y · (width + 1) + x`).
+/// The start's and goal's ids (the mesh's nodes are their [`SideTable`] dense indices).
 const START: u32 = u32::MAX - 1;
 const GOAL: u32 = u32::MAX - 2;
 
 /// One node touched by the query.
 #[derive(Clone, Copy)]
 struct Node {
-    /// Vertex id, [`START`] or [`GOAL`].
+    /// Node id (a [`SideTable`] dense index), [`START`] or [`GOAL`].
     id: u32,
     /// Index of the parent in the dense list.
     parent: u32,
@@ -75,8 +78,8 @@ thread_local! {
 struct Search<'a> {
     map: &'a GridMap,
     mesh: &'a RectMesh,
+    sides: &'a SideTable,
     ends: &'a Endpoints,
-    w1: u32,
     nodes: Vec<Node>,
     slot: &'a mut [u64],
     generation: u64,
@@ -93,7 +96,10 @@ impl Search<'_> {
         match id {
             START => self.ends.start,
             GOAL => self.ends.goal,
-            v => ((v % self.w1) as f64, (v / self.w1) as f64),
+            v => {
+                let (x, y) = self.sides.xy[v as usize];
+                (x as f64, y as f64)
+            }
         }
     }
 
@@ -121,17 +127,6 @@ impl Search<'_> {
         }
     }
 
-    /// Whether vertex `(x, y)` is a pinch (two blocked cells meeting diagonally).
-    #[inline]
-    fn pinch(&self, x: u32, y: u32) -> bool {
-        let (x, y) = (x as i64, y as i64);
-        let ne = self.map.is_free(x, y);
-        let nw = self.map.is_free(x - 1, y);
-        let sw = self.map.is_free(x - 1, y - 1);
-        let se = self.map.is_free(x, y - 1);
-        (ne && sw && !nw && !se) || (nw && se && !ne && !sw)
-    }
-
     /// The rectangles whose closure holds vertex `(x, y)` (up to four).
     fn rects_at(&self, x: u32, y: u32, out: &mut Vec<u32>) {
         out.clear();
@@ -154,57 +149,26 @@ impl Search<'_> {
         }
     }
 
-    /// Appends the nodes on one side (line `y`) of rectangle `r`, left to right: its corners
-    /// (unless pinches), the ends of its pieces and the Steiner points inside them.
+    /// Appends the nodes on one side (line `y`) of rectangle `r`, left to right (from the
+    /// mesh's cached [`SideTable`], [`side_columns`]).
+    #[inline]
     fn side_nodes(&self, r: u32, top: bool, out: &mut Vec<(u32, Point)>) {
         let rect = self.mesh.rects[r as usize];
-        let (y, pieces) = if top {
-            (rect.y1, self.mesh.top(r))
-        } else {
-            (rect.y0, self.mesh.bottom(r))
-        };
-        let base = y * self.w1;
-        let yf = y as f64;
-        let mut push = |x: u32| out.push((base + x, (x as f64, yf)));
-        if !self.pinch(rect.x0, y) {
-            push(rect.x0);
-        }
-        let mut last = rect.x0;
-        for p in pieces {
-            // piece ends are never pinches (both cells beside the end on the piece's side are
-            // free) and never the rectangle's corners twice
-            if p.x0 != last {
-                push(p.x0);
-            }
-            let len = p.x1 - p.x0;
-            let other = self.mesh.rects[p.next as usize];
-            let hmin = (rect.y1 - rect.y0).min(other.y1 - other.y0);
-            let n = STEINER.min(len.saturating_sub(1) / hmin.max(1));
-            for k in 1..=n {
-                push(p.x0 + (k * len) / (n + 1));
-            }
-            if p.x1 != rect.x1 {
-                push(p.x1);
-            }
-            last = p.x1;
-        }
-        if !self.pinch(rect.x1, y) {
-            push(rect.x1);
-        }
+        let yf = (if top { rect.y1 } else { rect.y0 }) as f64;
+        out.extend(
+            self.sides
+                .side_ids(r, top)
+                .iter()
+                .zip(self.sides.side(r, top))
+                .map(|(&c, &x)| (c, (x as f64, yf))),
+        );
     }
 
     /// Appends node `u`'s neighbours on rectangle `r` (`u` at `pu` on its closure): for a node
     /// on side `top`, every node of the other side and the nearest nodes left and right on its
     /// own side; for the start or goal (`side == None`), every node of `r`; and the start /
     /// goal when `r` holds them.
-    fn rect_neighbours(
-        &self,
-        r: u32,
-        pu: Point,
-        side: Option<bool>,
-        tmp: &mut Vec<(u32, Point)>,
-        out: &mut Vec<(u32, Point)>,
-    ) {
+    fn rect_neighbours(&self, r: u32, pu: Point, side: Option<bool>, out: &mut Vec<(u32, Point)>) {
         match side {
             None => {
                 self.side_nodes(r, true, out);
@@ -212,15 +176,19 @@ impl Search<'_> {
             }
             Some(top) => {
                 self.side_nodes(r, !top, out);
-                tmp.clear();
-                self.side_nodes(r, top, tmp);
-                let k = tmp.partition_point(|&(_, p)| p.0 < pu.0);
+                let rect = self.mesh.rects[r as usize];
+                let yf = (if top { rect.y1 } else { rect.y0 }) as f64;
+                let (xs, ids) = (self.sides.side(r, top), self.sides.side_ids(r, top));
+                let node = |k: usize| (ids[k], (xs[k] as f64, yf));
+                let k = xs.partition_point(|&x| (x as f64) < pu.0);
                 if k > 0 {
-                    out.push(tmp[k - 1]);
+                    out.push(node(k - 1));
                 }
                 // skip u itself
-                let k = k + usize::from(tmp.get(k).is_some_and(|&(_, p)| p.0 == pu.0));
-                out.extend(tmp.get(k).copied());
+                let k = k + usize::from(xs.get(k).is_some_and(|&x| x as f64 == pu.0));
+                if k < xs.len() {
+                    out.push(node(k));
+                }
             }
         }
         if self.start_rects.contains(&r) {
@@ -232,28 +200,99 @@ impl Search<'_> {
     }
 
     /// The neighbours of node `id` at `pu` (with repeats when it lies on several rectangles).
-    fn neighbours(
-        &self,
-        id: u32,
-        pu: Point,
-        rects: &mut Vec<u32>,
-        tmp: &mut Vec<(u32, Point)>,
-        out: &mut Vec<(u32, Point)>,
-    ) {
+    fn neighbours(&self, id: u32, pu: Point, rects: &mut Vec<u32>, out: &mut Vec<(u32, Point)>) {
         out.clear();
         match id {
             START => rects.clone_from(&self.start_rects),
             GOAL => rects.clone_from(&self.goal_rects),
-            v => self.rects_at(v % self.w1, v / self.w1, rects),
+            v => {
+                let (x, y) = self.sides.xy[v as usize];
+                self.rects_at(x, y, rects)
+            }
         }
         for &r in rects.iter() {
             let side = match id {
                 START | GOAL => None,
                 _ => Some(pu.1 == self.mesh.rects[r as usize].y1 as f64),
             };
-            self.rect_neighbours(r, pu, side, tmp, out);
+            self.rect_neighbours(r, pu, side, out);
         }
     }
+}
+
+/// Whether vertex `(x, y)` of `map` is a pinch (two blocked cells meeting diagonally).
+#[inline]
+fn pinch(map: &GridMap, x: u32, y: u32) -> bool {
+    let (x, y) = (x as i64, y as i64);
+    let ne = map.is_free(x, y);
+    let nw = map.is_free(x - 1, y);
+    let sw = map.is_free(x - 1, y - 1);
+    let se = map.is_free(x, y - 1);
+    (ne && sw && !nw && !se) || (nw && se && !ne && !sw)
+}
+
+/// The columns of the nodes on every rectangle side of `map`'s mesh, left to right: the side's
+/// corners (unless pinches), the ends of its pieces and the Steiner points inside them.
+fn side_columns(map: &GridMap, mesh: &RectMesh) -> SideTable {
+    let mut t = SideTable {
+        at: Vec::with_capacity(2 * mesh.rects.len() + 1),
+        ..SideTable::default()
+    };
+    t.at.push(0);
+    for (r, &rect) in mesh.rects.iter().enumerate() {
+        for top in [false, true] {
+            let (y, pieces) = if top {
+                (rect.y1, mesh.top(r as u32))
+            } else {
+                (rect.y0, mesh.bottom(r as u32))
+            };
+            let out = &mut t.x;
+            if !pinch(map, rect.x0, y) {
+                out.push(rect.x0);
+            }
+            let mut last = rect.x0;
+            for p in pieces {
+                // piece ends are never pinches (both cells beside the end on the piece's side
+                // are free) and never the rectangle's corners twice
+                if p.x0 != last {
+                    out.push(p.x0);
+                }
+                let len = p.x1 - p.x0;
+                let other = mesh.rects[p.next as usize];
+                let hmin = (rect.y1 - rect.y0).min(other.y1 - other.y0);
+                let n = STEINER.min(len.saturating_sub(1) / hmin.max(1));
+                for k in 1..=n {
+                    out.push(p.x0 + (k * len) / (n + 1));
+                }
+                if p.x1 != rect.x1 {
+                    out.push(p.x1);
+                }
+                last = p.x1;
+            }
+            if !pinch(map, rect.x1, y) {
+                out.push(rect.x1);
+            }
+            t.at.push(t.x.len() as u32);
+        }
+    }
+    // dense indices, in the order the vertices first appear
+    let w1 = map.width() + 1;
+    let mut dense = vec![u32::MAX; w1 * (map.height() + 1)];
+    t.id.reserve(t.x.len());
+    for (e, w) in t.at.windows(2).enumerate() {
+        let rect = mesh.rects[e / 2];
+        let y = if e % 2 == 1 { rect.y1 } else { rect.y0 };
+        for k in w[0] as usize..w[1] as usize {
+            let x = t.x[k];
+            let d = &mut dense[y as usize * w1 + x as usize];
+            if *d == u32::MAX {
+                *d = t.xy.len() as u32;
+                t.xy.push((x, y));
+            }
+            t.id.push(*d);
+        }
+    }
+    t
 }
 
 /// Lazy Theta* from `ends.start` to `ends.goal` over the rectangle mesh's vertices (clearance 0).
@@ -266,8 +305,8 @@ pub(crate) fn theta_mesh(map: &GridMap, ends: &Endpoints) -> VertexFound {
 
 fn run(map: &GridMap, ends: &Endpoints, sc: &mut Scratch) -> VertexFound {
     let mesh = map.rect_mesh();
-    let w1 = map.width() as u32 + 1;
-    let nv = w1 as usize * (map.height() + 1);
+    let sides = mesh.side_table(|| side_columns(map, mesh));
+    let nv = sides.xy.len();
     // grown to the largest map seen; let go of most of it on a map 4× smaller
     if sc.slot.len() < nv || sc.slot.len() > 4 * nv.max(1 << 16) {
         sc.slot = vec![0; nv];
@@ -290,8 +329,8 @@ fn run(map: &GridMap, ends: &Endpoints, sc: &mut Scratch) -> VertexFound {
     let mut s = Search {
         map,
         mesh,
+        sides,
         ends,
-        w1,
         nodes: Vec::with_capacity(1024),
         generation: sc.generation as u64,
         slot: &mut sc.slot,
@@ -315,8 +354,7 @@ fn run(map: &GridMap, ends: &Endpoints, sc: &mut Scratch) -> VertexFound {
     // f ≥ 0, so the bit patterns order like the numbers
     heap.push(Reverse((dist(ends.start, goal).to_bits(), 0)));
     let (mut expansions, mut evaluations) = (0u64, 0u64);
-    let (mut rects, mut succ, mut tmp) =
-        (Vec::with_capacity(4), Vec::with_capacity(64), Vec::new());
+    let (mut rects, mut succ) = (Vec::with_capacity(4), Vec::with_capacity(64));
     while let Some(Reverse((_, k))) = heap.pop() {
         let ku = k as usize;
         if s.nodes[ku].closed {
@@ -326,7 +364,7 @@ fn run(map: &GridMap, ends: &Endpoints, sc: &mut Scratch) -> VertexFound {
         expansions += 1;
         let u = s.nodes[ku].id;
         let pu = s.pos(u);
-        s.neighbours(u, pu, &mut rects, &mut tmp, &mut succ);
+        s.neighbours(u, pu, &mut rects, &mut succ);
         if u != START {
             // Lazy Theta*'s SetVertex: check the assumed line of sight from the parent
             let par = s.nodes[ku].parent as usize;

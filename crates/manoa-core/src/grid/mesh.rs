@@ -57,6 +57,39 @@ pub struct RectMesh {
     /// The convex obstacle corners (grid vertices with exactly one blocked cell among their
     /// four), as sorted keys `y · (width + 1) + x`.
     corners: Vec<u64>,
+    /// A table of vertices along the rectangles' sides, built by its first user.
+    sides: std::sync::OnceLock<SideTable>,
+}
+
+/// Grid-vertex columns along each rectangle's bottom (entry `2r`) and top (entry `2r + 1`) side,
+/// left to right: a search's choice of vertices (`theta`'s nodes), computed once per mesh by the
+/// first search that asks ([`RectMesh::side_table`]) and kept with the mesh.
+#[derive(Debug, Clone, Default)]
+pub struct SideTable {
+    /// `x[at[e]..at[e + 1]]` = the columns of side entry `e`.
+    pub at: Vec<u32>,
+    /// The columns, side after side.
+    pub x: Vec<u32>,
+    /// Each column's vertex as a dense index (a vertex on several sides has one index).
+    pub id: Vec<u32>,
+    /// The vertex `(x, y)` of each dense index.
+    pub xy: Vec<(u32, u32)>,
+}
+
+impl SideTable {
+    /// The columns on rectangle `r`'s top (`top`) or bottom side, left to right.
+    #[inline]
+    pub fn side(&self, r: u32, top: bool) -> &[u32] {
+        let e = 2 * r as usize + usize::from(top);
+        &self.x[self.at[e] as usize..self.at[e + 1] as usize]
+    }
+
+    /// The dense indices of [`SideTable::side`]'s vertices.
+    #[inline]
+    pub fn side_ids(&self, r: u32, top: bool) -> &[u32] {
+        let e = 2 * r as usize + usize::from(top);
+        &self.id[self.at[e] as usize..self.at[e + 1] as usize]
+    }
 }
 
 impl RectMesh {
@@ -174,6 +207,7 @@ impl RectMesh {
             bottom,
             cell_rect,
             width: w,
+            sides: Default::default(),
         };
         // the corners at the pieces' ends, looked up once here instead of in every search
         for r in 0..mesh.rects.len() {
@@ -209,6 +243,12 @@ impl RectMesh {
     #[inline]
     pub fn top(&self, r: u32) -> &[Piece] {
         &self.top[self.top_at[r as usize] as usize..self.top_at[r as usize + 1] as usize]
+    }
+
+    /// The mesh's [`SideTable`], built by `build` on the first call (later calls return that one
+    /// and ignore their `build`: every caller must build the same table).
+    pub fn side_table(&self, build: impl FnOnce() -> SideTable) -> &SideTable {
+        self.sides.get_or_init(build)
     }
 
     /// Rectangle `r`'s bottom pieces, left to right.
