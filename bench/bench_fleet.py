@@ -23,7 +23,9 @@ Reported per N:
 * ORCA: CPU time of ``do_step`` (and setting the preferred velocities) per agent-step;
 * robots home without contact (manoa: status ``reached``; ORCA: within 0.5 m of the goal, no two discs
   ever overlapping), runs with every robot home, deadlocked robots (manoa's status ``deadlock``);
-* the ratio manoa / ORCA of the CPU per robot-step.
+* the ratios manoa / ORCA: ``ratio step`` of the fleet step (manoa's wall column, the simulation alone: the
+  measure of issue 11's target) and ``ratio CPU`` of the whole call (with ``--prioritized`` it includes the
+  space–time schedule, which RVO2 has no counterpart of).
 
 Target (issue 11): ≤ 30 µs CPU per robot-step at N = 64. Timings never go in tests; results and the
 machine they were measured on go in ``bench/README.md``.
@@ -148,15 +150,16 @@ def main(argv=None) -> int:
           f"{' + coordination' if a.coordination else ''}{' + prioritized' if a.prioritized else ''}{', window {' + a.window + '}' if a.window else ''}, "
           f"{a.resolution:g} m cells, time limit {a.max_time:g} s")
     print(f"{'N':>4} | {'manoa CPU µs/r-step':>20} {'(wall, sim alone)':>19} {'home':>7} {'all':>4} {'dl':>3}"
-          f" | {'ORCA CPU µs/r-step':>19} {'home':>7} {'all':>4} | {'ratio':>7}")
+          f" | {'ORCA CPU µs/r-step':>19} {'home':>7} {'all':>4} | {'ratio step':>10} {'ratio CPU':>9}")
     for n in sizes:
         m = run_manoa(n, a.planner, a.coordination, a.max_time, a.resolution, a.window, a.prioritized)
         o = run_orca(n, a.max_time)
         if "skipped" in o:
-            orca, ratio = f"{'skipped':>19} {'':>7} {'':>4}", "   -"
+            orca, ratio = f"{'skipped':>19} {'':>7} {'':>4}", f"{'-':>10} {'-':>9}"
         else:
             orca = f"{o['us_per_robot_step']:>19.2f} {o['home']:>3}/{n:<3} {str(o['all_home'])[0]:>4}"
-            ratio = f"{m['cpu_us_per_robot_step'] / max(o['us_per_robot_step'], 1e-9):>7.0f}"
+            per = max(o['us_per_robot_step'], 1e-9)
+            ratio = f"{m['us_per_robot_step'] / per:>10.1f} {m['cpu_us_per_robot_step'] / per:>9.1f}"
         print(f"{n:>4} | {m['cpu_us_per_robot_step']:>20.1f} {m['us_per_robot_step']:>19.1f} "
               f"{m['home']:>3}/{n:<3} {str(m['all_home'])[0]:>4} {m['deadlock']:>3} | {orca} | {ratio}", flush=True)
         if a.json:
