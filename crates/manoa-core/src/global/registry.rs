@@ -131,7 +131,7 @@ const THETA_OPTIONS: &[OptionSpec] = &[
         min: 0.0,
         max: 0.0,
         integer: false,
-        help: "clearance 0, mesh: a mostly vertical query searches the map's transpose, whose mesh of rectangles runs along it (faster where ragged walls stack thin rectangles)",
+        help: "the mesh searches (clearance 0, and the clearance space's dual): a mostly vertical query searches the map's transpose, whose mesh of rectangles runs along it (faster where ragged walls stack thin rectangles)",
     },
 ];
 

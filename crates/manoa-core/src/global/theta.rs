@@ -49,9 +49,10 @@ pub struct ThetaStar {
     /// With clearance 0 and `mesh`: pull the path taut through the rectangles it crosses
     /// (`global::theta_taut`; ours, never longer): Lazy Theta* can bend at free mesh nodes.
     pub taut: bool,
-    /// With clearance 0 and `mesh`: search a mostly vertical query on the map's transpose, whose
-    /// row mesh runs along it (`global::along`; ours): ragged side walls stack one-row rectangles
-    /// across a corridor, which a search along it would cross one by one.
+    /// The mesh searches (clearance 0 with `mesh`, and the clearance space's dual with a
+    /// clearance): search a mostly vertical query on the map's transpose, whose row mesh runs
+    /// along it (`global::along`; ours): ragged side walls stack one-row rectangles across a
+    /// corridor, which a search along it would cross one by one.
     pub along_query: bool,
 }
 
@@ -84,7 +85,13 @@ impl GlobalPlanner for ThetaStar {
             let found = if self.centres {
                 grid_search(map, ends, Mode::Theta)
             } else {
-                theta_clear(map, ends, self.both_ways, self.slide_bends)?
+                along_query(
+                    map,
+                    ends,
+                    self.along_query,
+                    |m, e| theta_clear(m, e, self.both_ways, self.slide_bends),
+                    |r| r.as_mut().ok().and_then(|f| f.points.as_mut()),
+                )?
             };
             return Ok(finish_found(map, found));
         }
