@@ -84,6 +84,16 @@ const ASTAR_OPTIONS: &[OptionSpec] = &[OptionSpec {
     help: "with a clearance: every step that keeps it (the plain A*, slow on large maps) instead of jump points on the clearance space (the map inflated by it)",
 }];
 
+/// `theta`'s and `optimal`'s option `along_query` (`global::along`).
+const ALONG_QUERY: OptionSpec = OptionSpec {
+    name: "along_query",
+    default: OptionValue::Bool(true),
+    min: 0.0,
+    max: 0.0,
+    integer: false,
+    help: "the mesh searches (clearance 0; theta with a clearance too, on the clearance space's dual): a mostly vertical query searches the map's transpose, whose mesh of rectangles runs along it (faster where ragged walls stack thin rectangles; optimal stays exact)",
+};
+
 const THETA_OPTIONS: &[OptionSpec] = &[
     OptionSpec {
         name: "centres",
@@ -125,14 +135,7 @@ const THETA_OPTIONS: &[OptionSpec] = &[
         integer: false,
         help: "clearance 0, mesh: pull the path taut through the rectangles it crosses (the funnel algorithm; never longer)",
     },
-    OptionSpec {
-        name: "along_query",
-        default: OptionValue::Bool(true),
-        min: 0.0,
-        max: 0.0,
-        integer: false,
-        help: "the mesh searches (clearance 0, and the clearance space's dual): a mostly vertical query searches the map's transpose, whose mesh of rectangles runs along it (faster where ragged walls stack thin rectangles)",
-    },
+    ALONG_QUERY,
 ];
 
 const OPTIMAL_OPTIONS: &[OptionSpec] = &[
@@ -152,14 +155,7 @@ const OPTIMAL_OPTIONS: &[OptionSpec] = &[
         integer: false,
         help: "the rectangle mesh (clearance 0) and the tangent graph (clearance > 0); off: the older visibility-graph searches",
     },
-    OptionSpec {
-        name: "along_query",
-        default: OptionValue::Bool(true),
-        min: 0.0,
-        max: 0.0,
-        integer: false,
-        help: "clearance 0, mesh: a mostly vertical query searches the map's transpose, whose mesh of rectangles runs along it (exact either way)",
-    },
+    ALONG_QUERY,
 ];
 
 /// The built-in planners: `astar`, `theta`, `shortcut`, `optimal`, and the metaheuristic
