@@ -15,7 +15,9 @@ use crate::error::{Error, Result};
 /// copy), the distance field (two `f64`: 16 B, built for clearances, `inflate` and the local
 /// planners), the distance transform's row buffer while it is built (8 B) and a planner's
 /// per-cell arrays (costs, parents, open/closed stamps: 16–24 B; the metaheuristics' cell graph,
-/// loop-erasure index and join A* about the same). 48 B rounds that sum up.
+/// loop-erasure index and join A* about the same). 48 B rounds that sum up. Not counted: the
+/// clearance spaces a clearance adds, and the map's transpose a mostly vertical `theta` or
+/// `optimal` query builds ([`crate::GridMap::transposed`]; `docs/limits.md`).
 pub const PLANNING_BYTES_PER_CELL: u64 = 48;
 
 /// Default largest number of cells in a map (`width × height`): 2²⁴ ≈ 16.8 M cells (4096 × 4096),
