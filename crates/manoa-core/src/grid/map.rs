@@ -94,11 +94,12 @@ impl GridMap {
         mut blocked: impl FnMut(usize, usize) -> bool,
     ) -> Result<Self> {
         let mut m = GridMap::new(width, height, resolution_m)?;
+        // written straight into the padded cells: a new map has no caches to forget
+        let stride = m.stride();
         for j in 0..height {
-            for i in 0..width {
-                if blocked(i, j) {
-                    m.set_blocked(i, j, true);
-                }
+            let row = &mut m.padded[(j + 1) * stride + 1..][..width];
+            for (i, c) in row.iter_mut().enumerate() {
+                *c = blocked(i, j);
             }
         }
         Ok(m)
