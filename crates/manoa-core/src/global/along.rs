@@ -14,12 +14,12 @@ use crate::geom::Point;
 use crate::grid::GridMap;
 
 /// Whether the query runs mostly along the columns: `|Δy| > |Δx|` in grid units.
-pub(crate) fn mostly_vertical(ends: &Endpoints) -> bool {
+fn mostly_vertical(ends: &Endpoints) -> bool {
     (ends.goal.1 - ends.start.1).abs() > (ends.goal.0 - ends.start.0).abs()
 }
 
 /// `ends` in the frame of `map.transposed()`: every point and cell with its coordinates swapped.
-pub(crate) fn transposed_ends(ends: &Endpoints) -> Endpoints {
+fn transposed_ends(ends: &Endpoints) -> Endpoints {
     let cells = |v: &[((usize, usize), f64)]| v.iter().map(|&((i, j), l)| ((j, i), l)).collect();
     Endpoints {
         start: swap(ends.start),
