@@ -28,14 +28,38 @@ fn clearance(map: &GridMap, p: (f64, f64)) -> f64 {
 
 #[test]
 fn clearance_optimal_is_shortest_and_keeps_clearance() {
-    let mut rng = rng_from_seed(5);
-    let (mut compared, mut shorter) = (0, 0);
-    for seed in 0..40u64 {
+    let (compared, shorter, exact) = compare_with_theta(&[0.3, 0.45, 0.25, 0.6], 5, 40);
+    assert!(compared > 60, "compared {compared}");
+    assert_eq!(exact, compared);
+    assert!(
+        shorter > compared / 3,
+        "shorter than theta on {shorter} of {compared}"
+    );
+}
+
+/// Clearances at which two corner circles can touch (corners exactly `2d` apart: a gap of one
+/// or two cells): the tangent graph cannot pass there, `theta` runs as well, and `optimal` is
+/// still never longer than `theta` or `astar`.
+#[test]
+fn clearance_optimal_is_never_longer_where_corners_touch() {
+    let (compared, _, exact) = compare_with_theta(&[0.5, 1.0], 9, 200);
+    assert!(compared > 60, "compared {compared}");
+    assert!(exact > compared / 2, "exact on {exact} of {compared}");
+}
+
+/// Plans random queries on `maps` seeded random maps at the clearances `ds` with `optimal`, `theta`
+/// and `astar`: the same status, `optimal ≤ theta ≤ astar`, the arcs' polygon within 1 mm of
+/// the exact length, the ends kept and the clearance kept every 5 mm. Returns how many paths
+/// were compared, how many `optimal` shortened below `theta`, and how many were exact.
+fn compare_with_theta(ds: &[f64], rng_seed: u64, maps: u64) -> (usize, usize, usize) {
+    let mut rng = rng_from_seed(rng_seed);
+    let (mut compared, mut shorter, mut exact) = (0, 0, 0);
+    for seed in 0..maps {
         let (w, h) = (8 + (seed as usize * 7) % 17, 7 + (seed as usize * 5) % 15);
         let cov = [0.05, 0.1, 0.15, 0.2][seed as usize % 4];
         let block = 1 + (seed as usize / 4) % 3;
         let map = random_map(seed, w, h, cov, block);
-        let d = [0.3, 0.45, 0.25, 0.6][(seed as usize / 2) % 4];
+        let d = ds[(seed as usize / 2) % ds.len()];
         for _ in 0..4 {
             let p = |rng: &mut manoa_core::Rng| {
                 (
@@ -56,7 +80,7 @@ fn clearance_optimal_is_shortest_and_keeps_clearance() {
             if o.status != PlanStatus::Ok {
                 continue;
             }
-            assert!(o.exact, "seed {seed}: {s:?} → {g:?}");
+            exact += o.exact as usize;
             assert!(
                 o.length_m <= th.length_m + 1e-9 && th.length_m <= a.length_m + 1e-9,
                 "seed {seed}: {s:?} → {g:?}: optimal {} theta {} astar {}",
@@ -92,12 +116,8 @@ fn clearance_optimal_is_shortest_and_keeps_clearance() {
             compared += 1;
         }
     }
-    eprintln!("compared {compared}, shorter than theta {shorter}");
-    assert!(compared > 60, "compared {compared}");
-    assert!(
-        shorter > compared / 3,
-        "shorter than theta on {shorter} of {compared}"
-    );
+    eprintln!("compared {compared}, shorter than theta {shorter}, exact {exact}");
+    (compared, shorter, exact)
 }
 
 /// A reference that converges to the exact optimum from above: Dijkstra over points sampled

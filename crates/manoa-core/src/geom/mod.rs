@@ -23,7 +23,7 @@ mod sector;
 mod segment;
 
 pub use clearance::{point_clear, segment_clear, segment_clear_rects};
-pub use polyline::{polyline_clear, polyline_length, polyline_valid};
+pub use polyline::{polyline_clear, polyline_clear_rects, polyline_length, polyline_valid};
 pub use sector::{bend_ok, sector_ok};
 pub use segment::{
     is_half_grid, point_in_free_space, segment_valid, segment_valid_general,

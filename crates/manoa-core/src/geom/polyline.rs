@@ -37,6 +37,22 @@ pub fn polyline_length(pts: &[Point]) -> f64 {
 /// segment passes [`super::segment_clear`]; with `d = 0` this is [`polyline_valid`]. (With
 /// `d > 0` no node touches an obstacle, so the bend rule holds by itself.)
 pub fn polyline_clear(map: &GridMap, pts: &[Point], d: f64) -> bool {
+    polyline_clear_by(map, pts, d, segment_clear)
+}
+
+/// [`polyline_clear`] with each segment tested by [`super::segment_clear_rects`] (the blocked
+/// rectangles near it): the same predicate, faster for many short segments beside a wall (an
+/// arc's polygon).
+pub fn polyline_clear_rects(map: &GridMap, pts: &[Point], d: f64) -> bool {
+    polyline_clear_by(map, pts, d, super::segment_clear_rects)
+}
+
+fn polyline_clear_by(
+    map: &GridMap,
+    pts: &[Point],
+    d: f64,
+    segment_clear: fn(&GridMap, Point, Point, f64) -> bool,
+) -> bool {
     let Some(&first) = pts.first() else {
         return false;
     };

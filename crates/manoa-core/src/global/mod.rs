@@ -38,6 +38,7 @@ mod scratch;
 mod search;
 mod shortcut;
 mod tangent;
+mod tangent_arcs;
 mod theta;
 mod theta_clear;
 mod theta_jump;

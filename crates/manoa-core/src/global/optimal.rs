@@ -8,7 +8,7 @@ use super::astar::astar_search;
 use super::astar::finish;
 use super::search::Item;
 use super::shortcut::Shortcut;
-use super::tangent::tangent_search;
+use super::tangent::{TangentFound, tangent_search, touching_pair};
 use super::theta::{JUMP_MIN_CELLS, ZeroSearch};
 use super::theta_clear::theta_clear;
 use super::theta_vertex::theta_vertices;
@@ -133,19 +133,23 @@ impl GlobalPlanner for Optimal {
 const SAGITTA_M: f64 = 0.0009;
 
 impl Optimal {
-    /// Clearance `d > 0`: the tangent visibility graph ([`super::tangent`]), bounded by the
-    /// shorter of `astar`'s path `upper` (length `ulen`, grid units) and `theta`'s path
-    /// at the same clearance. The plan's length is the exact length of the arcs and segments;
-    /// its path gives each arc as the polygon of tangent lines outside it (at most
-    /// [`SAGITTA_M`] away). Should that polygon come closer than `d` to another obstacle (an arc
-    /// grazing a second obstacle's clearance boundary), the search is repeated with the
-    /// clearance plus the sagitta and the plan is not marked exact.
+    /// Clearance `d > 0`: the tangent visibility graph ([`super::tangent`]), bounded by
+    /// `astar`'s path `upper` (length `ulen`, grid units). The plan's length is the exact length
+    /// of the arcs and segments; its path gives each arc as the polygon of tangent lines outside
+    /// it (at most [`SAGITTA_M`] away). Should that polygon come closer than `d` to another
+    /// obstacle (an arc grazing a second obstacle's clearance boundary), the search is repeated
+    /// with the clearance plus the sagitta and the plan is not marked exact.
     ///
     /// The tangent graph cannot pass between two circles that touch (a passage exactly as wide
-    /// as the robot, common on grids: a gap of `2d` cells). Whenever its answer is not shorter
-    /// than the bound — or there is none — the plan is the bound's path, not exact: never
-    /// longer than `theta` or `astar` at the same clearance.
-    #[allow(clippy::too_many_arguments)]
+    /// as the robot: two corners exactly `2d` apart, possible only when `(2d)²` is a whole
+    /// number of squared cells, see [`corners_may_touch`]). Where that can happen, and whenever
+    /// the answer is not exact, `theta` at the same clearance runs as well (where corners may
+    /// touch, with its bends slid too): when the tangent graph's answer is not shorter than the
+    /// better of the two — or there is none — the plan is that path, not exact. So `optimal` is
+    /// never longer than `theta` or `astar` at the same clearance; elsewhere an exact answer is
+    /// the optimum, shorter than `theta`'s by itself, and `theta` is not run. Where corners may
+    /// touch, an answer is marked exact only when no two corners of its ellipse are exactly
+    /// `2d` apart ([`touching_pair`]).
     fn with_clearance(
         &self,
         map: &GridMap,
@@ -157,39 +161,59 @@ impl Optimal {
     ) -> Plan {
         let (mut e0, mut v0) = (e0, v0);
         let (mut bound, mut blen) = (upper.to_vec(), ulen);
-        // (`theta`'s defaults: the bound is never longer than `theta`'s own path)
-        let dual = ZeroSearch {
-            jump_min_cells: Some(JUMP_MIN_CELLS),
-            taut_jump: true,
-            taut_mesh: false,
-        };
-        if let Ok(t) = theta_clear(map, ends, true, false, dual) {
-            e0 += t.expansions;
-            v0 += t.evaluations;
+        let mut theta_run = false;
+        let touch = corners_may_touch(ends.d);
+        let theta_bound = |bound: &mut Vec<Point>, blen: &mut f64| {
+            // (`theta`'s defaults: the bound is never longer than `theta`'s own path; where
+            // corners may touch, its bends slid too, never longer and sometimes shorter)
+            let dual = ZeroSearch {
+                jump_min_cells: Some(JUMP_MIN_CELLS),
+                taut_jump: true,
+                taut_mesh: false,
+            };
+            let Ok(t) = theta_clear(map, ends, true, touch, dual) else {
+                return (0, 0);
+            };
             if let Some(p) = t.points {
                 let l = len(&p);
-                if l < blen {
-                    (bound, blen) = (p, l);
+                if l < *blen {
+                    (*bound, *blen) = (p, l);
                 }
             }
+            (t.expansions, t.evaluations)
+        };
+        if touch {
+            let (e, v) = theta_bound(&mut bound, &mut blen);
+            (e0, v0, theta_run) = (e0 + e, v0 + v, true);
         }
         let sag = SAGITTA_M / map.resolution_m();
+        let clear = |found: &TangentFound| {
+            found
+                .points
+                .as_ref()
+                .is_some_and(|p| geom::polyline_clear_rects(map, p, ends.d))
+        };
         let mut found = tangent_search(map, ends, blen, sag);
         let mut exact = true;
-        if let Some(p) = &found.points
-            && !geom::polyline_clear(map, p, ends.d)
-        {
+        let mut ok = clear(&found);
+        if found.points.is_some() && !ok {
             let mut wider = ends.clone();
             wider.d += sag;
             found = tangent_search(map, &wider, f64::INFINITY.min(blen * 1.01 + 1.0), sag);
             exact = false;
+            ok = clear(&found);
+        }
+        let short = |found: &TangentFound, blen: f64| found.length <= blen * (1.0 + 1e-12);
+        if !(theta_run || ok && exact && short(&found, blen)) {
+            let (e, v) = theta_bound(&mut bound, &mut blen);
+            (e0, v0) = (e0 + e, v0 + v);
         }
         let (e, v) = (e0 + found.expansions, v0 + found.evaluations);
         match found.points {
-            Some(p)
-                if geom::polyline_clear(map, &p, ends.d)
-                    && found.length <= blen * (1.0 + 1e-12) =>
-            {
+            Some(p) if ok && short(&found, blen) => {
+                // where two circles touch within the answer's ellipse, a shorter path may pass
+                // between them, which the graph cannot: not certified exact
+                exact = exact && !(touch && touching_pair(map, ends, found.length));
                 let mut plan = finish(map, Some(p), e, v);
                 if exact {
                     plan.length_m = found.length * map.resolution_m();
@@ -200,6 +224,15 @@ impl Optimal {
             _ => finish(map, Some(bound), e, v),
         }
     }
+}
+
+/// Whether two corner circles of radius `d` (grid units) can touch: grid vertices lie a whole
+/// number of cells apart on each axis, so their squared distance is a whole number, and the
+/// circles touch when it equals `(2d)²` — within a relative 1e-9 here, which covers the
+/// circles' enlargement by 1e-12 and the rounding of `d`.
+fn corners_may_touch(d: f64) -> bool {
+    let dd = 4.0 * d * d;
+    (dd - dd.round()).abs() <= 1e-9 * dd.max(1.0)
 }
 
 fn len(p: &[Point]) -> f64 {

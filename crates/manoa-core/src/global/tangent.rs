@@ -23,12 +23,13 @@
 //! than `d` to their own corner.
 
 use super::endpoints::Endpoints;
+use super::tangent_arcs::ArcSet;
 use super::visibility::{Corner, convex_corners_cached};
 use crate::geom::{self, Point, point_dist as dist};
 use crate::grid::GridMap;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
-use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::f64::consts::{FRAC_PI_2, TAU};
 
 /// An angle normalised into `[0, 2π)`.
 #[inline]
@@ -38,6 +39,7 @@ fn norm(a: f64) -> f64 {
 }
 
 /// Squared distance from `p` to the square `[i, i + 1] × [j, j + 1]`.
+#[cfg(test)]
 #[inline]
 fn square_d2(p: Point, i: f64, j: f64) -> f64 {
     let dx = (i - p.0).max(p.0 - (i + 1.0)).max(0.0);
@@ -46,32 +48,24 @@ fn square_d2(p: Point, i: f64, j: f64) -> f64 {
 }
 
 /// Whether the arc of radius `r` round `c` from angle `a0` counter-clockwise over `span`
-/// (≤ π) keeps the distance `d` from every blocked square and the map border. Exact up to
-/// rounding: the distance from a circle point to a square is, between the angles where the
-/// circle crosses the square's side lines, either the distance to one corner (least towards
-/// that corner) or to one side line (least at an axis angle), so its minimum over the arc is
-/// attained at the arc's ends, an axis angle, a corner's angle or a crossing angle.
+/// (≤ π) keeps the distance `d` from every blocked square and the map border: the border from
+/// the arc's bounding box, the squares through the blocked rectangles near it
+/// ([`crate::grid::rect_index::RectIndex::arc_far`], exact up to rounding).
 pub(crate) fn arc_clear(map: &GridMap, c: Point, r: f64, a0: f64, span: f64, d: f64) -> bool {
     let inside = |phi: f64| -> Option<f64> {
         let t = norm(phi - a0);
         (t <= span).then_some(a0 + t)
     };
-    // the arc's bounding box: its ends and the axis angles it passes
-    let mut angles: Vec<f64> = vec![a0, a0 + span];
-    for k in 0..4 {
-        if let Some(a) = inside(k as f64 * FRAC_PI_2) {
-            angles.push(a);
-        }
-    }
-    let at = |a: f64| (c.0 + r * a.cos(), c.1 + r * a.sin());
     let (mut x0, mut x1, mut y0, mut y1) = (
         f64::INFINITY,
         f64::NEG_INFINITY,
         f64::INFINITY,
         f64::NEG_INFINITY,
     );
-    for &a in &angles {
-        let p = at(a);
+    let ends = [a0, a0 + span];
+    let axes = (0..4).filter_map(|k| inside(k as f64 * FRAC_PI_2));
+    for a in ends.into_iter().chain(axes) {
+        let p = (c.0 + r * a.cos(), c.1 + r * a.sin());
         x0 = x0.min(p.0);
         x1 = x1.max(p.0);
         y0 = y0.min(p.1);
@@ -81,50 +75,9 @@ pub(crate) fn arc_clear(map: &GridMap, c: Point, r: f64, a0: f64, span: f64, d: 
     if x0 < d || y0 < d || x1 > w - d || y1 > h - d {
         return false;
     }
-    let d2 = d * d;
-    let i0 = (x0 - d).floor().max(0.0) as i64;
-    let i1 = ((x1 + d).ceil() as i64 - 1).min(map.width() as i64 - 1);
-    let j0 = (y0 - d).floor().max(0.0) as i64;
-    let j1 = ((y1 + d).ceil() as i64 - 1).min(map.height() as i64 - 1);
-    let mut cand: Vec<f64> = Vec::with_capacity(24);
-    for j in j0..=j1 {
-        for i in i0..=i1 {
-            if !map.is_blocked(i, j) {
-                continue;
-            }
-            let (fi, fj) = (i as f64, j as f64);
-            cand.clear();
-            cand.extend_from_slice(&angles);
-            for (qx, qy) in [
-                (fi, fj),
-                (fi + 1.0, fj),
-                (fi, fj + 1.0),
-                (fi + 1.0, fj + 1.0),
-            ] {
-                cand.extend(inside((qy - c.1).atan2(qx - c.0)));
-            }
-            for x in [fi, fi + 1.0] {
-                let u = (x - c.0) / r;
-                if u.abs() <= 1.0 {
-                    let a = u.acos();
-                    cand.extend(inside(a));
-                    cand.extend(inside(-a));
-                }
-            }
-            for y in [fj, fj + 1.0] {
-                let u = (y - c.1) / r;
-                if u.abs() <= 1.0 {
-                    let a = u.asin();
-                    cand.extend(inside(a));
-                    cand.extend(inside(PI - a));
-                }
-            }
-            if cand.iter().any(|&a| square_d2(at(a), fi, fj) < d2) {
-                return false;
-            }
-        }
-    }
-    true
+    map.distance_field()
+        .blocked_rect_index()
+        .arc_far(c, r, a0, span, d)
 }
 
 /// A corner circle of the search.
@@ -132,8 +85,12 @@ struct Circle {
     c: Point,
     /// Start angle of the exterior quadrant (the arc's allowed range is `[w0, w0 + π/2]`).
     w0: f64,
-    /// 0 = not yet checked, 1 = the whole quadrant arc is clear, 2 = it is not.
-    whole: u8,
+    /// The quadrant `w0` starts, 0 for `w0 = 0`, … 3 for `w0 = 3π/2`.
+    quarter: u8,
+    /// Distance from the centre to the goal.
+    to_goal: f64,
+    /// The blocked angles of the quadrant arc, computed on first use.
+    arcs: Option<ArcSet>,
 }
 
 #[derive(Clone, Copy)]
@@ -235,11 +192,13 @@ pub(crate) fn tangent_search(
             continue;
         }
         // the exterior quadrant is opposite the blocked cell (0 NE, 1 NW, 2 SW, 3 SE)
-        let w0 = [PI, 1.5 * PI, 0.0, FRAC_PI_2][quadrant as usize];
+        let quarter = [2u8, 3, 0, 1][quadrant as usize];
         circles.push(Circle {
             c: at,
-            w0,
-            whole: 0,
+            w0: quarter as f64 * FRAC_PI_2,
+            quarter,
+            to_goal: dist(at, t),
+            arcs: None,
         });
     }
     let mut arena: Vec<State> = Vec::new();
@@ -286,13 +245,12 @@ pub(crate) fn tangent_search(
                 } else {
                     (pr.psi, st.dep)
                 };
-                let ok = whole_clear(map, circles, pr.k, r, d)
-                    || arc_clear(map, circles[pr.k].c, r, circles[pr.k].w0 + lo, hi - lo, d);
+                let ok = piece_clear(map, circles, pr.k, lo, hi, r, d);
                 if !ok {
                     return false;
                 }
             }
-            if st.k < GOAL && !whole_clear_point(map, circles, st.k, r, d, st.psi) {
+            if st.k < GOAL && !piece_clear(map, circles, st.k, st.psi, st.psi, r, d) {
                 return false;
             }
             *evaluations += 1;
@@ -321,8 +279,7 @@ pub(crate) fn tangent_search(
                     } else {
                         (st.psi, psi1)
                     };
-                    whole_clear(map, &mut circles, st.k, r, d)
-                        || arc_clear(map, circles[st.k].c, r, circles[st.k].w0 + lo, hi - lo, d)
+                    piece_clear(map, &mut circles, st.k, lo, hi, r, d)
                 }
             });
             if dominated || !valid(&mut circles, &mut evaluations) {
@@ -347,6 +304,14 @@ pub(crate) fn tangent_search(
             let Some(n) = tangent_normal(pc, sa, ra, b, sb, rb) else {
                 return;
             };
+            // the tangent points' directions from the centres must lie in the exterior
+            // quadrants: a sign test first (a superset), the angles below only if it passes
+            if st.k != START && !in_quarter(circles[st.k].quarter, (-sa * n.0, -sa * n.1)) {
+                return;
+            }
+            if k2 < GOAL && !in_quarter(circles[k2].quarter, (-sb * n.0, -sb * n.1)) {
+                return;
+            }
             let pa = (pc.0 - sa * ra * n.0, pc.1 - sa * ra * n.1);
             let pb = (b.0 - sb * rb * n.0, b.1 - sb * rb * n.1);
             let mut g = st.g;
@@ -407,7 +372,7 @@ pub(crate) fn tangent_search(
                 continue;
             }
             let c2 = circles[k2].c;
-            if dist(st.p, c2) - r + dist(c2, t) - r > rem {
+            if dist(st.p, c2) - r + circles[k2].to_goal - r > rem {
                 continue;
             }
             for sb in [1.0, -1.0] {
@@ -423,26 +388,96 @@ pub(crate) fn tangent_search(
     }
 }
 
-/// Whether circle `k`'s whole quadrant arc is clear (cached).
-fn whole_clear(map: &GridMap, circles: &mut [Circle], k: usize, r: f64, d: f64) -> bool {
-    if circles[k].whole == 0 {
-        let ok = arc_clear(map, circles[k].c, r, circles[k].w0, FRAC_PI_2, d);
-        circles[k].whole = if ok { 1 } else { 2 };
-    }
-    circles[k].whole == 1
+/// Whether the unit vector `u` may point into the quadrant `[q·π/2, (q + 1)·π/2]`: `u` rotated
+/// by `−q·π/2` has no component below −1e-8. Every direction within 1e-9 rad of the quadrant
+/// passes (the search's own angle test, with its tolerance, decides after it).
+#[inline]
+fn in_quarter(q: u8, u: Point) -> bool {
+    const SLACK: f64 = -1e-8;
+    let (a, b) = match q {
+        0 => u,
+        1 => (u.1, -u.0),
+        2 => (-u.0, -u.1),
+        _ => (-u.1, u.0),
+    };
+    a >= SLACK && b >= SLACK
 }
 
-/// Whether the arrival point at relative angle `psi` on circle `k` is clear.
-fn whole_clear_point(
+/// Whether two convex corners inside the ellipse of `length` round `ends` (grid units) lie
+/// exactly `2·ends.d` apart with a gap between them: a passage the tangent graph's circles
+/// (radius `d·(1 + 1e-12)`) close, though a path keeping exactly `d` passes it. Grid vertices
+/// have whole coordinates, so such a pair differs by `(a, b)` with `a² + b² = (2d)²`, a whole
+/// number. The pair is a gap only when each corner's exterior quadrant faces the other and their
+/// midpoint, `d` from both, keeps `d` from every other blocked square (on a ragged wall most
+/// pairs that far apart are two corners of the same wall, with no way between them).
+pub(crate) fn touching_pair(map: &GridMap, ends: &Endpoints, length: f64) -> bool {
+    let dd = 4.0 * ends.d * ends.d;
+    let n = dd.round() as i64;
+    if (dd - n as f64).abs() > 1e-9 * dd.max(1.0) {
+        return false;
+    }
+    let mut offsets = Vec::new();
+    for a in 0..=((n as f64).sqrt() as i64 + 1) {
+        let b2 = n - a * a;
+        if b2 < 0 {
+            break;
+        }
+        let b = (b2 as f64).sqrt().round() as i64;
+        if b * b == b2 {
+            offsets.extend([(a, b), (a, -b), (-a, b), (-a, -b)]);
+        }
+    }
+    let (s, t, r) = (ends.start, ends.goal, ends.d * (1.0 + 1e-12));
+    let reach = length * (1.0 + 1e-9) + 1e-9;
+    // each corner with its exterior quadrant, by position
+    let mut near: Vec<((i64, i64), u8)> = convex_corners_cached(map)
+        .filter(|c| dist(s, c.at) + dist(c.at, t) - 2.0 * r <= reach)
+        .map(|c| {
+            (
+                (c.at.0 as i64, c.at.1 as i64),
+                [2u8, 3, 0, 1][c.quadrant as usize],
+            )
+        })
+        .collect();
+    near.sort_unstable();
+    let field = map.distance_field();
+    let gap = |(x, y): (i64, i64), q: u8, (a, b): (i64, i64)| {
+        let Ok(k) = near.binary_search_by_key(&(x + a, y + b), |e| e.0) else {
+            return false;
+        };
+        let q2 = near[k].1;
+        let (u, v) = (a as f64, b as f64);
+        let facing = in_quarter(q, (u, v)) && in_quarter(q2, (-u, -v));
+        let m = (x as f64 + 0.5 * u, y as f64 + 0.5 * v);
+        facing && field.clearance_capped(map, m.0, m.1, ends.d) >= ends.d * (1.0 - 1e-9)
+    };
+    near.iter()
+        .any(|&(c, q)| offsets.iter().any(|&o| gap(c, q, o)))
+}
+
+/// Whether the piece `[lo, hi]` (relative angles) of circle `k`'s quadrant arc keeps the
+/// clearance: from the circle's blocked intervals ([`ArcSet`], built on first use), or — when
+/// an end of the piece is too near an interval's end to tell — by the exact [`arc_clear`].
+fn piece_clear(
     map: &GridMap,
     circles: &mut [Circle],
     k: usize,
+    lo: f64,
+    hi: f64,
     r: f64,
     d: f64,
-    psi: f64,
 ) -> bool {
-    whole_clear(map, circles, k, r, d)
-        || arc_clear(map, circles[k].c, r, circles[k].w0 + psi, 0.0, d)
+    let circ = &mut circles[k];
+    let (c, q) = (circ.c, circ.quarter);
+    if circ.arcs.is_none() && lo == hi {
+        // one point, on a circle not yet tested along an arc: one exact test is cheaper
+        return arc_clear(map, c, r, circ.w0 + lo, 0.0, d);
+    }
+    let arcs = circ
+        .arcs
+        .get_or_insert_with(|| ArcSet::new(map, c, r, q, d));
+    arcs.piece(lo, hi)
+        .unwrap_or_else(|| arc_clear(map, c, r, circ.w0 + lo, hi - lo, d))
 }
 
 /// The polyline of the path ending in state `id`: each arc as the polygon of its tangent lines
@@ -493,4 +528,208 @@ fn unwind(
     pts.push(t);
     pts.dedup();
     pts
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::grid::GridMap;
+    use std::f64::consts::PI;
+
+    /// The reference [`arc_clear`]: every blocked square in the arc's box scanned. Whether the arc of radius `r` round `c` from angle `a0` counter-clockwise over `span`
+    /// (≤ π) keeps the distance `d` from every blocked square and the map border. Exact up to
+    /// rounding: the distance from a circle point to a square is, between the angles where the
+    /// circle crosses the square's side lines, either the distance to one corner (least towards
+    /// that corner) or to one side line (least at an axis angle), so its minimum over the arc is
+    /// attained at the arc's ends, an axis angle, a corner's angle or a crossing angle.
+    fn arc_clear_cells(map: &GridMap, c: Point, r: f64, a0: f64, span: f64, d: f64) -> bool {
+        let inside = |phi: f64| -> Option<f64> {
+            let t = norm(phi - a0);
+            (t <= span).then_some(a0 + t)
+        };
+        // the arc's bounding box: its ends and the axis angles it passes
+        let mut angles: Vec<f64> = vec![a0, a0 + span];
+        for k in 0..4 {
+            if let Some(a) = inside(k as f64 * FRAC_PI_2) {
+                angles.push(a);
+            }
+        }
+        let at = |a: f64| (c.0 + r * a.cos(), c.1 + r * a.sin());
+        let (mut x0, mut x1, mut y0, mut y1) = (
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+        );
+        for &a in &angles {
+            let p = at(a);
+            x0 = x0.min(p.0);
+            x1 = x1.max(p.0);
+            y0 = y0.min(p.1);
+            y1 = y1.max(p.1);
+        }
+        let (w, h) = (map.width() as f64, map.height() as f64);
+        if x0 < d || y0 < d || x1 > w - d || y1 > h - d {
+            return false;
+        }
+        let d2 = d * d;
+        let i0 = (x0 - d).floor().max(0.0) as i64;
+        let i1 = ((x1 + d).ceil() as i64 - 1).min(map.width() as i64 - 1);
+        let j0 = (y0 - d).floor().max(0.0) as i64;
+        let j1 = ((y1 + d).ceil() as i64 - 1).min(map.height() as i64 - 1);
+        let mut cand: Vec<f64> = Vec::with_capacity(24);
+        for j in j0..=j1 {
+            for i in i0..=i1 {
+                if !map.is_blocked(i, j) {
+                    continue;
+                }
+                let (fi, fj) = (i as f64, j as f64);
+                cand.clear();
+                cand.extend_from_slice(&angles);
+                for (qx, qy) in [
+                    (fi, fj),
+                    (fi + 1.0, fj),
+                    (fi, fj + 1.0),
+                    (fi + 1.0, fj + 1.0),
+                ] {
+                    cand.extend(inside((qy - c.1).atan2(qx - c.0)));
+                }
+                for x in [fi, fi + 1.0] {
+                    let u = (x - c.0) / r;
+                    if u.abs() <= 1.0 {
+                        let a = u.acos();
+                        cand.extend(inside(a));
+                        cand.extend(inside(-a));
+                    }
+                }
+                for y in [fj, fj + 1.0] {
+                    let u = (y - c.1) / r;
+                    if u.abs() <= 1.0 {
+                        let a = u.asin();
+                        cand.extend(inside(a));
+                        cand.extend(inside(PI - a));
+                    }
+                }
+                if cand.iter().any(|&a| square_d2(at(a), fi, fj) < d2) {
+                    return false;
+                }
+            }
+        }
+        true
+    }
+
+    /// The rectangle test gives the cell scan's answer on random maps, arcs and clearances.
+    #[test]
+    fn arc_clear_matches_the_cell_scan() {
+        let mut state = 0x9e37_79b9_7f4a_7c15u64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut clear, mut blocked) = (0, 0);
+        for m in 0..40 {
+            let density = 0.05 + 0.3 * next();
+            let mut cells: Vec<bool> = (0..24 * 24).map(|_| next() < density).collect();
+            if m % 4 >= 2 {
+                // long thin walls: arcs that cross a side far from its corners
+                cells.iter_mut().for_each(|c| *c = false);
+                for _ in 0..4 {
+                    let (i0, j0) = ((next() * 20.0) as usize, (next() * 20.0) as usize);
+                    let (w, h) = if next() < 0.5 { (12, 1) } else { (1, 12) };
+                    for j in j0..(j0 + h).min(24) {
+                        for i in i0..(i0 + w).min(24) {
+                            cells[j * 24 + i] = true;
+                        }
+                    }
+                }
+            }
+            let map = GridMap::from_fn(24, 24, 0.1, |i, j| cells[j * 24 + i]).unwrap();
+            for _ in 0..200 {
+                let c = (24.0 * next(), 24.0 * next());
+                // half of them round a grid vertex, as the search's corner circles
+                let c = if next() < 0.5 {
+                    (c.0.round(), c.1.round())
+                } else {
+                    c
+                };
+                let d = if m % 2 == 0 {
+                    0.3 + 3.0 * next()
+                } else {
+                    (1 + (next() * 4.0) as i32) as f64 * 0.5
+                };
+                let r = d * (1.0 + 1e-12);
+                let a0 = TAU * next();
+                let span = match (next() * 4.0) as i32 {
+                    0 => 0.0,
+                    1 => FRAC_PI_2,
+                    _ => PI * next(),
+                };
+                let want = arc_clear_cells(&map, c, r, a0, span, d);
+                assert_eq!(
+                    arc_clear(&map, c, r, a0, span, d),
+                    want,
+                    "{c:?} r {r} a0 {a0} span {span}"
+                );
+                if want { clear += 1 } else { blocked += 1 }
+            }
+        }
+        assert!(
+            clear > 300 && blocked > 300,
+            "{clear} clear, {blocked} blocked"
+        );
+    }
+
+    /// A corner circle's blocked intervals answer as the cell scan does, on random maps,
+    /// clearances and pieces of the quadrant arc, and leave almost nothing undecided.
+    #[test]
+    fn arc_intervals_match_the_cell_scan() {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut clear, mut blocked, mut open) = (0, 0, 0);
+        for m in 0..30 {
+            let (w, h) = (20 + m % 7, 18 + m % 5);
+            let density = 0.05 + 0.25 * next();
+            let cells: Vec<bool> = (0..w * h).map(|_| next() < density).collect();
+            let map = GridMap::from_fn(w, h, 0.1, |i, j| cells[j * w + i]).unwrap();
+            // half the maps at clearances where corners can touch (gaps exactly 2d wide)
+            let d = if m % 2 == 0 {
+                0.2 + 2.5 * next()
+            } else {
+                [0.5, 1.0, 1.5][m % 3]
+            };
+            let r = d * (1.0 + 1e-12);
+            for Corner { at, quadrant } in convex_corners_cached(&map) {
+                let q = [2u8, 3, 0, 1][quadrant as usize];
+                let set = ArcSet::new(&map, at, r, q, d);
+                let w0 = q as f64 * FRAC_PI_2;
+                for k in 0..6 {
+                    let (a, b) = (FRAC_PI_2 * next(), FRAC_PI_2 * next());
+                    let (lo, hi) = match k {
+                        0 => (0.0, FRAC_PI_2),
+                        1 => (a, a),
+                        _ => (a.min(b), a.max(b)),
+                    };
+                    let want = arc_clear_cells(&map, at, r, w0 + lo, hi - lo, d);
+                    match set.piece(lo, hi) {
+                        Some(got) => assert_eq!(got, want, "{at:?} q {q} d {d} [{lo}, {hi}]"),
+                        None => open += 1,
+                    }
+                    if want { clear += 1 } else { blocked += 1 }
+                }
+            }
+        }
+        let all = clear + blocked;
+        assert!(
+            clear > 500 && blocked > 500,
+            "{clear} clear, {blocked} blocked"
+        );
+        assert!(open * 100 < all, "{open} of {all} undecided");
+    }
 }

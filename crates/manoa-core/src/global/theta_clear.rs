@@ -19,7 +19,7 @@
 //! fleet through a doorway.
 
 use super::PlanRequest;
-use super::astar::clear_space;
+use super::astar::{astar_search, clear_space};
 use super::endpoints::{Endpoints, validate_request};
 use super::search::{Found, Mode, grid_search};
 use super::shortcut::simplify_grid;
@@ -38,27 +38,53 @@ pub(crate) fn theta_clear(
     slide_bends: bool,
     dual_search: ZeroSearch,
 ) -> Result<Found, Error> {
-    if let Some(found) = on_dual(map, ends, both_ways, slide_bends, dual_search)? {
-        return Ok(found);
+    let Some((mut found, joined_at_cell)) = on_dual(map, ends, both_ways, dual_search)? else {
+        return Ok(grid_search(map, ends, Mode::Theta));
+    };
+    if joined_at_cell {
+        // An end joined the dual through a cell centre (it lies where the dual has no free
+        // square: within a clear centre's reach of a wall, e.g. where a gap is exactly `2d`
+        // wide) constrains the path to that centre; `astar`'s path, string-pulled, may then be
+        // shorter, and `theta` is never longer than `astar`.
+        let a = astar_search(map, ends)?;
+        found.expansions += a.expansions;
+        found.evaluations += a.evaluations;
+        if let (Some(p), Some(q)) = (&found.points, a.points)
+            && geom::polyline_length(&q) < geom::polyline_length(p)
+        {
+            // (string-pulled only then: the pull's segment tests cost more than the search)
+            found.points = Some(simplify_grid(map, &q, ends.d));
+        }
     }
-    Ok(grid_search(map, ends, Mode::Theta))
+    // the bends slid after the choice, so that sliding never lengthens `theta`'s path
+    if slide_bends && let Some(pts) = &found.points {
+        let mut slid = pts.clone();
+        if relax_bends(map, &mut slid, ends.d) {
+            let slid = simplify_grid(map, &slid, ends.d);
+            // (checked like the dual's path; kept only when clear)
+            if geom::polyline_clear(map, &slid, ends.d) {
+                found.points = Some(slid);
+            }
+        }
+    }
+    Ok(found)
 }
 
-/// The search on the dual; `None` when it gives no path (the caller falls back).
+/// The search on the dual (string-pulled, bends not slid), and whether an end was joined to it
+/// through a cell centre rather than at its own point; `None` when it gives no path (the caller falls back).
 fn on_dual(
     map: &GridMap,
     ends: &Endpoints,
     both_ways: bool,
-    slide_bends: bool,
     dual_search: ZeroSearch,
-) -> Result<Option<Found>, Error> {
+) -> Result<Option<(Found, bool)>, Error> {
     let Some((space, _)) = clear_space(map, ends)? else {
         return Ok(None);
     };
     let Some(dual) = space.dual() else {
         return Ok(None);
     };
-    let (Some(s), Some(g)) = (
+    let (Some((s, s_cell)), Some((g, g_cell))) = (
         join(dual, ends.start, &ends.start_cells),
         join(dual, ends.goal, &ends.goal_cells),
     ) else {
@@ -92,19 +118,17 @@ fn on_dual(
     pts.extend(inner.iter().map(|p| (p.0 + 0.5, p.1 + 0.5)));
     pts.push(ends.goal);
     pts.dedup();
-    let mut pts = simplify_grid(map, &pts, ends.d);
-    if slide_bends && relax_bends(map, &mut pts, ends.d) {
-        pts = simplify_grid(map, &pts, ends.d);
-    }
+    let pts = simplify_grid(map, &pts, ends.d);
     // The dual's lemma makes this hold; checked all the same (a few exact segment tests).
     if !geom::polyline_clear(map, &pts, ends.d) {
         return Ok(None);
     }
-    Ok(Some(Found {
+    let found = Found {
         points: Some(pts),
         expansions: found.expansions,
         evaluations: found.evaluations,
-    }))
+    };
+    Ok(Some((found, s_cell || g_cell)))
 }
 
 /// At most this many passes of [`relax_bends`].
@@ -162,12 +186,12 @@ fn relax_bends(map: &GridMap, pts: &mut [Point], d: f64) -> bool {
 
 /// Where a start or goal point `p` (map grid units) joins the dual, in the dual's coordinates:
 /// `p` itself when it lies in the dual's free space, else the nearest centre it links to
-/// (`cells`, reached keeping the clearance) that does.
-fn join(dual: &GridMap, p: Point, cells: &[((usize, usize), f64)]) -> Option<Point> {
+/// (`cells`, reached keeping the clearance) that does, with `true`.
+fn join(dual: &GridMap, p: Point, cells: &[((usize, usize), f64)]) -> Option<(Point, bool)> {
     let on_dual = |q: Point| geom::point_in_free_space(dual, q);
     let q = (p.0 - 0.5, p.1 - 0.5);
     if on_dual(q) {
-        return Some(q);
+        return Some((q, false));
     }
     let mut by_cost: Vec<&((usize, usize), f64)> = cells.iter().collect();
     by_cost.sort_by(|a, b| a.1.total_cmp(&b.1));
@@ -175,4 +199,5 @@ fn join(dual: &GridMap, p: Point, cells: &[((usize, usize), f64)]) -> Option<Poi
         .into_iter()
         .map(|&((i, j), _)| (i as f64, j as f64))
         .find(|&c| on_dual(c))
+        .map(|c| (c, true))
 }
