@@ -27,6 +27,7 @@ use super::tangent_arcs::ArcSet;
 use super::visibility::{Corner, convex_corners_cached};
 use crate::geom::{self, Point, point_dist as dist};
 use crate::grid::GridMap;
+use crate::grid::rect_index::arc_box;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::f64::consts::{FRAC_PI_2, TAU};
@@ -52,25 +53,7 @@ fn square_d2(p: Point, i: f64, j: f64) -> f64 {
 /// the arc's bounding box, the squares through the blocked rectangles near it
 /// ([`crate::grid::rect_index::RectIndex::arc_far`], exact up to rounding).
 pub(crate) fn arc_clear(map: &GridMap, c: Point, r: f64, a0: f64, span: f64, d: f64) -> bool {
-    let inside = |phi: f64| -> Option<f64> {
-        let t = norm(phi - a0);
-        (t <= span).then_some(a0 + t)
-    };
-    let (mut x0, mut x1, mut y0, mut y1) = (
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-        f64::INFINITY,
-        f64::NEG_INFINITY,
-    );
-    let ends = [a0, a0 + span];
-    let axes = (0..4).filter_map(|k| inside(k as f64 * FRAC_PI_2));
-    for a in ends.into_iter().chain(axes) {
-        let p = (c.0 + r * a.cos(), c.1 + r * a.sin());
-        x0 = x0.min(p.0);
-        x1 = x1.max(p.0);
-        y0 = y0.min(p.1);
-        y1 = y1.max(p.1);
-    }
+    let [x0, y0, x1, y1] = arc_box(c, r, a0, span);
     let (w, h) = (map.width() as f64, map.height() as f64);
     if x0 < d || y0 < d || x1 > w - d || y1 > h - d {
         return false;
@@ -555,19 +538,7 @@ mod tests {
             }
         }
         let at = |a: f64| (c.0 + r * a.cos(), c.1 + r * a.sin());
-        let (mut x0, mut x1, mut y0, mut y1) = (
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-            f64::INFINITY,
-            f64::NEG_INFINITY,
-        );
-        for &a in &angles {
-            let p = at(a);
-            x0 = x0.min(p.0);
-            x1 = x1.max(p.0);
-            y0 = y0.min(p.1);
-            y1 = y1.max(p.1);
-        }
+        let [x0, y0, x1, y1] = arc_box(c, r, a0, span);
         let (w, h) = (map.width() as f64, map.height() as f64);
         if x0 < d || y0 < d || x1 > w - d || y1 > h - d {
             return false;
@@ -618,16 +589,20 @@ mod tests {
         true
     }
 
-    /// The rectangle test gives the cell scan's answer on random maps, arcs and clearances.
-    #[test]
-    fn arc_clear_matches_the_cell_scan() {
-        let mut state = 0x9e37_79b9_7f4a_7c15u64;
-        let mut next = move || {
+    /// A seeded xorshift stream of numbers in `[0, 1)` (no RNG crate in the library's tests).
+    fn uniform(mut state: u64) -> impl FnMut() -> f64 {
+        move || {
             state ^= state << 13;
             state ^= state >> 7;
             state ^= state << 17;
             (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        }
+    }
+
+    /// The rectangle test gives the cell scan's answer on random maps, arcs and clearances.
+    #[test]
+    fn arc_clear_matches_the_cell_scan() {
+        let mut next = uniform(0x9e37_79b9_7f4a_7c15u64);
         let (mut clear, mut blocked) = (0, 0);
         for m in 0..40 {
             let density = 0.05 + 0.3 * next();
@@ -685,13 +660,7 @@ mod tests {
     /// clearances and pieces of the quadrant arc, and leave almost nothing undecided.
     #[test]
     fn arc_intervals_match_the_cell_scan() {
-        let mut state = 0x2545_f491_4f6c_dd1du64;
-        let mut next = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut next = uniform(0x2545_f491_4f6c_dd1du64);
         let (mut clear, mut blocked, mut open) = (0, 0, 0);
         for m in 0..30 {
             let (w, h) = (20 + m % 7, 18 + m % 5);

@@ -162,6 +162,12 @@ impl RectIndex {
     }
 }
 
+/// The bounding box `[x0, y0, x1, y1]` of the arc of radius `r` round `c` from angle `a0`
+/// counter-clockwise over `span` (`0 ≤ span ≤ π`): from its ends and the axis angles it passes.
+pub fn arc_box(c: (f64, f64), r: f64, a0: f64, span: f64) -> [f64; 4] {
+    Arc::new(c, r, a0, span).bbox
+}
+
 /// An arc of a circle (see [`RectIndex::arc_far`]) with the angles every box test shares: its
 /// ends and the axis angles it passes, and its bounding box.
 struct Arc {
