@@ -589,7 +589,7 @@ mod tests {
         true
     }
 
-    /// A seeded xorshift stream of numbers in `[0, 1)` (no RNG crate in the library's tests).
+    /// A seeded xorshift stream of numbers in `[0, 1)`.
     fn uniform(mut state: u64) -> impl FnMut() -> f64 {
         move || {
             state ^= state << 13;
