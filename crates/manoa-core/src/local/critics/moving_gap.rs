@@ -351,7 +351,6 @@ pub fn lower_gaps(
     // pass 1: the middle pose of every block of every disc that can come within reach of the
     // rollout's box: its squared distance, and its term (an actual gap, so a bound on the minimum)
     let rb = p.bbox_m;
-    dmid.clear();
     // the discs whose box comes within reach of the rollout's, with the bound `t` of the start
     // (kept without a branch per disc: whether a box is near is unpredictable)
     let t = if u > p.floor_m { u } else { p.floor_m };
