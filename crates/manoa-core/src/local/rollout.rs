@@ -76,10 +76,13 @@ impl Rollouts {
                     .get(k)
                     .is_some_and(|t| t.to_bits() == w.to_bits())
             };
+            // (any earlier slot of the same ω: a later stage's candidates come as the winner
+            // first, then its neighbourhood row by row, so a row's first ω follows another ω)
+            let earlier = || (self.tab_w.iter()).position(|t| t.to_bits() == w.to_bits());
             let slot = if same(hint) {
                 hint
-            } else if same(0) {
-                0
+            } else if let Some(k) = earlier() {
+                k
             } else {
                 let half = 0.5 * w * dt_s;
                 let (mut s, mut co) = (state.theta_rad + half).sin_cos();
