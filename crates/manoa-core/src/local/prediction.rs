@@ -8,18 +8,29 @@
 //! [`MovingObstacle::step`], an oracle; exact when the rollout step equals the simulation step).
 //! A disc farther from every static obstacle than it can travel over the predicted time cannot
 //! reflect: it gets the straight line (the simulator's motion, and cheaper).
+//!
+//! Only the reflected centres are stored; a straight line's (the snapshot's and constant
+//! velocity's, the usual case) are written when a critic asks for them
+//! ([`Prediction::centres_into`]), the same values, for only the obstacles it needs (the
+//! clearance critic's near ones: a third of those sensed in a crowd).
 
 use super::motion::{MovingObstacle, ObstacleView};
 use super::predict::Predict;
 use crate::grid::GridMap;
 
-/// Predicted centres of every sensed obstacle at poses `1..=poses` (times `k·dt`), struct of
-/// arrays: obstacle `j`'s pose `k` at `j·poses + k − 1`.
+/// Predicted centres of every sensed obstacle at poses `1..=poses` (times `k·dt`): the reflected
+/// ones stored (struct of arrays), the straight lines written on demand.
 #[derive(Debug, Clone, Default)]
 pub struct Prediction {
     mode: Option<Predict>,
     poses: usize,
-    /// x of obstacle `j` at pose `k`, m.
+    dt_s: f64,
+    /// Per obstacle: where its reflected centres start in `x_m` and `y_m` (`poses` of them), or
+    /// `None` for a straight line from its view in `lines`.
+    stored_at: Vec<Option<usize>>,
+    /// Every obstacle's view (its position and velocity now).
+    lines: Vec<ObstacleView>,
+    /// x of the reflected obstacles' centres, m.
     x_m: Vec<f64>,
     /// y, same layout, m.
     y_m: Vec<f64>,
@@ -50,36 +61,32 @@ impl Prediction {
     ) {
         self.mode = Some(mode);
         self.poses = poses;
+        self.dt_s = dt_s;
         self.x_m.clear();
         self.y_m.clear();
-        let predict = mode != Predict::Snapshot;
+        self.stored_at.clear();
+        self.lines.clear();
+        self.lines.extend_from_slice(obstacles);
         for o in obstacles {
             let bounces = mode == Predict::Reflect
                 && map.clearance_m(o.x_m, o.y_m) - o.radius_m
                     <= o.speed_mps() * poses as f64 * dt_s + 1e-9;
-            if bounces {
-                let mut m = MovingObstacle {
-                    x_m: o.x_m,
-                    y_m: o.y_m,
-                    vx_mps: o.vx_mps,
-                    vy_mps: o.vy_mps,
-                    radius_m: o.radius_m,
-                };
-                for _ in 1..=poses {
-                    m.step(map, dt_s);
-                    self.x_m.push(m.x_m);
-                    self.y_m.push(m.y_m);
-                }
-            } else {
-                // (written in place: a push per pose was a tenth of the prediction's time)
-                let at = self.x_m.len();
-                self.x_m.resize(at + poses, 0.0);
-                self.y_m.resize(at + poses, 0.0);
-                let xs = &mut self.x_m[at..];
-                let ys = &mut self.y_m[at..];
-                for (k, (x, y)) in xs.iter_mut().zip(ys.iter_mut()).enumerate() {
-                    [*x, *y] = o.at((k + 1) as f64 * dt_s, predict);
-                }
+            if !bounces {
+                self.stored_at.push(None);
+                continue;
+            }
+            self.stored_at.push(Some(self.x_m.len()));
+            let mut m = MovingObstacle {
+                x_m: o.x_m,
+                y_m: o.y_m,
+                vx_mps: o.vx_mps,
+                vy_mps: o.vy_mps,
+                radius_m: o.radius_m,
+            };
+            for _ in 1..=poses {
+                m.step(map, dt_s);
+                self.x_m.push(m.x_m);
+                self.y_m.push(m.y_m);
             }
         }
     }
@@ -94,13 +101,23 @@ impl Prediction {
         self.poses
     }
 
-    /// Obstacle `j`'s predicted x at poses `1..=poses`, m.
-    pub fn xs(&self, j: usize) -> &[f64] {
-        &self.x_m[j * self.poses..(j + 1) * self.poses]
-    }
-
-    /// Obstacle `j`'s predicted y at poses `1..=poses`, m.
-    pub fn ys(&self, j: usize) -> &[f64] {
-        &self.y_m[j * self.poses..(j + 1) * self.poses]
+    /// Appends obstacle `j`'s predicted centres at poses `1..=n` (`n` at most
+    /// [`Prediction::poses`], else a panic) to `xs` and `ys`, m.
+    pub fn centres_into(&self, j: usize, n: usize, xs: &mut Vec<f64>, ys: &mut Vec<f64>) {
+        assert!(
+            n <= self.poses,
+            "{n} poses asked of a prediction of {}",
+            self.poses
+        );
+        if let Some(at) = self.stored_at[j] {
+            xs.extend_from_slice(&self.x_m[at..at + n]);
+            ys.extend_from_slice(&self.y_m[at..at + n]);
+            return;
+        }
+        let o = &self.lines[j];
+        let predict = self.mode != Some(Predict::Snapshot);
+        let dt = self.dt_s;
+        xs.extend((1..=n).map(|k| o.at(k as f64 * dt, predict)[0]));
+        ys.extend((1..=n).map(|k| o.at(k as f64 * dt, predict)[1]));
     }
 }

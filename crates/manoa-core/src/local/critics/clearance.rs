@@ -342,8 +342,8 @@ impl Critic for ClearanceCritic {
             let o = &ctx.obstacles[j];
             let start = self.discs.x_m.len();
             // the cycle's shared prediction (snapshot, constant velocity or reflected)
-            self.discs.x_m.extend_from_slice(&ctx.prediction.xs(j)[..kk]);
-            self.discs.y_m.extend_from_slice(&ctx.prediction.ys(j)[..kk]);
+            let (xs, ys) = (&mut self.discs.x_m, &mut self.discs.y_m);
+            ctx.prediction.centres_into(j, kk, xs, ys);
             let pad = r + o.radius_m + grown + cap;
             let d = self.discs.finish(start, r + o.radius_m, [o.x_m, o.y_m]);
             // the box of the centres and of the disc now (`[x_min, x_max, y_min, y_max]` here)
