@@ -117,7 +117,14 @@ impl Prediction {
         let o = &self.lines[j];
         let predict = self.mode != Some(Predict::Snapshot);
         let dt = self.dt_s;
-        xs.extend((1..=n).map(|k| o.at(k as f64 * dt, predict)[0]));
-        ys.extend((1..=n).map(|k| o.at(k as f64 * dt, predict)[1]));
+        // (written in place, a loop the compiler vectorizes: an `extend` from an iterator was
+        // several times slower)
+        let at = xs.len();
+        xs.resize(at + n, 0.0);
+        ys.resize(at + n, 0.0);
+        let (xs, ys) = (&mut xs[at..], &mut ys[at..]);
+        for (k, (x, y)) in xs.iter_mut().zip(ys.iter_mut()).enumerate() {
+            [*x, *y] = o.at((k + 1) as f64 * dt, predict);
+        }
     }
 }
