@@ -24,7 +24,8 @@ use crate::grid::GridMap;
 pub struct Prediction {
     mode: Option<Predict>,
     poses: usize,
-    dt_s: f64,
+    /// The poses' times `k·dt` (`(k as f64)·dt`), `k = 1..=poses`, s.
+    times_s: Vec<f64>,
     /// Per obstacle: where its reflected centres start in `x_m` and `y_m` (`poses` of them), or
     /// `None` for a straight line from its view in `lines`.
     stored_at: Vec<Option<usize>>,
@@ -61,7 +62,9 @@ impl Prediction {
     ) {
         self.mode = Some(mode);
         self.poses = poses;
-        self.dt_s = dt_s;
+        self.times_s.clear();
+        self.times_s
+            .extend((0..poses).map(|k| (k + 1) as f64 * dt_s));
         self.x_m.clear();
         self.y_m.clear();
         self.stored_at.clear();
@@ -115,16 +118,14 @@ impl Prediction {
             return;
         }
         let o = &self.lines[j];
-        let predict = self.mode != Some(Predict::Snapshot);
-        let dt = self.dt_s;
-        // (written in place, a loop the compiler vectorizes: an `extend` from an iterator was
-        // several times slower)
-        let at = xs.len();
-        xs.resize(at + n, 0.0);
-        ys.resize(at + n, 0.0);
-        let (xs, ys) = (&mut xs[at..], &mut ys[at..]);
-        for (k, (x, y)) in xs.iter_mut().zip(ys.iter_mut()).enumerate() {
-            [*x, *y] = o.at((k + 1) as f64 * dt, predict);
+        if self.mode == Some(Predict::Snapshot) {
+            xs.extend(std::iter::repeat_n(o.x_m, n));
+            ys.extend(std::iter::repeat_n(o.y_m, n));
+            return;
         }
+        // `ObstacleView::at` at the poses' times, from a slice (a loop the compiler vectorizes)
+        let ts = &self.times_s[..n];
+        xs.extend(ts.iter().map(|&t| o.x_m + o.vx_mps * t));
+        ys.extend(ts.iter().map(|&t| o.y_m + o.vy_mps * t));
     }
 }
