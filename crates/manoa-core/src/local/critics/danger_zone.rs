@@ -295,12 +295,30 @@ impl Critic for DangerZoneCritic {
         // candidate-major sums in the obstacles' order, computed obstacle by obstacle across all
         // candidates: each candidate's sum is added in the same order (the same bits), and an
         // obstacle's term that is the same for every candidate is one vector add
+        // the far obstacles before the first near one add the same terms to every candidate's
+        // sums, in the same order: one sum for all (the same bits)
+        let split = (self.moving.iter())
+            .position(|m| !matches!(m, MovingPoint::Far { .. }))
+            .unwrap_or(self.moving.len());
+        let (mut d_far, mut a_far) = (0.0f64, 0.0f64);
+        for m in &self.moving[..split] {
+            if let MovingPoint::Far { d0 } = *m {
+                d_far += d0;
+                a_far += FRAC_PI_2;
+            }
+        }
+        let nf = n as f64;
+        if split == self.moving.len() && self.statics.count == 0 {
+            let v = self.beta_distance * d_far / nf + self.beta_angle * a_far / nf;
+            out.fill(Score::Value(v));
+            return;
+        }
         let theta1: Vec<f64> = (0..nc)
             .map(|c| wrap_angle(th0 + 0.5 * ro.omega_rps[c] * horizon))
             .collect();
-        let mut sd = vec![0.0f64; nc];
-        let mut sa = vec![0.0f64; nc];
-        for m in &self.moving {
+        let mut sd = vec![d_far; nc];
+        let mut sa = vec![a_far; nc];
+        for m in &self.moving[split..] {
             match *m {
                 MovingPoint::Far { d0 } => {
                     for (d, a) in sd.iter_mut().zip(sa.iter_mut()) {
@@ -353,7 +371,6 @@ impl Critic for DangerZoneCritic {
                 }
             }
         }
-        let nf = n as f64;
         for (c, o) in out.iter_mut().enumerate() {
             let (mut d, mut a) = (sd[c], sa[c]);
             if self.statics.count > 0 {
