@@ -31,8 +31,13 @@ pub struct Rollouts {
     /// Per distinct yaw rate (scratch): `ω`, and the prefix sums `Σ_{i<k} cos φ_i`,
     /// `Σ_{i<k} sin φ_i` of the chord headings `φ_i = θ0 + ω·dt/2 + i·ω·dt`, `poses` each.
     tab_w: Vec<f64>,
-    /// Per distinct yaw rate (scratch): `sinc(ω·dt/2)`.
+    /// Per distinct yaw rate: `sinc(ω·dt/2)`.
     tab_sinc: Vec<f64>,
+    /// Per distinct yaw rate: `(sin, cos)` of `ω·dt`, the rotation of one step.
+    tab_rot: Vec<(f64, f64)>,
+    /// Each candidate's distinct yaw rate (its slot in the per-yaw-rate tables, numbered in
+    /// the order the candidates first use them).
+    slot_of: Vec<usize>,
     /// Per distinct yaw rate (scratch): the smallest and largest prefix sums
     /// `[min Σcos, max Σcos, min Σsin, max Σsin]`, from which every candidate of that yaw rate has
     /// its bounding box (`x0 + chord·a` is monotone in `a`).
@@ -59,8 +64,6 @@ impl Rollouts {
         // The headings along an arc depend on ω only, so every candidate sharing ω (the
         // window is v outer, ω inner) reuses the same prefix sums of chord directions:
         // pose k = x0 + chord(v, ω) · Σ_{i<k} (cos φ_i, sin φ_i).
-        self.tab_w.clear();
-        self.tab_sinc.clear();
         self.tab_ext.clear();
         let mut hint = 0;
         let (x0, y0) = (state.x_m, state.y_m);
@@ -71,26 +74,14 @@ impl Rollouts {
         self.peak_speed_mps.extend(cmds.iter().map(|c| c.0.abs()));
         (self.theta_end_rad).extend(cmds.iter().map(|c| state.theta_rad + c.1 * t_total));
         for (c, &(v, w)) in cmds.iter().enumerate() {
-            let same = |k: usize| {
-                self.tab_w
-                    .get(k)
-                    .is_some_and(|t| t.to_bits() == w.to_bits())
-            };
-            // (any earlier slot of the same ω: a later stage's candidates come as the winner
-            // first, then its neighbourhood row by row, so a row's first ω follows another ω)
-            let earlier = || (self.tab_w.iter()).position(|t| t.to_bits() == w.to_bits());
-            let slot = if same(hint) {
-                hint
-            } else if let Some(k) = earlier() {
-                k
-            } else {
+            let (slot, new) = self.slot(w, hint, dt_s);
+            self.slot_of[c] = slot;
+            if new {
                 let half = 0.5 * w * dt_s;
                 let (mut s, mut co) = (state.theta_rad + half).sin_cos();
-                let (sr, cr) = (w * dt_s).sin_cos();
+                let (sr, cr) = self.tab_rot[slot];
                 let (mut ax, mut ay) = (0.0, 0.0);
-                self.tab_w.push(w);
-                self.tab_sinc.push(sinc(0.5 * w * dt_s));
-                let k = self.tab_w.len() - 1;
+                let k = slot;
                 // (grown only, no fill: the slot is written in full below)
                 if self.tab_c.len() < (k + 1) * p {
                     self.tab_c.resize((k + 1) * p, 0.0);
@@ -115,8 +106,7 @@ impl Rollouts {
                     s = s2;
                 }
                 self.tab_ext.push(ext);
-                k
-            };
+            }
             hint = slot + 1;
             let chord = v * dt_s * self.tab_sinc[slot];
             let cs = &self.tab_c[slot * p..(slot + 1) * p];
@@ -159,14 +149,18 @@ impl Rollouts {
         let t_total = steps as f64 * dt_s;
         let dv = accel_mps2.max(0.0) * dt_s;
         let v0 = state.v_mps;
+        let mut hint = 0;
         for (c, &(v, w)) in cmds.iter().enumerate() {
             self.v_mps.push(v);
             self.omega_rps.push(w);
             self.peak_speed_mps.push(v.abs().max(v0.abs()));
             self.theta_end_rad.push(state.theta_rad + w * t_total);
-            let sc = sinc(0.5 * w * dt_s) * dt_s;
+            let (slot, _) = self.slot(w, hint, dt_s);
+            self.slot_of[c] = slot;
+            hint = slot + 1;
+            let sc = self.tab_sinc[slot] * dt_s;
             let (mut s, mut co) = (state.theta_rad + 0.5 * w * dt_s).sin_cos();
-            let (sr, cr) = (w * dt_s).sin_cos();
+            let (sr, cr) = self.tab_rot[slot];
             let (mut x, mut y) = (state.x_m, state.y_m);
             let mut speed = v0;
             let xs = &mut self.x_m[c * p..(c + 1) * p];
@@ -200,9 +194,58 @@ impl Rollouts {
         self.peak_speed_mps.clear();
         self.theta_end_rad.clear();
         self.bbox_m.clear();
+        self.tab_w.clear();
+        self.tab_sinc.clear();
+        self.tab_rot.clear();
+        self.slot_of.clear();
+        self.slot_of.resize(n, 0);
         self.x_m.resize(n * p, 0.0);
         self.y_m.resize(n * p, 0.0);
         p
+    }
+
+    /// The slot of yaw rate `w` in the per-yaw-rate tables: `hint` if it holds `w` (the usual
+    /// case, inline), else [`Rollouts::find_slot`]'s (the bool: whether the slot is new).
+    #[inline(always)]
+    fn slot(&mut self, w: f64, hint: usize, dt_s: f64) -> (usize, bool) {
+        if (self.tab_w.get(hint)).is_some_and(|t| t.to_bits() == w.to_bits()) {
+            (hint, false)
+        } else {
+            self.find_slot(w, dt_s)
+        }
+    }
+
+    /// The slot of yaw rate `w` among every earlier one (a later stage's candidates come as the
+    /// winner first, then its neighbourhood row by row, so a row's first `ω` follows another),
+    /// or a new one with `sinc(ω·dt/2)` and the rotation's sine and cosine (the bool: whether it
+    /// is new).
+    #[inline(never)]
+    fn find_slot(&mut self, w: f64, dt_s: f64) -> (usize, bool) {
+        match (self.tab_w.iter()).position(|t| t.to_bits() == w.to_bits()) {
+            Some(k) => (k, false),
+            None => {
+                self.tab_w.push(w);
+                self.tab_sinc.push(sinc(0.5 * w * dt_s));
+                self.tab_rot.push((w * dt_s).sin_cos());
+                (self.tab_w.len() - 1, true)
+            }
+        }
+    }
+
+    /// Candidate `c`'s yaw-rate slot: candidates of one slot share `ω` (bit for bit) and so
+    /// their end heading.
+    pub fn slot_of(&self, c: usize) -> usize {
+        self.slot_of[c]
+    }
+
+    /// The number of distinct yaw rates (slots).
+    pub fn slots(&self) -> usize {
+        self.tab_w.len()
+    }
+
+    /// Slot `k`'s `sinc(ω·dt/2)` and the sine and cosine of `ω·dt`.
+    pub fn slot_tables(&self, k: usize) -> (f64, (f64, f64)) {
+        (self.tab_sinc[k], self.tab_rot[k])
     }
 
     /// Number of candidates.

@@ -13,7 +13,6 @@
 //! tenth of a fleet step; a running sum per candidate, with a branch per extreme, a tenth of what
 //! was left).
 
-use crate::local::robot::sinc;
 use crate::local::rollout::{Rollouts, box_at, extend};
 
 /// Extension poses of every rollout of one cycle (struct of arrays, `poses_per` per rollout, each
@@ -41,13 +40,10 @@ pub struct Extension {
     pub groups: Vec<Vec<usize>>,
     /// The bounding box of each group's `bbox_m`, m.
     pub group_bbox_m: Vec<[f64; 4]>,
-    /// Per group (scratch): its key's bits, `sinc(ω·dt/2)`, and the prefix sums
-    /// `Σ_{i≤k} cos φ_i`, `Σ_{i≤k} sin φ_i` of the extension's chord headings `φ_i`, `poses_per`
-    /// each.
-    keys: Vec<(u64, u64)>,
+    /// Per group (scratch): the prefix sums `Σ_{i≤k} cos φ_i`, `Σ_{i≤k} sin φ_i` of the
+    /// extension's chord headings `φ_i`, `poses_per` each.
     /// Emptied member lists of groups no longer in use, kept for their allocations.
     spare: Vec<Vec<usize>>,
-    sincs: Vec<f64>,
     cos: Vec<f64>,
     sin: Vec<f64>,
 }
@@ -107,7 +103,8 @@ impl Extension {
             self.sin.resize(poses_per, 0.0);
             let (cs, ss) = (&mut self.cos[..poses_per], &mut self.sin[..poses_per]);
             let (mut s, mut co) = (th + half).sin_cos();
-            let (sr, cr) = (w * dt).sin_cos();
+            // (the rollouts' own `sinc(ω·dt/2)` and rotation by `ω·dt`: the same values)
+            let (sc, (sr, cr)) = ro.slot_tables(g);
             let (mut ax, mut ay) = (0.0, 0.0);
             let mut ext = [
                 f64::INFINITY,
@@ -125,7 +122,6 @@ impl Extension {
                 co = co * cr - s * sr;
                 s = s2;
             }
-            let sc = self.sincs[g];
             for &c in members {
                 let chord = ro.v_mps[c] * dt * sc;
                 let e = ro.end(c);
@@ -157,38 +153,24 @@ impl Extension {
         }
     }
 
-    /// Groups the rollouts by `(ω, θ_end)` (the window's order is `v` outer, `ω` inner).
+    /// Groups the rollouts by `(ω, θ_end)`: by the rollouts' yaw-rate slots (one `ω` bit for
+    /// bit, so one end heading, `θ0 + ω·Δt`), numbered as they are.
     fn group(&mut self, ro: &Rollouts) {
-        let dt = ro.dt_s();
-        self.keys.clear();
-        self.sincs.clear();
         self.group_of.clear();
         for g in &mut self.groups {
             g.clear();
         }
-        let mut hint = 0;
+        let groups = ro.slots();
+        while self.groups.len() < groups {
+            let list = self.spare.pop().unwrap_or_default();
+            self.groups.push(list);
+        }
+        self.spare.extend(self.groups.drain(groups..));
         for c in 0..ro.len() {
-            let (w, th) = (ro.omega_rps[c], ro.theta_end_rad[c]);
-            let key = (w.to_bits(), th.to_bits());
-            let g = if self.keys.get(hint) == Some(&key) {
-                hint
-            } else if let Some(g) = self.keys.iter().position(|k| *k == key) {
-                g
-            } else {
-                self.keys.push(key);
-                self.sincs.push(sinc(0.5 * w * dt));
-                self.keys.len() - 1
-            };
-            hint = g + 1;
-            while self.groups.len() <= g {
-                let list = self.spare.pop().unwrap_or_default();
-                self.groups.push(list);
-            }
+            let g = ro.slot_of(c);
             self.groups[g].push(c);
             self.group_of.push(g);
         }
-        let keep = self.keys.len();
-        self.spare.extend(self.groups.drain(keep..));
     }
 
     /// Extension x coordinates of rollout `c`, m.
