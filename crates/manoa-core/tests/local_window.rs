@@ -55,7 +55,7 @@ fn rollouts_follow_the_exact_arc() {
     // arc of radius v/ω = 1.25 about the centre left of the robot
     let (cx, cy) = (1.0 - 1.25 * 0.3f64.sin(), 2.0 + 1.25 * 0.3f64.cos());
     for k in 0..31 {
-        let (x, y) = (r.xs(1)[k], r.ys(1)[k]);
+        let [x, y] = r.pose(1, k);
         assert!(((x - cx).hypot(y - cy) - 1.25).abs() < 1e-9);
         let th = 0.3 + 0.4 * 0.1 * k as f64;
         assert!((x - (cx + 1.25 * th.sin())).abs() < 1e-9);
@@ -71,7 +71,7 @@ fn rollouts_follow_the_exact_arc() {
     assert!((q.x_m - r.end(1)[0]).abs() < 1e-9 && (q.y_m - r.end(1)[1]).abs() < 1e-9);
     // bounding box contains all poses
     let bb = r.bbox_m[1];
-    assert!(r.xs(1).iter().all(|&x| x >= bb[0] && x <= bb[2]));
+    assert!((0..31).all(|k| (bb[0]..=bb[2]).contains(&r.pose(1, k)[0])));
     let _ = PI;
 }
 

@@ -5,6 +5,11 @@
 //! **exact** unicycle arc (the chord form of [`RobotState::advanced`], with the heading's
 //! sine and cosine advanced by a rotation instead of recomputed per pose, once per distinct
 //! yaw rate and shared by every speed).
+//!
+//! A constant-command rollout's poses are not stored: pose `k` is `x0 + chord · (Σcos, Σsin)_k`
+//! from its yaw rate's prefix sums, written where a critic wants them
+//! ([`Rollouts::poses_into`]: the clearance gate's path buffers, without a copy in between); the
+//! ends are kept. A ramped rollout's poses are stored.
 
 use super::robot::{RobotState, sinc};
 
@@ -20,10 +25,19 @@ pub struct Rollouts {
     /// The largest `|speed|` along each rollout, m/s: `|v|` at constant command; a ramped
     /// rollout ([`Rollouts::generate_ramped`]) starts at the robot's speed.
     pub peak_speed_mps: Vec<f64>,
-    /// x of every pose, m: candidate `c`'s pose `k` at `c · poses + k`.
-    pub x_m: Vec<f64>,
-    /// y of every pose, m (same layout as `x_m`).
-    pub y_m: Vec<f64>,
+    /// Ramped rollouts only ([`Rollouts::generate_ramped`]): x of every pose, m, candidate
+    /// `c`'s pose `k` at `c · poses + k`.
+    x_m: Vec<f64>,
+    /// Ramped rollouts only: y of every pose, m (same layout as `x_m`).
+    y_m: Vec<f64>,
+    /// Whether the rollouts are ramped (their poses stored), else at constant command.
+    ramped: bool,
+    /// The first pose of every rollout (the robot's position), m.
+    origin_m: [f64; 2],
+    /// Constant command: each candidate's chord length per step, `v·dt·sinc(ω·dt/2)`, m.
+    chord_m: Vec<f64>,
+    /// Each candidate's last pose, m.
+    end_m: Vec<[f64; 2]>,
     /// Heading at the rollout's end (unwrapped: `θ0 + ω·Δt`), rad.
     pub theta_end_rad: Vec<f64>,
     /// Axis-aligned bounding box `[x_min, y_min, x_max, y_max]` of each rollout's poses, m.
@@ -59,7 +73,7 @@ impl Rollouts {
     /// assert!((r.end(0)[0] - 3.0).abs() < 1e-12);
     /// ```
     pub fn generate(&mut self, state: &RobotState, cmds: &[(f64, f64)], steps: usize, dt_s: f64) {
-        let p = self.reset(cmds.len(), steps, dt_s);
+        let p = self.reset(cmds.len(), steps, dt_s, state);
         let t_total = steps as f64 * dt_s;
         // The headings along an arc depend on ω only, so every candidate sharing ω (the
         // window is v outer, ω inner) reuses the same prefix sums of chord directions:
@@ -109,12 +123,10 @@ impl Rollouts {
             }
             hint = slot + 1;
             let chord = v * dt_s * self.tab_sinc[slot];
-            let cs = &self.tab_c[slot * p..(slot + 1) * p];
-            let ss = &self.tab_s[slot * p..(slot + 1) * p];
-            let xs = &mut self.x_m[c * p..(c + 1) * p];
-            let ys = &mut self.y_m[c * p..(c + 1) * p];
-            scaled(xs, x0, chord, cs);
-            scaled(ys, y0, chord, ss);
+            self.chord_m.push(chord);
+            // (the last pose, as `poses_into` writes it)
+            let last = (slot + 1) * p - 1;
+            (self.end_m).push([x0 + chord * self.tab_c[last], y0 + chord * self.tab_s[last]]);
             // rounding is monotone: the extremes of x0 + chord·a are x0 + chord·(extreme a)
             // (swapped when the chord is negative), the same arithmetic as the pose there, so the
             // same values as a scan of the poses
@@ -145,7 +157,10 @@ impl Rollouts {
         dt_s: f64,
         accel_mps2: f64,
     ) {
-        let p = self.reset(cmds.len(), steps, dt_s);
+        let p = self.reset(cmds.len(), steps, dt_s, state);
+        self.ramped = true;
+        self.x_m.resize(cmds.len() * p, 0.0);
+        self.y_m.resize(cmds.len() * p, 0.0);
         let t_total = steps as f64 * dt_s;
         let dv = accel_mps2.max(0.0) * dt_s;
         let v0 = state.v_mps;
@@ -179,16 +194,21 @@ impl Rollouts {
                 co = co * cr - s * sr;
                 s = s2;
             }
+            self.end_m.push([x, y]);
             self.bbox_m.push(bb);
         }
     }
 
-    /// Empties the per-candidate buffers and sizes the poses for `n` candidates of `steps`
-    /// steps of `dt_s`; returns the poses per rollout.
-    fn reset(&mut self, n: usize, steps: usize, dt_s: f64) -> usize {
+    /// Empties the per-candidate buffers for `n` candidates of `steps` steps of `dt_s` from
+    /// `state`; returns the poses per rollout.
+    fn reset(&mut self, n: usize, steps: usize, dt_s: f64, state: &RobotState) -> usize {
         let p = steps + 1;
         self.poses = p;
         self.dt_s = dt_s;
+        self.ramped = false;
+        self.origin_m = [state.x_m, state.y_m];
+        self.chord_m.clear();
+        self.end_m.clear();
         self.v_mps.clear();
         self.omega_rps.clear();
         self.peak_speed_mps.clear();
@@ -199,8 +219,6 @@ impl Rollouts {
         self.tab_rot.clear();
         self.slot_of.clear();
         self.slot_of.resize(n, 0);
-        self.x_m.resize(n * p, 0.0);
-        self.y_m.resize(n * p, 0.0);
         p
     }
 
@@ -273,20 +291,33 @@ impl Rollouts {
         (self.poses.saturating_sub(1)) as f64 * self.dt_s
     }
 
-    /// Candidate `c`'s x coordinates (m), one per pose.
-    pub fn xs(&self, c: usize) -> &[f64] {
-        &self.x_m[c * self.poses..(c + 1) * self.poses]
+    /// Writes candidate `c`'s poses `from, from + 1, …` into `xs` and `ys` (as many as they hold,
+    /// at most to the last pose), m.
+    pub fn poses_into(&self, c: usize, from: usize, xs: &mut [f64], ys: &mut [f64]) {
+        let p = self.poses;
+        let (a, b) = (c * p + from, (c + 1) * p);
+        if self.ramped {
+            let n = xs.len().min(ys.len()).min(b - a);
+            xs[..n].copy_from_slice(&self.x_m[a..a + n]);
+            ys[..n].copy_from_slice(&self.y_m[a..a + n]);
+            return;
+        }
+        let k = self.slot_of[c] * p;
+        let (o, chord) = (self.origin_m, self.chord_m[c]);
+        scaled(xs, o[0], chord, &self.tab_c[k + from..k + p]);
+        scaled(ys, o[1], chord, &self.tab_s[k + from..k + p]);
     }
 
-    /// Candidate `c`'s y coordinates (m), one per pose.
-    pub fn ys(&self, c: usize) -> &[f64] {
-        &self.y_m[c * self.poses..(c + 1) * self.poses]
+    /// Candidate `c`'s pose `k`, m.
+    pub fn pose(&self, c: usize, k: usize) -> [f64; 2] {
+        let (mut x, mut y) = ([0.0], [0.0]);
+        self.poses_into(c, k, &mut x, &mut y);
+        [x[0], y[0]]
     }
 
     /// End point `x_end` of candidate `c`, m.
     pub fn end(&self, c: usize) -> [f64; 2] {
-        let i = (c + 1) * self.poses - 1;
-        [self.x_m[i], self.y_m[i]]
+        self.end_m[c]
     }
 }
 

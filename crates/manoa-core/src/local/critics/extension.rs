@@ -81,11 +81,11 @@ impl Extension {
             self.x_m.resize(n * stride, 0.0);
             self.y_m.resize(n * stride, 0.0);
         }
-        // each path's lead: the rollout's poses after the first
+        // each path's lead: the rollout's poses after the first, written here
         for c in 0..n {
             let at = c * stride;
-            self.x_m[at..at + lead].copy_from_slice(&ro.xs(c)[1..]);
-            self.y_m[at..at + lead].copy_from_slice(&ro.ys(c)[1..]);
+            let (xs, ys) = (&mut self.x_m[at..at + lead], &mut self.y_m[at..at + lead]);
+            ro.poses_into(c, 1, xs, ys);
         }
         self.bbox_m.clear();
         self.bbox_m.extend_from_slice(&ro.bbox_m);
