@@ -497,13 +497,15 @@ pub fn lower_gaps(
                 if !shared {
                     low_all = lt_min(low_all, blow);
                 }
-                if stops && (if shared { blow.sqrt() - rr } else { blow }) < p.stop_below_m {
-                    return None;
-                }
             }
         }
         // an upper bound on the final minimum (growth ≥ 0 only lowers the terms)
         let bound = if shared { low.sqrt() - rr } else { low };
+        // some block's term below the stop: then this, the smallest of them (`√· − rr` is
+        // monotone), is below it too; checked once per disc, not per block
+        if stops && bound < p.stop_below_m {
+            return None;
+        }
         u = lt_min(u, bound);
         if bound < nearest.0 {
             nearest = (bound, Some((j, low_at)));
