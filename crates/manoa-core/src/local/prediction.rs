@@ -105,8 +105,17 @@ impl Prediction {
     }
 
     /// Appends obstacle `j`'s predicted centres at poses `1..=n` (`n` at most
-    /// [`Prediction::poses`], else a panic) to `xs` and `ys`, m.
-    pub fn centres_into(&self, j: usize, n: usize, xs: &mut Vec<f64>, ys: &mut Vec<f64>) {
+    /// [`Prediction::poses`], else a panic) to `xs` and `ys`, m. Returns, when they lie on a
+    /// straight line from the centre now (not reflected: each coordinate `x + v·t` at increasing
+    /// times, monotone), an upper bound on the distance between consecutive centres (from the
+    /// centre now on), m: `|v|·dt` with room for rounding.
+    pub fn centres_into(
+        &self,
+        j: usize,
+        n: usize,
+        xs: &mut Vec<f64>,
+        ys: &mut Vec<f64>,
+    ) -> Option<f64> {
         assert!(
             n <= self.poses,
             "{n} poses asked of a prediction of {}",
@@ -115,17 +124,23 @@ impl Prediction {
         if let Some(at) = self.stored_at[j] {
             xs.extend_from_slice(&self.x_m[at..at + n]);
             ys.extend_from_slice(&self.y_m[at..at + n]);
-            return;
+            return None;
         }
         let o = &self.lines[j];
+        // (the rounding of `x + v·t` at coordinates of a map is some 1e-15 m, far below the room)
+        let room = |step_m: f64| step_m * (1.0 + 1e-9) + 1e-9;
         if self.mode == Some(Predict::Snapshot) {
             xs.extend(std::iter::repeat_n(o.x_m, n));
             ys.extend(std::iter::repeat_n(o.y_m, n));
-            return;
+            return Some(room(0.0));
         }
         // `ObstacleView::at` at the poses' times, from a slice (a loop the compiler vectorizes)
         let ts = &self.times_s[..n];
         xs.extend(ts.iter().map(|&t| o.x_m + o.vx_mps * t));
         ys.extend(ts.iter().map(|&t| o.y_m + o.vy_mps * t));
+        // the largest time step (the first from 0; `k·dt` rounded differs from step to step)
+        let dt = self.times_s.first().map_or(0.0, |&t| t) * (1.0 + 1e-9);
+        let speed = (o.vx_mps * o.vx_mps + o.vy_mps * o.vy_mps).sqrt();
+        Some(room(speed * dt))
     }
 }

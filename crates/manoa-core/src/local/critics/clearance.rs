@@ -343,9 +343,12 @@ impl Critic for ClearanceCritic {
             let start = self.discs.x_m.len();
             // the cycle's shared prediction (snapshot, constant velocity or reflected)
             let (xs, ys) = (&mut self.discs.x_m, &mut self.discs.y_m);
-            ctx.prediction.centres_into(j, kk, xs, ys);
+            let straight = ctx.prediction.centres_into(j, kk, xs, ys);
             let pad = r + o.radius_m + grown + cap;
-            let d = self.discs.finish(start, r + o.radius_m, [o.x_m, o.y_m]);
+            let d = match straight {
+                Some(step_m) => self.discs.finish_straight(start, r + o.radius_m, step_m),
+                None => self.discs.finish(start, r + o.radius_m, [o.x_m, o.y_m]),
+            };
             // the box of the centres and of the disc now (`[x_min, x_max, y_min, y_max]` here)
             let c = self.discs.bbox_m[d];
             let b = [

@@ -59,6 +59,37 @@ impl Discs {
     /// Closes the disc whose centres were just pushed onto `x_m`, `y_m` (from `start`), with
     /// radius sum `reach_m`, starting at `from` (the centre now); returns its index.
     pub fn finish(&mut self, start: usize, reach_m: f64, from: [f64; 2]) -> usize {
+        let (d2, b) = self.scan(start, from);
+        self.close(start, reach_m, b, d2.sqrt() * (1.0 + 1e-12) + 1e-12)
+    }
+
+    /// [`Discs::finish`] for centres on a straight line from `from`, each coordinate monotone
+    /// along it (a constant velocity's `x + v·t` at increasing times: the rounding is monotone
+    /// too) and consecutive centres at most `step_m` apart: the box from the first and the last
+    /// centre (the same values as a scan), `step_m` as the step bound (any upper bound prunes
+    /// only terms that cannot count; a scan's is a little tighter), without the scan.
+    pub fn finish_straight(&mut self, start: usize, reach_m: f64, step_m: f64) -> usize {
+        let (xs, ys) = (&self.x_m[start..], &self.y_m[start..]);
+        let b = match (xs.first().zip(xs.last()), ys.first().zip(ys.last())) {
+            (Some((&x0, &x1)), Some((&y0, &y1))) => [
+                lt_min(x0, x1),
+                lt_min(y0, y1),
+                lt_max(x0, x1),
+                lt_max(y0, y1),
+            ],
+            _ => [
+                f64::INFINITY,
+                f64::INFINITY,
+                f64::NEG_INFINITY,
+                f64::NEG_INFINITY,
+            ],
+        };
+        self.close(start, reach_m, b, step_m)
+    }
+
+    /// The largest squared distance between consecutive centres from `start` (the first from
+    /// `from`) and the centres' box.
+    fn scan(&self, start: usize, from: [f64; 2]) -> (f64, [f64; 4]) {
         let (mut px, mut py) = (from[0], from[1]);
         let mut d2 = 0.0f64;
         let mut b = [
@@ -78,6 +109,12 @@ impl Discs {
                 lt_max(b[3], y),
             ];
         }
+        (d2, b)
+    }
+
+    /// Closes the disc from `start` with radius sum `reach_m`, box `b` and step bound `step_m`
+    /// (its blocks' middles, its row of the per-disc arrays); returns its index.
+    fn close(&mut self, start: usize, reach_m: f64, b: [f64; 4], step_m: f64) -> usize {
         // (a full block's middle is its pose `(BLOCK_POSES − 1)/2`, read from the block's array;
         // the short last block's from `Blocks`)
         let full = self.poses / BLOCK_POSES;
@@ -105,7 +142,7 @@ impl Discs {
             .first()
             .is_none_or(|&r| self.same_reach && r == reach_m);
         self.reach_m.push(reach_m);
-        self.step_m.push(d2.sqrt() * (1.0 + 1e-12) + 1e-12);
+        self.step_m.push(step_m);
         self.reach_m.len() - 1
     }
 
@@ -585,6 +622,35 @@ mod tests {
         let low = gap.iter().fold(f64::INFINITY, |a, &g| lt_min(a, g));
         let contact = gap.iter().position(|&g| g < margin).map(|k| (k, gap[k]));
         (low, contact, gap.iter().position(|&g| g <= hit))
+    }
+
+    #[test]
+    fn a_straight_discs_box_is_its_scan_s_and_its_step_bound_holds() {
+        let mut rng = crate::rng_from_seed(4);
+        for n in 1..60 {
+            let (x, y) = (rng.random_range(-20.0..20.0), rng.random_range(-20.0..20.0));
+            let (vx, vy) = (rng.random_range(-1.0..1.0), rng.random_range(-1.0..1.0));
+            let mut discs = Discs::default();
+            discs.clear(n);
+            for k in 1..=n {
+                let t = k as f64 * 0.1;
+                discs.x_m.push(x + vx * t);
+                discs.y_m.push(y + vy * t);
+            }
+            // (the same centres closed twice: only their boxes and steps are compared)
+            let scanned = discs.finish(0, 0.6, [x, y]);
+            let bound = (vx * vx + vy * vy).sqrt() * 0.1 * (1.0 + 1e-9) + 1e-9;
+            let straight = discs.finish_straight(0, 0.6, bound);
+            assert_eq!(discs.bbox_m[straight], discs.bbox_m[scanned], "{n} poses");
+            assert!(discs.step_m[scanned] <= bound, "{n} poses");
+            // standing still: a step of 0
+            for _ in 0..n {
+                discs.x_m.push(x);
+                discs.y_m.push(y);
+            }
+            let still = discs.finish_straight(n, 0.6, 1e-9);
+            assert_eq!(discs.bbox_m[still], [x, y, x, y]);
+        }
     }
 
     #[test]
