@@ -304,8 +304,8 @@ impl Rollouts {
         }
         let k = self.slot_of[c] * p;
         let (o, chord) = (self.origin_m, self.chord_m[c]);
-        scaled(xs, o[0], chord, &self.tab_c[k + from..k + p]);
-        scaled(ys, o[1], chord, &self.tab_s[k + from..k + p]);
+        let sums = (&self.tab_c[k + from..k + p], &self.tab_s[k + from..k + p]);
+        scaled(xs, ys, o, chord, sums);
     }
 
     /// Candidate `c`'s pose `k`, m.
@@ -321,14 +321,15 @@ impl Rollouts {
     }
 }
 
-/// `out[k] = o + chord·a[k]` (as many as the shorter has). Not inlined: as a function's
-/// arguments the two slices are known not to overlap, so the vector loop needs no run-time
-/// overlap test (inlined, the buffers of one struct could have overlapped as far as the compiler
-/// knew).
+/// `xs[k] = o[0] + chord·a[k]` and `ys[k] = o[1] + chord·b[k]`, `(a, b) = sums` (as many as the
+/// shortest has), in one loop. Not inlined: as a function's arguments the slices are known not
+/// to overlap, so the vector loop needs no run-time overlap test (inlined, the buffers of one
+/// struct could have overlapped as far as the compiler knew).
 #[inline(never)]
-fn scaled(out: &mut [f64], o: f64, chord: f64, a: &[f64]) {
-    for (x, &a) in out.iter_mut().zip(a) {
-        *x = o + chord * a;
+fn scaled(xs: &mut [f64], ys: &mut [f64], o: [f64; 2], chord: f64, sums: (&[f64], &[f64])) {
+    for ((x, y), (&a, &b)) in (xs.iter_mut().zip(ys.iter_mut())).zip(sums.0.iter().zip(sums.1)) {
+        *x = o[0] + chord * a;
+        *y = o[1] + chord * b;
     }
 }
 
