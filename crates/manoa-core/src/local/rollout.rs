@@ -5,6 +5,11 @@
 //! **exact** unicycle arc (the chord form of [`RobotState::advanced`], with the heading's
 //! sine and cosine advanced by a rotation instead of recomputed per pose, once per distinct
 //! yaw rate and shared by every speed).
+//!
+//! A constant-command rollout's poses are not stored: pose `k` is `x0 + chord · (Σcos, Σsin)_k`
+//! from its yaw rate's prefix sums, written where a critic wants them
+//! ([`Rollouts::poses_into`]: the clearance gate's path buffers, without a copy in between); the
+//! ends are kept. A ramped rollout's poses are stored.
 
 use super::robot::{RobotState, sinc};
 
@@ -20,10 +25,19 @@ pub struct Rollouts {
     /// The largest `|speed|` along each rollout, m/s: `|v|` at constant command; a ramped
     /// rollout ([`Rollouts::generate_ramped`]) starts at the robot's speed.
     pub peak_speed_mps: Vec<f64>,
-    /// x of every pose, m: candidate `c`'s pose `k` at `c · poses + k`.
-    pub x_m: Vec<f64>,
-    /// y of every pose, m (same layout as `x_m`).
-    pub y_m: Vec<f64>,
+    /// Ramped rollouts only ([`Rollouts::generate_ramped`]): x of every pose, m, candidate
+    /// `c`'s pose `k` at `c · poses + k`.
+    x_m: Vec<f64>,
+    /// Ramped rollouts only: y of every pose, m (same layout as `x_m`).
+    y_m: Vec<f64>,
+    /// Whether the rollouts are ramped (their poses stored), else at constant command.
+    ramped: bool,
+    /// The first pose of every rollout (the robot's position), m.
+    origin_m: [f64; 2],
+    /// Constant command: each candidate's chord length per step, `v·dt·sinc(ω·dt/2)`, m.
+    chord_m: Vec<f64>,
+    /// Each candidate's last pose, m.
+    end_m: Vec<[f64; 2]>,
     /// Heading at the rollout's end (unwrapped: `θ0 + ω·Δt`), rad.
     pub theta_end_rad: Vec<f64>,
     /// Axis-aligned bounding box `[x_min, y_min, x_max, y_max]` of each rollout's poses, m.
@@ -31,8 +45,13 @@ pub struct Rollouts {
     /// Per distinct yaw rate (scratch): `ω`, and the prefix sums `Σ_{i<k} cos φ_i`,
     /// `Σ_{i<k} sin φ_i` of the chord headings `φ_i = θ0 + ω·dt/2 + i·ω·dt`, `poses` each.
     tab_w: Vec<f64>,
-    /// Per distinct yaw rate (scratch): `sinc(ω·dt/2)`.
+    /// Per distinct yaw rate: `sinc(ω·dt/2)`.
     tab_sinc: Vec<f64>,
+    /// Per distinct yaw rate: `(sin, cos)` of `ω·dt`, the rotation of one step.
+    tab_rot: Vec<(f64, f64)>,
+    /// Each candidate's distinct yaw rate (its slot in the per-yaw-rate tables, numbered in
+    /// the order the candidates first use them).
+    slot_of: Vec<usize>,
     /// Per distinct yaw rate (scratch): the smallest and largest prefix sums
     /// `[min Σcos, max Σcos, min Σsin, max Σsin]`, from which every candidate of that yaw rate has
     /// its bounding box (`x0 + chord·a` is monotone in `a`).
@@ -54,13 +73,11 @@ impl Rollouts {
     /// assert!((r.end(0)[0] - 3.0).abs() < 1e-12);
     /// ```
     pub fn generate(&mut self, state: &RobotState, cmds: &[(f64, f64)], steps: usize, dt_s: f64) {
-        let p = self.reset(cmds.len(), steps, dt_s);
+        let p = self.reset(cmds.len(), steps, dt_s, state);
         let t_total = steps as f64 * dt_s;
         // The headings along an arc depend on ω only, so every candidate sharing ω (the
         // window is v outer, ω inner) reuses the same prefix sums of chord directions:
         // pose k = x0 + chord(v, ω) · Σ_{i<k} (cos φ_i, sin φ_i).
-        self.tab_w.clear();
-        self.tab_sinc.clear();
         self.tab_ext.clear();
         let mut hint = 0;
         let (x0, y0) = (state.x_m, state.y_m);
@@ -71,23 +88,14 @@ impl Rollouts {
         self.peak_speed_mps.extend(cmds.iter().map(|c| c.0.abs()));
         (self.theta_end_rad).extend(cmds.iter().map(|c| state.theta_rad + c.1 * t_total));
         for (c, &(v, w)) in cmds.iter().enumerate() {
-            let same = |k: usize| {
-                self.tab_w
-                    .get(k)
-                    .is_some_and(|t| t.to_bits() == w.to_bits())
-            };
-            let slot = if same(hint) {
-                hint
-            } else if same(0) {
-                0
-            } else {
+            let (slot, new) = self.slot(w, hint, dt_s);
+            self.slot_of[c] = slot;
+            if new {
                 let half = 0.5 * w * dt_s;
                 let (mut s, mut co) = (state.theta_rad + half).sin_cos();
-                let (sr, cr) = (w * dt_s).sin_cos();
+                let (sr, cr) = self.tab_rot[slot];
                 let (mut ax, mut ay) = (0.0, 0.0);
-                self.tab_w.push(w);
-                self.tab_sinc.push(sinc(0.5 * w * dt_s));
-                let k = self.tab_w.len() - 1;
+                let k = slot;
                 // (grown only, no fill: the slot is written in full below)
                 if self.tab_c.len() < (k + 1) * p {
                     self.tab_c.resize((k + 1) * p, 0.0);
@@ -112,16 +120,13 @@ impl Rollouts {
                     s = s2;
                 }
                 self.tab_ext.push(ext);
-                k
-            };
+            }
             hint = slot + 1;
             let chord = v * dt_s * self.tab_sinc[slot];
-            let cs = &self.tab_c[slot * p..(slot + 1) * p];
-            let ss = &self.tab_s[slot * p..(slot + 1) * p];
-            let xs = &mut self.x_m[c * p..(c + 1) * p];
-            let ys = &mut self.y_m[c * p..(c + 1) * p];
-            scaled(xs, x0, chord, cs);
-            scaled(ys, y0, chord, ss);
+            self.chord_m.push(chord);
+            // (the last pose, as `poses_into` writes it)
+            let last = (slot + 1) * p - 1;
+            (self.end_m).push([x0 + chord * self.tab_c[last], y0 + chord * self.tab_s[last]]);
             // rounding is monotone: the extremes of x0 + chord·a are x0 + chord·(extreme a)
             // (swapped when the chord is negative), the same arithmetic as the pose there, so the
             // same values as a scan of the poses
@@ -152,18 +157,25 @@ impl Rollouts {
         dt_s: f64,
         accel_mps2: f64,
     ) {
-        let p = self.reset(cmds.len(), steps, dt_s);
+        let p = self.reset(cmds.len(), steps, dt_s, state);
+        self.ramped = true;
+        self.x_m.resize(cmds.len() * p, 0.0);
+        self.y_m.resize(cmds.len() * p, 0.0);
         let t_total = steps as f64 * dt_s;
         let dv = accel_mps2.max(0.0) * dt_s;
         let v0 = state.v_mps;
+        let mut hint = 0;
         for (c, &(v, w)) in cmds.iter().enumerate() {
             self.v_mps.push(v);
             self.omega_rps.push(w);
             self.peak_speed_mps.push(v.abs().max(v0.abs()));
             self.theta_end_rad.push(state.theta_rad + w * t_total);
-            let sc = sinc(0.5 * w * dt_s) * dt_s;
+            let (slot, _) = self.slot(w, hint, dt_s);
+            self.slot_of[c] = slot;
+            hint = slot + 1;
+            let sc = self.tab_sinc[slot] * dt_s;
             let (mut s, mut co) = (state.theta_rad + 0.5 * w * dt_s).sin_cos();
-            let (sr, cr) = (w * dt_s).sin_cos();
+            let (sr, cr) = self.tab_rot[slot];
             let (mut x, mut y) = (state.x_m, state.y_m);
             let mut speed = v0;
             let xs = &mut self.x_m[c * p..(c + 1) * p];
@@ -182,24 +194,76 @@ impl Rollouts {
                 co = co * cr - s * sr;
                 s = s2;
             }
+            self.end_m.push([x, y]);
             self.bbox_m.push(bb);
         }
     }
 
-    /// Empties the per-candidate buffers and sizes the poses for `n` candidates of `steps`
-    /// steps of `dt_s`; returns the poses per rollout.
-    fn reset(&mut self, n: usize, steps: usize, dt_s: f64) -> usize {
+    /// Empties the per-candidate buffers for `n` candidates of `steps` steps of `dt_s` from
+    /// `state`; returns the poses per rollout.
+    fn reset(&mut self, n: usize, steps: usize, dt_s: f64, state: &RobotState) -> usize {
         let p = steps + 1;
         self.poses = p;
         self.dt_s = dt_s;
+        self.ramped = false;
+        self.origin_m = [state.x_m, state.y_m];
+        self.chord_m.clear();
+        self.end_m.clear();
         self.v_mps.clear();
         self.omega_rps.clear();
         self.peak_speed_mps.clear();
         self.theta_end_rad.clear();
         self.bbox_m.clear();
-        self.x_m.resize(n * p, 0.0);
-        self.y_m.resize(n * p, 0.0);
+        self.tab_w.clear();
+        self.tab_sinc.clear();
+        self.tab_rot.clear();
+        self.slot_of.clear();
+        self.slot_of.resize(n, 0);
         p
+    }
+
+    /// The slot of yaw rate `w` in the per-yaw-rate tables: `hint` if it holds `w` (the usual
+    /// case, inline), else [`Rollouts::find_slot`]'s (the bool: whether the slot is new).
+    #[inline(always)]
+    fn slot(&mut self, w: f64, hint: usize, dt_s: f64) -> (usize, bool) {
+        if (self.tab_w.get(hint)).is_some_and(|t| t.to_bits() == w.to_bits()) {
+            (hint, false)
+        } else {
+            self.find_slot(w, dt_s)
+        }
+    }
+
+    /// The slot of yaw rate `w` among every earlier one (a later stage's candidates come as the
+    /// winner first, then its neighbourhood row by row, so a row's first `ω` follows another),
+    /// or a new one with `sinc(ω·dt/2)` and the rotation's sine and cosine (the bool: whether it
+    /// is new).
+    #[inline(never)]
+    fn find_slot(&mut self, w: f64, dt_s: f64) -> (usize, bool) {
+        match (self.tab_w.iter()).position(|t| t.to_bits() == w.to_bits()) {
+            Some(k) => (k, false),
+            None => {
+                self.tab_w.push(w);
+                self.tab_sinc.push(sinc(0.5 * w * dt_s));
+                self.tab_rot.push((w * dt_s).sin_cos());
+                (self.tab_w.len() - 1, true)
+            }
+        }
+    }
+
+    /// Candidate `c`'s yaw-rate slot: candidates of one slot share `ω` (bit for bit) and so
+    /// their end heading.
+    pub fn slot_of(&self, c: usize) -> usize {
+        self.slot_of[c]
+    }
+
+    /// The number of distinct yaw rates (slots).
+    pub fn slots(&self) -> usize {
+        self.tab_w.len()
+    }
+
+    /// Slot `k`'s `sinc(ω·dt/2)` and the sine and cosine of `ω·dt`.
+    pub fn slot_tables(&self, k: usize) -> (f64, (f64, f64)) {
+        (self.tab_sinc[k], self.tab_rot[k])
     }
 
     /// Number of candidates.
@@ -227,31 +291,45 @@ impl Rollouts {
         (self.poses.saturating_sub(1)) as f64 * self.dt_s
     }
 
-    /// Candidate `c`'s x coordinates (m), one per pose.
-    pub fn xs(&self, c: usize) -> &[f64] {
-        &self.x_m[c * self.poses..(c + 1) * self.poses]
+    /// Writes candidate `c`'s poses `from, from + 1, …` into `xs` and `ys` (as many as they hold,
+    /// at most to the last pose), m.
+    pub fn poses_into(&self, c: usize, from: usize, xs: &mut [f64], ys: &mut [f64]) {
+        let p = self.poses;
+        let (a, b) = (c * p + from, (c + 1) * p);
+        if self.ramped {
+            let n = xs.len().min(ys.len()).min(b - a);
+            xs[..n].copy_from_slice(&self.x_m[a..a + n]);
+            ys[..n].copy_from_slice(&self.y_m[a..a + n]);
+            return;
+        }
+        let k = self.slot_of[c] * p;
+        let (o, chord) = (self.origin_m, self.chord_m[c]);
+        let sums = (&self.tab_c[k + from..k + p], &self.tab_s[k + from..k + p]);
+        scaled(xs, ys, o, chord, sums);
     }
 
-    /// Candidate `c`'s y coordinates (m), one per pose.
-    pub fn ys(&self, c: usize) -> &[f64] {
-        &self.y_m[c * self.poses..(c + 1) * self.poses]
+    /// Candidate `c`'s pose `k`, m.
+    pub fn pose(&self, c: usize, k: usize) -> [f64; 2] {
+        let (mut x, mut y) = ([0.0], [0.0]);
+        self.poses_into(c, k, &mut x, &mut y);
+        [x[0], y[0]]
     }
 
     /// End point `x_end` of candidate `c`, m.
     pub fn end(&self, c: usize) -> [f64; 2] {
-        let i = (c + 1) * self.poses - 1;
-        [self.x_m[i], self.y_m[i]]
+        self.end_m[c]
     }
 }
 
-/// `out[k] = o + chord·a[k]` (as many as the shorter has). Not inlined: as a function's
-/// arguments the two slices are known not to overlap, so the vector loop needs no run-time
-/// overlap test (inlined, the buffers of one struct could have overlapped as far as the compiler
-/// knew).
+/// `xs[k] = o[0] + chord·a[k]` and `ys[k] = o[1] + chord·b[k]`, `(a, b) = sums` (as many as the
+/// shortest has), in one loop. Not inlined: as a function's arguments the slices are known not
+/// to overlap, so the vector loop needs no run-time overlap test (inlined, the buffers of one
+/// struct could have overlapped as far as the compiler knew).
 #[inline(never)]
-fn scaled(out: &mut [f64], o: f64, chord: f64, a: &[f64]) {
-    for (x, &a) in out.iter_mut().zip(a) {
-        *x = o + chord * a;
+fn scaled(xs: &mut [f64], ys: &mut [f64], o: [f64; 2], chord: f64, sums: (&[f64], &[f64])) {
+    for ((x, y), (&a, &b)) in (xs.iter_mut().zip(ys.iter_mut())).zip(sums.0.iter().zip(sums.1)) {
+        *x = o[0] + chord * a;
+        *y = o[1] + chord * b;
     }
 }
 
