@@ -35,11 +35,13 @@ use std::collections::BinaryHeap;
 /// arcs and [`Plan::exact`] is true; the path gives each arc as a polygon of tangent lines at
 /// most 0.9 mm outside it. (With `mesh = false` the older polygonal search runs instead: the
 /// corners moved outward along their diagonal by `d·√2`, the better of that and A* + shortcut,
-/// not exact, bounded by A* + shortcut.) The tangent search is bounded by the shorter of
-/// `astar`'s and `theta`'s paths at the same clearance; when `astar` finds no path the plan is
-/// `NoPath` (a passage that no cell-centre path can pass is not searched). Where the tangent
-/// graph cannot pass (two corner circles that touch: a gap exactly `2d` wide) the plan is the
-/// bound's path, not exact, so `optimal` is never longer than `theta` or `astar`.
+/// not exact, bounded by A* + shortcut.) The tangent search is bounded by `astar`'s path at the
+/// same clearance; when `astar` finds no path the plan is `NoPath` (a passage that no
+/// cell-centre path can pass is not searched). The tangent graph cannot pass two corner circles
+/// that touch (a gap exactly `2d` wide): where that can happen `theta`'s path bounds the search
+/// too, and an answer is marked exact only when no such gap lies in its ellipse; whenever the
+/// graph's answer is not shorter than the bound the plan is the bound's path, not exact. So
+/// `optimal` is never longer than `theta` or `astar`.
 ///
 /// With clearance 0 (and [`Optimal::mesh`], the default) the search runs instead on the map's
 /// rectangle mesh (`global::anyangle`: Polyanya's interval search, no visibility graph and no

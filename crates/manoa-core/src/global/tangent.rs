@@ -12,12 +12,13 @@
 //!
 //! A search state is a corner circle, a turning sense (counter-clockwise = the obstacle on the
 //! left) and the arrival point on it; an expansion follows the arc (inside the exterior
-//! quadrant, checked against every blocked square nearby) to a tangent towards another circle
-//! or the goal, whose segment is checked exactly with [`geom::segment_clear`]. A state is
+//! quadrant, checked against every blocked square nearby: from the circle's blocked intervals,
+//! `global::tangent_arcs`, or exactly by [`arc_clear`]) to a tangent towards another circle
+//! or the goal, whose segment is checked exactly with [`geom::segment_clear_rects`]. A state is
 //! dropped when an expanded state on the same circle and sense reaches it along the arc at no
 //! greater cost. The Euclidean distance to the goal is admissible, so the first goal state
-//! popped is optimal. Candidates are limited to the ellipse of an upper bound (A* + shortcut
-//! at the same clearance, when it finds a path).
+//! popped is optimal. Candidates are limited to the ellipse of an upper bound (`astar`'s path
+//! at the same clearance, or `theta`'s where corner circles may touch).
 //!
 //! Circles get the radius `d·(1 + 1e-12)` so that rounded tangent points never come closer
 //! than `d` to their own corner.
