@@ -209,3 +209,38 @@ fn clearance_start_equal_to_goal_is_an_exact_zero() {
     assert_eq!(o.status, PlanStatus::Ok);
     assert!(o.exact && o.length_m == 0.0);
 }
+
+/// A gap exactly `2d` wide between two walls whose ends can be passed around: the shortest path
+/// keeping `d` bends through the gap (about 11–12 m), along arcs that the tangent graph's
+/// circles, touching there, close; the plan goes round the walls' ends (over 14 m) and must not
+/// be marked exact (`touching_pair`). (A straight segment through such a gap needs no arc and
+/// the graph takes it.)
+#[test]
+fn clearance_a_gap_exactly_twice_the_clearance_is_not_claimed_exact() {
+    // walls in row 4: cells 3..=7 and 10..=19 (a gap x ∈ [8, 10], 2 m, at d = 1 m; 3 m and 4 m
+    // round their ends)
+    let map = GridMap::from_fn(24, 10, 1.0, |i, j| {
+        j == 4 && ((3..=7).contains(&i) || (10..=19).contains(&i))
+    })
+    .unwrap();
+    let req = PlanRequest::new((5.0, 1.5), (13.0, 8.5), 1.0);
+    let o = Optimal::default()
+        .plan(&map, &req, &mut rng_from_seed(0))
+        .unwrap();
+    let th = ThetaStar::default()
+        .plan(&map, &req, &mut rng_from_seed(0))
+        .unwrap();
+    let a = AStar.plan(&map, &req, &mut rng_from_seed(0)).unwrap();
+    assert_eq!(o.status, PlanStatus::Ok);
+    assert!(o.length_m > 14.0, "through the gap: {}", o.length_m);
+    assert!(!o.exact, "claimed exact at {} m", o.length_m);
+    // (`theta` is longer than `astar` here, 29.3 m against 20.2 m: round the left end the clear
+    // space is one cell centre wide, which the dual `theta` searches cannot pass; noted, not mended)
+    assert!(
+        o.length_m <= th.length_m + 1e-9 && o.length_m <= a.length_m + 1e-9,
+        "optimal {} theta {} astar {}",
+        o.length_m,
+        th.length_m,
+        a.length_m
+    );
+}
