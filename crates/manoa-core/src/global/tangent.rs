@@ -28,7 +28,6 @@ use super::tangent_arcs::ArcSet;
 use super::visibility::{Corner, convex_corners_cached};
 use crate::geom::{self, Point, point_dist as dist};
 use crate::grid::GridMap;
-use crate::grid::rect_index::arc_box;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::f64::consts::{FRAC_PI_2, TAU};
@@ -54,14 +53,10 @@ fn square_d2(p: Point, i: f64, j: f64) -> f64 {
 /// the arc's bounding box, the squares through the blocked rectangles near it
 /// ([`crate::grid::rect_index::RectIndex::arc_far`], exact up to rounding).
 pub(crate) fn arc_clear(map: &GridMap, c: Point, r: f64, a0: f64, span: f64, d: f64) -> bool {
-    let [x0, y0, x1, y1] = arc_box(c, r, a0, span);
-    let (w, h) = (map.width() as f64, map.height() as f64);
-    if x0 < d || y0 < d || x1 > w - d || y1 > h - d {
-        return false;
-    }
+    let size = (map.width() as f64, map.height() as f64);
     map.distance_field()
         .blocked_rect_index()
-        .arc_far(c, r, a0, span, d)
+        .arc_far(c, r, a0, span, d, size)
 }
 
 /// A corner circle of the search.
@@ -518,6 +513,7 @@ fn unwind(
 mod tests {
     use super::*;
     use crate::grid::GridMap;
+    use crate::grid::rect_index::arc_box;
     use std::f64::consts::PI;
 
     /// The reference [`arc_clear`]: every blocked square in the arc's box scanned. Whether the arc of radius `r` round `c` from angle `a0` counter-clockwise over `span`

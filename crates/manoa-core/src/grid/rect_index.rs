@@ -133,14 +133,26 @@ impl RectIndex {
 
     /// Whether every point of the circular arc of radius `r` round `c` from angle `a0`
     /// counter-clockwise over `span` (radians, `0 ≤ span ≤ π`; 0 for one point) is at least
-    /// `d > 0` from every rectangle (squared distances compared; the map border is the
-    /// caller's). Exact up to rounding: between the angles where the circle crosses a box's
+    /// `d > 0` from every rectangle and from the border of the `w × h` map (squared distances
+    /// compared; the border from the arc's bounding box). Exact up to rounding: between the angles where the circle crosses a box's
     /// side lines, the distance from a circle point to the box is the distance to one corner
     /// (least towards that corner) or to one side line (least at an axis angle), so its
     /// minimum over the arc is attained at an end, an axis angle, a corner's angle or a crossing.
-    pub fn arc_far(&self, c: (f64, f64), r: f64, a0: f64, span: f64, d: f64) -> bool {
+    pub fn arc_far(
+        &self,
+        c: (f64, f64),
+        r: f64,
+        a0: f64,
+        span: f64,
+        d: f64,
+        (w, h): (f64, f64),
+    ) -> bool {
         let arc = Arc::new(c, r, a0, span);
         let [x0, y0, x1, y1] = arc.bbox;
+        // the border, from the arc's box (the map rectangle is convex)
+        if x0 < d || y0 < d || x1 > w - d || y1 > h - d {
+            return false;
+        }
         let b = SIDE as f64;
         let clamp_x = |v: f64| ((v / b).floor().max(0.0) as usize).min(self.bw - 1);
         let clamp_y = |v: f64| ((v / b).floor().max(0.0) as usize).min(self.bh - 1);
