@@ -69,7 +69,17 @@ fn main() {
         };
         let mut rng = rng_from_seed(0);
         let mut qs = Vec::new();
+        let mut tries = 0u64;
         while qs.len() < nq {
+            tries += 1;
+            if tries > 5_000_000 {
+                // a small map whose free cells are never that far apart
+                println!(
+                    "only {} queries found on {label} in {tries} draws",
+                    qs.len()
+                );
+                break;
+            }
             let a = (
                 (next() as usize % m.width()) as i64,
                 (next() as usize % m.height()) as i64,

@@ -213,7 +213,7 @@ fn clearance_start_equal_to_goal_is_an_exact_zero() {
 /// A gap exactly `2d` wide between two walls whose ends can be passed around: the shortest path
 /// keeping `d` bends through the gap (about 11–12 m), along arcs that the tangent graph's
 /// circles, touching there, close; the plan goes round the walls' ends (over 14 m) and must not
-/// be marked exact (`touching_pair`). (A straight segment through such a gap needs no arc and
+/// be marked exact (`touching_gap`). (A straight segment through such a gap needs no arc and
 /// the graph takes it.)
 #[test]
 fn clearance_a_gap_exactly_twice_the_clearance_is_not_claimed_exact() {

@@ -126,6 +126,22 @@ pub(crate) fn clear_space(
     Ok(Some((space, ends0)))
 }
 
+/// Whether [`astar_search`] with a clearance (`ends.d > 0`) surely finds a path, without
+/// searching: a start cell and a goal cell linked to the ends lie in one connected component of
+/// the clearance space (cached with it). `false` says only that the search would have to find
+/// out (the exact steps may still join them).
+pub(crate) fn astar_surely_reaches(map: &GridMap, ends: &Endpoints) -> Result<bool, Error> {
+    let Some((space, ends0)) = clear_space(map, ends)? else {
+        return Ok(false);
+    };
+    let (label, w) = (space.components(), map.width());
+    let of = |c: &((usize, usize), f64)| label[c.0.1 * w + c.0.0];
+    Ok(ends0
+        .start_cells
+        .iter()
+        .any(|s| ends0.goal_cells.iter().any(|g| of(s) == of(g))))
+}
+
 /// [`AStar`]'s search: jump points on the map, or with a clearance on its clearance space
 /// (falling back to the exact steps).
 pub(crate) fn astar_search(map: &GridMap, ends: &Endpoints) -> Result<Found, Error> {

@@ -4,11 +4,11 @@
 
 use super::along::along_query;
 use super::anyangle::mesh_search;
-use super::astar::astar_search;
 use super::astar::finish;
+use super::astar::{astar_search, astar_surely_reaches};
 use super::search::Item;
 use super::shortcut::Shortcut;
-use super::tangent::{TangentFound, tangent_search, touching_pair};
+use super::tangent::{TangentFound, tangent_search, touching_gap};
 use super::theta::{JUMP_MIN_CELLS, ZeroSearch};
 use super::theta_clear::theta_clear;
 use super::theta_vertex::theta_vertices;
@@ -90,15 +90,7 @@ impl GlobalPlanner for Optimal {
             return Ok(plan);
         }
         if ends.d > 0.0 && self.mesh {
-            // `astar`'s path bounds the search (and says when there is none); `theta`'s, shorter,
-            // bounds it more tightly (`with_clearance`)
-            let a = astar_search(map, ends)?;
-            let Some(mut upper) = a.points else {
-                return Ok(Plan::no_path(a.expansions, a.evaluations));
-            };
-            upper.dedup();
-            let ulen = len(&upper);
-            return Ok(self.with_clearance(map, ends, &upper, ulen, a.expansions, a.evaluations));
+            return self.with_clearance(map, ends);
         }
         let (upper, mut e0, mut v0) = Shortcut::solve(map, ends)?;
         let Some(mut upper) = upper else {
@@ -134,88 +126,126 @@ impl GlobalPlanner for Optimal {
 /// Largest distance (metres) of the returned arc polygon from the exact arcs (≤ 1 mm).
 const SAGITTA_M: f64 = 0.0009;
 
+/// The tangent graph's first searches with a clearance, bounded by ellipses of these multiples
+/// of the straight-line distance (plus `2d`), before any other planner runs: most shortest
+/// paths on real maps are within 10 % of it (Nav2's warehouse at 0.2 m: 1.00–1.15, `astar`'s
+/// paths 1.03–1.23). A search bounded by `L` that finds a path has found the shortest, since
+/// every path no longer than `L` bends only round corners inside that ellipse.
+const ELLIPSE_FACTORS: [f64; 2] = [1.1, 1.4];
+
 impl Optimal {
-    /// Clearance `d > 0`: the tangent visibility graph ([`super::tangent`]), bounded by
-    /// `astar`'s path `upper` (length `ulen`, grid units). The plan's length is the exact length
-    /// of the arcs and segments; its path gives each arc as the polygon of tangent lines outside
-    /// it (at most [`SAGITTA_M`] away). Should that polygon come closer than `d` to another
-    /// obstacle (an arc grazing a second obstacle's clearance boundary), the search is repeated
-    /// with the clearance plus the sagitta and the plan is not marked exact.
+    /// Clearance `d > 0`: the tangent visibility graph ([`super::tangent`]), first inside the
+    /// ellipses of [`ELLIPSE_FACTORS`]; when neither holds a path, bounded by `astar`'s path at
+    /// the same clearance (and `NoPath` when `astar` has none). The plan's length is the exact
+    /// length of the arcs and segments; its path gives each arc as the polygon of tangent lines
+    /// outside it (at most [`SAGITTA_M`] away). Should that polygon come closer than `d` to
+    /// another obstacle (an arc grazing a second obstacle's clearance boundary), the search is
+    /// repeated with the clearance plus the sagitta and the plan is not marked exact.
     ///
     /// The tangent graph cannot pass between two circles that touch (a passage exactly as wide
     /// as the robot: two corners exactly `2d` apart, possible only when `(2d)²` is a whole
-    /// number of squared cells, see [`corners_may_touch`]). Where that can happen, and whenever
-    /// the answer is not exact, `theta` at the same clearance runs as well (where corners may
-    /// touch, with its bends slid too): when the tangent graph's answer is not shorter than the
-    /// better of the two — or there is none — the plan is that path, not exact. So `optimal` is
-    /// never longer than `theta` or `astar` at the same clearance; elsewhere an exact answer is
-    /// the optimum, shorter than `theta`'s by itself, and `theta` is not run. Where corners may
-    /// touch, an answer is marked exact only when no two corners of its ellipse are exactly
-    /// `2d` apart ([`touching_pair`]).
-    fn with_clearance(
-        &self,
-        map: &GridMap,
-        ends: &Endpoints,
-        upper: &[Point],
-        ulen: f64,
-        e0: u64,
-        v0: u64,
-    ) -> Plan {
-        let (mut e0, mut v0) = (e0, v0);
-        let (mut bound, mut blen) = (upper.to_vec(), ulen);
-        let mut theta_run = false;
+    /// number of squared cells, see [`corners_may_touch`]). Where two such corners lie in the
+    /// answer's ellipse ([`touching_gap`]), and whenever the answer is not exact, `astar` and
+    /// `theta` at the same clearance run as well (`theta` with its bends slid where corners may
+    /// touch): when the tangent graph's answer is not shorter than the better of the two — or
+    /// there is none — the plan is that path, not exact. So `optimal` is never longer than
+    /// `theta` or `astar` at the same clearance; elsewhere an exact answer is the optimum,
+    /// shorter than theirs by itself, and neither runs.
+    fn with_clearance(&self, map: &GridMap, ends: &Endpoints) -> Result<Plan, Error> {
+        let (mut e0, mut v0) = (0u64, 0u64);
         let touch = corners_may_touch(ends.d);
-        let theta_bound = |bound: &mut Vec<Point>, blen: &mut f64| {
-            // (`theta`'s defaults: the bound is never longer than `theta`'s own path; where
-            // corners may touch, its bends slid too, never longer and sometimes shorter)
-            let dual = ZeroSearch {
-                jump_min_cells: Some(JUMP_MIN_CELLS),
-                taut_jump: true,
-                taut_mesh: false,
-            };
-            let Ok(t) = theta_clear(map, ends, true, touch, dual) else {
-                return (0, 0);
-            };
-            if let Some(p) = t.points {
-                let l = len(&p);
-                if l < *blen {
-                    (*bound, *blen) = (p, l);
-                }
-            }
-            (t.expansions, t.evaluations)
-        };
-        if touch {
-            let (e, v) = theta_bound(&mut bound, &mut blen);
-            (e0, v0, theta_run) = (e0 + e, v0 + v, true);
-        }
         let sag = SAGITTA_M / map.resolution_m();
+        let straight = dist(ends.start, ends.goal);
+        let mut found = None;
+        for k in ELLIPSE_FACTORS {
+            let f = tangent_search(map, ends, k * straight + 2.0 * ends.d, sag);
+            (e0, v0) = (e0 + f.expansions, v0 + f.evaluations);
+            if f.points.is_some() {
+                found = Some(f);
+                break;
+            }
+        }
+        // the better of `astar`'s and `theta`'s paths, when asked for
+        let mut bound: Option<(Vec<Point>, f64)> = None;
+        let run_astar = |bound: &mut Option<(Vec<Point>, f64)>| -> Result<(u64, u64), Error> {
+            let a = astar_search(map, ends)?;
+            if let Some(mut p) = a.points {
+                p.dedup();
+                let l = len(&p);
+                *bound = Some((p, l));
+            }
+            Ok((a.expansions, a.evaluations))
+        };
+        // the plan's status is `astar`'s: it runs unless its space surely joins the ends
+        let astar_run = found.is_none() || !astar_surely_reaches(map, ends)?;
+        if astar_run && found.is_some() {
+            let (e, v) = run_astar(&mut bound)?;
+            (e0, v0) = (e0 + e, v0 + v);
+            if bound.is_none() {
+                return Ok(Plan::no_path(e0, v0));
+            }
+        }
+        let found = match found {
+            Some(f) => f,
+            None => {
+                let (e, v) = run_astar(&mut bound)?;
+                (e0, v0) = (e0 + e, v0 + v);
+                let Some((_, blen)) = &bound else {
+                    return Ok(Plan::no_path(e0, v0));
+                };
+                tangent_search(map, ends, *blen, sag)
+            }
+        };
         let clear = |found: &TangentFound| {
             found
                 .points
                 .as_ref()
                 .is_some_and(|p| geom::polyline_clear_rects(map, p, ends.d))
         };
-        let mut found = tangent_search(map, ends, blen, sag);
+        let mut found = found;
         let mut exact = true;
         let mut ok = clear(&found);
         if found.points.is_some() && !ok {
             let mut wider = ends.clone();
             wider.d += sag;
-            found = tangent_search(map, &wider, f64::INFINITY.min(blen * 1.01 + 1.0), sag);
+            let reach = bound
+                .as_ref()
+                .map_or(found.length, |b| b.1.max(found.length));
+            found = tangent_search(map, &wider, reach * 1.01 + 1.0, sag);
             exact = false;
             ok = clear(&found);
         }
-        let short = |found: &TangentFound, blen: f64| found.length <= blen * (1.0 + 1e-12);
-        if !(theta_run || ok && exact && short(&found, blen)) {
-            let (e, v) = theta_bound(&mut bound, &mut blen);
-            (e0, v0) = (e0 + e, v0 + v);
+        // where two circles touch within the answer's ellipse, a shorter path may pass
+        // between them, which the graph cannot: not certified exact
+        exact = exact && ok && !(touch && touching_gap(map, ends, found.length));
+        if !exact {
+            if !astar_run {
+                let (e, v) = run_astar(&mut bound)?;
+                (e0, v0) = (e0 + e, v0 + v);
+            }
+            // (`theta`'s defaults: never longer than `theta`'s own path; where corners may
+            // touch, its bends slid too, never longer and sometimes shorter)
+            let dual = ZeroSearch {
+                jump_min_cells: Some(JUMP_MIN_CELLS),
+                taut_jump: true,
+                taut_mesh: false,
+            };
+            if let Ok(t) = theta_clear(map, ends, true, touch, dual) {
+                (e0, v0) = (e0 + t.expansions, v0 + t.evaluations);
+                if let Some(p) = t.points {
+                    let l = len(&p);
+                    if bound.as_ref().is_none_or(|b| l < b.1) {
+                        bound = Some((p, l));
+                    }
+                }
+            }
         }
         let (e, v) = (e0 + found.expansions, v0 + found.evaluations);
-        match found.points {
-            Some(p) if ok && short(&found, blen) => {
-                // where two circles touch within the answer's ellipse, a shorter path may pass
-                // between them, which the graph cannot: not certified exact
-                exact = exact && !(touch && touching_pair(map, ends, found.length));
+        let short = bound
+            .as_ref()
+            .is_none_or(|b| found.length <= b.1 * (1.0 + 1e-12));
+        Ok(match (found.points, bound) {
+            (Some(p), _) if ok && short => {
                 let mut plan = finish(map, Some(p), e, v);
                 if exact {
                     plan.length_m = found.length * map.resolution_m();
@@ -223,8 +253,9 @@ impl Optimal {
                 plan.exact = exact;
                 plan
             }
-            _ => finish(map, Some(bound), e, v),
-        }
+            (_, Some((p, _))) => finish(map, Some(p), e, v),
+            _ => Plan::no_path(e, v),
+        })
     }
 }
 

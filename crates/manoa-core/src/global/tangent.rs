@@ -25,9 +25,9 @@
 
 use super::endpoints::Endpoints;
 use super::tangent_arcs::ArcSet;
-use super::visibility::{Corner, convex_corners_cached};
+use super::visibility::{Corner, convex_corners_in_box};
 use crate::geom::{self, Point, point_dist as dist};
-use crate::grid::GridMap;
+use crate::grid::{DistanceField, GridMap};
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::f64::consts::{FRAC_PI_2, TAU};
@@ -166,7 +166,8 @@ pub(crate) fn tangent_search(
     let r = d * (1.0 + 1e-12);
     let bound = upper * (1.0 + 1e-12) + 1e-9;
     let mut circles: Vec<Circle> = Vec::new();
-    for Corner { at, quadrant } in convex_corners_cached(map) {
+    let (lo, hi) = ellipse_box(s0, t, bound + 2.0 * r, map);
+    for Corner { at, quadrant } in convex_corners_in_box(map, lo, hi) {
         if dist(s0, at) + dist(at, t) - 2.0 * r > bound {
             continue;
         }
@@ -180,8 +181,8 @@ pub(crate) fn tangent_search(
             arcs: None,
         });
     }
-    let mut arena: Vec<State> = Vec::new();
-    let mut heap = BinaryHeap::new();
+    let mut arena: Vec<State> = Vec::with_capacity(8 * circles.len() + 16);
+    let mut heap = BinaryHeap::with_capacity(8 * circles.len() + 16);
     // expanded (psi, g) per circle and sense
     let mut done: Vec<[Vec<(f64, f64)>; 2]> = (0..circles.len())
         .map(|_| [Vec::new(), Vec::new()])
@@ -229,8 +230,19 @@ pub(crate) fn tangent_search(
                     return false;
                 }
             }
-            if st.k < GOAL && !piece_clear(map, circles, st.k, st.psi, st.psi, r, d) {
-                return false;
+            if st.k < GOAL {
+                // the arrival point: two look-ups in the distance transform prove most blocked
+                // points blocked (the point is `r ≥ d` from its own corner, so they never prove
+                // it clear), before the exact test
+                let field = map.distance_field();
+                if let Some((_, centre_d2)) = field.cell_bounds(st.p.0, st.p.1)
+                    && DistanceField::upper_bound(centre_d2) < d * (1.0 - 1e-9)
+                {
+                    return false;
+                }
+                if !piece_clear(map, circles, st.k, st.psi, st.psi, r, d) {
+                    return false;
+                }
             }
             *evaluations += 1;
             geom::segment_clear_rects(map, st.q, st.p, d)
@@ -293,6 +305,12 @@ pub(crate) fn tangent_search(
             }
             let pa = (pc.0 - sa * ra * n.0, pc.1 - sa * ra * n.1);
             let pb = (b.0 - sb * rb * n.0, b.1 - sb * rb * n.1);
+            let seg = dist(pa, pb);
+            let h = dist(pb, t);
+            // the bound without the arc before the segment (≥ 0): the angles only if it passes
+            if st.g + seg + h > bound {
+                return;
+            }
             let mut g = st.g;
             let mut dep = 0.0;
             if st.k != START {
@@ -321,9 +339,7 @@ pub(crate) fn tangent_search(
             } else {
                 0.0
             };
-            let seg = dist(pa, pb);
             let g2 = g + seg;
-            let h = dist(pb, t);
             if g2 + h > bound {
                 return;
             }
@@ -346,11 +362,26 @@ pub(crate) fn tangent_search(
         };
         leave(&mut arena, &mut heap, &circles, GOAL, t, 1.0, 0.0);
         let rem = bound - st.g;
+        let cone = (st.k != START).then(|| {
+            let (lo, hi) = if sa > 0.0 {
+                (st.psi, FRAC_PI_2)
+            } else {
+                (0.0, st.psi)
+            };
+            let w0 = circles[st.k].w0 + sa * FRAC_PI_2;
+            Cone::new(w0 + lo, w0 + hi, 2.0 * r)
+        });
         for k2 in 0..circles.len() {
             if k2 == st.k {
                 continue;
             }
             let c2 = circles[k2].c;
+            if cone
+                .as_ref()
+                .is_some_and(|cone| !cone.reaches((c2.0 - pc.0, c2.1 - pc.1)))
+            {
+                continue;
+            }
             if dist(st.p, c2) - r + circles[k2].to_goal - r > rem {
                 continue;
             }
@@ -365,6 +396,76 @@ pub(crate) fn tangent_search(
         expansions,
         evaluations,
     }
+}
+
+/// The directions a path can leave a circle in, as a cone: a tangent leaving the circle at
+/// angle `φ` (from the centre) in sense `s` travels along `φ + s·π/2`, so over a departure
+/// range `[φ0, φ1]` (at most π/2 wide) the travel directions fill the arc from `φ0 + s·π/2`
+/// counter-clockwise to `φ1 + s·π/2`. The segment starts within `r` of the centre and ends
+/// within `r` of the next circle's centre, so that centre lies within `2r` of the cone with
+/// apex at this centre: a necessary condition, tested before any tangent is computed.
+struct Cone {
+    e1: Point,
+    e2: Point,
+    /// The allowed distance from the cone, `2r` with room for rounding.
+    m: f64,
+}
+
+impl Cone {
+    /// The cone of directions from angle `a1` counter-clockwise to `a2` (`a2 − a1 ≤ π/2`),
+    /// widened by 1e-6 rad on each side (the search's angle tests allow 1e-9 rad), and the
+    /// points within `m` of it.
+    fn new(a1: f64, a2: f64, m: f64) -> Cone {
+        const WIDEN: f64 = 1e-6;
+        let (s1, c1) = (a1 - WIDEN).sin_cos();
+        let (s2, c2) = (a2 + WIDEN).sin_cos();
+        Cone {
+            e1: (c1, s1),
+            e2: (c2, s2),
+            m: m * (1.0 + 1e-9) + 1e-9,
+        }
+    }
+
+    /// Whether `w` (from the apex) lies within `m` of the cone.
+    #[inline]
+    fn reaches(&self, w: Point) -> bool {
+        let (e1, e2) = (self.e1, self.e2);
+        let c1 = e1.0 * w.1 - e1.1 * w.0; // cross(e1, w) ≥ 0: left of e1
+        let c2 = w.0 * e2.1 - w.1 * e2.0; // cross(w, e2) ≥ 0: right of e2
+        if c1 >= 0.0 && c2 >= 0.0 {
+            return true;
+        }
+        // outside a cone narrower than π: the distance to the nearer boundary ray
+        let near = |e: Point, c: f64| {
+            if e.0 * w.0 + e.1 * w.1 <= 0.0 {
+                w.0 * w.0 + w.1 * w.1 <= self.m * self.m
+            } else {
+                c.abs() <= self.m
+            }
+        };
+        near(e1, c1) || near(e2, c2)
+    }
+}
+
+/// A box holding the ellipse of the points `p` with `|s p| + |p t| ≤ sum` (grid units; the
+/// whole map for an infinite `sum`), one cell wider on each side for rounding.
+fn ellipse_box(s: Point, t: Point, sum: f64, map: &GridMap) -> (Point, Point) {
+    let full = ((0.0, 0.0), (map.width() as f64, map.height() as f64));
+    if !sum.is_finite() {
+        return full;
+    }
+    let (a, f) = (0.5 * sum, 0.5 * dist(s, t));
+    let b2 = (a * a - f * f).max(0.0);
+    let (ux, uy) = if f > 0.0 {
+        ((t.0 - s.0) / (2.0 * f), (t.1 - s.1) / (2.0 * f))
+    } else {
+        (1.0, 0.0)
+    };
+    // half-extents of an ellipse with semi-axes a (along u) and b
+    let hx = (a * a * ux * ux + b2 * uy * uy).sqrt() + 1.0;
+    let hy = (a * a * uy * uy + b2 * ux * ux).sqrt() + 1.0;
+    let m = (0.5 * (s.0 + t.0), 0.5 * (s.1 + t.1));
+    ((m.0 - hx, m.1 - hy), (m.0 + hx, m.1 + hy))
 }
 
 /// Whether the unit vector `u` may point into the quadrant `[q·π/2, (q + 1)·π/2]`: `u` rotated
@@ -382,20 +483,27 @@ fn in_quarter(q: u8, u: Point) -> bool {
     a >= SLACK && b >= SLACK
 }
 
-/// Whether two convex corners inside the ellipse of `length` round `ends` (grid units) lie
-/// exactly `2·ends.d` apart with a gap between them: a passage the tangent graph's circles
-/// (radius `d·(1 + 1e-12)`) close, though a path keeping exactly `d` passes it. Grid vertices
-/// have whole coordinates, so such a pair differs by `(a, b)` with `a² + b² = (2d)²`, a whole
-/// number. The pair is a gap only when each corner's exterior quadrant faces the other and their
-/// midpoint, `d` from both, keeps `d` from every other blocked square (on a ragged wall most
-/// pairs that far apart are two corners of the same wall, with no way between them).
-pub(crate) fn touching_pair(map: &GridMap, ends: &Endpoints, length: f64) -> bool {
+/// Whether a convex corner inside the ellipse of `length` round `ends` (grid units) lies
+/// exactly `2·ends.d` from another blocked square (or the outside) in the directions of its
+/// exterior quadrant, with a gap between them: a passage that the tangent graph's circles
+/// (radius `d·(1 + 1e-12)`) close, though a path keeping exactly `d` passes it.
+///
+/// Only there can the graph's answer be beaten: its circles are larger than `d` by a relative
+/// 1e-12 and every other test is exact, and the distance from a grid vertex to a square is
+/// `√(a² + b²)` with `a`, `b` whole (the gaps along each axis), so it is `2d` exactly or differs
+/// from it by far more than the enlargement. For each such `(a, b)` (in the quadrant's frame)
+/// the squares at that gap are the one beyond the point `(a, b)` when both are positive, the
+/// two beside it when one is 0 (a wall's face). The gap is real when the point halfway, `d`
+/// from both, keeps `d` from every other blocked square (on a ragged wall most squares that
+/// far away belong to the corner's own wall, with no way between them).
+pub(crate) fn touching_gap(map: &GridMap, ends: &Endpoints, length: f64) -> bool {
     let dd = 4.0 * ends.d * ends.d;
     let n = dd.round() as i64;
     if (dd - n as f64).abs() > 1e-9 * dd.max(1.0) {
         return false;
     }
-    let mut offsets = Vec::new();
+    // (a, b) ≥ 0 with a² + b² = (2d)², in the quadrant's frame
+    let mut gaps = Vec::new();
     for a in 0..=((n as f64).sqrt() as i64 + 1) {
         let b2 = n - a * a;
         if b2 < 0 {
@@ -403,35 +511,58 @@ pub(crate) fn touching_pair(map: &GridMap, ends: &Endpoints, length: f64) -> boo
         }
         let b = (b2 as f64).sqrt().round() as i64;
         if b * b == b2 {
-            offsets.extend([(a, b), (a, -b), (-a, b), (-a, -b)]);
+            gaps.push((a, b));
+        }
+    }
+    // the squares at each gap, by their lower-left corner in the quadrant's frame
+    let mut squares: Vec<((i64, i64), (i64, i64))> = Vec::new();
+    for &(a, b) in &gaps {
+        match (a, b) {
+            (0, b) => squares.extend([((0, b), (-1, b)), ((0, b), (0, b))]),
+            (a, 0) => squares.extend([((a, 0), (a, -1)), ((a, 0), (a, 0))]),
+            (a, b) => squares.push(((a, b), (a, b))),
         }
     }
     let (s, t, r) = (ends.start, ends.goal, ends.d * (1.0 + 1e-12));
     let reach = length * (1.0 + 1e-9) + 1e-9;
-    // each corner with its exterior quadrant, by position
-    let mut near: Vec<((i64, i64), u8)> = convex_corners_cached(map)
-        .filter(|c| dist(s, c.at) + dist(c.at, t) - 2.0 * r <= reach)
-        .map(|c| {
-            (
-                (c.at.0 as i64, c.at.1 as i64),
-                [2u8, 3, 0, 1][c.quadrant as usize],
-            )
-        })
-        .collect();
-    near.sort_unstable();
+    let (lo, hi) = ellipse_box(s, t, reach + 2.0 * r, map);
     let field = map.distance_field();
-    let gap = |(x, y): (i64, i64), q: u8, (a, b): (i64, i64)| {
-        let Ok(k) = near.binary_search_by_key(&(x + a, y + b), |e| e.0) else {
-            return false;
+    for c in convex_corners_in_box(map, lo, hi) {
+        if dist(s, c.at) + dist(c.at, t) - 2.0 * r > reach {
+            continue;
+        }
+        let (x, y) = (c.at.0 as i64, c.at.1 as i64);
+        // the exterior quadrant is opposite the blocked cell (0 NE, 1 NW, 2 SW, 3 SE)
+        let q = [2u8, 3, 0, 1][c.quadrant as usize];
+        // the quadrant's frame rotated onto the map by q quarter turns
+        let rot = |(u, v): (f64, f64)| match q {
+            0 => (u, v),
+            1 => (-v, u),
+            2 => (-u, -v),
+            _ => (v, -u),
         };
-        let q2 = near[k].1;
-        let (u, v) = (a as f64, b as f64);
-        let facing = in_quarter(q, (u, v)) && in_quarter(q2, (-u, -v));
-        let m = (x as f64 + 0.5 * u, y as f64 + 0.5 * v);
-        facing && field.clearance_capped(map, m.0, m.1, ends.d) >= ends.d * (1.0 - 1e-9)
-    };
-    near.iter()
-        .any(|&(c, q)| offsets.iter().any(|&o| gap(c, q, o)))
+        for &((a, b), (i, j)) in &squares {
+            // a path through the gap passes its midpoint, the one point `d` from both
+            let (u, v) = rot((a as f64, b as f64));
+            let m = (x as f64 + 0.5 * u, y as f64 + 0.5 * v);
+            if dist(s, m) + dist(m, t) > reach {
+                continue;
+            }
+            // the square's centre, and through it the map's cell
+            let (cx, cy) = rot((i as f64 + 0.5, j as f64 + 0.5));
+            let cell = (
+                (x as f64 + cx).floor() as i64,
+                (y as f64 + cy).floor() as i64,
+            );
+            if !map.is_blocked(cell.0, cell.1) {
+                continue;
+            }
+            if field.clearance_capped(map, m.0, m.1, ends.d) >= ends.d * (1.0 - 1e-9) {
+                return true;
+            }
+        }
+    }
+    false
 }
 
 /// Whether the piece `[lo, hi]` (relative angles) of circle `k`'s quadrant arc keeps the
@@ -512,6 +643,7 @@ fn unwind(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::global::visibility::convex_corners_cached;
     use crate::grid::GridMap;
     use crate::grid::rect_index::arc_box;
     use std::f64::consts::PI;

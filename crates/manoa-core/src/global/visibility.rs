@@ -47,22 +47,37 @@ pub fn convex_corners(map: &GridMap) -> Vec<Corner> {
 
 /// The same corners as [`convex_corners`], in the same order, from the list the map's cached
 /// rectangle mesh keeps (no scan of the cells after the first use).
+#[cfg(test)]
 pub(crate) fn convex_corners_cached(map: &GridMap) -> impl Iterator<Item = Corner> + '_ {
     let mesh = map.rect_mesh();
     (0..mesh.corner_count() as u32).map(move |id| {
         let (x, y) = mesh.corner_at(id);
-        let (x, y) = (x as i64, y as i64);
-        let q = [
-            map.is_blocked(x, y),
-            map.is_blocked(x - 1, y),
-            map.is_blocked(x - 1, y - 1),
-            map.is_blocked(x, y - 1),
-        ];
         Corner {
             at: (x as f64, y as f64),
-            quadrant: q.iter().position(|&b| b).unwrap_or(0) as u8,
+            quadrant: mesh.corner_quadrant(id),
         }
     })
+}
+
+/// The corners of [`convex_corners_cached`] inside the box `lo ≤ at ≤ hi` (grid units), in the
+/// same order, found row by row from the map's cached mesh without visiting the others.
+pub(crate) fn convex_corners_in_box(
+    map: &GridMap,
+    lo: Point,
+    hi: Point,
+) -> impl Iterator<Item = Corner> + '_ {
+    let mesh = map.rect_mesh();
+    let clamp = |v: f64, n: usize| v.clamp(0.0, n as f64) as u32;
+    let (w, h) = (map.width(), map.height());
+    let (x0, y0) = (clamp(lo.0.ceil(), w), clamp(lo.1.ceil(), h));
+    let (x1, y1) = (clamp(hi.0.floor(), w), clamp(hi.1.floor(), h));
+    let empty = !(lo.0 <= hi.0 && lo.1 <= hi.1);
+    mesh.corners_in(x0, x1, y0, if empty { 0 } else { y1 })
+        .filter(move |_| !empty)
+        .map(move |(id, x, y)| Corner {
+            at: (x as f64, y as f64),
+            quadrant: mesh.corner_quadrant(id),
+        })
 }
 
 /// `r` rotated so that the blocked quadrant `q` becomes NE.
@@ -138,8 +153,18 @@ mod tests {
                 state % 4 == 0
             })
             .unwrap();
+            let all = convex_corners(&map);
             let cached: Vec<Corner> = convex_corners_cached(&map).collect();
-            assert_eq!(convex_corners(&map), cached, "seed {seed}");
+            assert_eq!(all, cached, "seed {seed}");
+            // a box, its corners among all (sides inclusive) in the same order
+            let lo = ((seed % 7) as f64 - 0.5, (seed % 5) as f64);
+            let hi = (lo.0 + 6.3, lo.1 + 4.0);
+            let inside =
+                |c: &&Corner| lo.0 <= c.at.0 && c.at.0 <= hi.0 && lo.1 <= c.at.1 && c.at.1 <= hi.1;
+            let want: Vec<Corner> = all.iter().filter(inside).copied().collect();
+            let got: Vec<Corner> = convex_corners_in_box(&map, lo, hi).collect();
+            assert_eq!(want, got, "seed {seed}");
+            assert_eq!(convex_corners_in_box(&map, hi, lo).count(), 0);
         }
     }
 }

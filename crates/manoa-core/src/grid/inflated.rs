@@ -4,6 +4,9 @@
 use super::GridMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
+/// The component label of a blocked cell ([`ClearSpace::components`]).
+pub(crate) const NOT_FREE: u32 = u32::MAX;
+
 /// How many radii are kept (the most recently used first).
 const KEEP: usize = 2;
 
@@ -14,9 +17,57 @@ pub(crate) struct ClearSpace {
     /// The inflated map (same size, resolution and origin).
     pub(crate) cells: GridMap,
     dual: OnceLock<Option<GridMap>>,
+    components: OnceLock<Vec<u32>>,
 }
 
 impl ClearSpace {
+    /// The free cells' connected components, built once on first use: per cell (row-major from
+    /// the bottom) a label shared by the cells joined by steps between free cells sharing a side
+    /// ([`NOT_FREE`] for a blocked cell). Under the no-corner-cutting rule a diagonal step
+    /// needs both cells beside it free, so the 8-connected search reaches exactly the cells of
+    /// its start's component.
+    pub(crate) fn components(&self) -> &[u32] {
+        self.components.get_or_init(|| {
+            let s = &self.cells;
+            let (w, h) = (s.width(), s.height());
+            let free = |i: usize, j: usize| !s.is_blocked(i as i64, j as i64);
+            let mut label = vec![NOT_FREE; w * h];
+            let mut stack = Vec::new();
+            let mut next = 0u32;
+            for j0 in 0..h {
+                for i0 in 0..w {
+                    if label[j0 * w + i0] != NOT_FREE || !free(i0, j0) {
+                        continue;
+                    }
+                    label[j0 * w + i0] = next;
+                    stack.push((i0, j0));
+                    while let Some((i, j)) = stack.pop() {
+                        let mut visit = |i: usize, j: usize| {
+                            if label[j * w + i] == NOT_FREE && free(i, j) {
+                                label[j * w + i] = next;
+                                stack.push((i, j));
+                            }
+                        };
+                        if i > 0 {
+                            visit(i - 1, j);
+                        }
+                        if i + 1 < w {
+                            visit(i + 1, j);
+                        }
+                        if j > 0 {
+                            visit(i, j - 1);
+                        }
+                        if j + 1 < h {
+                            visit(i, j + 1);
+                        }
+                    }
+                    next += 1;
+                }
+            }
+            label
+        })
+    }
+
     /// The **dual** of the space, built once on first use: a `(width − 1) × (height − 1)` map of
     /// resolution 1 whose vertex `(i, j)` is the centre of cell `(i, j)` (its grid coordinates
     /// are the map's minus ½), and whose cell `(i, j)` is free when the four centres at its
@@ -76,6 +127,7 @@ impl InflatedCache {
         let built = Arc::new(ClearSpace {
             cells: make()?,
             dual: OnceLock::new(),
+            components: OnceLock::new(),
         });
         let mut kept = self.0.lock().unwrap_or_else(|e| e.into_inner());
         if let Some(e) = kept.iter().find(|e| e.0 == key) {

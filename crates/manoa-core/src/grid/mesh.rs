@@ -57,6 +57,11 @@ pub struct RectMesh {
     /// The convex obstacle corners (grid vertices with exactly one blocked cell among their
     /// four), as sorted keys `y · (width + 1) + x`.
     corners: Vec<u64>,
+    /// Which cell round each corner is blocked (0 NE, 1 NW, 2 SW, 3 SE of the vertex), by id.
+    corner_quadrant: Vec<u8>,
+    /// `corner_row[y]` = the id of the first corner in row `y` or above (`height + 2` entries),
+    /// so a row's corners are `corner_row[y]..corner_row[y + 1]`.
+    corner_row: Vec<u32>,
     /// A table of vertices along the rectangles' sides, built by its first user.
     sides: std::sync::OnceLock<SideTable>,
 }
@@ -187,19 +192,32 @@ impl RectMesh {
         let (top_at, top) = flatten(tops);
         let (bottom_at, bottom) = flatten(bottoms);
         let mut corners = Vec::new();
+        let mut corner_quadrant = Vec::new();
+        // rows 0 and 1 start at corner 0 (row 0 has none)
+        let mut corner_row = vec![0u32; 2];
         let s = map.stride();
         for y in 1..h {
+            if y > 1 {
+                corner_row.push(corners.len() as u32);
+            }
             for x in 1..w {
                 // the four cells around vertex (x, y): padded indices of (x - 1, y - 1) and up
                 let k = (y) * s + x;
                 let n = pad[k] as u8 + pad[k + 1] as u8 + pad[k + s] as u8 + pad[k + s + 1] as u8;
                 if n == 1 {
                     corners.push((y * (w + 1) + x) as u64);
+                    // NE = (x, y), NW = (x − 1, y), SW = (x − 1, y − 1), SE = (x, y − 1)
+                    let q = [pad[k + s + 1], pad[k + s], pad[k], pad[k + 1]];
+                    corner_quadrant.push(q.iter().position(|&b| b).unwrap_or(0) as u8);
                 }
             }
         }
+        // the end of the last row, and row h (none): h + 2 entries in all
+        corner_row.resize(h + 2, corners.len() as u32);
         let mut mesh = RectMesh {
             corners,
+            corner_quadrant,
+            corner_row,
             rects,
             top_at,
             top,
@@ -276,6 +294,38 @@ impl RectMesh {
     /// Number of convex corners.
     pub fn corner_count(&self) -> usize {
         self.corners.len()
+    }
+
+    /// Which of the four cells round convex corner `id` is blocked: 0 = NE, 1 = NW, 2 = SW,
+    /// 3 = SE of the vertex.
+    #[inline]
+    pub fn corner_quadrant(&self, id: u32) -> u8 {
+        self.corner_quadrant[id as usize]
+    }
+
+    /// The convex corners with `x0 ≤ x ≤ x1` and `y0 ≤ y ≤ y1` (grid vertices), as
+    /// `(id, x, y)`, row by row from the bottom: a binary search per row, no scan of the others.
+    pub fn corners_in(
+        &self,
+        x0: u32,
+        x1: u32,
+        y0: u32,
+        y1: u32,
+    ) -> impl Iterator<Item = (u32, u32, u32)> + '_ {
+        // rows y with both corner_row[y] and corner_row[y + 1]
+        let end = (y1 as usize + 1).min(self.corner_row.len().saturating_sub(1));
+        let w1 = self.width as u64 + 1;
+        (y0 as usize..end).flat_map(move |y| {
+            let (a, b) = (self.corner_row[y] as usize, self.corner_row[y + 1] as usize);
+            let row = &self.corners[a..b];
+            let base = y as u64 * w1;
+            let lo = row.partition_point(|&k| k < base + x0 as u64);
+            let hi = row.partition_point(|&k| k <= base + x1 as u64);
+            (a + lo..a + hi.max(lo)).map(move |i| {
+                let x = (self.corners[i] - base) as u32;
+                (i as u32, x, y as u32)
+            })
+        })
     }
 
     /// The rectangle holding free cell `(i, j)`, or `None` for a blocked cell.
