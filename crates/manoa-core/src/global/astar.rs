@@ -104,7 +104,7 @@ impl GlobalPlanner for PlainAStar {
 /// How much the clearance space is widened (grid units): a centre whose clearance equals `d`
 /// to the last bit may fail the exact segment test's squared comparison; such a centre is left
 /// out instead, so every step of the space passes that test.
-const SPACE_SLACK: f64 = 1e-9;
+pub(crate) const SPACE_SLACK: f64 = 1e-9;
 
 /// With a clearance (`ends.d > 0`): the map inflated by it (cached on `map`) and the request
 /// with clearance 0 on it, its links restricted to the cells free there (the links of `ends`

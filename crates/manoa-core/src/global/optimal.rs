@@ -35,13 +35,16 @@ use std::collections::BinaryHeap;
 /// arcs and [`Plan::exact`] is true; the path gives each arc as a polygon of tangent lines at
 /// most 0.9 mm outside it. (With `mesh = false` the older polygonal search runs instead: the
 /// corners moved outward along their diagonal by `d·√2`, the better of that and A* + shortcut,
-/// not exact, bounded by A* + shortcut.) The tangent search is bounded by `astar`'s path at the
-/// same clearance; when `astar` finds no path the plan is `NoPath` (a passage that no
-/// cell-centre path can pass is not searched). The tangent graph cannot pass two corner circles
-/// that touch (a gap exactly `2d` wide): where that can happen `theta`'s path bounds the search
-/// too, and an answer is marked exact only when no such gap lies in its ellipse; whenever the
-/// graph's answer is not shorter than the bound the plan is the bound's path, not exact. So
-/// `optimal` is never longer than `theta` or `astar`.
+/// not exact, bounded by A* + shortcut.) The tangent search runs first inside ellipses of
+/// 1.1 and 1.4 times the straight line (an answer there is the optimum), and bounded by
+/// `astar`'s path at the same clearance only when neither holds one. The status is `astar`'s:
+/// `astar` runs whenever the components of its clearance space do not surely join the ends,
+/// and when it finds no path the plan is `NoPath` (a passage that no cell-centre path can pass
+/// is not taken). The tangent graph cannot pass a gap exactly `2d` wide between a corner's
+/// circle and another blocked square: an answer is marked exact only when no such gap lies in
+/// its ellipse; otherwise (or when the answer is not exact for another reason) `astar` and
+/// `theta` run too, and whenever the graph's answer is not shorter than the better of their
+/// paths the plan is that path, not exact. So `optimal` is never longer than `theta` or `astar`.
 ///
 /// With clearance 0 (and [`Optimal::mesh`], the default) the search runs instead on the map's
 /// rectangle mesh (`global::anyangle`: Polyanya's interval search, no visibility graph and no
@@ -136,20 +139,22 @@ const ELLIPSE_FACTORS: [f64; 2] = [1.1, 1.4];
 impl Optimal {
     /// Clearance `d > 0`: the tangent visibility graph ([`super::tangent`]), first inside the
     /// ellipses of [`ELLIPSE_FACTORS`]; when neither holds a path, bounded by `astar`'s path at
-    /// the same clearance (and `NoPath` when `astar` has none). The plan's length is the exact
-    /// length of the arcs and segments; its path gives each arc as the polygon of tangent lines
-    /// outside it (at most [`SAGITTA_M`] away). Should that polygon come closer than `d` to
-    /// another obstacle (an arc grazing a second obstacle's clearance boundary), the search is
-    /// repeated with the clearance plus the sagitta and the plan is not marked exact.
+    /// the same clearance. The status is `astar`'s: it runs unless the components of its
+    /// clearance space surely join the ends, and when it has no path the plan is `NoPath`. The
+    /// plan's length is the exact length of the arcs and segments; its path gives each arc as
+    /// the polygon of tangent lines outside it (at most [`SAGITTA_M`] away). Should that polygon
+    /// come closer than `d` to another obstacle (an arc grazing a second obstacle's clearance
+    /// boundary), the search is repeated with the clearance plus the sagitta and the plan is not
+    /// marked exact.
     ///
-    /// The tangent graph cannot pass between two circles that touch (a passage exactly as wide
-    /// as the robot: two corners exactly `2d` apart, possible only when `(2d)²` is a whole
-    /// number of squared cells, see [`corners_may_touch`]). Where two such corners lie in the
-    /// answer's ellipse ([`touching_gap`]), and whenever the answer is not exact, `astar` and
-    /// `theta` at the same clearance run as well (`theta` with its bends slid where corners may
-    /// touch): when the tangent graph's answer is not shorter than the better of the two — or
-    /// there is none — the plan is that path, not exact. So `optimal` is never longer than
-    /// `theta` or `astar` at the same clearance; elsewhere an exact answer is the optimum,
+    /// The tangent graph cannot pass a gap exactly `2d` wide between a corner's circle and
+    /// another blocked square (a passage exactly as wide as the robot, possible only when
+    /// `(2d)²` is a whole number of squared cells, see [`corners_may_touch`]). Where such a gap
+    /// lies in the answer's ellipse ([`touching_gap`]), and whenever the answer is not exact,
+    /// `astar` and `theta` at the same clearance run as well (`theta` with its bends slid where
+    /// gaps may touch): when the tangent graph's answer is not shorter than the better of the
+    /// two — or there is none — the plan is that path, not exact. So `optimal` is never longer
+    /// than `theta` or `astar` at the same clearance; elsewhere an exact answer is the optimum,
     /// shorter than theirs by itself, and neither runs.
     fn with_clearance(&self, map: &GridMap, ends: &Endpoints) -> Result<Plan, Error> {
         let (mut e0, mut v0) = (0u64, 0u64);
@@ -158,7 +163,7 @@ impl Optimal {
         let straight = dist(ends.start, ends.goal);
         let mut found = None;
         for k in ELLIPSE_FACTORS {
-            let f = tangent_search(map, ends, k * straight + 2.0 * ends.d, sag);
+            let f = tangent_search(map, ends, k * straight + 2.0 * ends.d, sag, true);
             (e0, v0) = (e0 + f.expansions, v0 + f.evaluations);
             if f.points.is_some() {
                 found = Some(f);
@@ -193,7 +198,7 @@ impl Optimal {
                 let Some((_, blen)) = &bound else {
                     return Ok(Plan::no_path(e0, v0));
                 };
-                tangent_search(map, ends, *blen, sag)
+                tangent_search(map, ends, *blen, sag, true)
             }
         };
         let clear = |found: &TangentFound| {
@@ -211,7 +216,7 @@ impl Optimal {
             let reach = bound
                 .as_ref()
                 .map_or(found.length, |b| b.1.max(found.length));
-            found = tangent_search(map, &wider, reach * 1.01 + 1.0, sag);
+            found = tangent_search(map, &wider, reach * 1.01 + 1.0, sag, false);
             exact = false;
             ok = clear(&found);
         }
@@ -259,10 +264,11 @@ impl Optimal {
     }
 }
 
-/// Whether two corner circles of radius `d` (grid units) can touch: grid vertices lie a whole
-/// number of cells apart on each axis, so their squared distance is a whole number, and the
-/// circles touch when it equals `(2d)²` — within a relative 1e-9 here, which covers the
-/// circles' enlargement by 1e-12 and the rounding of `d`.
+/// Whether a corner circle of radius `d` (grid units) can touch another blocked square's
+/// `d`-neighbourhood: a grid vertex lies a whole number of cells from a square's sides on
+/// each axis, so their squared distance is a whole number, and they touch when it equals
+/// `(2d)²` — within a relative 1e-9 here, which covers the circles' enlargement by 1e-12 and
+/// the rounding of `d`.
 fn corners_may_touch(d: f64) -> bool {
     let dd = 4.0 * d * d;
     (dd - dd.round()).abs() <= 1e-9 * dd.max(1.0)

@@ -25,7 +25,7 @@
 
 use super::endpoints::Endpoints;
 use super::tangent_arcs::ArcSet;
-use super::visibility::{Corner, convex_corners_in_box};
+use super::visibility::convex_corners_in_box;
 use crate::geom::{self, Point, point_dist as dist};
 use crate::grid::{DistanceField, GridMap};
 use std::cmp::Ordering;
@@ -152,6 +152,7 @@ pub(crate) fn tangent_search(
     ends: &Endpoints,
     upper: f64,
     sagitta: f64,
+    skip_dead: bool,
 ) -> TangentFound {
     let (s0, t) = (ends.start, ends.goal);
     let d = ends.d;
@@ -167,8 +168,28 @@ pub(crate) fn tangent_search(
     let bound = upper * (1.0 + 1e-12) + 1e-9;
     let mut circles: Vec<Circle> = Vec::new();
     let (lo, hi) = ellipse_box(s0, t, bound + 2.0 * r, map);
-    for Corner { at, quadrant } in convex_corners_in_box(map, lo, hi) {
-        if dist(s0, at) + dist(at, t) - 2.0 * r > bound {
+    // (kept with the clearance space; none when it cannot be built)
+    let space = skip_dead
+        .then(|| map.inflated(d + super::astar::SPACE_SLACK).ok())
+        .flatten();
+    let dead: Option<&[bool]> = space
+        .as_ref()
+        .map(|space| space.dead_corners(|| dead_corners(map, r, d)));
+    let mesh = map.rect_mesh();
+    let clamp = |v: f64, n: usize| v.clamp(0.0, n as f64) as u32;
+    let (x0, y0) = (
+        clamp(lo.0.ceil(), map.width()),
+        clamp(lo.1.ceil(), map.height()),
+    );
+    let (x1, y1) = (
+        clamp(hi.0.floor(), map.width()),
+        clamp(hi.1.floor(), map.height()),
+    );
+    for (id, x, y) in mesh.corners_in(x0, x1, y0, y1) {
+        let (at, quadrant) = ((x as f64, y as f64), mesh.corner_quadrant(id));
+        if dist(s0, at) + dist(at, t) - 2.0 * r > bound
+            || dead.as_ref().is_some_and(|dead| dead[id as usize])
+        {
             continue;
         }
         // the exterior quadrant is opposite the blocked cell (0 NE, 1 NW, 2 SW, 3 SE)
@@ -447,6 +468,28 @@ impl Cone {
     }
 }
 
+/// Per convex corner of the map's mesh (by id): whether its circle (radius `r`) keeps the
+/// clearance `d` nowhere on its exterior quadrant's arc, so that no path can bend round it
+/// (every state arriving on it would fail its arrival test, so leaving it out changes no
+/// answer). From the circle's blocked intervals ([`ArcSet::blocked_inside`]) and the exact
+/// test of the arc's two end pieces; built once per clearance and kept with the map's
+/// clearance space (`grid::ClearSpace::dead_corners`).
+fn dead_corners(map: &GridMap, r: f64, d: f64) -> Vec<bool> {
+    let mesh = map.rect_mesh();
+    (0..mesh.corner_count() as u32)
+        .map(|id| {
+            let (x, y) = mesh.corner_at(id);
+            let c = (x as f64, y as f64);
+            let q = [2u8, 3, 0, 1][mesh.corner_quadrant(id) as usize];
+            let w0 = q as f64 * FRAC_PI_2;
+            let end = ArcSet::END;
+            ArcSet::new(map, c, r, q, d).blocked_inside()
+                && !arc_clear(map, c, r, w0, end, d)
+                && !arc_clear(map, c, r, w0 + FRAC_PI_2 - end, end, d)
+        })
+        .collect()
+}
+
 /// A box holding the ellipse of the points `p` with `|s p| + |p t| ≤ sum` (grid units; the
 /// whole map for an infinite `sum`), one cell wider on each side for rounding.
 fn ellipse_box(s: Point, t: Point, sum: f64, map: &GridMap) -> (Point, Point) {
@@ -643,7 +686,7 @@ fn unwind(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::global::visibility::convex_corners_cached;
+    use crate::global::visibility::{Corner, convex_corners_cached};
     use crate::grid::GridMap;
     use crate::grid::rect_index::arc_box;
     use std::f64::consts::PI;
@@ -829,5 +872,70 @@ mod tests {
             "{clear} clear, {blocked} blocked"
         );
         assert!(open * 100 < all, "{open} of {all} undecided");
+    }
+
+    /// A corner left out of the search as dead keeps the clearance nowhere on its quadrant arc
+    /// but within [`ArcSet::END`] of its ends (the cell scan at 401 points), and the searches with
+    /// and without the dead corners give the same lengths on random queries.
+    #[test]
+    fn dead_corners_keep_the_clearance_nowhere() {
+        let mut next = uniform(0x9e37_79b9_7f4a_7c15u64);
+        let (mut dead_n, mut live_n, mut compared) = (0, 0, 0);
+        for m in 0..30 {
+            let (w, h) = (20 + m % 7, 18 + m % 5);
+            let density = 0.05 + 0.3 * next();
+            let cells: Vec<bool> = (0..w * h).map(|_| next() < density).collect();
+            let map = GridMap::from_fn(w, h, 0.1, |i, j| cells[j * w + i]).unwrap();
+            let d = if m % 2 == 0 {
+                0.2 + 2.5 * next()
+            } else {
+                [0.5, 1.0, 1.5][m % 3]
+            };
+            let r = d * (1.0 + 1e-12);
+            let dead = dead_corners(&map, r, d);
+            let mesh = map.rect_mesh();
+            for (id, is_dead) in dead.iter().enumerate() {
+                let (x, y) = mesh.corner_at(id as u32);
+                let at = (x as f64, y as f64);
+                let q = [2u8, 3, 0, 1][mesh.corner_quadrant(id as u32) as usize];
+                let w0 = q as f64 * FRAC_PI_2;
+                if *is_dead {
+                    dead_n += 1;
+                    for k in 0..=400 {
+                        let inner = FRAC_PI_2 - 2.0 * ArcSet::END;
+                        let a = w0 + ArcSet::END + inner * k as f64 / 400.0;
+                        assert!(
+                            !arc_clear_cells(&map, at, r, a, 0.0, d),
+                            "dead corner {at:?} q {q} d {d} clear at {a}"
+                        );
+                    }
+                } else {
+                    live_n += 1;
+                }
+            }
+            // the same answers with the dead corners left out
+            for _ in 0..40 {
+                let p = |next: &mut dyn FnMut() -> f64| (w as f64 * next(), h as f64 * next());
+                let (s, g) = (p(&mut next), p(&mut next));
+                let req = crate::global::PlanRequest::new(
+                    (s.0 * 0.1, s.1 * 0.1),
+                    (g.0 * 0.1, g.1 * 0.1),
+                    d * 0.1,
+                );
+                let Ok(ends) = crate::global::endpoints::validate_request(&map, &req) else {
+                    continue;
+                };
+                let with = tangent_search(&map, &ends, f64::INFINITY, 0.009, false);
+                let without = tangent_search(&map, &ends, f64::INFINITY, 0.009, true);
+                assert_eq!(
+                    with.length.to_bits(),
+                    without.length.to_bits(),
+                    "{s:?} → {g:?} d {d}"
+                );
+                compared += 1;
+            }
+        }
+        assert!(dead_n > 200 && live_n > 200, "{dead_n} dead, {live_n} live");
+        assert!(compared > 60, "{compared} compared");
     }
 }

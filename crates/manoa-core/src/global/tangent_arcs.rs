@@ -132,6 +132,24 @@ impl ArcSet {
         }
     }
 
+    /// Whether the intervals surely blocked cover the whole quadrant arc but its ends' margins,
+    /// `[MARGIN, π/2 − MARGIN]`, without a gap (the caller tests the two end pieces exactly).
+    pub(crate) fn blocked_inside(&self) -> bool {
+        let mut sure = self.sure.clone();
+        sure.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
+        let mut reach = MARGIN;
+        for (a, b) in sure {
+            if a > reach {
+                return false;
+            }
+            reach = reach.max(b);
+        }
+        reach >= FRAC_PI_2 - MARGIN
+    }
+
+    /// The width (radians) of the end pieces that [`ArcSet::blocked_inside`] leaves out.
+    pub(crate) const END: f64 = MARGIN;
+
     /// Adds the blocked interval `[a, b]` (possibly empty, `a > b`), clipped to the quadrant.
     fn add(&mut self, a: f64, b: f64) {
         if b - a > -2.0 * MARGIN && a <= FRAC_PI_2 + MARGIN && b >= -MARGIN {

@@ -18,9 +18,16 @@ pub(crate) struct ClearSpace {
     pub(crate) cells: GridMap,
     dual: OnceLock<Option<GridMap>>,
     components: OnceLock<Vec<u32>>,
+    dead_corners: OnceLock<Vec<bool>>,
 }
 
 impl ClearSpace {
+    /// Per convex corner of the map's mesh (by id), whether its circle at this clearance can
+    /// never carry a path (`global::tangent`), built by `make` on first use and kept here.
+    pub(crate) fn dead_corners(&self, make: impl FnOnce() -> Vec<bool>) -> &[bool] {
+        self.dead_corners.get_or_init(make)
+    }
+
     /// The free cells' connected components, built once on first use: per cell (row-major from
     /// the bottom) a label shared by the cells joined by steps between free cells sharing a side
     /// ([`NOT_FREE`] for a blocked cell). Under the no-corner-cutting rule a diagonal step
@@ -128,6 +135,7 @@ impl InflatedCache {
             cells: make()?,
             dual: OnceLock::new(),
             components: OnceLock::new(),
+            dead_corners: OnceLock::new(),
         });
         let mut kept = self.0.lock().unwrap_or_else(|e| e.into_inner());
         if let Some(e) = kept.iter().find(|e| e.0 == key) {
