@@ -266,6 +266,19 @@ pub(crate) fn tangent_search(
                 }
             }
             *evaluations += 1;
+            // a segment through an obstacle's clearance is mostly proved blocked by the distance
+            // transform at a few of its points (its upper bound on the clearance below `d`)
+            let field = map.distance_field();
+            let (q, p) = (st.q, st.p);
+            let inside = |f: f64| {
+                let m = (q.0 + f * (p.0 - q.0), q.1 + f * (p.1 - q.1));
+                field
+                    .cell_bounds(m.0, m.1)
+                    .is_some_and(|(_, c2)| DistanceField::upper_bound(c2) < d * (1.0 - 1e-9))
+            };
+            if inside(0.5) || inside(0.25) || inside(0.75) {
+                return false;
+            }
             geom::segment_clear_rects(map, st.q, st.p, d)
         };
         if st.k == GOAL {
