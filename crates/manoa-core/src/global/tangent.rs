@@ -496,7 +496,12 @@ fn dead_corners(map: &GridMap, r: f64, d: f64) -> Vec<bool> {
             let q = [2u8, 3, 0, 1][mesh.corner_quadrant(id) as usize];
             let w0 = q as f64 * FRAC_PI_2;
             let end = ArcSet::END;
-            ArcSet::new(map, c, r, q, d).blocked_inside()
+            // most corners are alive, which one clear point of the arc proves
+            let alive = [0.5, 0.25, 0.75]
+                .iter()
+                .any(|f| arc_clear(map, c, r, w0 + f * FRAC_PI_2, 0.0, d));
+            !alive
+                && ArcSet::new(map, c, r, q, d).blocked_inside()
                 && !arc_clear(map, c, r, w0, end, d)
                 && !arc_clear(map, c, r, w0 + FRAC_PI_2 - end, end, d)
         })
