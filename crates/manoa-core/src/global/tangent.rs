@@ -846,6 +846,22 @@ mod tests {
         );
     }
 
+    /// Random map `m` (20–26 × 18–22 cells of 0.1 m, blocked with a density up to
+    /// `0.05 + max_extra`) and a clearance in cells: half the maps at clearances where corners
+    /// can touch (gaps exactly 2d wide).
+    fn random_case(next: &mut impl FnMut() -> f64, m: usize, max_extra: f64) -> (GridMap, f64) {
+        let (w, h) = (20 + m % 7, 18 + m % 5);
+        let density = 0.05 + max_extra * next();
+        let cells: Vec<bool> = (0..w * h).map(|_| next() < density).collect();
+        let map = GridMap::from_fn(w, h, 0.1, |i, j| cells[j * w + i]).unwrap();
+        let d = if m % 2 == 0 {
+            0.2 + 2.5 * next()
+        } else {
+            [0.5, 1.0, 1.5][m % 3]
+        };
+        (map, d)
+    }
+
     /// A corner circle's blocked intervals answer as the cell scan does, on random maps,
     /// clearances and pieces of the quadrant arc, and leave almost nothing undecided.
     #[test]
@@ -853,16 +869,7 @@ mod tests {
         let mut next = uniform(0x2545_f491_4f6c_dd1du64);
         let (mut clear, mut blocked, mut open) = (0, 0, 0);
         for m in 0..30 {
-            let (w, h) = (20 + m % 7, 18 + m % 5);
-            let density = 0.05 + 0.25 * next();
-            let cells: Vec<bool> = (0..w * h).map(|_| next() < density).collect();
-            let map = GridMap::from_fn(w, h, 0.1, |i, j| cells[j * w + i]).unwrap();
-            // half the maps at clearances where corners can touch (gaps exactly 2d wide)
-            let d = if m % 2 == 0 {
-                0.2 + 2.5 * next()
-            } else {
-                [0.5, 1.0, 1.5][m % 3]
-            };
+            let (map, d) = random_case(&mut next, m, 0.25);
             let r = d * (1.0 + 1e-12);
             for Corner { at, quadrant } in convex_corners_cached(&map) {
                 let q = [2u8, 3, 0, 1][quadrant as usize];
@@ -900,15 +907,8 @@ mod tests {
         let mut next = uniform(0x9e37_79b9_7f4a_7c15u64);
         let (mut dead_n, mut live_n, mut compared) = (0, 0, 0);
         for m in 0..30 {
-            let (w, h) = (20 + m % 7, 18 + m % 5);
-            let density = 0.05 + 0.3 * next();
-            let cells: Vec<bool> = (0..w * h).map(|_| next() < density).collect();
-            let map = GridMap::from_fn(w, h, 0.1, |i, j| cells[j * w + i]).unwrap();
-            let d = if m % 2 == 0 {
-                0.2 + 2.5 * next()
-            } else {
-                [0.5, 1.0, 1.5][m % 3]
-            };
+            let (map, d) = random_case(&mut next, m, 0.3);
+            let (w, h) = (map.width(), map.height());
             let r = d * (1.0 + 1e-12);
             let dead = dead_corners(&map, r, d);
             let mesh = map.rect_mesh();
