@@ -136,6 +136,11 @@ const SAGITTA_M: f64 = 0.0009;
 /// every path no longer than `L` bends only round corners inside that ellipse.
 const ELLIPSE_FACTORS: [f64; 2] = [1.1, 1.4];
 
+/// The relative amount by which the lower-bound search of [`Optimal::with_clearance`] keeps
+/// less than the clearance: enough to open every gap exactly `2d` wide to circles enlarged by
+/// 1e-12, small enough that its optimum is the true one's within rounding where no gap helps.
+const THINNER: f64 = 1e-9;
+
 impl Optimal {
     /// Clearance `d > 0`: the tangent visibility graph ([`super::tangent`]), first inside the
     /// ellipses of [`ELLIPSE_FACTORS`]; when neither holds a path, bounded by `astar`'s path at
@@ -220,9 +225,20 @@ impl Optimal {
             exact = false;
             ok = clear(&found);
         }
-        // where two circles touch within the answer's ellipse, a shorter path may pass
-        // between them, which the graph cannot: not certified exact
-        exact = exact && ok && !(touch && touching_gap(map, ends, found.length));
+        // where a circle touches another square's clearance within the answer's ellipse, a
+        // shorter path may pass between them, which the graph cannot: certified exact only when
+        // the optimum keeping a hair less than `d` (which passes every such gap, and is never
+        // longer than the true optimum) is no shorter
+        exact = exact && ok;
+        if exact && touch && touching_gap(map, ends, found.length) {
+            let mut thinner = ends.clone();
+            thinner.d = ends.d * (1.0 - THINNER);
+            let reach = found.length * (1.0 + 1e-9) + 1e-9;
+            let low = tangent_search(map, &thinner, reach, sag, false);
+            (e0, v0) = (e0 + low.expansions, v0 + low.evaluations);
+            exact =
+                low.points.is_some() && low.length >= found.length - 1e-9 * found.length.max(1.0);
+        }
         if !exact {
             if !astar_run {
                 let (e, v) = run_astar(&mut bound)?;
