@@ -42,7 +42,7 @@ use std::collections::BinaryHeap;
 /// and when it finds no path the plan is `NoPath` (a passage that no cell-centre path can pass
 /// is not taken). The tangent graph cannot pass a gap exactly `2d` wide between a corner's
 /// circle and another blocked square: an answer is marked exact only when no such gap lies in
-/// its ellipse; otherwise (or when the answer is not exact for another reason) `astar` and
+/// its ellipse, or when the optimum keeping a hair less than `d` is no shorter; otherwise (or when the answer is not exact for another reason) `astar` and
 /// `theta` run too, and whenever the graph's answer is not shorter than the better of their
 /// paths the plan is that path, not exact. So `optimal` is never longer than `theta` or `astar`.
 ///
@@ -155,7 +155,9 @@ impl Optimal {
     /// The tangent graph cannot pass a gap exactly `2d` wide between a corner's circle and
     /// another blocked square (a passage exactly as wide as the robot, possible only when
     /// `(2d)²` is a whole number of squared cells, see [`corners_may_touch`]). Where such a gap
-    /// lies in the answer's ellipse ([`touching_gap`]), and whenever the answer is not exact,
+    /// lies in the answer's ellipse ([`touching_gap`]), a second search keeping `d·(1 − THINNER)`
+    /// passes every such gap and bounds the optimum from below: when it is no shorter, the
+    /// answer is certified exact. Where it is shorter, and whenever the answer is not exact,
     /// `astar` and `theta` at the same clearance run as well (`theta` with its bends slid where
     /// gaps may touch): when the tangent graph's answer is not shorter than the better of the
     /// two — or there is none — the plan is that path, not exact. So `optimal` is never longer

@@ -854,7 +854,7 @@ mod tests {
         let density = 0.05 + max_extra * next();
         let cells: Vec<bool> = (0..w * h).map(|_| next() < density).collect();
         let map = GridMap::from_fn(w, h, 0.1, |i, j| cells[j * w + i]).unwrap();
-        let d = if m % 2 == 0 {
+        let d = if m.is_multiple_of(2) {
             0.2 + 2.5 * next()
         } else {
             [0.5, 1.0, 1.5][m % 3]
