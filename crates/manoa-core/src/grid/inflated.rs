@@ -4,6 +4,72 @@
 use super::GridMap;
 use std::sync::{Arc, Mutex, OnceLock};
 
+/// The connected components of `map`'s free cells (4-connected), per cell row-major from the
+/// bottom ([`NOT_FREE`] for a blocked cell): the free runs of each row, joined to the runs of
+/// the row below that share a column (union–find over runs), then each run's cells filled with
+/// its root's label. Linear in the cells, with one look-up per cell.
+pub(crate) fn label_components(map: &GridMap) -> Vec<u32> {
+    let (w, h) = (map.width(), map.height());
+    let pad = map.padded();
+    let stride = map.stride();
+    // every run as (row, first column, one past the last), and its parent
+    let mut runs: Vec<(u32, u32, u32)> = Vec::new();
+    let mut parent: Vec<u32> = Vec::new();
+    fn root(parent: &mut [u32], mut a: u32) -> u32 {
+        while parent[a as usize] != a {
+            let up = parent[parent[a as usize] as usize];
+            parent[a as usize] = up;
+            a = up;
+        }
+        a
+    }
+    let mut below = 0..0; // the previous row's runs
+    for j in 0..h {
+        let row = &pad[(j + 1) * stride + 1..(j + 1) * stride + 1 + w];
+        let first = runs.len();
+        let mut i = 0;
+        while i < w {
+            if row[i] {
+                i += 1;
+                continue;
+            }
+            let i0 = i;
+            while i < w && !row[i] {
+                i += 1;
+            }
+            parent.push(runs.len() as u32);
+            runs.push((j as u32, i0 as u32, i as u32));
+        }
+        // join the runs sharing a column with the row below (a merge walk of both lists)
+        let (mut a, mut b) = (below.start, first);
+        while a < below.end && b < runs.len() {
+            let (ra, rb) = (runs[a], runs[b]);
+            if ra.1.max(rb.1) < ra.2.min(rb.2) {
+                let (x, y) = (root(&mut parent, a as u32), root(&mut parent, b as u32));
+                if x != y {
+                    parent[x.max(y) as usize] = x.min(y);
+                }
+            }
+            if ra.2 < rb.2 { a += 1 } else { b += 1 }
+        }
+        below = first..runs.len();
+    }
+    let mut label = vec![NOT_FREE; w * h];
+    let mut compact = vec![NOT_FREE; runs.len()];
+    let mut next = 0u32;
+    for k in 0..runs.len() {
+        let r = root(&mut parent, k as u32) as usize;
+        if compact[r] == NOT_FREE {
+            compact[r] = next;
+            next += 1;
+        }
+        let (j, i0, i1) = runs[k];
+        let at = j as usize * w;
+        label[at + i0 as usize..at + i1 as usize].fill(compact[r]);
+    }
+    label
+}
+
 /// The component label of a blocked cell ([`ClearSpace::components`]).
 pub(crate) const NOT_FREE: u32 = u32::MAX;
 
@@ -34,45 +100,8 @@ impl ClearSpace {
     /// needs both cells beside it free, so the 8-connected search reaches exactly the cells of
     /// its start's component.
     pub(crate) fn components(&self) -> &[u32] {
-        self.components.get_or_init(|| {
-            let s = &self.cells;
-            let (w, h) = (s.width(), s.height());
-            let free = |i: usize, j: usize| !s.is_blocked(i as i64, j as i64);
-            let mut label = vec![NOT_FREE; w * h];
-            let mut stack = Vec::new();
-            let mut next = 0u32;
-            for j0 in 0..h {
-                for i0 in 0..w {
-                    if label[j0 * w + i0] != NOT_FREE || !free(i0, j0) {
-                        continue;
-                    }
-                    label[j0 * w + i0] = next;
-                    stack.push((i0, j0));
-                    while let Some((i, j)) = stack.pop() {
-                        let mut visit = |i: usize, j: usize| {
-                            if label[j * w + i] == NOT_FREE && free(i, j) {
-                                label[j * w + i] = next;
-                                stack.push((i, j));
-                            }
-                        };
-                        if i > 0 {
-                            visit(i - 1, j);
-                        }
-                        if i + 1 < w {
-                            visit(i + 1, j);
-                        }
-                        if j > 0 {
-                            visit(i, j - 1);
-                        }
-                        if j + 1 < h {
-                            visit(i, j + 1);
-                        }
-                    }
-                    next += 1;
-                }
-            }
-            label
-        })
+        self.components
+            .get_or_init(|| label_components(&self.cells))
     }
 
     /// The **dual** of the space, built once on first use: a `(width − 1) × (height − 1)` map of
@@ -149,5 +178,61 @@ impl InflatedCache {
     /// Forgets every copy (the map's cells changed).
     pub(crate) fn clear(&mut self) {
         self.0.get_mut().unwrap_or_else(|e| e.into_inner()).clear();
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The labels by runs split the free cells as a flood fill over side neighbours does.
+    #[test]
+    fn components_by_runs_equal_a_flood_fill() {
+        let mut state = 0x2545_f491_4f6c_dd1du64;
+        for m in 0..40usize {
+            let (w, h) = (5 + m % 13, 4 + m % 9);
+            let density = [0.2, 0.35, 0.5, 0.6][m % 4];
+            let map = GridMap::from_fn(w, h, 1.0, |_, _| {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                (state % 1000) as f64 / 1000.0 < density
+            })
+            .unwrap();
+            let got = label_components(&map);
+            // the reference: a flood fill from every unlabelled free cell
+            let mut want = vec![NOT_FREE; w * h];
+            let mut next = 0;
+            for k0 in 0..w * h {
+                if want[k0] != NOT_FREE || map.is_blocked((k0 % w) as i64, (k0 / w) as i64) {
+                    continue;
+                }
+                let mut stack = vec![k0];
+                want[k0] = next;
+                while let Some(k) = stack.pop() {
+                    let (i, j) = ((k % w) as i64, (k / w) as i64);
+                    for (a, b) in [(i - 1, j), (i + 1, j), (i, j - 1), (i, j + 1)] {
+                        if !map.is_blocked(a, b) && want[b as usize * w + a as usize] == NOT_FREE {
+                            want[b as usize * w + a as usize] = next;
+                            stack.push(b as usize * w + a as usize);
+                        }
+                    }
+                }
+                next += 1;
+            }
+            // the same partition: equal labels exactly where the reference's are equal
+            for k in 0..w * h {
+                assert_eq!(got[k] == NOT_FREE, want[k] == NOT_FREE, "map {m} cell {k}");
+                for l in 0..w * h {
+                    if want[k] != NOT_FREE && want[l] != NOT_FREE {
+                        assert_eq!(
+                            got[k] == got[l],
+                            want[k] == want[l],
+                            "map {m} cells {k}, {l}"
+                        );
+                    }
+                }
+            }
+        }
     }
 }
