@@ -57,13 +57,12 @@ pub(crate) fn label_components(map: &GridMap) -> Vec<u32> {
     let mut label = vec![NOT_FREE; w * h];
     let mut compact = vec![NOT_FREE; runs.len()];
     let mut next = 0u32;
-    for k in 0..runs.len() {
+    for (k, &(j, i0, i1)) in runs.iter().enumerate() {
         let r = root(&mut parent, k as u32) as usize;
         if compact[r] == NOT_FREE {
             compact[r] = next;
             next += 1;
         }
-        let (j, i0, i1) = runs[k];
         let at = j as usize * w;
         label[at + i0 as usize..at + i1 as usize].fill(compact[r]);
     }
