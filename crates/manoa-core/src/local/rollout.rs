@@ -293,6 +293,7 @@ impl Rollouts {
 
     /// Writes candidate `c`'s poses `from, from + 1, …` into `xs` and `ys` (as many as they hold,
     /// at most to the last pose), m.
+    #[inline]
     pub fn poses_into(&self, c: usize, from: usize, xs: &mut [f64], ys: &mut [f64]) {
         let p = self.poses;
         let (a, b) = (c * p + from, (c + 1) * p);
