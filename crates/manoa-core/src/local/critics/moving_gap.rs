@@ -11,8 +11,11 @@
 //! The test runs per block of [`BLOCK_POSES`] poses on the middle pose: robot and obstacle each
 //! move at most one step length per pose (the robot `|v|·dt`, the obstacle its largest step of
 //! the prediction), so `|p_k − o_k| ≥ |p_mid − o_mid| − (step_robot + step_obstacle)·|k − mid|`;
-//! a block whose bound clears `t` (with [`PRUNE_SLACK_M`] for rounding) is skipped. Obstacles go
-//! nearest first (the caller's order), so `U` falls early.
+//! a block whose bound clears `t` (with [`PRUNE_SLACK_M`] for rounding) is skipped. When the
+//! discs share a radius, a disc's poses from its first block that does not clear `t` to the end
+//! of its last are computed in one pass (the blocks between too: a term computed is exact, and
+//! terms beyond those that can count change no output). Obstacles go nearest first (the
+//! caller's order), so `U` falls early.
 
 /// Poses per block of the pruning test.
 pub const BLOCK_POSES: usize = 5;
@@ -206,11 +209,9 @@ impl Iterator for Blocks {
 /// Scratch of [`lower_gaps`], reused between rollouts.
 #[derive(Debug, Clone, Default)]
 pub struct Scratch {
+    /// Per pose (shared radius): the smallest squared distance to the discs done (in use in
+    /// the range of poses the call's discs covered).
     d2: Vec<f64>,
-    /// The blocks whose poses are in `d2` (this call), as bits.
-    touched: Vec<u64>,
-    /// Per touched block (shared radius): the smallest of its poses' squared distances in `d2`.
-    bmin: Vec<f64>,
     blocks: Vec<Block>,
     /// `(growth_mps, dt_s, poses)` that `blocks`, `growth` and the scratch they size were
     /// built for.
@@ -291,8 +292,6 @@ pub fn lower_gaps(
     let mut low_all = p.gap_min_m;
     let Scratch {
         d2: d2o,
-        touched,
-        bmin,
         blocks,
         grown,
         growth,
@@ -344,25 +343,15 @@ pub fn lower_gaps(
         // the scratch the blocks size, sized with them (each call's entries are written before
         // they are read)
         let nb = blocks.len();
-        touched.clear();
-        touched.resize(nb.div_ceil(64), 0);
         mid_x.clear();
         mid_x.resize(nb, 0.0);
         mid_y.clear();
         mid_y.resize(nb, 0.0);
         d2o.clear();
         d2o.resize(kk, f64::INFINITY);
-        bmin.clear();
-        bmin.resize(nb, f64::INFINITY);
     }
     let nb = blocks.len();
     let (bhalf, bgrow) = (&bhalf[..nb], &bgrow[..nb]);
-    // (one word, the usual case, without the `memset` a fill of unknown length is)
-    if let [w] = touched.as_mut_slice() {
-        *w = 0;
-    } else {
-        touched.fill(0);
-    }
     let (mid_x, mid_y) = (&mut mid_x[..nb], &mut mid_y[..nb]);
     let (px_, py_) = (&px[..kk], &py[..kk]);
     // the full blocks' poses as arrays (one bounds check a block instead of a range's per
@@ -449,15 +438,13 @@ pub fn lower_gaps(
     }
     // pass 2: the poses of the blocks whose bound does not clear `t`
     let stops = p.stop_below_m > f64::NEG_INFINITY;
+    // (shared radius) the poses whose entries of `d2` are in use this call
+    let mut span = (0, 0);
     for (n, &j) in live.iter().enumerate() {
         let rr = discs.reach_m[j];
         let st = p.robot_step_m + discs.step_m[j];
         let t = if u > p.floor_m { u } else { p.floor_m };
         let (ox, oy) = discs.path(j);
-        let (oxb, oyb) = (
-            &ox[..kk].as_chunks::<BLOCK_POSES>().0[..full],
-            &oy[..kk].as_chunks::<BLOCK_POSES>().0[..full],
-        );
         let (mut low, mut low_at) = (f64::INFINITY, 0);
         let base = t + rr + PRUNE_SLACK_M;
         // no block's bound reaches when the nearest middle is beyond the largest reach (the
@@ -467,57 +454,60 @@ pub fn lower_gaps(
             continue;
         }
         let d2s = &dmid[n * nb..(n + 1) * nb];
-        // the blocks to do, as bits (a branch-free pass), 64 blocks at a time
-        for chunk in (0..nb).step_by(64) {
-            let top = (chunk + 64).min(nb);
-            let mut mask = 0u64;
-            let (gs, hs, ds) = (&bgrow[chunk..top], &bhalf[chunk..top], &d2s[chunk..top]);
-            for i in 0..ds.len() {
-                let reach = base + gs[i] + st * hs[i];
-                mask |= u64::from(ds[i] <= reach * reach) << i;
+        if shared {
+            // the poses from the first block whose bound does not clear `t` to the end of the
+            // last (those between too: every term computed is exact, and terms beyond the
+            // ones that can count change no verdict), their squared distances lowering `d2`
+            let (mut fb, mut lb) = (usize::MAX, 0);
+            for chunk in (0..nb).step_by(64) {
+                let top = (chunk + 64).min(nb);
+                let mask = block_mask(
+                    base,
+                    st,
+                    &bgrow[chunk..top],
+                    &bhalf[chunk..top],
+                    &d2s[chunk..top],
+                );
+                if mask != 0 {
+                    fb = fb.min(chunk + mask.trailing_zeros() as usize);
+                    lb = chunk + 63 - mask.leading_zeros() as usize;
+                }
             }
-            while mask != 0 {
-                let bi = chunk + mask.trailing_zeros() as usize;
-                mask &= mask - 1;
-                let b = &blocks[bi];
-                let r = b.start..b.end;
-                let (word, bit) = (bi / 64, 1u64 << (bi % 64));
-                let first = touched[word] & bit == 0;
-                touched[word] |= bit;
-                let mut blow = f64::INFINITY;
-                if shared {
-                    // (the block's first disc writes its squared distances, the others lower them)
-                    if let (Some(d), Some(xs), Some(ys), Some(cxs), Some(cys)) = (
-                        d2o[..kk].as_chunks_mut::<BLOCK_POSES>().0.get_mut(bi),
-                        pxb.get(bi),
-                        pyb.get(bi),
-                        oxb.get(bi),
-                        oyb.get(bi),
-                    ) {
-                        // (coordinate by coordinate across the poses: the compiler's vectors)
-                        let dx: [f64; BLOCK_POSES] = std::array::from_fn(|l| xs[l] - cxs[l]);
-                        let dy: [f64; BLOCK_POSES] = std::array::from_fn(|l| ys[l] - cys[l]);
-                        let d2: [f64; BLOCK_POSES] =
-                            std::array::from_fn(|l| dx[l] * dx[l] + dy[l] * dy[l]);
-                        if first {
-                            *d = d2;
-                        } else {
-                            *d = std::array::from_fn(|l| lt_min(d[l], d2[l]));
-                        }
-                        blow = d2.iter().fold(blow, |a, &x| lt_min(a, x));
-                    } else {
-                        let poses = px[r.clone()].iter().zip(&py[r.clone()]);
-                        let centres = ox[r.clone()].iter().zip(&oy[r.clone()]);
-                        for ((d, (&x, &y)), (&cx, &cy)) in d2o[r].iter_mut().zip(poses).zip(centres)
-                        {
-                            let (dx, dy) = (x - cx, y - cy);
-                            let d2 = dx * dx + dy * dy;
-                            *d = if first { d2 } else { lt_min(*d, d2) };
-                            blow = lt_min(blow, d2);
-                        }
-                    }
-                    bmin[bi] = if first { blow } else { lt_min(bmin[bi], blow) };
-                } else {
+            if fb == usize::MAX {
+                continue;
+            }
+            let (a, e) = (blocks[fb].start, blocks[lb].end);
+            // (`d2` in use from the call's first range on, ∞ until a disc lowers it)
+            if span.0 >= span.1 {
+                d2o[..kk].fill(f64::INFINITY);
+                span = (a, e);
+            } else {
+                span = (span.0.min(a), span.1.max(e));
+            }
+            low = lower_d2(
+                &mut d2o[a..e],
+                (&px[a..e], &py[a..e]),
+                (&ox[a..e], &oy[a..e]),
+            );
+            // the range's middle: near the nearest approach, the next rollout's first bound
+            low_at = (a + e - 1) / 2;
+        } else {
+            // the blocks to do, as bits (a branch-free pass), 64 blocks at a time
+            for chunk in (0..nb).step_by(64) {
+                let top = (chunk + 64).min(nb);
+                let mut mask = block_mask(
+                    base,
+                    st,
+                    &bgrow[chunk..top],
+                    &bhalf[chunk..top],
+                    &d2s[chunk..top],
+                );
+                while mask != 0 {
+                    let bi = chunk + mask.trailing_zeros() as usize;
+                    mask &= mask - 1;
+                    let b = &blocks[bi];
+                    let r = b.start..b.end;
+                    let mut blow = f64::INFINITY;
                     let poses = px[r.clone()].iter().zip(&py[r.clone()]);
                     let centres = ox[r.clone()].iter().zip(&oy[r.clone()]);
                     for (k, ((&x, &y), (&cx, &cy))) in r.clone().zip(poses.zip(centres)) {
@@ -526,12 +516,10 @@ pub fn lower_gaps(
                         gap[k] = lt_min(gap[k], g);
                         blow = lt_min(blow, g);
                     }
-                }
-                if blow < low {
-                    (low, low_at) = (blow, b.mid);
-                }
-                // the block's smallest term is at most this (growth ≥ 0)
-                if !shared {
+                    if blow < low {
+                        (low, low_at) = (blow, b.mid);
+                    }
+                    // the block's smallest term is at most this (growth ≥ 0)
                     low_all = lt_min(low_all, blow);
                 }
             }
@@ -555,29 +543,82 @@ pub fn lower_gaps(
         // the square roots of the terms that can count: below `t` now (the pass-2 argument
         // with the final bound; a block's growth is largest at its end)
         let t = if u > p.floor_m { u } else { p.floor_m };
-        for (w, &word) in touched.iter().enumerate() {
-            let mut bits = word;
-            while bits != 0 {
-                let bi = w * 64 + bits.trailing_zeros() as usize;
-                let b = &blocks[bi];
-                bits &= bits - 1;
-                let lim = t + rr0 + b.grow + PRUNE_SLACK_M;
-                let lim2 = lim * lim;
-                // (none of the block's poses when its smallest does not: most blocks)
-                if bmin[bi] > lim2 {
-                    continue;
-                }
-                for k in b.start..b.end {
-                    if d2o[k] <= lim2 {
-                        let g = d2o[k].sqrt() - rr0 - growth[k];
-                        gap[k] = lt_min(gap[k], g);
-                        low_all = lt_min(low_all, g);
-                    }
+        // (the blocks of the poses in the ranges' hull, whole: every range starts and ends
+        // at a block's edge)
+        let (lo_b, hi_b) = (span.0 / BLOCK_POSES, span.1.div_ceil(BLOCK_POSES));
+        let d2b = d2o[..kk].as_chunks::<BLOCK_POSES>().0;
+        for (bi, b) in blocks.iter().enumerate().take(hi_b).skip(lo_b) {
+            let lim = t + rr0 + b.grow + PRUNE_SLACK_M;
+            let lim2 = lim * lim;
+            // (none of the block's poses when its smallest does not: most blocks)
+            let smallest = match d2b.get(bi) {
+                Some(d) => d.iter().fold(f64::INFINITY, |a, &x| lt_min(a, x)),
+                None => d2o[b.start..b.end]
+                    .iter()
+                    .fold(f64::INFINITY, |a, &x| lt_min(a, x)),
+            };
+            if smallest > lim2 {
+                continue;
+            }
+            for k in b.start..b.end {
+                if d2o[k] <= lim2 {
+                    let g = d2o[k].sqrt() - rr0 - growth[k];
+                    gap[k] = lt_min(gap[k], g);
+                    low_all = lt_min(low_all, g);
                 }
             }
         }
     }
     Some(low_all)
+}
+
+/// The blocks (as bits, at most 64) whose bound does not clear the reach: block `i` with
+/// middle squared distance `d2[i]`, growth `grow[i]` and largest index distance `half[i]` when
+/// `d2[i] ≤ (base + grow[i] + step·half[i])²`.
+#[inline(always)]
+fn block_mask(base: f64, step: f64, grow: &[f64], half: &[f64], d2: &[f64]) -> u64 {
+    let mut mask = 0u64;
+    for (i, ((&g, &h), &d)) in grow.iter().zip(half).zip(d2).enumerate().take(64) {
+        let reach = base + g + step * h;
+        mask |= u64::from(d <= reach * reach) << i;
+    }
+    mask
+}
+
+/// Lowers each `d2[k]` to the squared distance from pose `k` to centre `k`; returns the
+/// smallest of those distances (two lanes of minima: the compiler's vectors).
+#[inline(always)]
+fn lower_d2(d2: &mut [f64], poses: (&[f64], &[f64]), centres: (&[f64], &[f64])) -> f64 {
+    let n = d2.len().min(poses.0.len()).min(poses.1.len());
+    let n = n.min(centres.0.len()).min(centres.1.len());
+    let (d2, (px, py), (cx, cy)) = (
+        &mut d2[..n],
+        (&poses.0[..n], &poses.1[..n]),
+        (&centres.0[..n], &centres.1[..n]),
+    );
+    let mut lo = [f64::INFINITY; 2];
+    let (d2c, d2r) = d2.as_chunks_mut::<2>();
+    let (xc, yc) = (px.as_chunks::<2>().0, py.as_chunks::<2>().0);
+    let (cxc, cyc) = (cx.as_chunks::<2>().0, cy.as_chunks::<2>().0);
+    for ((d, (x, y)), (ox, oy)) in d2c
+        .iter_mut()
+        .zip(xc.iter().zip(yc))
+        .zip(cxc.iter().zip(cyc))
+    {
+        let dx: [f64; 2] = std::array::from_fn(|l| x[l] - ox[l]);
+        let dy: [f64; 2] = std::array::from_fn(|l| y[l] - oy[l]);
+        let e: [f64; 2] = std::array::from_fn(|l| dx[l] * dx[l] + dy[l] * dy[l]);
+        *d = std::array::from_fn(|l| lt_min(d[l], e[l]));
+        lo = std::array::from_fn(|l| lt_min(lo[l], e[l]));
+    }
+    if let Some(d) = d2r.first_mut() {
+        let k = n - 1;
+        let (dx, dy) = (px[k] - cx[k], py[k] - cy[k]);
+        let e = dx * dx + dy * dy;
+        *d = lt_min(*d, e);
+        lo[0] = lt_min(lo[0], e);
+    }
+    lt_min(lo[0], lo[1])
 }
 
 /// The smallest of `xs` (`∞` if empty) for non-NaN values: the value of a fold with
