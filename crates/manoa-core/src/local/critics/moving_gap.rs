@@ -477,18 +477,30 @@ pub fn lower_gaps(
                 continue;
             }
             let (a, e) = (blocks[fb].start, blocks[lb].end);
-            // (`d2` in use from the call's first range on, ∞ until a disc lowers it)
+            // (`d2` in use over the ranges' hull: a range's poses outside it written, those
+            // inside lowered, any gap between them and it ∞)
+            let (poses, centres) = ((&px[..kk], &py[..kk]), (&ox[..kk], &oy[..kk]));
             if span.0 >= span.1 {
-                d2o[..kk].fill(f64::INFINITY);
+                low = lower_d2::<true>(d2o, a..e, poses, centres);
                 span = (a, e);
             } else {
-                span = (span.0.min(a), span.1.max(e));
+                let (h0, h1) = span;
+                if a < h0 {
+                    let m = e.min(h0);
+                    low = lt_min(low, lower_d2::<true>(d2o, a..m, poses, centres));
+                    d2o[m..h0].fill(f64::INFINITY);
+                }
+                if e > h1 {
+                    let m = a.max(h1);
+                    d2o[h1..m].fill(f64::INFINITY);
+                    low = lt_min(low, lower_d2::<true>(d2o, m..e, poses, centres));
+                }
+                let (oa, oe) = (a.max(h0), e.min(h1));
+                if oa < oe {
+                    low = lt_min(low, lower_d2::<false>(d2o, oa..oe, poses, centres));
+                }
+                span = (h0.min(a), h1.max(e));
             }
-            low = lower_d2(
-                &mut d2o[a..e],
-                (&px[a..e], &py[a..e]),
-                (&ox[a..e], &oy[a..e]),
-            );
             // the range's middle: near the nearest approach, the next rollout's first bound
             low_at = (a + e - 1) / 2;
         } else {
@@ -585,17 +597,22 @@ fn block_mask(base: f64, step: f64, grow: &[f64], half: &[f64], d2: &[f64]) -> u
     mask
 }
 
-/// Lowers each `d2[k]` to the squared distance from pose `k` to centre `k`; returns the
-/// smallest of those distances (two lanes of minima: the compiler's vectors).
+/// Lowers (`SET`: sets) each `d2[k]`, `k` in `r`, to the squared distance from pose `k` to
+/// centre `k`; returns the smallest of those distances (two lanes of minima: the compiler's
+/// vectors).
 #[inline(always)]
-fn lower_d2(d2: &mut [f64], poses: (&[f64], &[f64]), centres: (&[f64], &[f64])) -> f64 {
-    let n = d2.len().min(poses.0.len()).min(poses.1.len());
-    let n = n.min(centres.0.len()).min(centres.1.len());
+fn lower_d2<const SET: bool>(
+    d2: &mut [f64],
+    r: std::ops::Range<usize>,
+    poses: (&[f64], &[f64]),
+    centres: (&[f64], &[f64]),
+) -> f64 {
     let (d2, (px, py), (cx, cy)) = (
-        &mut d2[..n],
-        (&poses.0[..n], &poses.1[..n]),
-        (&centres.0[..n], &centres.1[..n]),
+        &mut d2[r.clone()],
+        (&poses.0[r.clone()], &poses.1[r.clone()]),
+        (&centres.0[r.clone()], &centres.1[r]),
     );
+    let n = d2.len();
     let mut lo = [f64::INFINITY; 2];
     let (d2c, d2r) = d2.as_chunks_mut::<2>();
     let (xc, yc) = (px.as_chunks::<2>().0, py.as_chunks::<2>().0);
@@ -608,14 +625,18 @@ fn lower_d2(d2: &mut [f64], poses: (&[f64], &[f64]), centres: (&[f64], &[f64])) 
         let dx: [f64; 2] = std::array::from_fn(|l| x[l] - ox[l]);
         let dy: [f64; 2] = std::array::from_fn(|l| y[l] - oy[l]);
         let e: [f64; 2] = std::array::from_fn(|l| dx[l] * dx[l] + dy[l] * dy[l]);
-        *d = std::array::from_fn(|l| lt_min(d[l], e[l]));
+        *d = if SET {
+            e
+        } else {
+            std::array::from_fn(|l| lt_min(d[l], e[l]))
+        };
         lo = std::array::from_fn(|l| lt_min(lo[l], e[l]));
     }
     if let Some(d) = d2r.first_mut() {
         let k = n - 1;
         let (dx, dy) = (px[k] - cx[k], py[k] - cy[k]);
         let e = dx * dx + dy * dy;
-        *d = lt_min(*d, e);
+        *d = if SET { e } else { lt_min(*d, e) };
         lo[0] = lt_min(lo[0], e);
     }
     lt_min(lo[0], lo[1])
