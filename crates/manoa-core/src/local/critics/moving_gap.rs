@@ -458,24 +458,17 @@ pub fn lower_gaps(
             // the poses from the first block whose bound does not clear `t` to the end of the
             // last (those between too: every term computed is exact, and terms beyond the
             // ones that can count change no verdict), their squared distances lowering `d2`
-            let (mut fb, mut lb) = (usize::MAX, 0);
-            for chunk in (0..nb).step_by(64) {
-                let top = (chunk + 64).min(nb);
-                let mask = block_mask(
-                    base,
-                    st,
-                    &bgrow[chunk..top],
-                    &bhalf[chunk..top],
-                    &d2s[chunk..top],
-                );
-                if mask != 0 {
-                    fb = fb.min(chunk + mask.trailing_zeros() as usize);
-                    lb = chunk + 63 - mask.leading_zeros() as usize;
-                }
-            }
-            if fb == usize::MAX {
+            // (the first and the last such block, found from either end: the blocks between
+            // are done whatever their bounds)
+            let (d2s, gs, hs) = (&d2s[..nb], &bgrow[..nb], &bhalf[..nb]);
+            let within = |i: usize| {
+                let reach = base + gs[i] + st * hs[i];
+                d2s[i] <= reach * reach
+            };
+            let Some(fb) = (0..nb).find(|&i| within(i)) else {
                 continue;
-            }
+            };
+            let lb = (fb..nb).rev().find(|&i| within(i)).unwrap_or(fb);
             let (a, e) = (blocks[fb].start, blocks[lb].end);
             // (`d2` in use over the ranges' hull: a range's poses outside it written, those
             // inside lowered, any gap between them and it ∞)
