@@ -41,6 +41,8 @@ pub struct Discs {
     pub bbox_m: Vec<[f64; 4]>,
     /// Whether every disc has the same `reach_m`.
     same_reach: bool,
+    /// `bbox_m` and `reach_m` of each disc side by side (one look-up in the live-disc test).
+    box_reach: Vec<[f64; 5]>,
     /// Centres at the middle pose of each block, per disc (`blocks` each), m.
     mid_x: Vec<f64>,
     mid_y: Vec<f64>,
@@ -55,6 +57,7 @@ impl Discs {
         self.reach_m.clear();
         self.step_m.clear();
         self.bbox_m.clear();
+        self.box_reach.clear();
         self.mid_x.clear();
         self.mid_y.clear();
     }
@@ -140,6 +143,7 @@ impl Discs {
             self.mid_y.push(self.y_m[start + m.mid]);
         }
         self.bbox_m.push(b);
+        self.box_reach.push([b[0], b[1], b[2], b[3], reach_m]);
         self.same_reach = self
             .reach_m
             .first()
@@ -386,10 +390,10 @@ pub fn lower_gaps(
     }
     let mut n_live = 0;
     for &j in rel {
-        let ob = discs.bbox_m[j];
+        let ob = discs.box_reach[j];
         let bx = lt_max(lt_max(ob[0] - rb[2], rb[0] - ob[2]), 0.0);
         let by = lt_max(lt_max(ob[1] - rb[3], rb[1] - ob[3]), 0.0);
-        let reach = t + discs.reach_m[j] + p.growth(kk - 1) + PRUNE_SLACK_M;
+        let reach = t + ob[4] + p.growth(kk - 1) + PRUNE_SLACK_M;
         live[n_live] = j;
         n_live += usize::from(bx * bx + by * by <= reach * reach);
     }
