@@ -12,6 +12,7 @@ pub mod evaluator;
 pub mod guide;
 pub mod motion;
 pub mod planner;
+pub mod pose_form;
 pub mod predict;
 pub mod prediction;
 pub mod presets;

@@ -7,10 +7,11 @@
 //! yaw rate and shared by every speed).
 //!
 //! A constant-command rollout's poses are not stored: pose `k` is `x0 + chord · (Σcos, Σsin)_k`
-//! from its yaw rate's prefix sums, written where a critic wants them
-//! ([`Rollouts::poses_into`]: the clearance gate's path buffers, without a copy in between); the
-//! ends are kept. A ramped rollout's poses are stored.
+//! from its yaw rate's prefix sums, computed where a critic reads them ([`Rollouts::pose_run`],
+//! the formula; the clearance gate reads a few blocks of each path) or written where it wants
+//! them ([`Rollouts::poses_into`]); the ends are kept. A ramped rollout's poses are stored.
 
+use super::pose_form::PoseRun;
 use super::robot::{RobotState, sinc};
 
 /// All rollouts of one control cycle (struct of arrays). Buffers are reused between cycles.
@@ -307,6 +308,27 @@ impl Rollouts {
         let (o, chord) = (self.origin_m, self.chord_m[c]);
         let sums = (&self.tab_c[k + from..k + p], &self.tab_s[k + from..k + p]);
         scaled(xs, ys, o, chord, sums);
+    }
+
+    /// Candidate `c`'s poses after the first as a formula: its pose `k + 1` is the run's pose
+    /// `k` (the values [`Rollouts::poses_into`] writes, bit for bit).
+    #[inline(always)]
+    pub fn pose_run(&self, c: usize) -> PoseRun<'_> {
+        let p = self.poses;
+        if self.ramped {
+            let (a, b) = (
+                &self.x_m[c * p + 1..(c + 1) * p],
+                &self.y_m[c * p + 1..(c + 1) * p],
+            );
+            return PoseRun::stored(a, b);
+        }
+        let k = self.slot_of[c] * p;
+        PoseRun {
+            a: &self.tab_c[k + 1..k + p],
+            b: &self.tab_s[k + 1..k + p],
+            base: self.origin_m,
+            chord: self.chord_m[c],
+        }
     }
 
     /// Candidate `c`'s pose `k`, m.

@@ -73,6 +73,9 @@ impl Clone for Flag {
 #[derive(Debug, Default)]
 struct Work {
     rel_sq: Vec<[f64; 4]>,
+    /// The current rollout's poses `k ≥ 1` (`poses − 1`), written when the static gap reads them.
+    px: Vec<f64>,
+    py: Vec<f64>,
     gap: Vec<f64>,
     sd2: Vec<f64>,
     /// Per pose: the squared distance from its cell's centre to the nearest blocked centre
@@ -419,6 +422,8 @@ impl Critic for ClearanceCritic {
         let mut work = self.work.0.lock().unwrap_or_else(|e| e.into_inner());
         let Work {
             rel_sq,
+            px,
+            py,
             gap,
             sd2,
             ub,
@@ -431,8 +436,10 @@ impl Critic for ClearanceCritic {
         } = &mut *work;
         // per pose k ≥ 1 of the current rollout: the gap
         gap.resize(kk, 0.0);
-        // per pose (scratch): the squared static distance
+        // per pose (scratch): the squared static distance, and the rollout's poses
         sd2.resize(k0, 0.0);
+        px.resize(k0, 0.0);
+        py.resize(k0, 0.0);
         let (gap, sd2) = (&mut gap[..kk], &mut sd2[..k0]);
         let groups = self.ext.groups.len();
         if group_rel.len() < groups {
@@ -455,8 +462,9 @@ impl Critic for ClearanceCritic {
         // per rollout (tiered only): first contact time (∞ if none) and minimum gap
         tiers.clear();
         for (c, out_c) in out.iter_mut().enumerate() {
-            // the poses k ≥ 1 and the extension's, one path (the extension keeps them together)
-            let (px, py) = (&self.ext.path_xs(c)[..kk], &self.ext.path_ys(c)[..kk]);
+            // the poses k ≥ 1 and the extension's, one path (a formula: the poses are computed
+            // where they are read)
+            let path = self.ext.path(ro, c);
             // obstacles whose (swept) disc can come within `cap` of this rollout's box
             let bb = self.ext.bbox_m[c];
             // the discs near this rollout's group (the same arc at other speeds); `lower_gaps`
@@ -492,6 +500,14 @@ impl Critic for ClearanceCritic {
                     .copied()
                     .filter(|sq| square_near(sq, &bb, r + cap, res)),
             );
+            // the box (so every pose) at least `cap + r` inside the border, no rectangle near:
+            // the static gap is the cap at every pose, without the poses
+            let inside = !self.use_field
+                && rel_sq.is_empty()
+                && lt_min(lt_min(bb[0], bb[1]), lt_min(wm - bb[2], hm - bb[3])) >= cap + r;
+            if !inside {
+                path.lo.write(&mut px[..k0], &mut py[..k0]);
+            }
             let (xs, ys) = (&px[..k0], &py[..k0]);
             gap[k0..].fill(cap);
             // static gap: exact distance to the border and the nearby blocked squares
@@ -504,11 +520,8 @@ impl Critic for ClearanceCritic {
                     *g = lt_min(map.clearance_m(x, y), cap + r) - r;
                 }
                 min_of(&gap[..k0])
-            } else if rel_sq.is_empty()
-                && lt_min(lt_min(bb[0], bb[1]), lt_min(wm - bb[2], hm - bb[3])) >= cap + r
-            {
-                // the box (so every pose) at least `cap + r` inside the border: the capped gap,
-                // the same value as below
+            } else if inside {
+                // the capped gap, the same value as below
                 gap[..k0].fill((cap + r) - r);
                 if k0 > 0 { (cap + r) - r } else { f64::INFINITY }
             } else if rel_sq.is_empty() {
@@ -648,7 +661,7 @@ impl Critic for ClearanceCritic {
                 gap_min_m: if kk > k0 { lt_min(smin, cap) } else { smin },
                 ..step
             };
-            let Some(low) = lower_gaps(gap, px, py, &self.discs, &group_rel[g], &stop, scratch) else {
+            let Some(low) = lower_gaps(gap, &path, &self.discs, &group_rel[g], &stop, scratch) else {
                 *out_c = Score::Illegal("collision");
                 if self.tiered {
                     tiers.push((0.0, 0.0, 0.0)); // a contact (finite): no tier is kept

@@ -6,30 +6,24 @@
 //! depend on the yaw rate and the end heading only, which every candidate sharing a yaw rate
 //! shares, so they and their prefix sums are computed once per distinct yaw rate (a window has
 //! ~40) instead of once per candidate (~450), and each candidate's pose `k` is its end plus its
-//! own chord length times the `k`-th prefix sum — the form of [`crate::local::Rollouts`] — with
-//! its bounding box from the smallest and largest prefix sums. As in the rollouts, the sines and
+//! own chord length times the `k`-th prefix sum — the form of [`crate::local::Rollouts`], read
+//! as a formula where the gate needs a pose ([`Extension::path`]), not stored — with its
+//! bounding box from the smallest and largest prefix sums. As in the rollouts, the sines and
 //! cosines are advanced by a rotation by `ω·dt` rather than recomputed per pose; the poses are
 //! within a few ulps of `RobotState::advanced`'s step after step (one `sin_cos` per pose was a
 //! tenth of a fleet step; a running sum per candidate, with a branch per extreme, a tenth of what
 //! was left).
 
+use crate::local::pose_form::{PathForm, PoseRun};
 use crate::local::rollout::{Rollouts, box_at, extend};
 
-/// Extension poses of every rollout of one cycle (struct of arrays, `poses_per` per rollout, each
-/// after a copy of its rollout's poses but the first), and the rollouts grouped by yaw rate.
+/// Extension poses of every rollout of one cycle (`poses_per` per rollout, as a formula:
+/// [`Extension::path`]), and the rollouts grouped by yaw rate.
 #[derive(Debug, Clone, Default)]
 pub struct Extension {
     poses_per: usize,
     /// The rollouts' poses after the first (`poses − 1` each), which lead each path.
     lead: usize,
-    /// Each rollout's path: its poses after the first, then its extension poses (`lead +
-    /// poses_per`), so that a critic reads them as one slice without copying them together.
-    stride: usize,
-    /// x of rollout `c`'s path pose `k` at `c · stride + k` (its extension pose `k` at
-    /// `c · stride + lead + k`), m.
-    pub x_m: Vec<f64>,
-    /// y, same layout as `x_m`, m.
-    pub y_m: Vec<f64>,
     /// Bounding box `[x_min, y_min, x_max, y_max]` of each rollout's poses and its extension, m.
     pub bbox_m: Vec<[f64; 4]>,
     /// The bounding box of all of them, m.
@@ -40,12 +34,14 @@ pub struct Extension {
     pub groups: Vec<Vec<usize>>,
     /// The bounding box of each group's `bbox_m`, m.
     pub group_bbox_m: Vec<[f64; 4]>,
-    /// Per group (scratch): the prefix sums `Σ_{i≤k} cos φ_i`, `Σ_{i≤k} sin φ_i` of the
-    /// extension's chord headings `φ_i`, `poses_per` each.
     /// Emptied member lists of groups no longer in use, kept for their allocations.
     spare: Vec<Vec<usize>>,
+    /// Per group: the prefix sums `Σ_{i≤k} cos φ_i`, `Σ_{i≤k} sin φ_i` of the extension's chord
+    /// headings `φ_i`, `poses_per` each (grown only: every group in use is written in full).
     cos: Vec<f64>,
     sin: Vec<f64>,
+    /// Per rollout: the extension's chord length per step, `v·dt·sinc(ω·dt/2)`, m.
+    chord_m: Vec<f64>,
 }
 
 /// The empty box (the identity of [`union`]).
@@ -73,23 +69,17 @@ impl Extension {
         let n = ro.len();
         let dt = ro.dt_s();
         self.poses_per = poses_per;
-        let lead = ro.poses().saturating_sub(1);
-        let stride = lead + poses_per;
-        (self.lead, self.stride) = (lead, stride);
-        // (grown only: the coarse and the fine stage alternate sizes, and a resize up refills)
-        if self.x_m.len() < n * stride {
-            self.x_m.resize(n * stride, 0.0);
-            self.y_m.resize(n * stride, 0.0);
-        }
-        // each path's lead: the rollout's poses after the first, written here
-        for c in 0..n {
-            let at = c * stride;
-            let (xs, ys) = (&mut self.x_m[at..at + lead], &mut self.y_m[at..at + lead]);
-            ro.poses_into(c, 1, xs, ys);
-        }
+        self.lead = ro.poses().saturating_sub(1);
         self.bbox_m.clear();
         self.bbox_m.extend_from_slice(&ro.bbox_m);
+        self.chord_m.clear();
+        self.chord_m.resize(n, 0.0);
         self.group(ro);
+        let pp = poses_per;
+        if self.cos.len() < self.groups.len() * pp {
+            self.cos.resize(self.groups.len() * pp, 0.0);
+            self.sin.resize(self.groups.len() * pp, 0.0);
+        }
         for (g, members) in self.groups.iter().enumerate() {
             if poses_per == 0 {
                 break;
@@ -99,9 +89,8 @@ impl Extension {
             let c0 = members[0];
             let (w, th) = (ro.omega_rps[c0], ro.theta_end_rad[c0]);
             let half = 0.5 * w * dt;
-            self.cos.resize(poses_per, 0.0);
-            self.sin.resize(poses_per, 0.0);
-            let (cs, ss) = (&mut self.cos[..poses_per], &mut self.sin[..poses_per]);
+            let cs = &mut self.cos[g * pp..(g + 1) * pp];
+            let ss = &mut self.sin[g * pp..(g + 1) * pp];
             let (mut s, mut co) = (th + half).sin_cos();
             // (the rollouts' own `sinc(ω·dt/2)` and rotation by `ω·dt`: the same values)
             let (sc, (sr, cr)) = ro.slot_tables(g);
@@ -123,19 +112,12 @@ impl Extension {
                 s = s2;
             }
             for &c in members {
+                // (the poses `e + chord·a` are read where needed, `Extension::path`)
                 let chord = ro.v_mps[c] * dt * sc;
-                let e = ro.end(c);
-                let xs = &mut self.x_m[c * stride + lead..(c + 1) * stride];
-                let ys = &mut self.y_m[c * stride + lead..(c + 1) * stride];
-                for (xo, &a) in xs.iter_mut().zip(&self.cos) {
-                    *xo = e[0] + chord * a;
-                }
-                for (yo, &a) in ys.iter_mut().zip(&self.sin) {
-                    *yo = e[1] + chord * a;
-                }
+                self.chord_m[c] = chord;
                 // rounding is monotone: the extremes of e + chord·a are e + chord·(extreme a)
                 // (swapped when the chord is negative), the same values as a scan of the poses
-                let e = box_at(e, chord, ext);
+                let e = box_at(ro.end(c), chord, ext);
                 let b = ro.bbox_m[c];
                 self.bbox_m[c] = [
                     b[0].min(e[0]),
@@ -173,23 +155,28 @@ impl Extension {
         }
     }
 
-    /// Extension x coordinates of rollout `c`, m.
-    pub fn xs(&self, c: usize) -> &[f64] {
-        &self.x_m[c * self.stride + self.lead..(c + 1) * self.stride]
-    }
-
-    /// Extension y coordinates of rollout `c`, m.
-    pub fn ys(&self, c: usize) -> &[f64] {
-        &self.y_m[c * self.stride + self.lead..(c + 1) * self.stride]
-    }
-
-    /// Rollout `c`'s path x coordinates: its poses after the first, then its extension, m.
-    pub fn path_xs(&self, c: usize) -> &[f64] {
-        &self.x_m[c * self.stride..(c + 1) * self.stride]
-    }
-
-    /// Rollout `c`'s path y coordinates: its poses after the first, then its extension, m.
-    pub fn path_ys(&self, c: usize) -> &[f64] {
-        &self.y_m[c * self.stride..(c + 1) * self.stride]
+    /// Rollout `c`'s path of `ro` (the rollouts this was computed for): its poses after the
+    /// first, then its extension poses (from [`PathForm::split`] on), as a formula.
+    #[inline(always)]
+    pub fn path<'a>(&'a self, ro: &'a Rollouts, c: usize) -> PathForm<'a> {
+        let (g, pp) = (self.group_of[c], self.poses_per);
+        let (a, b) = if pp == 0 {
+            (&[][..], &[][..])
+        } else {
+            (
+                &self.cos[g * pp..(g + 1) * pp],
+                &self.sin[g * pp..(g + 1) * pp],
+            )
+        };
+        PathForm {
+            lo: ro.pose_run(c),
+            hi: PoseRun {
+                a,
+                b,
+                base: ro.end(c),
+                chord: self.chord_m[c],
+            },
+            split: self.lead,
+        }
     }
 }

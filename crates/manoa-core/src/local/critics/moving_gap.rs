@@ -17,6 +17,8 @@
 //! terms beyond those that can count change no output). Obstacles go nearest first (the
 //! caller's order), so `U` falls early.
 
+use crate::local::pose_form::{PathForm, PoseRun};
+
 /// Poses per block of the pruning test.
 pub const BLOCK_POSES: usize = 5;
 
@@ -268,7 +270,8 @@ impl GapParams {
 }
 
 /// Lowers each `gap[k]` (static part already in) to the gap to the discs `rel` (indices into
-/// `discs`, nearest first) at robot pose `(px[k], py[k])`, leaving out only terms that cannot
+/// `discs`, nearest first) at robot pose `path.at(k)` (computed where read), leaving out only
+/// terms that cannot
 /// change the verdict (see the module docs). When the discs share a radius, the squared
 /// distances are reduced first and one square root taken per pose (√ of the min = min of √).
 ///
@@ -278,8 +281,7 @@ impl GapParams {
 /// written).
 pub fn lower_gaps(
     gap: &mut [f64],
-    px: &[f64],
-    py: &[f64],
+    path: &PathForm<'_>,
     discs: &Discs,
     rel: &[usize],
     p: &GapParams,
@@ -316,7 +318,8 @@ pub fn lower_gaps(
     {
         // an actual term of this rollout: a bound on its minimum from the start
         let (ox, oy) = discs.path(j);
-        let (dx, dy) = (px[k] - ox[k], py[k] - oy[k]);
+        let [x, y] = path.at(k);
+        let (dx, dy) = (x - ox[k], y - oy[k]);
         u = lt_min(
             u,
             (dx * dx + dy * dy).sqrt() - discs.reach_m[j] - p.growth(k),
@@ -357,26 +360,8 @@ pub fn lower_gaps(
     let nb = blocks.len();
     let (bhalf, bgrow) = (&bhalf[..nb], &bgrow[..nb]);
     let (mid_x, mid_y) = (&mut mid_x[..nb], &mut mid_y[..nb]);
-    let (px_, py_) = (&px[..kk], &py[..kk]);
-    // the full blocks' poses as arrays (one bounds check a block instead of a range's per
-    // slice; only the last block can be short, and it takes the slices)
-    let full = kk / BLOCK_POSES;
-    let (pxb, pyb) = (
-        &px_.as_chunks::<BLOCK_POSES>().0[..full],
-        &py_.as_chunks::<BLOCK_POSES>().0[..full],
-    );
-    // (a full block's middle is its pose `(BLOCK_POSES − 1)/2`)
-    for ((ox, oy), (xs, ys)) in mid_x
-        .iter_mut()
-        .zip(mid_y.iter_mut())
-        .zip(pxb.iter().zip(pyb))
-    {
-        *ox = xs[(BLOCK_POSES - 1) / 2];
-        *oy = ys[(BLOCK_POSES - 1) / 2];
-    }
-    for i in full..nb {
-        mid_x[i] = px_[bmid[i]];
-        mid_y[i] = py_[bmid[i]];
+    for ((ox, oy), &m) in mid_x.iter_mut().zip(mid_y.iter_mut()).zip(&bmid[..nb]) {
+        [*ox, *oy] = path.at(m);
     }
     // pass 1: the middle pose of every block of every disc that can come within reach of the
     // rollout's box: its squared distance, and its term (an actual gap, so a bound on the minimum)
@@ -476,7 +461,7 @@ pub fn lower_gaps(
             let (a, e) = (blocks[fb].start, blocks[lb].end);
             // (`d2` in use over the ranges' hull: a range's poses outside it written, those
             // inside lowered, any gap between them and it ∞)
-            let (poses, centres) = ((&px[..kk], &py[..kk]), (&ox[..kk], &oy[..kk]));
+            let (poses, centres) = (path, (&ox[..kk], &oy[..kk]));
             if span.0 >= span.1 {
                 low = lower_d2::<true>(d2o, a..e, poses, centres);
                 span = (a, e);
@@ -517,9 +502,9 @@ pub fn lower_gaps(
                     let b = &blocks[bi];
                     let r = b.start..b.end;
                     let mut blow = f64::INFINITY;
-                    let poses = px[r.clone()].iter().zip(&py[r.clone()]);
                     let centres = ox[r.clone()].iter().zip(&oy[r.clone()]);
-                    for (k, ((&x, &y), (&cx, &cy))) in r.clone().zip(poses.zip(centres)) {
+                    for (k, (&cx, &cy)) in r.clone().zip(centres) {
+                        let [x, y] = path.at(k);
                         let (dx, dy) = (x - cx, y - cy);
                         let g = (dx * dx + dy * dy).sqrt() - rr - growth[k];
                         gap[k] = lt_min(gap[k], g);
@@ -594,33 +579,61 @@ fn block_mask(base: f64, step: f64, grow: &[f64], half: &[f64], d2: &[f64]) -> u
     mask
 }
 
-/// Lowers (`SET`: sets) each `d2[k]`, `k` in `r`, to the squared distance from pose `k` to
-/// centre `k`; returns the smallest of those distances (two lanes of minima: the compiler's
-/// vectors).
+/// Lowers (`SET`: sets) each `d2[k]`, `k` in `r`, to the squared distance from pose `k` of
+/// `path` to centre `k`; returns the smallest of those distances.
 #[inline(always)]
 fn lower_d2<const SET: bool>(
     d2: &mut [f64],
     r: std::ops::Range<usize>,
-    poses: (&[f64], &[f64]),
+    path: &PathForm<'_>,
     centres: (&[f64], &[f64]),
 ) -> f64 {
-    let (d2, (px, py), (cx, cy)) = (
-        &mut d2[r.clone()],
-        (&poses.0[r.clone()], &poses.1[r.clone()]),
-        (&centres.0[r.clone()], &centres.1[r]),
+    // (each run's part: `path.lo` before the split, `path.hi` from it)
+    let s = path.split.clamp(r.start, r.end);
+    let (d_lo, d_hi) = d2[r.start..r.end].split_at_mut(s - r.start);
+    let lo = if d_lo.is_empty() {
+        f64::INFINITY
+    } else {
+        let c = (&centres.0[r.start..s], &centres.1[r.start..s]);
+        lower_run::<SET>(d_lo, &path.lo, r.start, c)
+    };
+    if d_hi.is_empty() {
+        return lo;
+    }
+    let hi = lower_run::<SET>(
+        d_hi,
+        &path.hi,
+        s - path.split,
+        (&centres.0[s..r.end], &centres.1[s..r.end]),
     );
+    lt_min(lo, hi)
+}
+
+/// [`lower_d2`] for the poses `from, from + 1, …` of one run (as many as `d2` has; two lanes of
+/// minima: the compiler's vectors).
+#[inline(always)]
+fn lower_run<const SET: bool>(
+    d2: &mut [f64],
+    run: &PoseRun<'_>,
+    from: usize,
+    centres: (&[f64], &[f64]),
+) -> f64 {
     let n = d2.len();
+    let (ta, tb) = (&run.a[from..from + n], &run.b[from..from + n]);
+    let (cx, cy) = (&centres.0[..n], &centres.1[..n]);
+    let ([bx, by], c) = (run.base, run.chord);
     let mut lo = [f64::INFINITY; 2];
     let (d2c, d2r) = d2.as_chunks_mut::<2>();
-    let (xc, yc) = (px.as_chunks::<2>().0, py.as_chunks::<2>().0);
+    let (xc, yc) = (ta.as_chunks::<2>().0, tb.as_chunks::<2>().0);
     let (cxc, cyc) = (cx.as_chunks::<2>().0, cy.as_chunks::<2>().0);
-    for ((d, (x, y)), (ox, oy)) in d2c
+    for ((d, (a, b)), (ox, oy)) in d2c
         .iter_mut()
         .zip(xc.iter().zip(yc))
         .zip(cxc.iter().zip(cyc))
     {
-        let dx: [f64; 2] = std::array::from_fn(|l| x[l] - ox[l]);
-        let dy: [f64; 2] = std::array::from_fn(|l| y[l] - oy[l]);
+        // (the pose as written elsewhere: base + chord·table)
+        let dx: [f64; 2] = std::array::from_fn(|l| (bx + c * a[l]) - ox[l]);
+        let dy: [f64; 2] = std::array::from_fn(|l| (by + c * b[l]) - oy[l]);
         let e: [f64; 2] = std::array::from_fn(|l| dx[l] * dx[l] + dy[l] * dy[l]);
         *d = if SET {
             e
@@ -631,7 +644,7 @@ fn lower_d2<const SET: bool>(
     }
     if let Some(d) = d2r.first_mut() {
         let k = n - 1;
-        let (dx, dy) = (px[k] - cx[k], py[k] - cy[k]);
+        let (dx, dy) = ((bx + c * ta[k]) - cx[k], (by + c * tb[k]) - cy[k]);
         let e = dx * dx + dy * dy;
         *d = if SET { e } else { lt_min(*d, e) };
         lo[0] = lt_min(lo[0], e);
@@ -783,7 +796,8 @@ mod tests {
             };
             let rel: Vec<usize> = (0..n).collect();
             let mut gap = stat.clone();
-            let low = lower_gaps(&mut gap, &px, &py, &discs, &rel, &p, &mut scratch);
+            let path = PathForm::stored(&px, &py);
+            let low = lower_gaps(&mut gap, &path, &discs, &rel, &p, &mut scratch);
             assert_eq!(low, Some(min_of(&gap)), "trial {trial}");
             assert_eq!(
                 verdict(&gap, margin, hit),
@@ -796,7 +810,7 @@ mod tests {
                 stop_below_m: margin,
                 ..p
             };
-            match lower_gaps(&mut gap, &px, &py, &discs, &rel, &stop, &mut scratch) {
+            match lower_gaps(&mut gap, &path, &discs, &rel, &stop, &mut scratch) {
                 None => assert!(full.iter().any(|&g| g < margin), "trial {trial}"),
                 Some(low) => {
                     assert_eq!(low, min_of(&gap), "trial {trial}");
