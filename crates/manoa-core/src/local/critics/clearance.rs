@@ -505,7 +505,8 @@ impl Critic for ClearanceCritic {
             let inside = !self.use_field
                 && rel_sq.is_empty()
                 && lt_min(lt_min(bb[0], bb[1]), lt_min(wm - bb[2], hm - bb[3])) >= cap + r;
-            if !inside {
+            // (the border alone reads them from the formula, below)
+            if self.use_field || !rel_sq.is_empty() {
                 path.lo.write(&mut px[..k0], &mut py[..k0]);
             }
             let (xs, ys) = (&px[..k0], &py[..k0]);
@@ -526,7 +527,9 @@ impl Critic for ClearanceCritic {
                 if k0 > 0 { (cap + r) - r } else { f64::INFINITY }
             } else if rel_sq.is_empty() {
                 // √(b²) = b exactly: the border alone needs no square root
-                for ((g, &x), &y) in gap.iter_mut().zip(xs).zip(ys) {
+                let lo = path.lo;
+                for ((g, &a), &b) in gap[..k0].iter_mut().zip(lo.a).zip(lo.b) {
+                    let (x, y) = (lo.base[0] + lo.chord * a, lo.base[1] + lo.chord * b);
                     *g = lt_min(border_at(x, y), cap + r) - r;
                 }
                 min_of(&gap[..k0])
