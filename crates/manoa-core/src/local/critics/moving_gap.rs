@@ -11,8 +11,13 @@
 //! The test runs per block of [`BLOCK_POSES`] poses on the middle pose: robot and obstacle each
 //! move at most one step length per pose (the robot `|v|·dt`, the obstacle its largest step of
 //! the prediction), so `|p_k − o_k| ≥ |p_mid − o_mid| − (step_robot + step_obstacle)·|k − mid|`;
-//! a block whose bound clears `t` (with [`PRUNE_SLACK_M`] for rounding) is skipped. Obstacles go
-//! nearest first (the caller's order), so `U` falls early.
+//! a block whose bound clears `t` (with [`PRUNE_SLACK_M`] for rounding) is skipped. When the
+//! discs share a radius, a disc's poses from its first block that does not clear `t` to the end
+//! of its last are computed in one pass (the blocks between too: a term computed is exact, and
+//! terms beyond those that can count change no output). Obstacles go nearest first (the
+//! caller's order), so `U` falls early.
+
+use crate::local::pose_form::{PathForm, PoseRun};
 
 /// Poses per block of the pruning test.
 pub const BLOCK_POSES: usize = 5;
@@ -38,6 +43,8 @@ pub struct Discs {
     pub bbox_m: Vec<[f64; 4]>,
     /// Whether every disc has the same `reach_m`.
     same_reach: bool,
+    /// `bbox_m` and `reach_m` of each disc side by side (one look-up in the live-disc test).
+    box_reach: Vec<[f64; 5]>,
     /// Centres at the middle pose of each block, per disc (`blocks` each), m.
     mid_x: Vec<f64>,
     mid_y: Vec<f64>,
@@ -52,6 +59,7 @@ impl Discs {
         self.reach_m.clear();
         self.step_m.clear();
         self.bbox_m.clear();
+        self.box_reach.clear();
         self.mid_x.clear();
         self.mid_y.clear();
     }
@@ -137,6 +145,7 @@ impl Discs {
             self.mid_y.push(self.y_m[start + m.mid]);
         }
         self.bbox_m.push(b);
+        self.box_reach.push([b[0], b[1], b[2], b[3], reach_m]);
         self.same_reach = self
             .reach_m
             .first()
@@ -206,11 +215,9 @@ impl Iterator for Blocks {
 /// Scratch of [`lower_gaps`], reused between rollouts.
 #[derive(Debug, Clone, Default)]
 pub struct Scratch {
+    /// Per pose (shared radius): the smallest squared distance to the discs done (in use in
+    /// the range of poses the call's discs covered).
     d2: Vec<f64>,
-    /// The blocks whose poses are in `d2` (this call), as bits.
-    touched: Vec<u64>,
-    /// Per touched block (shared radius): the smallest of its poses' squared distances in `d2`.
-    bmin: Vec<f64>,
     blocks: Vec<Block>,
     /// `(growth_mps, dt_s, poses)` that `blocks`, `growth` and the scratch they size were
     /// built for.
@@ -263,7 +270,8 @@ impl GapParams {
 }
 
 /// Lowers each `gap[k]` (static part already in) to the gap to the discs `rel` (indices into
-/// `discs`, nearest first) at robot pose `(px[k], py[k])`, leaving out only terms that cannot
+/// `discs`, nearest first) at robot pose `path.at(k)` (computed where read), leaving out only
+/// terms that cannot
 /// change the verdict (see the module docs). When the discs share a radius, the squared
 /// distances are reduced first and one square root taken per pose (√ of the min = min of √).
 ///
@@ -273,8 +281,7 @@ impl GapParams {
 /// written).
 pub fn lower_gaps(
     gap: &mut [f64],
-    px: &[f64],
-    py: &[f64],
+    path: &PathForm<'_>,
     discs: &Discs,
     rel: &[usize],
     p: &GapParams,
@@ -291,8 +298,6 @@ pub fn lower_gaps(
     let mut low_all = p.gap_min_m;
     let Scratch {
         d2: d2o,
-        touched,
-        bmin,
         blocks,
         grown,
         growth,
@@ -313,7 +318,8 @@ pub fn lower_gaps(
     {
         // an actual term of this rollout: a bound on its minimum from the start
         let (ox, oy) = discs.path(j);
-        let (dx, dy) = (px[k] - ox[k], py[k] - oy[k]);
+        let [x, y] = path.at(k);
+        let (dx, dy) = (x - ox[k], y - oy[k]);
         u = lt_min(
             u,
             (dx * dx + dy * dy).sqrt() - discs.reach_m[j] - p.growth(k),
@@ -344,46 +350,18 @@ pub fn lower_gaps(
         // the scratch the blocks size, sized with them (each call's entries are written before
         // they are read)
         let nb = blocks.len();
-        touched.clear();
-        touched.resize(nb.div_ceil(64), 0);
         mid_x.clear();
         mid_x.resize(nb, 0.0);
         mid_y.clear();
         mid_y.resize(nb, 0.0);
         d2o.clear();
         d2o.resize(kk, f64::INFINITY);
-        bmin.clear();
-        bmin.resize(nb, f64::INFINITY);
     }
     let nb = blocks.len();
     let (bhalf, bgrow) = (&bhalf[..nb], &bgrow[..nb]);
-    // (one word, the usual case, without the `memset` a fill of unknown length is)
-    if let [w] = touched.as_mut_slice() {
-        *w = 0;
-    } else {
-        touched.fill(0);
-    }
     let (mid_x, mid_y) = (&mut mid_x[..nb], &mut mid_y[..nb]);
-    let (px_, py_) = (&px[..kk], &py[..kk]);
-    // the full blocks' poses as arrays (one bounds check a block instead of a range's per
-    // slice; only the last block can be short, and it takes the slices)
-    let full = kk / BLOCK_POSES;
-    let (pxb, pyb) = (
-        &px_.as_chunks::<BLOCK_POSES>().0[..full],
-        &py_.as_chunks::<BLOCK_POSES>().0[..full],
-    );
-    // (a full block's middle is its pose `(BLOCK_POSES − 1)/2`)
-    for ((ox, oy), (xs, ys)) in mid_x
-        .iter_mut()
-        .zip(mid_y.iter_mut())
-        .zip(pxb.iter().zip(pyb))
-    {
-        *ox = xs[(BLOCK_POSES - 1) / 2];
-        *oy = ys[(BLOCK_POSES - 1) / 2];
-    }
-    for i in full..nb {
-        mid_x[i] = px_[bmid[i]];
-        mid_y[i] = py_[bmid[i]];
+    for ((ox, oy), &m) in mid_x.iter_mut().zip(mid_y.iter_mut()).zip(&bmid[..nb]) {
+        [*ox, *oy] = path.at(m);
     }
     // pass 1: the middle pose of every block of every disc that can come within reach of the
     // rollout's box: its squared distance, and its term (an actual gap, so a bound on the minimum)
@@ -397,10 +375,10 @@ pub fn lower_gaps(
     }
     let mut n_live = 0;
     for &j in rel {
-        let ob = discs.bbox_m[j];
+        let ob = discs.box_reach[j];
         let bx = lt_max(lt_max(ob[0] - rb[2], rb[0] - ob[2]), 0.0);
         let by = lt_max(lt_max(ob[1] - rb[3], rb[1] - ob[3]), 0.0);
-        let reach = t + discs.reach_m[j] + p.growth(kk - 1) + PRUNE_SLACK_M;
+        let reach = t + ob[4] + p.growth(kk - 1) + PRUNE_SLACK_M;
         live[n_live] = j;
         n_live += usize::from(bx * bx + by * by <= reach * reach);
     }
@@ -449,15 +427,13 @@ pub fn lower_gaps(
     }
     // pass 2: the poses of the blocks whose bound does not clear `t`
     let stops = p.stop_below_m > f64::NEG_INFINITY;
+    // (shared radius) the poses whose entries of `d2` are in use this call
+    let mut span = (0, 0);
     for (n, &j) in live.iter().enumerate() {
         let rr = discs.reach_m[j];
         let st = p.robot_step_m + discs.step_m[j];
         let t = if u > p.floor_m { u } else { p.floor_m };
         let (ox, oy) = discs.path(j);
-        let (oxb, oyb) = (
-            &ox[..kk].as_chunks::<BLOCK_POSES>().0[..full],
-            &oy[..kk].as_chunks::<BLOCK_POSES>().0[..full],
-        );
         let (mut low, mut low_at) = (f64::INFINITY, 0);
         let base = t + rr + PRUNE_SLACK_M;
         // no block's bound reaches when the nearest middle is beyond the largest reach (the
@@ -467,71 +443,77 @@ pub fn lower_gaps(
             continue;
         }
         let d2s = &dmid[n * nb..(n + 1) * nb];
-        // the blocks to do, as bits (a branch-free pass), 64 blocks at a time
-        for chunk in (0..nb).step_by(64) {
-            let top = (chunk + 64).min(nb);
-            let mut mask = 0u64;
-            let (gs, hs, ds) = (&bgrow[chunk..top], &bhalf[chunk..top], &d2s[chunk..top]);
-            for i in 0..ds.len() {
+        if shared {
+            // the poses from the first block whose bound does not clear `t` to the end of the
+            // last (those between too: every term computed is exact, and terms beyond the
+            // ones that can count change no verdict), their squared distances lowering `d2`
+            // (the first and the last such block, found from either end: the blocks between
+            // are done whatever their bounds)
+            let (d2s, gs, hs) = (&d2s[..nb], &bgrow[..nb], &bhalf[..nb]);
+            let within = |i: usize| {
                 let reach = base + gs[i] + st * hs[i];
-                mask |= u64::from(ds[i] <= reach * reach) << i;
+                d2s[i] <= reach * reach
+            };
+            let Some(fb) = (0..nb).find(|&i| within(i)) else {
+                continue;
+            };
+            let lb = (fb..nb).rev().find(|&i| within(i)).unwrap_or(fb);
+            let (a, e) = (blocks[fb].start, blocks[lb].end);
+            // (`d2` in use over the ranges' hull: a range's poses outside it written, those
+            // inside lowered, any gap between them and it ∞)
+            let (poses, centres) = (path, (&ox[..kk], &oy[..kk]));
+            if span.0 >= span.1 {
+                low = lower_d2::<true>(d2o, a..e, poses, centres);
+                span = (a, e);
+            } else {
+                let (h0, h1) = span;
+                if a < h0 {
+                    let m = e.min(h0);
+                    low = lt_min(low, lower_d2::<true>(d2o, a..m, poses, centres));
+                    d2o[m..h0].fill(f64::INFINITY);
+                }
+                if e > h1 {
+                    let m = a.max(h1);
+                    d2o[h1..m].fill(f64::INFINITY);
+                    low = lt_min(low, lower_d2::<true>(d2o, m..e, poses, centres));
+                }
+                let (oa, oe) = (a.max(h0), e.min(h1));
+                if oa < oe {
+                    low = lt_min(low, lower_d2::<false>(d2o, oa..oe, poses, centres));
+                }
+                span = (h0.min(a), h1.max(e));
             }
-            while mask != 0 {
-                let bi = chunk + mask.trailing_zeros() as usize;
-                mask &= mask - 1;
-                let b = &blocks[bi];
-                let r = b.start..b.end;
-                let (word, bit) = (bi / 64, 1u64 << (bi % 64));
-                let first = touched[word] & bit == 0;
-                touched[word] |= bit;
-                let mut blow = f64::INFINITY;
-                if shared {
-                    // (the block's first disc writes its squared distances, the others lower them)
-                    if let (Some(d), Some(xs), Some(ys), Some(cxs), Some(cys)) = (
-                        d2o[..kk].as_chunks_mut::<BLOCK_POSES>().0.get_mut(bi),
-                        pxb.get(bi),
-                        pyb.get(bi),
-                        oxb.get(bi),
-                        oyb.get(bi),
-                    ) {
-                        // (coordinate by coordinate across the poses: the compiler's vectors)
-                        let dx: [f64; BLOCK_POSES] = std::array::from_fn(|l| xs[l] - cxs[l]);
-                        let dy: [f64; BLOCK_POSES] = std::array::from_fn(|l| ys[l] - cys[l]);
-                        let d2: [f64; BLOCK_POSES] =
-                            std::array::from_fn(|l| dx[l] * dx[l] + dy[l] * dy[l]);
-                        if first {
-                            *d = d2;
-                        } else {
-                            *d = std::array::from_fn(|l| lt_min(d[l], d2[l]));
-                        }
-                        blow = d2.iter().fold(blow, |a, &x| lt_min(a, x));
-                    } else {
-                        let poses = px[r.clone()].iter().zip(&py[r.clone()]);
-                        let centres = ox[r.clone()].iter().zip(&oy[r.clone()]);
-                        for ((d, (&x, &y)), (&cx, &cy)) in d2o[r].iter_mut().zip(poses).zip(centres)
-                        {
-                            let (dx, dy) = (x - cx, y - cy);
-                            let d2 = dx * dx + dy * dy;
-                            *d = if first { d2 } else { lt_min(*d, d2) };
-                            blow = lt_min(blow, d2);
-                        }
-                    }
-                    bmin[bi] = if first { blow } else { lt_min(bmin[bi], blow) };
-                } else {
-                    let poses = px[r.clone()].iter().zip(&py[r.clone()]);
+            // the range's middle: near the nearest approach, the next rollout's first bound
+            low_at = (a + e - 1) / 2;
+        } else {
+            // the blocks to do, as bits (a branch-free pass), 64 blocks at a time
+            for chunk in (0..nb).step_by(64) {
+                let top = (chunk + 64).min(nb);
+                let mut mask = block_mask(
+                    base,
+                    st,
+                    &bgrow[chunk..top],
+                    &bhalf[chunk..top],
+                    &d2s[chunk..top],
+                );
+                while mask != 0 {
+                    let bi = chunk + mask.trailing_zeros() as usize;
+                    mask &= mask - 1;
+                    let b = &blocks[bi];
+                    let r = b.start..b.end;
+                    let mut blow = f64::INFINITY;
                     let centres = ox[r.clone()].iter().zip(&oy[r.clone()]);
-                    for (k, ((&x, &y), (&cx, &cy))) in r.clone().zip(poses.zip(centres)) {
+                    for (k, (&cx, &cy)) in r.clone().zip(centres) {
+                        let [x, y] = path.at(k);
                         let (dx, dy) = (x - cx, y - cy);
                         let g = (dx * dx + dy * dy).sqrt() - rr - growth[k];
                         gap[k] = lt_min(gap[k], g);
                         blow = lt_min(blow, g);
                     }
-                }
-                if blow < low {
-                    (low, low_at) = (blow, b.mid);
-                }
-                // the block's smallest term is at most this (growth ≥ 0)
-                if !shared {
+                    if blow < low {
+                        (low, low_at) = (blow, b.mid);
+                    }
+                    // the block's smallest term is at most this (growth ≥ 0)
                     low_all = lt_min(low_all, blow);
                 }
             }
@@ -555,29 +537,119 @@ pub fn lower_gaps(
         // the square roots of the terms that can count: below `t` now (the pass-2 argument
         // with the final bound; a block's growth is largest at its end)
         let t = if u > p.floor_m { u } else { p.floor_m };
-        for (w, &word) in touched.iter().enumerate() {
-            let mut bits = word;
-            while bits != 0 {
-                let bi = w * 64 + bits.trailing_zeros() as usize;
-                let b = &blocks[bi];
-                bits &= bits - 1;
-                let lim = t + rr0 + b.grow + PRUNE_SLACK_M;
-                let lim2 = lim * lim;
-                // (none of the block's poses when its smallest does not: most blocks)
-                if bmin[bi] > lim2 {
-                    continue;
-                }
-                for k in b.start..b.end {
-                    if d2o[k] <= lim2 {
-                        let g = d2o[k].sqrt() - rr0 - growth[k];
-                        gap[k] = lt_min(gap[k], g);
-                        low_all = lt_min(low_all, g);
-                    }
+        // (the blocks of the poses in the ranges' hull, whole: every range starts and ends
+        // at a block's edge)
+        let (lo_b, hi_b) = (span.0 / BLOCK_POSES, span.1.div_ceil(BLOCK_POSES));
+        let d2b = d2o[..kk].as_chunks::<BLOCK_POSES>().0;
+        for (bi, b) in blocks.iter().enumerate().take(hi_b).skip(lo_b) {
+            let lim = t + rr0 + b.grow + PRUNE_SLACK_M;
+            let lim2 = lim * lim;
+            // (none of the block's poses when its smallest does not: most blocks)
+            let smallest = match d2b.get(bi) {
+                Some(d) => d.iter().fold(f64::INFINITY, |a, &x| lt_min(a, x)),
+                None => d2o[b.start..b.end]
+                    .iter()
+                    .fold(f64::INFINITY, |a, &x| lt_min(a, x)),
+            };
+            if smallest > lim2 {
+                continue;
+            }
+            for k in b.start..b.end {
+                if d2o[k] <= lim2 {
+                    let g = d2o[k].sqrt() - rr0 - growth[k];
+                    gap[k] = lt_min(gap[k], g);
+                    low_all = lt_min(low_all, g);
                 }
             }
         }
     }
     Some(low_all)
+}
+
+/// The blocks (as bits, at most 64) whose bound does not clear the reach: block `i` with
+/// middle squared distance `d2[i]`, growth `grow[i]` and largest index distance `half[i]` when
+/// `d2[i] ≤ (base + grow[i] + step·half[i])²`.
+#[inline(always)]
+fn block_mask(base: f64, step: f64, grow: &[f64], half: &[f64], d2: &[f64]) -> u64 {
+    let mut mask = 0u64;
+    for (i, ((&g, &h), &d)) in grow.iter().zip(half).zip(d2).enumerate().take(64) {
+        let reach = base + g + step * h;
+        mask |= u64::from(d <= reach * reach) << i;
+    }
+    mask
+}
+
+/// Lowers (`SET`: sets) each `d2[k]`, `k` in `r`, to the squared distance from pose `k` of
+/// `path` to centre `k`; returns the smallest of those distances.
+#[inline(always)]
+fn lower_d2<const SET: bool>(
+    d2: &mut [f64],
+    r: std::ops::Range<usize>,
+    path: &PathForm<'_>,
+    centres: (&[f64], &[f64]),
+) -> f64 {
+    // (each run's part: `path.lo` before the split, `path.hi` from it)
+    let s = path.split.clamp(r.start, r.end);
+    let (d_lo, d_hi) = d2[r.start..r.end].split_at_mut(s - r.start);
+    let lo = if d_lo.is_empty() {
+        f64::INFINITY
+    } else {
+        let c = (&centres.0[r.start..s], &centres.1[r.start..s]);
+        lower_run::<SET>(d_lo, &path.lo, r.start, c)
+    };
+    if d_hi.is_empty() {
+        return lo;
+    }
+    let hi = lower_run::<SET>(
+        d_hi,
+        &path.hi,
+        s - path.split,
+        (&centres.0[s..r.end], &centres.1[s..r.end]),
+    );
+    lt_min(lo, hi)
+}
+
+/// [`lower_d2`] for the poses `from, from + 1, …` of one run (as many as `d2` has; two lanes of
+/// minima: the compiler's vectors).
+#[inline(always)]
+fn lower_run<const SET: bool>(
+    d2: &mut [f64],
+    run: &PoseRun<'_>,
+    from: usize,
+    centres: (&[f64], &[f64]),
+) -> f64 {
+    let n = d2.len();
+    let (ta, tb) = (&run.a[from..from + n], &run.b[from..from + n]);
+    let (cx, cy) = (&centres.0[..n], &centres.1[..n]);
+    let ([bx, by], c) = (run.base, run.chord);
+    let mut lo = [f64::INFINITY; 2];
+    let (d2c, d2r) = d2.as_chunks_mut::<2>();
+    let (xc, yc) = (ta.as_chunks::<2>().0, tb.as_chunks::<2>().0);
+    let (cxc, cyc) = (cx.as_chunks::<2>().0, cy.as_chunks::<2>().0);
+    for ((d, (a, b)), (ox, oy)) in d2c
+        .iter_mut()
+        .zip(xc.iter().zip(yc))
+        .zip(cxc.iter().zip(cyc))
+    {
+        // (the pose as written elsewhere: base + chord·table)
+        let dx: [f64; 2] = std::array::from_fn(|l| (bx + c * a[l]) - ox[l]);
+        let dy: [f64; 2] = std::array::from_fn(|l| (by + c * b[l]) - oy[l]);
+        let e: [f64; 2] = std::array::from_fn(|l| dx[l] * dx[l] + dy[l] * dy[l]);
+        *d = if SET {
+            e
+        } else {
+            std::array::from_fn(|l| lt_min(d[l], e[l]))
+        };
+        lo = std::array::from_fn(|l| lt_min(lo[l], e[l]));
+    }
+    if let Some(d) = d2r.first_mut() {
+        let k = n - 1;
+        let (dx, dy) = ((bx + c * ta[k]) - cx[k], (by + c * tb[k]) - cy[k]);
+        let e = dx * dx + dy * dy;
+        *d = if SET { e } else { lt_min(*d, e) };
+        lo[0] = lt_min(lo[0], e);
+    }
+    lt_min(lo[0], lo[1])
 }
 
 /// The smallest of `xs` (`∞` if empty) for non-NaN values: the value of a fold with
@@ -724,7 +796,8 @@ mod tests {
             };
             let rel: Vec<usize> = (0..n).collect();
             let mut gap = stat.clone();
-            let low = lower_gaps(&mut gap, &px, &py, &discs, &rel, &p, &mut scratch);
+            let path = PathForm::stored(&px, &py);
+            let low = lower_gaps(&mut gap, &path, &discs, &rel, &p, &mut scratch);
             assert_eq!(low, Some(min_of(&gap)), "trial {trial}");
             assert_eq!(
                 verdict(&gap, margin, hit),
@@ -737,7 +810,7 @@ mod tests {
                 stop_below_m: margin,
                 ..p
             };
-            match lower_gaps(&mut gap, &px, &py, &discs, &rel, &stop, &mut scratch) {
+            match lower_gaps(&mut gap, &path, &discs, &rel, &stop, &mut scratch) {
                 None => assert!(full.iter().any(|&g| g < margin), "trial {trial}"),
                 Some(low) => {
                     assert_eq!(low, min_of(&gap), "trial {trial}");
