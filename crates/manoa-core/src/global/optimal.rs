@@ -171,11 +171,12 @@ impl Optimal {
         let mut found = None;
         for k in ELLIPSE_FACTORS {
             let f = tangent_search(map, ends, k * straight + 2.0 * ends.d, sag, true);
-            (e0, v0) = (e0 + f.expansions, v0 + f.evaluations);
             if f.points.is_some() {
                 found = Some(f);
                 break;
             }
+            // (a search that found nothing counts here; the answer's own counts at the end)
+            (e0, v0) = (e0 + f.expansions, v0 + f.evaluations);
         }
         // the better of `astar`'s and `theta`'s paths, when asked for
         let mut bound: Option<(Vec<Point>, f64)> = None;
@@ -197,7 +198,7 @@ impl Optimal {
                 return Ok(Plan::no_path(e0, v0));
             }
         }
-        let found = match found {
+        let mut found = match found {
             Some(f) => f,
             None => {
                 let (e, v) = run_astar(&mut bound)?;
@@ -214,7 +215,6 @@ impl Optimal {
                 .as_ref()
                 .is_some_and(|p| geom::polyline_clear_rects(map, p, ends.d))
         };
-        let mut found = found;
         let mut exact = true;
         let mut ok = clear(&found);
         if found.points.is_some() && !ok {
@@ -223,6 +223,7 @@ impl Optimal {
             let reach = bound
                 .as_ref()
                 .map_or(found.length, |b| b.1.max(found.length));
+            (e0, v0) = (e0 + found.expansions, v0 + found.evaluations);
             found = tangent_search(map, &wider, reach * 1.01 + 1.0, sag, false);
             exact = false;
             ok = clear(&found);
