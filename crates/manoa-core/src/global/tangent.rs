@@ -25,7 +25,7 @@
 
 use super::endpoints::Endpoints;
 use super::tangent_arcs::ArcSet;
-use super::visibility::convex_corners_in_box;
+use super::visibility::{Corner, convex_corners_in_box};
 use crate::geom::{self, Point, point_dist as dist};
 use crate::grid::{DistanceField, GridMap};
 use std::cmp::Ordering;
@@ -175,18 +175,7 @@ pub(crate) fn tangent_search(
     let dead: Option<&[bool]> = space
         .as_ref()
         .map(|space| space.dead_corners(|| dead_corners(map, r, d)));
-    let mesh = map.rect_mesh();
-    let clamp = |v: f64, n: usize| v.clamp(0.0, n as f64) as u32;
-    let (x0, y0) = (
-        clamp(lo.0.ceil(), map.width()),
-        clamp(lo.1.ceil(), map.height()),
-    );
-    let (x1, y1) = (
-        clamp(hi.0.floor(), map.width()),
-        clamp(hi.1.floor(), map.height()),
-    );
-    for (id, x, y) in mesh.corners_in(x0, x1, y0, y1) {
-        let (at, quadrant) = ((x as f64, y as f64), mesh.corner_quadrant(id));
+    for (id, Corner { at, quadrant }) in convex_corners_in_box(map, lo, hi) {
         if dist(s0, at) + dist(at, t) - 2.0 * r > bound
             || dead.as_ref().is_some_and(|dead| dead[id as usize])
         {
@@ -588,7 +577,7 @@ pub(crate) fn touching_gap(map: &GridMap, ends: &Endpoints, length: f64) -> bool
     let reach = length * (1.0 + 1e-9) + 1e-9;
     let (lo, hi) = ellipse_box(s, t, reach + 2.0 * r, map);
     let field = map.distance_field();
-    for c in convex_corners_in_box(map, lo, hi) {
+    for (_, c) in convex_corners_in_box(map, lo, hi) {
         if dist(s, c.at) + dist(c.at, t) - 2.0 * r > reach {
             continue;
         }
@@ -704,7 +693,7 @@ fn unwind(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::global::visibility::{Corner, convex_corners_cached};
+    use crate::global::visibility::convex_corners_cached;
     use crate::grid::GridMap;
     use crate::grid::rect_index::arc_box;
     use std::f64::consts::PI;

@@ -60,12 +60,13 @@ pub(crate) fn convex_corners_cached(map: &GridMap) -> impl Iterator<Item = Corne
 }
 
 /// The corners of [`convex_corners_cached`] inside the box `lo ≤ at ≤ hi` (grid units), in the
-/// same order, found row by row from the map's cached mesh without visiting the others.
+/// same order, each with its id in the map's mesh, found row by row from the mesh without
+/// visiting the others.
 pub(crate) fn convex_corners_in_box(
     map: &GridMap,
     lo: Point,
     hi: Point,
-) -> impl Iterator<Item = Corner> + '_ {
+) -> impl Iterator<Item = (u32, Corner)> + '_ {
     let mesh = map.rect_mesh();
     let clamp = |v: f64, n: usize| v.clamp(0.0, n as f64) as u32;
     let (w, h) = (map.width(), map.height());
@@ -74,9 +75,15 @@ pub(crate) fn convex_corners_in_box(
     let empty = !(lo.0 <= hi.0 && lo.1 <= hi.1);
     mesh.corners_in(x0, x1, y0, if empty { 0 } else { y1 })
         .filter(move |_| !empty)
-        .map(move |(id, x, y)| Corner {
-            at: (x as f64, y as f64),
-            quadrant: mesh.corner_quadrant(id),
+        .map(move |(id, x, y)| {
+            let at = (x as f64, y as f64);
+            (
+                id,
+                Corner {
+                    at,
+                    quadrant: mesh.corner_quadrant(id),
+                },
+            )
         })
 }
 
@@ -162,7 +169,7 @@ mod tests {
             let inside =
                 |c: &&Corner| lo.0 <= c.at.0 && c.at.0 <= hi.0 && lo.1 <= c.at.1 && c.at.1 <= hi.1;
             let want: Vec<Corner> = all.iter().filter(inside).copied().collect();
-            let got: Vec<Corner> = convex_corners_in_box(&map, lo, hi).collect();
+            let got: Vec<Corner> = convex_corners_in_box(&map, lo, hi).map(|c| c.1).collect();
             assert_eq!(want, got, "seed {seed}");
             assert_eq!(convex_corners_in_box(&map, hi, lo).count(), 0);
         }
