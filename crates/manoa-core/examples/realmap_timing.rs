@@ -4,7 +4,8 @@
 //! A planner may carry boolean options, `theta:jump=false`. Each query is timed 3 times per planner (median); the first `optimal` call on each map is
 //! printed separately (it builds the map's cached corner data). With `MAP=FILE[,FILE…]` in the
 //! environment, those maps are timed instead, as loaded (queries in their map frame, at least
-//! 35 m apart or a third of the map's diagonal on smaller maps).
+//! 35 m apart or a third of the map's diagonal on smaller maps). With `QUERIES=x0,y0,x1,y1;…`
+//! (map frame, metres), those queries come first (then random ones up to `queries`).
 use manoa_core::global::{
     AStar, GlobalPlanner, OptionValue, PlanRequest, PlanStatus, PlannerOptions,
     planner_with_options,
@@ -57,7 +58,7 @@ fn main() {
             continue;
         };
         let m = if k == 1 { small } else { upscale(&small, k) };
-        let (res, [ox, oy]) = (m.resolution_m(), m.origin_m());
+        let res = m.resolution_m();
         let diag_m = (m.width() as f64).hypot(m.height() as f64) * res;
         let min_m = 35.0f64.min(diag_m / 3.0);
         let mut state = 12345u64;
@@ -70,6 +71,17 @@ fn main() {
         let mut rng = rng_from_seed(0);
         let mut qs = Vec::new();
         let mut tries = 0u64;
+        if let Ok(list) = std::env::var("QUERIES") {
+            for q in list.split(';').filter(|q| !q.trim().is_empty()) {
+                let v: Vec<f64> = q
+                    .split(',')
+                    .map(|x| x.trim().parse().expect("QUERIES: x0,y0,x1,y1;…"))
+                    .collect();
+                assert_eq!(v.len(), 4, "QUERIES: x0,y0,x1,y1;… in the map frame (m)");
+                let (a, b) = (m.map_to_local(v[0], v[1]), m.map_to_local(v[2], v[3]));
+                qs.push(PlanRequest::new(a, b, clearance));
+            }
+        }
         while qs.len() < nq {
             tries += 1;
             if tries > 5_000_000 {
@@ -92,7 +104,8 @@ fn main() {
             if m.is_blocked(a.0, a.1) || m.is_blocked(b.0, b.1) || d_m < min_m {
                 continue;
             }
-            let w = |c: (i64, i64)| (ox + (c.0 as f64 + 0.5) * res, oy + (c.1 as f64 + 0.5) * res);
+            // (the planners work in the map's lower-left frame)
+            let w = |c: (i64, i64)| ((c.0 as f64 + 0.5) * res, (c.1 as f64 + 0.5) * res);
             let req = PlanRequest::new(w(a), w(b), clearance);
             let (sa, sb) = (w(a), w(b));
             if m.clearance_m(sa.0, sa.1) < clearance || m.clearance_m(sb.0, sb.1) < clearance {
