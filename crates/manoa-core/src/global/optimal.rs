@@ -8,7 +8,7 @@ use super::astar::finish;
 use super::astar::{astar_search, astar_surely_reaches};
 use super::search::Item;
 use super::shortcut::Shortcut;
-use super::tangent::{TangentFound, tangent_search, touching_gap};
+use super::tangent::{Dead, TangentFound, tangent_search, touching_gap};
 use super::theta::{JUMP_MIN_CELLS, ZeroSearch};
 use super::theta_clear::theta_clear;
 use super::theta_vertex::theta_vertices;
@@ -170,7 +170,7 @@ impl Optimal {
         let straight = dist(ends.start, ends.goal);
         let mut found = None;
         for k in ELLIPSE_FACTORS {
-            let f = tangent_search(map, ends, k * straight + 2.0 * ends.d, sag, true);
+            let f = tangent_search(map, ends, k * straight + 2.0 * ends.d, sag, Dead::Skip);
             if f.points.is_some() {
                 found = Some(f);
                 break;
@@ -206,7 +206,7 @@ impl Optimal {
                 let Some((_, blen)) = &bound else {
                     return Ok(Plan::no_path(e0, v0));
                 };
-                tangent_search(map, ends, *blen, sag, true)
+                tangent_search(map, ends, *blen, sag, Dead::Skip)
             }
         };
         let clear = |found: &TangentFound| {
@@ -224,7 +224,7 @@ impl Optimal {
                 .as_ref()
                 .map_or(found.length, |b| b.1.max(found.length));
             (e0, v0) = (e0 + found.expansions, v0 + found.evaluations);
-            found = tangent_search(map, &wider, reach * 1.01 + 1.0, sag, false);
+            found = tangent_search(map, &wider, reach * 1.01 + 1.0, sag, Dead::Keep);
             exact = false;
             ok = clear(&found);
         }
@@ -237,7 +237,7 @@ impl Optimal {
             let mut thinner = ends.clone();
             thinner.d = ends.d * (1.0 - THINNER);
             let reach = found.length * (1.0 + 1e-9) + 1e-9;
-            let low = tangent_search(map, &thinner, reach, sag, false);
+            let low = tangent_search(map, &thinner, reach, sag, Dead::SkipThinnerOf(ends.d));
             (e0, v0) = (e0 + low.expansions, v0 + low.evaluations);
             exact =
                 low.points.is_some() && low.length >= found.length - 1e-9 * found.length.max(1.0);

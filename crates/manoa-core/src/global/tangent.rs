@@ -35,7 +35,16 @@ use std::f64::consts::{FRAC_PI_2, TAU};
 /// An angle normalised into `[0, 2π)`.
 #[inline]
 fn norm(a: f64) -> f64 {
-    let r = a.rem_euclid(TAU);
+    // `a.rem_euclid(TAU)` without its `fmod` call where |a| < 2τ: there `a ∓ τ` is exact
+    // (Sterbenz), as `fmod` is, and the sign of a zero is kept as `fmod` keeps it
+    let m = if a.abs() < TAU {
+        a
+    } else if a.abs() < 2.0 * TAU {
+        (a.abs() - TAU).copysign(a)
+    } else {
+        a % TAU
+    };
+    let r = if m < 0.0 { m + TAU } else { m };
     if r >= TAU { 0.0 } else { r }
 }
 
@@ -147,12 +156,27 @@ fn tangent_normal(a: Point, sa: f64, ra: f64, b: Point, sb: f64, rb: f64) -> Opt
 /// The exact shortest path from `ends.start` to `ends.goal` keeping `ends.d > 0`, through the
 /// corners inside the ellipse of `upper` (grid units; infinity for none). `sagitta` (grid
 /// units) bounds the distance of the returned arc points' polygon from the arcs.
+/// Which corner circles a [`tangent_search`] leaves out (none of them can carry a path).
+#[derive(Clone, Copy, Debug)]
+pub(crate) enum Dead {
+    /// None: every convex corner in the ellipse is a node.
+    Keep,
+    /// Those whose arc keeps the search's clearance nowhere ([`dead_corners`]), found once per
+    /// clearance and kept with its clearance space.
+    Skip,
+    /// For a search keeping a hair less than `outer` (grid units; the lower-bound search of
+    /// [`super::optimal`]): the corners dead at `outer` that are dead at the search's own
+    /// clearance too, kept with `outer`'s clearance space. (A corner alive at `outer` is kept
+    /// without a test: keeping a dead corner changes no answer.)
+    SkipThinnerOf(f64),
+}
+
 pub(crate) fn tangent_search(
     map: &GridMap,
     ends: &Endpoints,
     upper: f64,
     sagitta: f64,
-    skip_dead: bool,
+    dead: Dead,
 ) -> TangentFound {
     let (s0, t) = (ends.start, ends.goal);
     let d = ends.d;
@@ -169,12 +193,20 @@ pub(crate) fn tangent_search(
     let mut circles: Vec<Circle> = Vec::new();
     let (lo, hi) = ellipse_box(s0, t, bound + 2.0 * r, map);
     // (kept with the clearance space; none when it cannot be built)
-    let space = skip_dead
-        .then(|| map.inflated(d + super::astar::SPACE_SLACK).ok())
-        .flatten();
-    let dead: Option<&[bool]> = space
-        .as_ref()
-        .map(|space| space.dead_corners(|| dead_corners(map, r, d)));
+    let space_of = |d: f64| map.inflated(d + super::astar::SPACE_SLACK).ok();
+    let space = match dead {
+        Dead::Keep => None,
+        Dead::Skip => space_of(d),
+        Dead::SkipThinnerOf(outer) => space_of(outer),
+    };
+    let dead: Option<&[bool]> = space.as_ref().map(|space| match dead {
+        Dead::SkipThinnerOf(outer) => {
+            let at_outer =
+                space.dead_corners(|| dead_corners(map, outer * (1.0 + 1e-12), outer, None));
+            space.dead_corners_thinner(|| dead_corners(map, r, d, Some(at_outer)))
+        }
+        _ => space.dead_corners(|| dead_corners(map, r, d, None)),
+    });
     for (id, Corner { at, quadrant }) in convex_corners_in_box(map, lo, hi) {
         if dist(s0, at) + dist(at, t) - 2.0 * r > bound
             || dead.as_ref().is_some_and(|dead| dead[id as usize])
@@ -241,15 +273,7 @@ pub(crate) fn tangent_search(
                 }
             }
             if st.k < GOAL {
-                // the arrival point: two look-ups in the distance transform prove most blocked
-                // points blocked (the point is `r ≥ d` from its own corner, so they never prove
-                // it clear), before the exact test
-                let field = map.distance_field();
-                if let Some((_, centre_d2)) = field.cell_bounds(st.p.0, st.p.1)
-                    && DistanceField::upper_bound(centre_d2) < d * (1.0 - 1e-9)
-                {
-                    return false;
-                }
+                // (the arrival point was tested in the distance transform when pushed)
                 if !piece_clear(map, circles, st.k, st.psi, st.psi, r, d) {
                     return false;
                 }
@@ -265,7 +289,8 @@ pub(crate) fn tangent_search(
                     .cell_bounds(m.0, m.1)
                     .is_some_and(|(_, c2)| DistanceField::upper_bound(c2) < d * (1.0 - 1e-9))
             };
-            if inside(0.5) || inside(0.25) || inside(0.75) {
+            // (the midpoint was tested when pushed)
+            if inside(0.25) || inside(0.75) {
                 return false;
             }
             geom::segment_clear_rects(map, st.q, st.p, d)
@@ -307,6 +332,13 @@ pub(crate) fn tangent_search(
         } else {
             (circles[st.k].c, st.s, r)
         };
+        // whether the distance transform proves a point closer than `d` to an obstacle
+        let field = map.distance_field();
+        let blocked_dt = |m: Point| {
+            field
+                .cell_bounds(m.0, m.1)
+                .is_some_and(|(_, c2)| DistanceField::upper_bound(c2) < d * (1.0 - 1e-9))
+        };
         // the departure: along the arc from the arrival, in the sense, inside the quadrant
         let leave = |arena: &mut Vec<State>,
                      heap: &mut BinaryHeap<Entry>,
@@ -332,6 +364,14 @@ pub(crate) fn tangent_search(
             let h = dist(pb, t);
             // the bound without the arc before the segment (≥ 0): the angles only if it passes
             if st.g + seg + h > bound {
+                return;
+            }
+            // the segment's midpoint and the arrival point: two look-ups in the distance
+            // transform prove most blocked ones blocked (never clear: the arrival point is
+            // `r ≥ d` from its own corner), before the state is pushed; the exact tests are
+            // made when it is popped (a state refused here would be refused then)
+            let m = (pa.0 + 0.5 * (pb.0 - pa.0), pa.1 + 0.5 * (pb.1 - pa.1));
+            if blocked_dt(m) || (k2 < GOAL && blocked_dt(pb)) {
                 return;
             }
             let mut g = st.g;
@@ -475,11 +515,15 @@ impl Cone {
 /// (every state arriving on it would fail its arrival test, so leaving it out changes no
 /// answer). From the circle's blocked intervals ([`ArcSet::blocked_inside`]) and the exact
 /// test of the arc's two end pieces; built once per clearance and kept with the map's
-/// clearance space (`grid::ClearSpace::dead_corners`).
-fn dead_corners(map: &GridMap, r: f64, d: f64) -> Vec<bool> {
+/// clearance space (`grid::ClearSpace::dead_corners`). With `among`, only the corners it marks
+/// are tested (the others are kept, as alive).
+fn dead_corners(map: &GridMap, r: f64, d: f64, among: Option<&[bool]>) -> Vec<bool> {
     let mesh = map.rect_mesh();
     (0..mesh.corner_count() as u32)
         .map(|id| {
+            if among.is_some_and(|among| !among[id as usize]) {
+                return false;
+            }
             let (x, y) = mesh.corner_at(id);
             let c = (x as f64, y as f64);
             let q = [2u8, 3, 0, 1][mesh.corner_quadrant(id) as usize];
@@ -899,7 +943,7 @@ mod tests {
             let (map, d) = random_case(&mut next, m, 0.3);
             let (w, h) = (map.width(), map.height());
             let r = d * (1.0 + 1e-12);
-            let dead = dead_corners(&map, r, d);
+            let dead = dead_corners(&map, r, d, None);
             let mesh = map.rect_mesh();
             for (id, is_dead) in dead.iter().enumerate() {
                 let (x, y) = mesh.corner_at(id as u32);
@@ -932,8 +976,8 @@ mod tests {
                 let Ok(ends) = crate::global::endpoints::validate_request(&map, &req) else {
                     continue;
                 };
-                let with = tangent_search(&map, &ends, f64::INFINITY, 0.009, false);
-                let without = tangent_search(&map, &ends, f64::INFINITY, 0.009, true);
+                let with = tangent_search(&map, &ends, f64::INFINITY, 0.009, Dead::Keep);
+                let without = tangent_search(&map, &ends, f64::INFINITY, 0.009, Dead::Skip);
                 assert_eq!(
                     with.length.to_bits(),
                     without.length.to_bits(),

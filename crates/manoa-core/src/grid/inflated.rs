@@ -84,6 +84,7 @@ pub(crate) struct ClearSpace {
     dual: OnceLock<Option<GridMap>>,
     components: OnceLock<Vec<u32>>,
     dead_corners: OnceLock<Vec<bool>>,
+    dead_corners_thinner: OnceLock<Vec<bool>>,
 }
 
 impl ClearSpace {
@@ -91,6 +92,12 @@ impl ClearSpace {
     /// never carry a path (`global::tangent`), built by `make` on first use and kept here.
     pub(crate) fn dead_corners(&self, make: impl FnOnce() -> Vec<bool>) -> &[bool] {
         self.dead_corners.get_or_init(make)
+    }
+
+    /// The same for circles keeping a hair less than this clearance (the lower-bound search of
+    /// `global::optimal`), built by `make` on first use and kept here.
+    pub(crate) fn dead_corners_thinner(&self, make: impl FnOnce() -> Vec<bool>) -> &[bool] {
+        self.dead_corners_thinner.get_or_init(make)
     }
 
     /// The free cells' connected components, built once on first use: per cell (row-major from
@@ -164,6 +171,7 @@ impl InflatedCache {
             dual: OnceLock::new(),
             components: OnceLock::new(),
             dead_corners: OnceLock::new(),
+            dead_corners_thinner: OnceLock::new(),
         });
         let mut kept = self.0.lock().unwrap_or_else(|e| e.into_inner());
         if let Some(e) = kept.iter().find(|e| e.0 == key) {
