@@ -8,7 +8,7 @@ use super::astar::finish;
 use super::astar::{astar_search, astar_surely_reaches};
 use super::search::Item;
 use super::shortcut::Shortcut;
-use super::tangent::{Dead, TangentFound, tangent_search, touching_gap};
+use super::tangent::{Dead, TangentFound, tangent_at, tangent_search, touching_gap};
 use super::theta::{JUMP_MIN_CELLS, ZeroSearch};
 use super::theta_clear::theta_clear;
 use super::theta_vertex::theta_vertices;
@@ -134,7 +134,7 @@ const SAGITTA_M: f64 = 0.0009;
 /// paths on real maps are within 10 % of it (Nav2's warehouse at 0.2 m: 1.00–1.15, `astar`'s
 /// paths 1.03–1.23). A search bounded by `L` that finds a path has found the shortest, since
 /// every path no longer than `L` bends only round corners inside that ellipse.
-const ELLIPSE_FACTORS: [f64; 2] = [1.1, 1.4];
+const ELLIPSE_FACTORS: [f64; 1] = [1.1];
 
 /// The relative amount by which the lower-bound search of [`Optimal::with_clearance`] keeps
 /// less than the clearance: enough to open every gap exactly `2d` wide to circles enlarged by
@@ -168,9 +168,21 @@ impl Optimal {
         let touch = corners_may_touch(ends.d);
         let sag = SAGITTA_M / map.resolution_m();
         let straight = dist(ends.start, ends.goal);
+        // where circles may touch, the searches keep a hair less than `d` (so they pass every
+        // gap exactly `2d` wide, and their optimum is never longer than the true one); their
+        // answer's corners are followed again at `d` below
+        let thin = touch.then(|| {
+            let mut t = ends.clone();
+            t.d = ends.d * (1.0 - THINNER);
+            t
+        });
+        let (sends, sdead) = match &thin {
+            Some(t) => (t, Dead::SkipThinnerOf(ends.d)),
+            None => (ends, Dead::Skip),
+        };
         let mut found = None;
         for k in ELLIPSE_FACTORS {
-            let f = tangent_search(map, ends, k * straight + 2.0 * ends.d, sag, Dead::Skip);
+            let f = tangent_search(map, sends, k * straight + 2.0 * ends.d, sag, sdead);
             if f.points.is_some() {
                 found = Some(f);
                 break;
@@ -190,7 +202,7 @@ impl Optimal {
             Ok((a.expansions, a.evaluations))
         };
         // the plan's status is `astar`'s: it runs unless its space surely joins the ends
-        let astar_run = found.is_none() || !astar_surely_reaches(map, ends)?;
+        let mut astar_run = found.is_none() || !astar_surely_reaches(map, ends)?;
         if astar_run && found.is_some() {
             let (e, v) = run_astar(&mut bound)?;
             (e0, v0) = (e0 + e, v0 + v);
@@ -206,9 +218,33 @@ impl Optimal {
                 let Some((_, blen)) = &bound else {
                     return Ok(Plan::no_path(e0, v0));
                 };
-                tangent_search(map, ends, *blen, sag, Dead::Skip)
+                tangent_search(map, sends, *blen, sag, sdead)
             }
         };
+        // the thinner search's corners at `d`: where they give a path keeping `d` no longer than
+        // the thinner optimum (a lower bound on the true one) but for rounding, that path is the
+        // optimum; elsewhere (its path passes a gap exactly `2d` wide) the search at `d` runs,
+        // bounded by `astar`'s path, and the thinner optimum stays its lower bound
+        let mut low = None;
+        if thin.is_some() && found.points.is_some() {
+            (e0, v0) = (e0 + found.expansions, v0 + found.evaluations);
+            match tangent_at(map, ends, &found.bends, sag) {
+                Some(at) if at.length <= found.length + 1e-9 * at.length.max(1.0) => found = at,
+                at => {
+                    v0 += at.map_or(0, |a| a.evaluations);
+                    if !astar_run {
+                        let (e, v) = run_astar(&mut bound)?;
+                        (e0, v0) = (e0 + e, v0 + v);
+                        astar_run = true;
+                    }
+                    low = Some(found.length);
+                    found = match &bound {
+                        Some((_, blen)) => tangent_search(map, ends, *blen, sag, Dead::Skip),
+                        None => return Ok(Plan::no_path(e0, v0)),
+                    };
+                }
+            }
+        }
         let clear = |found: &TangentFound| {
             found
                 .points
@@ -229,18 +265,13 @@ impl Optimal {
             ok = clear(&found);
         }
         // where a circle touches another square's clearance within the answer's ellipse, a
-        // shorter path may pass between them, which the graph cannot: certified exact only when
-        // the optimum keeping a hair less than `d` (which passes every such gap, and is never
-        // longer than the true optimum) is no shorter
+        // shorter path may pass between them, which the graph at `d` cannot: its answer is
+        // certified exact only when the thinner optimum (which passes every such gap) is no
+        // shorter
         exact = exact && ok;
-        if exact && touch && touching_gap(map, ends, found.length) {
-            let mut thinner = ends.clone();
-            thinner.d = ends.d * (1.0 - THINNER);
-            let reach = found.length * (1.0 + 1e-9) + 1e-9;
-            let low = tangent_search(map, &thinner, reach, sag, Dead::SkipThinnerOf(ends.d));
-            (e0, v0) = (e0 + low.expansions, v0 + low.evaluations);
-            exact =
-                low.points.is_some() && low.length >= found.length - 1e-9 * found.length.max(1.0);
+        if exact && let Some(low) = low {
+            exact = !touching_gap(map, ends, found.length)
+                || low >= found.length - 1e-9 * found.length.max(1.0);
         }
         if !exact {
             if !astar_run {

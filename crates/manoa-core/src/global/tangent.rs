@@ -133,6 +133,18 @@ pub(crate) struct TangentFound {
     pub length: f64,
     pub expansions: u64,
     pub evaluations: u64,
+    /// The corners the path bends round, in order (empty without a path).
+    pub bends: Vec<Bend>,
+}
+
+/// A corner a path bends round: its circle's centre (grid units), its exterior quadrant
+/// (0 NE … 3 SE, as [`Circle::quarter`]) and the sense it is travelled in (+1
+/// counter-clockwise).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Bend {
+    pub c: Point,
+    pub quarter: u8,
+    pub s: f64,
 }
 
 /// The unit normal `n` of the line tangent to circle `(a, ra·sa)` and circle `(b, rb·sb)`
@@ -153,9 +165,6 @@ fn tangent_normal(a: Point, sa: f64, ra: f64, b: Point, sb: f64, rb: f64) -> Opt
     Some((al * dx - be * dy, al * dy + be * dx))
 }
 
-/// The exact shortest path from `ends.start` to `ends.goal` keeping `ends.d > 0`, through the
-/// corners inside the ellipse of `upper` (grid units; infinity for none). `sagitta` (grid
-/// units) bounds the distance of the returned arc points' polygon from the arcs.
 /// Which corner circles a [`tangent_search`] leaves out (none of them can carry a path).
 #[derive(Clone, Copy, Debug)]
 pub(crate) enum Dead {
@@ -171,6 +180,23 @@ pub(crate) enum Dead {
     SkipThinnerOf(f64),
 }
 
+/// The angle (relative to the quadrant start `w0`, in `[0, π/2]`) of the tangent point of a
+/// circle travelled in sense `s` on the tangent line of normal `n` ([`tangent_normal`]);
+/// `None` when it lies outside the quadrant by more than `tol` rad.
+#[inline]
+fn quarter_angle(w0: f64, s: f64, n: Point, tol: f64) -> Option<f64> {
+    let ang = norm((-s * n.1).atan2(-s * n.0) - w0);
+    let ang = if ang > TAU - 1e-9 { ang - TAU } else { ang };
+    if ang < -tol || ang > FRAC_PI_2 + tol {
+        return None;
+    }
+    Some(ang.clamp(0.0, FRAC_PI_2))
+}
+
+/// The exact shortest path from `ends.start` to `ends.goal` keeping `ends.d > 0`, through the
+/// corners inside the ellipse of `upper` (grid units; infinity for none). `sagitta` (grid
+/// units) bounds the distance of the returned arc points' polygon from the arcs.
+/// `dead`: which corners are left out.
 pub(crate) fn tangent_search(
     map: &GridMap,
     ends: &Endpoints,
@@ -186,6 +212,7 @@ pub(crate) fn tangent_search(
             length: 0.0,
             expansions: 0,
             evaluations: 0,
+            bends: Vec::new(),
         };
     }
     let r = d * (1.0 + 1e-12);
@@ -306,6 +333,7 @@ pub(crate) fn tangent_search(
                 length: st.g,
                 expansions,
                 evaluations,
+                bends: bends(&arena, &circles, id),
             };
         }
         if st.k != START {
@@ -377,13 +405,9 @@ pub(crate) fn tangent_search(
             let mut g = st.g;
             let mut dep = 0.0;
             if st.k != START {
-                let circ = &circles[st.k];
-                let ang = norm((-sa * n.1).atan2(-sa * n.0) - circ.w0);
-                let ang = if ang > TAU - 1e-9 { ang - TAU } else { ang };
-                if ang < -tol || ang > FRAC_PI_2 + tol {
+                let Some(ang) = quarter_angle(circles[st.k].w0, sa, n, tol) else {
                     return;
-                }
-                let ang = ang.clamp(0.0, FRAC_PI_2);
+                };
                 let turn = sa * (ang - st.psi);
                 if turn < -tol {
                     return;
@@ -392,13 +416,10 @@ pub(crate) fn tangent_search(
                 dep = ang;
             }
             let psi_b = if k2 < GOAL {
-                let circ = &circles[k2];
-                let ang = norm((-sb * n.1).atan2(-sb * n.0) - circ.w0);
-                let ang = if ang > TAU - 1e-9 { ang - TAU } else { ang };
-                if ang < -tol || ang > FRAC_PI_2 + tol {
+                let Some(ang) = quarter_angle(circles[k2].w0, sb, n, tol) else {
                     return;
-                }
-                ang.clamp(0.0, FRAC_PI_2)
+                };
+                ang
             } else {
                 0.0
             };
@@ -458,7 +479,106 @@ pub(crate) fn tangent_search(
         length: f64::INFINITY,
         expansions,
         evaluations,
+        bends: Vec::new(),
     }
+}
+
+/// The path through `bends` keeping `ends.d` (the same corners in the same senses, its tangent
+/// lines and arcs found again at this clearance), when every tangent point lies in its
+/// quadrant, every arc turns the way it is travelled, and every piece keeps `ends.d`: with its
+/// exact length (grid units) and its polyline as [`tangent_search`] gives it. `None` otherwise.
+/// The lower-bound search of [`super::optimal`] runs at a hair less than the clearance: where
+/// its corners give a path at the clearance, that path is within rounding of the optimum.
+pub(crate) fn tangent_at(
+    map: &GridMap,
+    ends: &Endpoints,
+    bends: &[Bend],
+    sagitta: f64,
+) -> Option<TangentFound> {
+    let (s0, t, d) = (ends.start, ends.goal, ends.d);
+    let r = d * (1.0 + 1e-12);
+    let tol = 1e-9;
+    let mut circles: Vec<Circle> = bends
+        .iter()
+        .map(|b| Circle {
+            c: b.c,
+            w0: b.quarter as f64 * FRAC_PI_2,
+            quarter: b.quarter,
+            to_goal: dist(b.c, t),
+            arcs: None,
+        })
+        .collect();
+    let n = bends.len();
+    // per bend: the arrival point and angle, the departure angle
+    let mut arrive: Vec<(Point, f64)> = Vec::with_capacity(n);
+    let mut depart: Vec<f64> = Vec::with_capacity(n);
+    let mut length = 0.0;
+    for i in 0..=n {
+        let (pa, sa, ra) = if i == 0 {
+            (s0, 1.0, 0.0)
+        } else {
+            (bends[i - 1].c, bends[i - 1].s, r)
+        };
+        let (pb, sb, rb) = if i == n {
+            (t, 1.0, 0.0)
+        } else {
+            (bends[i].c, bends[i].s, r)
+        };
+        let nrm = tangent_normal(pa, sa, ra, pb, sb, rb)?;
+        if i > 0 {
+            let dep = quarter_angle(circles[i - 1].w0, sa, nrm, tol)?;
+            let turn = sa * (dep - arrive[i - 1].1);
+            if turn < -tol {
+                return None;
+            }
+            length += r * turn.max(0.0);
+            depart.push(dep);
+        }
+        let q = (pa.0 - sa * ra * nrm.0, pa.1 - sa * ra * nrm.1);
+        let p = (pb.0 - sb * rb * nrm.0, pb.1 - sb * rb * nrm.1);
+        if i < n {
+            arrive.push((p, quarter_angle(circles[i].w0, sb, nrm, tol)?));
+        }
+        if !geom::segment_clear_rects(map, q, p, d) {
+            return None;
+        }
+        length += dist(q, p);
+    }
+    for i in 0..n {
+        let (psi, dep) = (arrive[i].1, depart[i]);
+        let (lo, hi) = if psi <= dep { (psi, dep) } else { (dep, psi) };
+        if !piece_clear(map, &mut circles, i, lo, hi, r, d) {
+            return None;
+        }
+    }
+    let legs = (0..n).map(|i| (i, arrive[i].0, arrive[i].1, depart[i]));
+    Some(TangentFound {
+        points: Some(polyline(&circles, legs, sagitta, s0, t)),
+        length,
+        expansions: 0,
+        evaluations: n as u64 + 1,
+        bends: bends.to_vec(),
+    })
+}
+
+/// The corners the path ending in state `id` bends round.
+fn bends(arena: &[State], circles: &[Circle], id: usize) -> Vec<Bend> {
+    let mut out = Vec::new();
+    let mut k = arena[id].prev;
+    while k != START {
+        let st = &arena[k];
+        if st.k < GOAL {
+            let circ = &circles[st.k];
+            out.push(Bend {
+                c: circ.c,
+                quarter: circ.quarter,
+                s: st.s,
+            });
+        }
+        k = st.prev;
+    }
+    out.reverse();
+    out
 }
 
 /// The directions a path can leave a circle in, as a cone: a tangent leaving the circle at
@@ -702,32 +822,45 @@ fn unwind(
         k = arena[k].prev;
     }
     chain.reverse(); // start state, …, goal state
-    let mut pts = vec![s0];
-    for w in chain.windows(2) {
+    let legs = chain.windows(2).filter_map(|w| {
         let (a, b) = (&arena[w[0]], &arena[w[1]]);
-        if a.k != START {
-            let circ = &circles[a.k];
-            let r = dist(a.p, circ.c);
-            let (p0, p1) = (a.psi, b.dep);
-            let span = (p1 - p0).abs();
-            let step = 2.0 * (r / (r + sagitta)).clamp(-1.0, 1.0).acos();
-            let n = if step > 0.0 {
-                (span / step).ceil() as usize
-            } else {
-                0
-            };
-            pts.push(a.p);
-            if n > 0 && span > 0.0 {
-                let dl = (p1 - p0) / n as f64;
-                let ro = r / (0.5 * dl).cos();
-                for i in 0..n {
-                    let ang = circ.w0 + p0 + (i as f64 + 0.5) * dl;
-                    pts.push((circ.c.0 + ro * ang.cos(), circ.c.1 + ro * ang.sin()));
-                }
+        (a.k != START).then_some((a.k, a.p, a.psi, b.dep))
+    });
+    polyline(circles, legs, sagitta, s0, t)
+}
+
+/// The polyline from `s0` to `t` round the circles of `legs` — (circle, arrival point, arrival
+/// angle, departure angle) in order — each arc as the polygon of its tangent lines (outside
+/// the circle by at most `sagitta`).
+fn polyline(
+    circles: &[Circle],
+    legs: impl Iterator<Item = (usize, Point, f64, f64)>,
+    sagitta: f64,
+    s0: Point,
+    t: Point,
+) -> Vec<Point> {
+    let mut pts = vec![s0];
+    for (k, p, p0, p1) in legs {
+        let circ = &circles[k];
+        let r = dist(p, circ.c);
+        let span = (p1 - p0).abs();
+        let step = 2.0 * (r / (r + sagitta)).clamp(-1.0, 1.0).acos();
+        let n = if step > 0.0 {
+            (span / step).ceil() as usize
+        } else {
+            0
+        };
+        pts.push(p);
+        if n > 0 && span > 0.0 {
+            let dl = (p1 - p0) / n as f64;
+            let ro = r / (0.5 * dl).cos();
+            for i in 0..n {
+                let ang = circ.w0 + p0 + (i as f64 + 0.5) * dl;
+                pts.push((circ.c.0 + ro * ang.cos(), circ.c.1 + ro * ang.sin()));
             }
-            let ang = circ.w0 + p1;
-            pts.push((circ.c.0 + r * ang.cos(), circ.c.1 + r * ang.sin()));
         }
+        let ang = circ.w0 + p1;
+        pts.push((circ.c.0 + r * ang.cos(), circ.c.1 + r * ang.sin()));
     }
     pts.push(t);
     pts.dedup();
