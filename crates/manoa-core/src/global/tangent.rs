@@ -618,6 +618,11 @@ impl Cone {
         if c1 >= 0.0 && c2 >= 0.0 {
             return true;
         }
+        // more than `m` right of `e1`'s line or left of `e2`'s: farther than `m` from the whole
+        // cone (on the other side of each line), and from either ray (1e-9 beyond any rounding)
+        if c1 < -self.m - 1e-9 || c2 < -self.m - 1e-9 {
+            return false;
+        }
         // outside a cone narrower than π: the distance to the nearer boundary ray
         let near = |e: Point, c: f64| {
             if e.0 * w.0 + e.1 * w.1 <= 0.0 {
