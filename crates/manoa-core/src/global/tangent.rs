@@ -1127,4 +1127,61 @@ mod tests {
         assert!(dead_n > 200 && live_n > 200, "{dead_n} dead, {live_n} live");
         assert!(compared > 60, "{compared} compared");
     }
+
+    /// Following a search's corners again ([`tangent_at`]) at the search's own clearance gives
+    /// its length and polyline back; from the search keeping d·(1 − 1e-9), where it gives a path,
+    /// that path keeps d and is never shorter than the thinner optimum, which is never longer
+    /// than the search at d.
+    #[test]
+    fn corners_followed_again_give_the_search_back() {
+        let mut next = uniform(0x51_7cc1_b727_220au64);
+        let (mut same, mut kept, mut refused) = (0, 0, 0);
+        for m in 0..30 {
+            let (map, d) = random_case(&mut next, m, 0.3);
+            let (w, h) = (map.width(), map.height());
+            for _ in 0..50 {
+                let p = |next: &mut dyn FnMut() -> f64| (w as f64 * next(), h as f64 * next());
+                let (s, g) = (p(&mut next), p(&mut next));
+                let req = crate::global::PlanRequest::new(
+                    (s.0 * 0.1, s.1 * 0.1),
+                    (g.0 * 0.1, g.1 * 0.1),
+                    d * 0.1,
+                );
+                let Ok(ends) = crate::global::endpoints::validate_request(&map, &req) else {
+                    continue;
+                };
+                let at_d = tangent_search(&map, &ends, f64::INFINITY, 0.009, Dead::Skip);
+                let Some(pts) = &at_d.points else {
+                    continue;
+                };
+                let again = tangent_at(&map, &ends, &at_d.bends, 0.009).expect("its own corners");
+                let tol = 1e-9 * at_d.length.max(1.0);
+                assert!(
+                    (again.length - at_d.length).abs() <= tol,
+                    "{s:?} → {g:?} d {d}"
+                );
+                assert_eq!(again.points.as_ref().map(Vec::len), Some(pts.len()));
+                same += 1;
+                let mut thin = ends.clone();
+                thin.d = d * (1.0 - 1e-9);
+                let low = tangent_search(&map, &thin, f64::INFINITY, 0.009, Dead::Keep);
+                assert!(low.length <= at_d.length + tol, "{s:?} → {g:?} d {d}");
+                match tangent_at(&map, &ends, &low.bends, 0.009) {
+                    Some(a) => {
+                        assert!(a.length >= low.length - tol, "{s:?} → {g:?} d {d}");
+                        let poly = a.points.as_ref().unwrap();
+                        assert!(geom::polyline_clear_rects(&map, poly, d * (1.0 - 1e-6)));
+                        kept += 1;
+                    }
+                    // (the thinner path passed a gap exactly 2d wide, or grazed a third corner's
+                    // clearance exactly: the search at d then runs, as `optimal` does)
+                    None => refused += 1,
+                }
+            }
+        }
+        assert!(
+            same > 80 && kept > 70,
+            "{same} same, {kept} kept, {refused} refused"
+        );
+    }
 }
