@@ -90,6 +90,12 @@ pub struct Evaluator {
     active: Vec<usize>,
     totals: Vec<f64>,
     scales: Vec<Scale>,
+    /// The critics' upper bounds ([`Critic::score_bounds`]), laid out as `table`; per admissible
+    /// row whether its total is a bound; the rows made exact, in order.
+    upper: Vec<f64>,
+    loose_cols: Vec<bool>,
+    uncertain: Vec<bool>,
+    pending: Vec<usize>,
 }
 
 /// How one column of the last [`Evaluator::evaluate`] was normalized: `(x − offset) / divisor`,
@@ -139,6 +145,10 @@ impl Evaluator {
             active: Vec::new(),
             totals: Vec::new(),
             scales: Vec::new(),
+            upper: Vec::new(),
+            loose_cols: Vec::new(),
+            uncertain: Vec::new(),
+            pending: Vec::new(),
         }
     }
 
@@ -232,6 +242,14 @@ impl Evaluator {
         if self.table.len() < m * n {
             self.table.resize(m * n, Score::Value(0.0));
         }
+        // bounds where a critic gives them (`Critic::score_bounds`), made exact where they can
+        // change the winner or a scale; not for the record, nor where a column's scale reads
+        // more than its extremes
+        let bounded = !record && (fixed.is_some() || self.normalization == Normalization::MinMax);
+        if bounded && self.upper.len() < m * n {
+            self.upper.resize(m * n, 0.0);
+        }
+        self.loose_cols.clear();
         for (a, &k) in active.iter().enumerate() {
             let critic = &mut self.critics[k].0;
             if fixed.is_some() {
@@ -239,7 +257,14 @@ impl Evaluator {
             } else {
                 critic.prepare(ctx);
             }
-            critic.score(ctx, &mut self.table[a * n..(a + 1) * n]);
+            let col = &mut self.table[a * n..(a + 1) * n];
+            let loose = if bounded {
+                critic.score_bounds(ctx, col, &mut self.upper[a * n..(a + 1) * n])
+            } else {
+                critic.score(ctx, col);
+                false
+            };
+            self.loose_cols.push(loose);
         }
         // admissibility and the rejection tally (first illegal critic per candidate)
         self.admissible.clear();
@@ -275,44 +300,37 @@ impl Evaluator {
         if fixed.is_none() {
             self.scales.clear();
         }
+        self.uncertain.clear();
+        self.uncertain.resize(na, false);
         for (a, &k) in active.iter().enumerate() {
             let floor = self.critics[k].0.min_span();
-            let col = &self.table[a * n..(a + 1) * n];
-            let out = &mut self.norm[a * na..(a + 1) * na];
-            // the raw values first, normalized in place (one pass over the scores, not two)
-            for (o, &c) in out.iter_mut().zip(&self.admissible) {
-                *o = col[c].value().unwrap_or(0.0);
-            }
-            if let Some(sc) = fixed {
-                for o in out.iter_mut() {
-                    *o = sc[a].map_or(0.0, |(off, div)| (*o - off) / div);
-                }
+            if !(self.loose_cols[a] && self.loose_column(a, n)) {
+                self.normalize_exact(a, n, floor, fixed);
                 continue;
             }
-            match self.normalization {
-                Normalization::MinMax => {
-                    let (lo, hi) = out
-                        .iter()
-                        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| {
-                            (l.min(x), h.max(x))
-                        });
-                    let span = (hi - lo).max(floor);
-                    let spread = span > 1e-12 * (1.0 + hi.abs());
-                    for o in out.iter_mut() {
-                        *o = if spread { (*o - lo) / span } else { 0.0 };
-                    }
-                    self.scales.push(spread.then_some((lo, span)));
-                }
-                Normalization::SumToOne => {
-                    let s: f64 = out.iter().sum();
-                    for o in out.iter_mut() {
-                        *o = if s.abs() > 1e-300 { *o / s } else { 0.0 };
-                    }
-                    self.scales.push((s.abs() > 1e-300).then_some((0.0, s)));
-                }
-                Normalization::None => {
-                    self.scales.push(Some((0.0, 1.0)));
-                }
+            let scale = match fixed {
+                Some(sc) => Some(sc[a]),
+                None => self.scale_from_bounds(a, n, floor),
+            };
+            let Some(scale) = scale else {
+                // the bounds do not settle the scale: the column exact, as without them
+                self.exact_column(ctx, a, k, n);
+                self.normalize_exact(a, n, floor, fixed);
+                continue;
+            };
+            if fixed.is_none() {
+                self.scales.push(scale);
+            }
+            // the upper bounds' normalized values (exact where the bounds meet): a total from
+            // them is at least the exact total (rounding is monotone, the weights ≥ 0)
+            for (r, &c) in self.admissible.iter().enumerate() {
+                let lo = self.table[a * n + c].value().unwrap_or(0.0);
+                let (nl, nu) = (
+                    normalized(scale, lo),
+                    normalized(scale, self.upper[a * n + c]),
+                );
+                self.norm[a * na + r] = nu;
+                self.uncertain[r] |= nl.to_bits() != nu.to_bits();
             }
         }
         // every candidate's weighted sum, column by column: the same additions in the same
@@ -327,12 +345,36 @@ impl Evaluator {
                 *t += w * x;
             }
         }
+        // the best exact total: the lowest row among equals (the first strictly greater)
         let mut best: Option<(usize, f64)> = None;
-        for (r, &g) in totals.iter().enumerate() {
-            if best.is_none_or(|(_, b)| g > b) {
+        for (r, &g) in self.totals.iter().enumerate() {
+            if !self.uncertain[r] && best.is_none_or(|(_, b)| g > b) {
                 best = Some((r, g));
             }
         }
+        // then the rows whose total is a bound, each made exact while its bound can beat the
+        // best (one below it, or equal in a later row, cannot win), the largest bound first
+        let mut pending = std::mem::take(&mut self.pending);
+        pending.clear();
+        pending.extend((0..na).filter(|&r| self.uncertain[r]));
+        // (`pending` keeps the rows not yet made exact, ascending; most are never needed, so
+        // the largest is found by a scan rather than a sort)
+        while let Some(i) = largest(&self.totals, &pending) {
+            let r = pending[i];
+            if let Some((b, g)) = best {
+                let t = self.totals[r];
+                if !(t > g || (t == g && r < b)) {
+                    break;
+                }
+            }
+            pending.swap_remove(i);
+            let t = self.exact_row(ctx, &active, r, n, fixed);
+            if best.is_none_or(|(b, g)| t > g || (t == g && r < b)) {
+                best = Some((r, t));
+            }
+        }
+        self.pending = pending;
+        let totals = &self.totals;
         let evaluation = record.then(|| Evaluation {
             critics: active.iter().map(|&k| self.critics[k].0.name()).collect(),
             weights: active.iter().map(|&k| self.critics[k].1).collect(),
@@ -364,4 +406,147 @@ impl Evaluator {
             threatened,
         }
     }
+    /// Whether column `a` (of `n` candidates) holds an admissible entry that is a bound, not
+    /// exact ([`Critic::score_bounds`]).
+    fn loose_column(&self, a: usize, n: usize) -> bool {
+        (self.admissible.iter()).any(|&c| self.loose(a, a * n + c))
+    }
+
+    /// Whether entry `i` of the table, in column `a`, is a bound (its value and upper bound
+    /// differ, in a column of bounds).
+    fn loose(&self, a: usize, i: usize) -> bool {
+        self.loose_cols[a]
+            && matches!(self.table[i], Score::Value(v) if v.to_bits() != self.upper[i].to_bits())
+    }
+
+    /// Column `a`'s min–max scale, as [`Evaluator::normalize_exact`] would find it from the
+    /// exact values, when the bounds settle it: its smallest value is the smallest lower bound
+    /// (when the admissible candidates are the critic's own), and the span and the spread come
+    /// out the same from the largest lower and the largest upper bound. `None` otherwise.
+    fn scale_from_bounds(&self, a: usize, n: usize, floor: f64) -> Option<Scale> {
+        let col = &self.table[a * n..(a + 1) * n];
+        let own = col.iter().filter(|s| s.value().is_some()).count();
+        if own != self.admissible.len() {
+            return None;
+        }
+        let (mut lo, mut h0, mut h1) = (f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
+        for &c in &self.admissible {
+            let x = col[c].value().unwrap_or(0.0);
+            lo = lo.min(x);
+            h0 = h0.max(x);
+            h1 = h1.max(self.upper[a * n + c]);
+        }
+        // (the exact largest lies in [h0, h1]; span and spread are monotone in it there when
+        // it keeps its sign)
+        let span = |h: f64| (h - lo).max(floor);
+        let spread = |h: f64| span(h) > 1e-12 * (1.0 + h.abs());
+        let settled = span(h0).to_bits() == span(h1).to_bits()
+            && spread(h0) == spread(h1)
+            && !(h0 < 0.0 && h1 > 0.0);
+        settled.then(|| spread(h0).then_some((lo, span(h0))))
+    }
+
+    /// Makes every admissible entry of column `a` (critic `k`) exact ([`Critic::rescore`]).
+    fn exact_column(&mut self, ctx: &LocalContext<'_>, a: usize, k: usize, n: usize) {
+        for i in 0..self.admissible.len() {
+            let c = self.admissible[i];
+            if self.loose(a, a * n + c) {
+                let col = &mut self.table[a * n..(a + 1) * n];
+                self.critics[k].0.rescore(ctx, c, col);
+                self.upper[a * n + c] = col[c].value().unwrap_or(f64::NAN);
+            }
+        }
+    }
+
+    /// Admissible row `r`'s exact total: its bounds made exact ([`Critic::rescore`]) and
+    /// normalized with their columns' scales, then summed as the columns are.
+    fn exact_row(
+        &mut self,
+        ctx: &LocalContext<'_>,
+        active: &[usize],
+        r: usize,
+        n: usize,
+        fixed: Option<&[Scale]>,
+    ) -> f64 {
+        let (na, c) = (self.admissible.len(), self.admissible[r]);
+        let mut t = -0.0;
+        for (a, &k) in active.iter().enumerate() {
+            if self.loose(a, a * n + c) {
+                let col = &mut self.table[a * n..(a + 1) * n];
+                self.critics[k].0.rescore(ctx, c, col);
+                let x = col[c].value().unwrap_or(0.0);
+                self.upper[a * n + c] = x;
+                let scale = fixed.map_or(self.scales[a], |sc| sc[a]);
+                self.norm[a * na + r] = normalized(scale, x);
+            }
+            t += self.critics[k].1 * self.norm[a * na + r];
+        }
+        self.totals[r] = t;
+        t
+    }
+
+    /// Column `a`'s normalized values over the admissible candidates from its exact values (the
+    /// given scales, or the column's own, pushed onto `scales`).
+    fn normalize_exact(&mut self, a: usize, n: usize, floor: f64, fixed: Option<&[Scale]>) {
+        let na = self.admissible.len();
+        let col = &self.table[a * n..(a + 1) * n];
+        let out = &mut self.norm[a * na..(a + 1) * na];
+        // the raw values first, normalized in place (one pass over the scores, not two)
+        for (o, &c) in out.iter_mut().zip(&self.admissible) {
+            *o = col[c].value().unwrap_or(0.0);
+        }
+        if let Some(sc) = fixed {
+            for o in out.iter_mut() {
+                *o = sc[a].map_or(0.0, |(off, div)| (*o - off) / div);
+            }
+            return;
+        }
+        match self.normalization {
+            Normalization::MinMax => {
+                let (lo, hi) = out
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &x| {
+                        (l.min(x), h.max(x))
+                    });
+                let span = (hi - lo).max(floor);
+                let spread = span > 1e-12 * (1.0 + hi.abs());
+                for o in out.iter_mut() {
+                    *o = if spread { (*o - lo) / span } else { 0.0 };
+                }
+                self.scales.push(spread.then_some((lo, span)));
+            }
+            Normalization::SumToOne => {
+                let s: f64 = out.iter().sum();
+                for o in out.iter_mut() {
+                    *o = if s.abs() > 1e-300 { *o / s } else { 0.0 };
+                }
+                self.scales.push((s.abs() > 1e-300).then_some((0.0, s)));
+            }
+            Normalization::None => {
+                self.scales.push(Some((0.0, 1.0)));
+            }
+        }
+    }
+}
+
+/// The position in `rows` of the row with the largest total (the lowest row among equals), if
+/// any.
+fn largest(totals: &[f64], rows: &[usize]) -> Option<usize> {
+    let mut best: Option<usize> = None;
+    for (i, &r) in rows.iter().enumerate() {
+        let better = best.is_none_or(|j| {
+            let (t, u) = (totals[r], totals[rows[j]]);
+            t > u || (t == u && r < rows[j])
+        });
+        if better {
+            best = Some(i);
+        }
+    }
+    best
+}
+
+/// `x` normalized with `scale`: `(x − offset) / divisor`, 0 without one.
+#[inline]
+fn normalized(scale: Scale, x: f64) -> f64 {
+    scale.map_or(0.0, |(off, div)| (x - off) / div)
 }

@@ -171,6 +171,8 @@ pub struct ClearanceCritic {
     /// After [`Critic::score`]: whether no rollout of the cycle was free of contact over the
     /// horizon (and the extension) — the robot is threatened whatever it does in the window.
     threatened: Flag,
+    /// Whether the last prepare was [`Critic::prepare_refined`] (the column's scale is given).
+    refined: bool,
 }
 
 impl ClearanceCritic {
@@ -211,6 +213,7 @@ impl ClearanceCritic {
             growth_mps: 0.0,
             escape: false,
             threatened: Flag::default(),
+            refined: false,
         }
     }
 
@@ -309,11 +312,13 @@ impl Critic for ClearanceCritic {
     /// inside the window's, so the terms left out are beyond the cap and change no verdict or
     /// value); only the extension and the discs' order follow the new rollouts.
     fn prepare_refined(&mut self, ctx: &LocalContext<'_>) {
+        self.refined = true;
         let ke = self.extra_poses(ctx.rollouts.dt_s());
         self.order_for(ctx, ke);
     }
 
     fn prepare(&mut self, ctx: &LocalContext<'_>) {
+        self.refined = false;
         let cap = self.cap_eff(ctx);
         let r = ctx.limits.radius_m;
         let x0 = ctx.state.position();
@@ -400,6 +405,46 @@ impl Critic for ClearanceCritic {
     }
 
     fn score(&self, ctx: &LocalContext<'_>, out: &mut [Score]) {
+        self.score_in(ctx, out, Mode::Exact);
+    }
+
+    /// Each rollout's minimum clipped at the smallest value of the admissible rollouts before it
+    /// (a clip at or above the column's smallest value: the rollouts' smallest lower bound is the
+    /// exact smallest value, and `lower_gaps` leaves out the terms that cannot come below the
+    /// clip); `upper` from the static minimum and the terms computed. Verdicts exact; with tiers,
+    /// no clip before a rollout free of contact (so when none is, and the tiers keep some, every
+    /// value is exact). Only where the column's largest value does not count: with the scale
+    /// given (a refined stage), or a span floor at least the cap (the span is the floor, as the
+    /// values lie in `[0, cap]`); elsewhere every value exact, as `score`.
+    fn score_bounds(&self, ctx: &LocalContext<'_>, out: &mut [Score], upper: &mut [f64]) -> bool {
+        if !(self.refined || self.span_floor_m >= self.cap_m) {
+            self.score(ctx, out);
+            return false;
+        }
+        self.score_in(ctx, out, Mode::Bounded(upper));
+        true
+    }
+
+    fn rescore(&self, ctx: &LocalContext<'_>, c: usize, out: &mut [Score]) {
+        self.score_in(ctx, out, Mode::One(c));
+    }
+}
+
+/// How [`ClearanceCritic::score_in`] scores.
+enum Mode<'a> {
+    /// Every rollout, exactly.
+    Exact,
+    /// Every rollout, each value clipped at the running minimum ([`Critic::score_bounds`]),
+    /// upper bounds into the slice.
+    Bounded(&'a mut [f64]),
+    /// One admissible rollout exactly, after `Bounded` on the same context (its discs and
+    /// rectangles per group are that call's).
+    One(usize),
+}
+
+impl ClearanceCritic {
+    /// [`Critic::score`] in `mode`.
+    fn score_in(&self, ctx: &LocalContext<'_>, out: &mut [Score], mut mode: Mode<'_>) {
         let map = ctx.map;
         let res = map.resolution_m();
         let (wm, hm) = map.size_m();
@@ -446,8 +491,14 @@ impl Critic for ClearanceCritic {
             group_rel.resize_with(groups, Vec::new);
             group_sq.resize_with(groups, Vec::new);
         }
-        group_done.clear();
-        group_done.resize(groups, false);
+        let one = match mode {
+            Mode::One(c) => Some(c),
+            _ => None,
+        };
+        if one.is_none() {
+            group_done.clear();
+            group_done.resize(groups, false);
+        }
         let gp = GapParams {
             robot_step_m: 0.0,
             floor_m: lt_max(margin, HIT_GAP_M),
@@ -457,11 +508,19 @@ impl Critic for ClearanceCritic {
             stop_below_m: f64::NEG_INFINITY,
             gap_min_m: f64::INFINITY,
         };
-        // whether some rollout so far is free of contact
-        let mut any_free = false;
+        // whether some rollout so far is free of contact (one rollout alone: an admissible one
+        // of a cycle that has one, `Mode::One`)
+        let mut any_free = one.is_some();
         // per rollout (tiered only): first contact time (∞ if none) and minimum gap
-        tiers.clear();
-        for (c, out_c) in out.iter_mut().enumerate() {
+        if one.is_none() {
+            tiers.clear();
+        }
+        // (bounded) the smallest value of the admissible rollouts so far, the clip
+        let mut clip = f64::INFINITY;
+        let cands = one.map_or(0..out.len(), |c| c..c + 1);
+        let tiered = self.tiered && one.is_none();
+        for c in cands {
+            let out_c = &mut out[c];
             // the poses k ≥ 1 and the extension's, one path (a formula: the poses are computed
             // where they are read)
             let path = self.ext.path(ro, c);
@@ -650,23 +709,29 @@ impl Critic for ClearanceCritic {
             // without tiers (any contact within Δt), and with tiers once some rollout is free
             // of contact (then no tier is kept)
             let early = self.full_horizon && (!self.tiered || any_free);
+            // (tiers read the exact minimum of every rollout until one is free of contact)
+            let clip_now = if self.tiered && !any_free {
+                f64::INFINITY
+            } else {
+                clip
+            };
             // (the static minimum, known from writing the gaps: no scan that stops, whose
             // compare-and-branch per pose cost more)
             if early && smin < margin {
                 *out_c = Score::Illegal("collision");
-                if self.tiered {
+                if tiered {
                     tiers.push((0.0, 0.0, 0.0));
                 }
                 continue;
             }
             let stop = GapParams {
                 stop_below_m: if early { margin } else { f64::NEG_INFINITY },
-                gap_min_m: if kk > k0 { lt_min(smin, cap) } else { smin },
+                gap_min_m: lt_min(if kk > k0 { lt_min(smin, cap) } else { smin }, clip_now),
                 ..step
             };
             let Some(low) = lower_gaps(gap, &path, &self.discs, &group_rel[g], &stop, scratch) else {
                 *out_c = Score::Illegal("collision");
-                if self.tiered {
+                if tiered {
                     tiers.push((0.0, 0.0, 0.0)); // a contact (finite): no tier is kept
                 }
                 continue;
@@ -694,7 +759,7 @@ impl Critic for ClearanceCritic {
             };
             let contact = first.map_or(f64::INFINITY, |k| (k + 1) as f64 * dt);
             let illegal = first.is_some() && contact <= commit_s + 1e-9;
-            if self.tiered {
+            if tiered {
                 // the minimum over the whole horizon: min(best, the rest) = min(cap, low)
                 let deep = lt_min(cap, low);
                 let hit = if low <= HIT_GAP_M {
@@ -712,6 +777,20 @@ impl Critic for ClearanceCritic {
             } else {
                 Score::Value(best.min(self.cap_m))
             };
+            if let (Mode::Bounded(up), Score::Value(v)) = (&mut mode, *out_c) {
+                // exact below the clip or up to a contact (below the margin: below any clip's
+                // pruning); else at least the clip and at most the static minimum and every
+                // term computed
+                up[c] = if low < clip_now || first.is_some() {
+                    v
+                } else {
+                    lt_min(lt_min(cap, smin), scratch.upper_m()).min(self.cap_m)
+                };
+                clip = lt_min(clip, v);
+            }
+        }
+        if one.is_some() {
+            return;
         }
         self.threatened
             .0
@@ -719,6 +798,14 @@ impl Critic for ClearanceCritic {
         if self.tiered {
             let brake_s = ctx.state.v_mps.max(0.0) / ctx.limits.max_accel_mps2 + dt;
             keep_latest_tier(out, tiers, brake_s, self.tier_tolerance_s, self.cap_m);
+            if let (Mode::Bounded(up), false) = (&mut mode, any_free) {
+                // the tiers' values (exact: no clip before a free rollout)
+                for (u, s) in up.iter_mut().zip(out.iter()) {
+                    if let Score::Value(v) = *s {
+                        *u = v;
+                    }
+                }
+            }
         }
     }
 }

@@ -116,6 +116,25 @@ pub trait Critic: Send + Sync {
     /// Scores every candidate of `ctx.rollouts` into `out` (one entry per candidate): every
     /// entry must be written (the evaluator reuses its table without clearing it).
     fn score(&self, ctx: &LocalContext<'_>, out: &mut [Score]);
+    /// [`Critic::score`] with bounds where an exact value costs more than the evaluator may
+    /// need; returns whether it gave any (default: `score`, every entry exact, `false`). Each
+    /// entry of `out` is then [`Score::Illegal`] exactly as `score` would give it, or
+    /// `Value(lo)` with `lo ≤` the exact value `≤ upper[c]` (exact when the two are the same
+    /// bits), and the smallest `lo` over the entries not illegal is their exact smallest value
+    /// (what min–max normalization reads); [`Critic::threatened`] is exact. The evaluator asks
+    /// [`Critic::rescore`] for the entries it needs exactly.
+    fn score_bounds(&self, ctx: &LocalContext<'_>, out: &mut [Score], upper: &mut [f64]) -> bool {
+        let _ = upper;
+        self.score(ctx, out);
+        false
+    }
+    /// After [`Critic::score_bounds`] into `out` on the same context: rewrites `out[c]`, an
+    /// entry not illegal, with its exact value (as [`Critic::score`] gives it). Default: scores
+    /// the whole column again.
+    fn rescore(&self, ctx: &LocalContext<'_>, c: usize, out: &mut [Score]) {
+        let _ = c;
+        self.score(ctx, out);
+    }
     /// Whether the critic must run even at weight 0 because it rejects candidates (a gate).
     fn is_gate(&self) -> bool {
         false

@@ -239,6 +239,19 @@ pub struct Scratch {
     /// The disc and pose of the smallest term of the last call: the previous rollout's
     /// nearest approach, a close neighbour of this one's, tried first for the bound.
     seed: Option<(usize, usize)>,
+    /// After a call that returned a minimum: an upper bound on the smallest of its discs' terms
+    /// (∞ if it found none), from terms it computed ([`Scratch::upper_m`]).
+    upper: f64,
+}
+
+impl Scratch {
+    /// After [`lower_gaps`] returned a minimum: an upper bound on the smallest term of its discs
+    /// (each the value of an actual term or above one, ∞ if none was computed), whatever
+    /// [`GapParams::gap_min_m`] was: with the static gaps' minimum, a bound on the rollout's
+    /// exact smallest gap when the call's own answer was clipped by a lower `gap_min_m`.
+    pub fn upper_m(&self) -> f64 {
+        self.upper
+    }
 }
 
 /// What [`lower_gaps`] needs besides the poses and the gaps.
@@ -258,7 +271,9 @@ pub struct GapParams {
     /// only whether some pose is below it (see [`lower_gaps`]).
     pub stop_below_m: f64,
     /// The smallest of the gaps on entry ([`min_of`] of them), m: the caller's, known while it
-    /// wrote them.
+    /// wrote them — or any value below it: the answer is then the smaller of this and the exact
+    /// smallest gap (terms that cannot come below it are left out too), a cheaper answer for a
+    /// caller that needs the exact value only below a clip.
     pub gap_min_m: f64,
 }
 
@@ -278,7 +293,8 @@ impl GapParams {
 /// Returns `None`, with `gap` unfinished, if it stopped because a term is below
 /// [`GapParams::stop_below_m`] (so some pose's gap is); otherwise the smallest gap after
 /// lowering (the value of [`min_of`] of `gap`, from [`GapParams::gap_min_m`] and the terms
-/// written).
+/// written; with a `gap_min_m` below the entry's smallest gap, the smaller of it and that
+/// value). [`Scratch::upper_m`] then bounds the discs' smallest term from above.
 pub fn lower_gaps(
     gap: &mut [f64],
     path: &PathForm<'_>,
@@ -288,6 +304,7 @@ pub fn lower_gaps(
     scratch: &mut Scratch,
 ) -> Option<f64> {
     let Some(&first) = rel.first() else {
+        scratch.upper = f64::INFINITY;
         return Some(p.gap_min_m);
     };
     let kk = gap.len();
@@ -311,7 +328,10 @@ pub fn lower_gaps(
         dmin,
         bmax,
         seed,
+        upper,
     } = scratch;
+    // an upper bound on the smallest term: actual terms (or bounds above them) only
+    let mut up = f64::INFINITY;
     if let Some((j, k)) = *seed
         && j < discs.reach_m.len()
         && k < kk
@@ -320,10 +340,9 @@ pub fn lower_gaps(
         let (ox, oy) = discs.path(j);
         let [x, y] = path.at(k);
         let (dx, dy) = (x - ox[k], y - oy[k]);
-        u = lt_min(
-            u,
-            (dx * dx + dy * dy).sqrt() - discs.reach_m[j] - p.growth(k),
-        );
+        let term = (dx * dx + dy * dy).sqrt() - discs.reach_m[j] - p.growth(k);
+        u = lt_min(u, term);
+        up = term;
     }
     let mut nearest = (f64::INFINITY, None);
     // (one compare of what they were built for, where the blocks' count and last end took
@@ -424,6 +443,7 @@ pub fn lower_gaps(
             return None;
         }
         u = lt_min(u, at_mid);
+        up = lt_min(up, at_mid);
     }
     // pass 2: the poses of the blocks whose bound does not clear `t`
     let stops = p.stop_below_m > f64::NEG_INFINITY;
@@ -526,6 +546,7 @@ pub fn lower_gaps(
             return None;
         }
         u = lt_min(u, bound);
+        up = lt_min(up, bound);
         if bound < nearest.0 {
             nearest = (bound, Some((j, low_at)));
         }
@@ -563,6 +584,7 @@ pub fn lower_gaps(
             }
         }
     }
+    *upper = up;
     Some(low_all)
 }
 
@@ -767,6 +789,7 @@ mod tests {
             let stat: Vec<f64> = (0..kk).map(|_| rng.random_range(-0.1..cap)).collect();
             // every term, no pruning
             let mut full = stat.clone();
+            let mut terms_min = f64::INFINITY;
             for j in 0..n {
                 for k in 0..kk {
                     let (dx, dy) = (px[k] - discs.x_m[j * kk + k], py[k] - discs.y_m[j * kk + k]);
@@ -774,6 +797,7 @@ mod tests {
                         - discs.reach_m[j]
                         - growth * (k + 1) as f64 * 0.1;
                     full[k] = lt_min(full[k], g);
+                    terms_min = lt_min(terms_min, g);
                 }
             }
             let bb = px.iter().zip(&py).fold(
@@ -804,6 +828,21 @@ mod tests {
                 verdict(&full, margin, hit),
                 "trial {trial}"
             );
+            assert!(scratch.upper_m() >= terms_min, "trial {trial}");
+            // clipped below the static minimum: the smaller of the clip and the exact minimum,
+            // the same contact and touch, and still an upper bound on the discs' terms
+            let clip = rng.random_range(0.0..cap);
+            let mut gap = stat.clone();
+            let clipped = GapParams {
+                gap_min_m: lt_min(clip, min_of(&stat)),
+                ..p
+            };
+            let low = lower_gaps(&mut gap, &path, &discs, &rel, &clipped, &mut scratch);
+            assert_eq!(low, Some(lt_min(clip, min_of(&full))), "trial {trial}");
+            let (_, contact, touch) = verdict(&full, margin, hit);
+            assert_eq!(verdict(&gap, margin, hit).1, contact, "trial {trial}");
+            assert_eq!(verdict(&gap, margin, hit).2, touch, "trial {trial}");
+            assert!(scratch.upper_m() >= terms_min, "trial {trial}");
             // stopping early: only when some pose is in contact
             let mut gap = stat.clone();
             let stop = GapParams {
