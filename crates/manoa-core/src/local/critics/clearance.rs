@@ -59,6 +59,12 @@ pub const BOUNDS_RECTS: usize = 8;
 /// Poses per block of the bounded sum ([`BOUNDS_RECTS`]): each block reads the rectangles near it.
 const BOUND_BLOCK: usize = 8;
 
+/// In a refined stage ([`Critic::prepare_refined`]: the column's scale is given, its minimum is
+/// not needed) the bounded scores' clip stays this far below the smallest value so far, m: fewer
+/// terms computed, the upper bounds still near (any clip gives the same verdicts and valid
+/// bounds; measured on the prioritized circle swap, 0.02 did best of 0, 0.004, 0.01, 0.05, 0.15).
+const REFINED_CLIP_DROP_M: f64 = 0.02;
+
 /// A flag a critic sets while scoring (`score` takes `&self`).
 #[derive(Debug, Default)]
 struct Flag(AtomicBool);
@@ -511,15 +517,23 @@ impl ClearanceCritic {
         // whether some rollout so far is free of contact (one rollout alone: an admissible one
         // of a cycle that has one, `Mode::One`)
         let mut any_free = one.is_some();
-        // per rollout (tiered only): first contact time (∞ if none) and minimum gap
-        if one.is_none() {
-            tiers.clear();
-        }
-        // (bounded) the smallest value of the admissible rollouts so far, the clip
-        let mut clip = f64::INFINITY;
-        let cands = one.map_or(0..out.len(), |c| c..c + 1);
+        // per rollout (tiered only): first contact time (∞ if none) and minimum gap (a contact
+        // found early: zeros)
         let tiered = self.tiered && one.is_none();
-        for c in cands {
+        if tiered {
+            tiers.clear();
+            tiers.resize(out.len(), (0.0, 0.0, 0.0));
+        }
+        // (bounded) the smallest value of the admissible rollouts so far, the clip; bounded, the
+        // rollouts go last first (the values do not depend on the order, only how soon the clip
+        // falls: fewer rollouts came below it so than in order, the window's last rows being
+        // its fastest)
+        let mut clip = f64::INFINITY;
+        let n = out.len();
+        let rev = matches!(mode, Mode::Bounded(_));
+        let cands = one.map_or(0..n, |c| c..c + 1);
+        for i in cands {
+            let c = if rev { n - 1 - i } else { i };
             let out_c = &mut out[c];
             // the poses k ≥ 1 and the extension's, one path (a formula: the poses are computed
             // where they are read)
@@ -719,9 +733,6 @@ impl ClearanceCritic {
             // compare-and-branch per pose cost more)
             if early && smin < margin {
                 *out_c = Score::Illegal("collision");
-                if tiered {
-                    tiers.push((0.0, 0.0, 0.0));
-                }
                 continue;
             }
             let stop = GapParams {
@@ -731,9 +742,6 @@ impl ClearanceCritic {
             };
             let Some(low) = lower_gaps(gap, &path, &self.discs, &group_rel[g], &stop, scratch) else {
                 *out_c = Score::Illegal("collision");
-                if tiered {
-                    tiers.push((0.0, 0.0, 0.0)); // a contact (finite): no tier is kept
-                }
                 continue;
             };
             // the first contact ends the scan (Fox et al.: can the robot stop before it?)
@@ -769,7 +777,7 @@ impl ClearanceCritic {
                 } else {
                     f64::INFINITY
                 };
-                tiers.push((contact, hit, deep));
+                tiers[c] = (contact, hit, deep);
             }
             any_free |= contact.is_infinite();
             *out_c = if illegal {
@@ -786,7 +794,8 @@ impl ClearanceCritic {
                 } else {
                     lt_min(lt_min(cap, smin), scratch.upper_m()).min(self.cap_m)
                 };
-                clip = lt_min(clip, v);
+                let drop = if self.refined { REFINED_CLIP_DROP_M } else { 0.0 };
+                clip = lt_min(clip, v - drop);
             }
         }
         if one.is_some() {
