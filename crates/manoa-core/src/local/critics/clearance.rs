@@ -431,8 +431,12 @@ impl Critic for ClearanceCritic {
         true
     }
 
+    /// (When the bounded scores found no rollout free of contact, every value of theirs is
+    /// exact, the tiers' included: nothing to do.)
     fn rescore(&self, ctx: &LocalContext<'_>, c: usize, out: &mut [Score]) {
-        self.score_in(ctx, out, Mode::One(c));
+        if !self.threatened() {
+            self.score_in(ctx, out, Mode::One(c));
+        }
     }
 }
 
