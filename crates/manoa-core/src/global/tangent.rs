@@ -1020,6 +1020,25 @@ mod tests {
     /// Random map `m` (20–26 × 18–22 cells of 0.1 m, blocked with a density up to
     /// `0.05 + max_extra`) and a clearance in cells: half the maps at clearances where corners
     /// can touch (gaps exactly 2d wide).
+    /// Random ends on `map` (0.1 m cells) keeping `d` (cells), with the points drawn (grid units);
+    /// `None` where the request is refused (an end too near a wall).
+    fn random_ends(
+        next: &mut impl FnMut() -> f64,
+        map: &GridMap,
+        d: f64,
+    ) -> Option<(Endpoints, Point, Point)> {
+        let (w, h) = (map.width() as f64, map.height() as f64);
+        let s = (w * next(), h * next());
+        let g = (w * next(), h * next());
+        let req = crate::global::PlanRequest::new(
+            (s.0 * 0.1, s.1 * 0.1),
+            (g.0 * 0.1, g.1 * 0.1),
+            d * 0.1,
+        );
+        let ends = crate::global::endpoints::validate_request(map, &req).ok()?;
+        Some((ends, s, g))
+    }
+
     fn random_case(next: &mut impl FnMut() -> f64, m: usize, max_extra: f64) -> (GridMap, f64) {
         let (w, h) = (20 + m % 7, 18 + m % 5);
         let density = 0.05 + max_extra * next();
@@ -1079,7 +1098,6 @@ mod tests {
         let (mut dead_n, mut live_n, mut compared) = (0, 0, 0);
         for m in 0..30 {
             let (map, d) = random_case(&mut next, m, 0.3);
-            let (w, h) = (map.width(), map.height());
             let r = d * (1.0 + 1e-12);
             let dead = dead_corners(&map, r, d, None);
             let mesh = map.rect_mesh();
@@ -1104,14 +1122,7 @@ mod tests {
             }
             // the same answers with the dead corners left out
             for _ in 0..40 {
-                let p = |next: &mut dyn FnMut() -> f64| (w as f64 * next(), h as f64 * next());
-                let (s, g) = (p(&mut next), p(&mut next));
-                let req = crate::global::PlanRequest::new(
-                    (s.0 * 0.1, s.1 * 0.1),
-                    (g.0 * 0.1, g.1 * 0.1),
-                    d * 0.1,
-                );
-                let Ok(ends) = crate::global::endpoints::validate_request(&map, &req) else {
+                let Some((ends, s, g)) = random_ends(&mut next, &map, d) else {
                     continue;
                 };
                 let with = tangent_search(&map, &ends, f64::INFINITY, 0.009, Dead::Keep);
@@ -1138,16 +1149,8 @@ mod tests {
         let (mut same, mut kept, mut refused) = (0, 0, 0);
         for m in 0..30 {
             let (map, d) = random_case(&mut next, m, 0.3);
-            let (w, h) = (map.width(), map.height());
             for _ in 0..50 {
-                let p = |next: &mut dyn FnMut() -> f64| (w as f64 * next(), h as f64 * next());
-                let (s, g) = (p(&mut next), p(&mut next));
-                let req = crate::global::PlanRequest::new(
-                    (s.0 * 0.1, s.1 * 0.1),
-                    (g.0 * 0.1, g.1 * 0.1),
-                    d * 0.1,
-                );
-                let Ok(ends) = crate::global::endpoints::validate_request(&map, &req) else {
+                let Some((ends, s, g)) = random_ends(&mut next, &map, d) else {
                     continue;
                 };
                 let at_d = tangent_search(&map, &ends, f64::INFINITY, 0.009, Dead::Skip);
