@@ -133,7 +133,9 @@ const SAGITTA_M: f64 = 0.0009;
 /// of the straight-line distance (plus `2d`), before any other planner runs: most shortest
 /// paths on real maps are within 10 % of it (Nav2's warehouse at 0.2 m: 1.00–1.15, `astar`'s
 /// paths 1.03–1.23). A search bounded by `L` that finds a path has found the shortest, since
-/// every path no longer than `L` bends only round corners inside that ellipse.
+/// every path no longer than `L` bends only round corners inside that ellipse. (Session 19's
+/// second ellipse, 1.4, is gone: where 1.1 fails, `astar`'s path is cheap beside the search and
+/// bounds it more tightly for most detours.)
 const ELLIPSE_FACTORS: [f64; 1] = [1.1];
 
 /// The relative amount by which the lower-bound search of [`Optimal::with_clearance`] keeps
@@ -143,7 +145,7 @@ const THINNER: f64 = 1e-9;
 
 impl Optimal {
     /// Clearance `d > 0`: the tangent visibility graph ([`super::tangent`]), first inside the
-    /// ellipses of [`ELLIPSE_FACTORS`]; when neither holds a path, bounded by `astar`'s path at
+    /// ellipses of [`ELLIPSE_FACTORS`]; when none holds a path, bounded by `astar`'s path at
     /// the same clearance. The status is `astar`'s: it runs unless the components of its
     /// clearance space surely join the ends, and when it has no path the plan is `NoPath`. The
     /// plan's length is the exact length of the arcs and segments; its path gives each arc as
@@ -154,10 +156,13 @@ impl Optimal {
     ///
     /// The tangent graph cannot pass a gap exactly `2d` wide between a corner's circle and
     /// another blocked square (a passage exactly as wide as the robot, possible only when
-    /// `(2d)²` is a whole number of squared cells, see [`corners_may_touch`]). Where such a gap
-    /// lies in the answer's ellipse ([`touching_gap`]), a second search keeping `d·(1 − THINNER)`
-    /// passes every such gap and bounds the optimum from below: when it is no shorter, the
-    /// answer is certified exact. Where it is shorter, and whenever the answer is not exact,
+    /// `(2d)²` is a whole number of squared cells, see [`corners_may_touch`]). Where such gaps can
+    /// exist, every search keeps `d·(1 − THINNER)`, which passes them and bounds the optimum from
+    /// below, and its answer's corners are followed again at `d` ([`tangent_at`]): where that
+    /// path keeps `d` and is no longer (within rounding), it is the exact answer. Elsewhere the
+    /// search at `d` runs, bounded by `astar`'s path, and its answer is certified exact when no
+    /// gap lies in its ellipse ([`touching_gap`]) or the thinner optimum is no shorter. Where
+    /// it is shorter, and whenever the answer is not exact,
     /// `astar` and `theta` at the same clearance run as well (`theta` with its bends slid where
     /// gaps may touch): when the tangent graph's answer is not shorter than the better of the
     /// two — or there is none — the plan is that path, not exact. So `optimal` is never longer
