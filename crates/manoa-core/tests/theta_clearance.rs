@@ -3,7 +3,7 @@
 //! clearance, are never shorter than the exact optimum, and a corridor the dual cannot pass
 //! (one clear centre wide) is still planned (the fallback over cell centres).
 
-use manoa_core::global::{GlobalPlanner, Optimal, PlanRequest, PlanStatus, ThetaStar};
+use manoa_core::global::{AStar, GlobalPlanner, Optimal, PlanRequest, PlanStatus, ThetaStar};
 use manoa_core::{GridMap, rng_from_seed};
 
 mod planner_common;
@@ -12,7 +12,7 @@ use planner_common::{queries, random_map};
 #[test]
 fn paths_keep_the_clearance_and_are_no_shorter_than_the_optimum() {
     let mut rng = rng_from_seed(5);
-    let (mut compared, mut jump_sum) = (0, 0.0);
+    let (mut compared, mut jump_sum, mut above_astar) = (0, 0.0, 0);
     for seed in 0..40u64 {
         let (w, h) = (10 + (seed as usize * 7) % 40, 9 + (seed as usize * 11) % 35);
         let map = random_map(seed, w, h, [0.02, 0.05, 0.1, 0.15][seed as usize % 4]);
@@ -60,7 +60,19 @@ fn paths_keep_the_clearance_and_are_no_shorter_than_the_optimum() {
                 "seed {seed} query {q} (slid)"
             );
             // the jump search on the dual (these maps are below its default size): clear,
-            // where asked, never below the optimum
+            // where asked, never below the optimum, and (`astar_guard`, on by default there)
+            // never longer than `astar`; both ways instead (no guard): clear too
+            let a = AStar.plan(&map, &req, &mut rng_from_seed(0)).unwrap();
+            let both = ThetaStar {
+                jump_min_cells: 0,
+                astar_guard: false,
+                ..ThetaStar::default()
+            };
+            let t4 = both.plan(&map, &req, &mut rng_from_seed(0)).unwrap();
+            assert!(
+                t4.path.is_valid(&map, c_m),
+                "seed {seed} query {q} (both ways)"
+            );
             let jump = ThetaStar {
                 jump_min_cells: 0,
                 ..ThetaStar::default()
@@ -74,12 +86,21 @@ fn paths_keep_the_clearance_and_are_no_shorter_than_the_optimum() {
                 t3.length_m >= o.length_m * (1.0 - 1e-9),
                 "seed {seed} query {q} (jump)"
             );
+            assert_eq!(a.status, PlanStatus::Ok, "seed {seed} query {q} (astar)");
+            assert!(
+                t3.length_m <= a.length_m * (1.0 + 1e-12),
+                "seed {seed} query {q} (jump): theta {} above astar {}",
+                t3.length_m,
+                a.length_m
+            );
+            above_astar += usize::from(t4.length_m > a.length_m * (1.0 + 1e-12));
             jump_sum += t3.length_m / t.length_m;
             compared += 1;
         }
     }
     println!(
-        "jump over mesh length, mean: {:.4} ({compared} paths)",
+        "jump over mesh length, mean: {:.4} ({compared} paths); both ways without the guard \
+         above astar on {above_astar}",
         jump_sum / compared as f64
     );
     assert!(compared > 100, "{compared} paths compared");

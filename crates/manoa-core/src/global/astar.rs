@@ -5,7 +5,7 @@ use super::search::{Found, Mode, grid_search};
 use super::{Endpoints, GlobalPlanner, Plan, PlanRequest};
 use crate::Rng;
 use crate::error::Error;
-use crate::grid::GridMap;
+use crate::grid::{GridMap, NOT_FREE};
 use crate::path::Path;
 
 /// 8-connected A* on cell centres: steps of cost 1 and √2, a diagonal step needs both
@@ -68,6 +68,9 @@ impl GlobalPlanner for ExactStepsAStar {
     ) -> Result<Plan, Error> {
         if ends.d == 0.0 {
             return AStar.search(map, req, ends, rng);
+        }
+        if !ends_may_join(map, ends)? {
+            return Ok(Plan::no_path(0, 0));
         }
         let found = grid_search(map, ends, Mode::AStar);
         Ok(finish_found(map, found))
@@ -142,12 +145,58 @@ pub(crate) fn astar_surely_reaches(map: &GridMap, ends: &Endpoints) -> Result<bo
         .any(|s| ends0.goal_cells.iter().any(|g| of(s) == of(g))))
 }
 
-/// [`AStar`]'s search: jump points on the map, or with a clearance on its clearance space
-/// (falling back to the exact steps).
-pub(crate) fn astar_search(map: &GridMap, ends: &Endpoints) -> Result<Found, Error> {
+/// Whether a start cell and a goal cell of `ends` share a label of `label` (per cell,
+/// row-major from the bottom, `w` cells a row).
+fn joined(label: &[u32], w: usize, ends: &Endpoints) -> bool {
+    let of = |c: &((usize, usize), f64)| label[c.0.1 * w + c.0.0];
+    ends.start_cells.iter().any(|s| {
+        let l = of(s);
+        l != NOT_FREE && ends.goal_cells.iter().any(|g| of(g) == l)
+    })
+}
+
+/// Whether the ends may be joined: `false` proves, from connected components cached with the
+/// map (clearance 0) or its clearance space, that [`astar_search`] finds no path — and so that
+/// `theta` and `optimal`, whose status is `astar`'s, find none either. Clearance 0: the map's
+/// side-connected free cells ([`GridMap::components`]; a path may not squeeze between blocked
+/// cells meeting at a corner). A clearance: the labels that join at least what the exact steps
+/// join ([`crate::grid::ClearSpace::reach`]). A goal that cannot be reached is then answered at
+/// once instead of after a search of everything the start reaches (on the 1.7 M cells of
+/// warehouse×13 at 0.3 m, 200 ms for `astar` and 470 ms for `theta`, session 21).
+pub(crate) fn ends_may_join(map: &GridMap, ends: &Endpoints) -> Result<bool, Error> {
+    let w = map.width();
     Ok(match clear_space(map, ends)? {
+        None => joined(map.components(), w, ends),
+        Some((space, ends0)) => {
+            joined(space.components(), w, &ends0) || joined(space.reach(map, ends.d), w, ends)
+        }
+    })
+}
+
+/// [`AStar`]'s search: jump points on the map, or with a clearance on its clearance space
+/// (falling back to the exact steps). Where the components cached with the map or the space
+/// prove that no path exists ([`ends_may_join`]), none is searched for; where the clearance
+/// space's components do not join the ends the jump search is skipped (it would find no path)
+/// and the exact steps run at once.
+pub(crate) fn astar_search(map: &GridMap, ends: &Endpoints) -> Result<Found, Error> {
+    let none = Found {
+        points: None,
+        expansions: 0,
+        evaluations: 0,
+    };
+    let w = map.width();
+    Ok(match clear_space(map, ends)? {
+        None if !joined(map.components(), w, ends) => none,
         None => jps_search(map, ends),
-        Some((space, ends0)) => or_exact_steps(map, ends, jps_search(&space.cells, &ends0)),
+        Some((space, ends0)) => {
+            if joined(space.components(), w, &ends0) {
+                or_exact_steps(map, ends, jps_search(&space.cells, &ends0))
+            } else if joined(space.reach(map, ends.d), w, ends) {
+                grid_search(map, ends, Mode::AStar)
+            } else {
+                none
+            }
+        }
     })
 }
 

@@ -5,7 +5,7 @@
 use super::along::along_query;
 use super::anyangle::mesh_search;
 use super::astar::finish;
-use super::astar::{astar_search, astar_surely_reaches};
+use super::astar::{astar_search, astar_surely_reaches, ends_may_join};
 use super::search::Item;
 use super::shortcut::Shortcut;
 use super::tangent::{Dead, TangentFound, tangent_at, tangent_search, touching_gap};
@@ -84,6 +84,11 @@ impl GlobalPlanner for Optimal {
         ends: &Endpoints,
         _rng: &mut Rng,
     ) -> Result<Plan, Error> {
+        // (the status is `astar`'s: a goal the cached components prove unreachable is answered
+        // without a search)
+        if !ends_may_join(map, ends)? {
+            return Ok(Plan::no_path(0, 0));
+        }
         if ends.d == 0.0 && self.mesh {
             let found = along_query(map, ends, self.along_query, mesh_search, |f| {
                 f.points.as_mut()
@@ -290,7 +295,7 @@ impl Optimal {
                 taut_jump: true,
                 taut_mesh: false,
             };
-            if let Ok(t) = theta_clear(map, ends, true, touch, dual) {
+            if let Ok(t) = theta_clear(map, ends, true, true, touch, dual) {
                 (e0, v0) = (e0 + t.expansions, v0 + t.evaluations);
                 if let Some(p) = t.points {
                     let l = len(&p);

@@ -4,7 +4,7 @@
 //! clearance space when a clearance is asked for, or over cell centres (option `centres`).
 
 use super::along::along_query;
-use super::astar::{finish, finish_found};
+use super::astar::{ends_may_join, finish, finish_found};
 use super::search::{Mode, grid_search};
 use super::theta_clear::theta_clear;
 use super::theta_jump::theta_jump;
@@ -32,8 +32,9 @@ use crate::grid::GridMap;
 ///
 /// With a clearance `d > 0` (and `centres == false`): Lazy Theta* over the rectangle mesh of
 /// the clearance space's dual, whose vertices are the cell centres that keep `d` and whose
-/// free cells are squares of four of them (`global::theta_clear`), run from both ends when
-/// `both_ways`; it falls back to cell centres when the dual has no path.
+/// free cells are squares of four of them (`global::theta_clear`): where the dual's jump search
+/// runs, from the start and checked against `astar`'s path (`astar_guard`), elsewhere from both
+/// ends when `both_ways`; it falls back to cell centres when the dual has no path.
 ///
 /// With `centres`, the nodes are cell centres with A*'s neighbours and an exact segment test
 /// per neighbour (the original Theta* on centres; slow on large maps).
@@ -44,8 +45,15 @@ pub struct ThetaStar {
     /// With clearance 0: Lazy Theta* over the rectangle mesh's vertices (default) instead of
     /// Theta* over every grid vertex.
     pub mesh: bool,
-    /// With a clearance: search from the goal to the start as well and keep the shorter path.
+    /// With a clearance: search from the goal to the start as well and keep the shorter path
+    /// (where [`ThetaStar::astar_guard`] does not decide instead).
     pub both_ways: bool,
+    /// With a clearance, where the dual's jump search runs (`jump` and a map of at least
+    /// `jump_min_cells` cells): search from the start, and from the goal too only where that
+    /// path is longer than `astar`'s at the same clearance; where both are, `astar`'s path
+    /// string-pulled. Never longer than `astar`, at about half the cost of `both_ways` on
+    /// Nav2's maps (ours, `docs/paper-notes.md`, "Both ways"). Overrides `both_ways` there.
+    pub astar_guard: bool,
     /// With a clearance: slide the path's bends out to the clearance boundary (shorter by
     /// 0.01–0.6 %; off by default: guides that hug the door posts this tightly brought fewer
     /// robots of a fleet through a doorway, `docs/paper-notes.md`).
@@ -79,6 +87,7 @@ impl Default for ThetaStar {
             centres: false,
             mesh: true,
             both_ways: true,
+            astar_guard: true,
             slide_bends: false,
             taut: true,
             along_query: true,
@@ -114,10 +123,15 @@ pub(crate) struct ZeroSearch {
 }
 
 impl ZeroSearch {
+    /// Whether [`ZeroSearch::run`] runs the jump search on `map`.
+    pub(crate) fn jumps_on(&self, map: &GridMap) -> bool {
+        let cells = map.width() as u64 * map.height() as u64;
+        self.jump_min_cells.is_some_and(|m| cells >= m)
+    }
+
     /// The search on `map` (clearance 0) from `e`.
     pub(crate) fn run(&self, map: &GridMap, e: &Endpoints) -> VertexFound {
-        let cells = map.width() as u64 * map.height() as u64;
-        let jump = self.jump_min_cells.is_some_and(|m| cells >= m);
+        let jump = self.jumps_on(map);
         let mut found = if jump {
             theta_jump(map, e)
         } else {
@@ -145,6 +159,11 @@ impl GlobalPlanner for ThetaStar {
         ends: &Endpoints,
         _rng: &mut Rng,
     ) -> Result<Plan, Error> {
+        // (the status is `astar`'s: a goal the cached components prove unreachable is answered
+        // without a search)
+        if !ends_may_join(map, ends)? {
+            return Ok(Plan::no_path(0, 0));
+        }
         if self.centres || ends.d > 0.0 {
             let found = if self.centres {
                 grid_search(map, ends, Mode::Theta)
@@ -159,7 +178,14 @@ impl GlobalPlanner for ThetaStar {
                             taut_mesh: false,
                             ..self.zero_search()
                         };
-                        theta_clear(m, e, self.both_ways, self.slide_bends, dual)
+                        theta_clear(
+                            m,
+                            e,
+                            self.both_ways,
+                            self.astar_guard,
+                            self.slide_bends,
+                            dual,
+                        )
                     },
                     |r| r.as_mut().ok().and_then(|f| f.points.as_mut()),
                 )?

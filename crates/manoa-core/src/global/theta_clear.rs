@@ -13,6 +13,11 @@
 //! search's choice depends on its direction. On the warehouse×13 map at clearance 0.15 m one
 //! direction alone came out up to 1.9 % above the optimum and longer than `astar` on 2 of 5
 //! queries; the shorter of both ways was below `astar` on all of them (`docs/paper-notes.md`).
+//! That was the mesh search. Where the dual's jump search runs (`astar_guard`, on by default),
+//! one way gave the same lengths on Nav2's maps, within about 1 % elsewhere, so it runs one way
+//! and `astar` after it: the other way only where the path is longer than `astar`'s, and
+//! `astar`'s path string-pulled where both are. Never longer than `astar`, at about two thirds
+//! of both ways' cost.
 //!
 //! Option `slide_bends` (off by default) slides the bends out to the clearance boundary
 //! ([`relax_bends`]): a little shorter, but guides that hug door posts brought fewer robots of a
@@ -28,20 +33,37 @@ use crate::error::Error;
 use crate::geom::{self, Point};
 use crate::grid::GridMap;
 
-/// Theta* from `ends.start` to `ends.goal` keeping the clearance `ends.d > 0` (grid units);
-/// with `both_ways` also from the goal to the start, the shorter path kept; with `slide_bends`
-/// the bends slid out to the clearance boundary ([`relax_bends`]).
+/// Which ways [`theta_clear`] searches the dual.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Ways {
+    /// From the start only.
+    One,
+    /// From both ends, the shorter path kept.
+    Both,
+    /// From the start, and from the goal too only where that path is longer than `astar`'s at
+    /// the same clearance; where both are, `astar`'s path string-pulled (when shorter). Never
+    /// longer than `astar`'s path.
+    Guarded,
+}
+
+/// Theta* from `ends.start` to `ends.goal` keeping the clearance `ends.d > 0` (grid units).
+/// Where `dual_search` runs its jump search on the dual and `astar_guard` holds: from the start,
+/// and from the goal too only where that path is longer than `astar`'s ([`Ways::Guarded`]);
+/// elsewhere with `both_ways` also from the goal to the start, the shorter path kept. With
+/// `slide_bends` the bends slid out to the clearance boundary ([`relax_bends`]).
 pub(crate) fn theta_clear(
     map: &GridMap,
     ends: &Endpoints,
     both_ways: bool,
+    astar_guard: bool,
     slide_bends: bool,
     dual_search: ZeroSearch,
 ) -> Result<Found, Error> {
-    let Some((mut found, joined_at_cell)) = on_dual(map, ends, both_ways, dual_search)? else {
+    let Some(dual) = on_dual(map, ends, (both_ways, astar_guard), dual_search)? else {
         return Ok(grid_search(map, ends, Mode::Theta));
     };
-    if joined_at_cell {
+    let mut found = dual.found;
+    if dual.joined_at_cell && !dual.astar_compared {
         // An end joined the dual through a cell centre (it lies where the dual has no free
         // square: within a clear centre's reach of a wall, e.g. where a gap is exactly `2d`
         // wide) constrains the path to that centre; `astar`'s path, string-pulled, may then be
@@ -70,14 +92,24 @@ pub(crate) fn theta_clear(
     Ok(found)
 }
 
-/// The search on the dual (string-pulled, bends not slid), and whether an end was joined to it
-/// through a cell centre rather than at its own point; `None` when it gives no path (the caller falls back).
+/// What [`on_dual`] found.
+struct OnDual {
+    /// The path (string-pulled, bends not slid) and the work done.
+    found: Found,
+    /// Whether an end was joined to the dual through a cell centre rather than at its own point.
+    joined_at_cell: bool,
+    /// Whether the path was already compared with `astar`'s ([`Ways::Guarded`]).
+    astar_compared: bool,
+}
+
+/// The search on the dual, the ways asked for; `None` when it gives no path (the caller falls
+/// back).
 fn on_dual(
     map: &GridMap,
     ends: &Endpoints,
-    both_ways: bool,
+    (both_ways, astar_guard): (bool, bool),
     dual_search: ZeroSearch,
-) -> Result<Option<(Found, bool)>, Error> {
+) -> Result<Option<OnDual>, Error> {
     let Some((space, _)) = clear_space(map, ends)? else {
         return Ok(None);
     };
@@ -93,42 +125,86 @@ fn on_dual(
     let Ok(dual_ends) = validate_request(dual, &PlanRequest::new(s, g, 0.0)) else {
         return Ok(None);
     };
-    let mut found = dual_search.run(dual, &dual_ends);
-    if both_ways && let Ok(back_ends) = validate_request(dual, &PlanRequest::new(g, s, 0.0)) {
-        let back = dual_search.run(dual, &back_ends);
-        let len = |p: &Option<Vec<Point>>| {
-            p.as_ref()
-                .map_or(f64::INFINITY, |p| geom::polyline_length(p))
+    let ways = if astar_guard && dual_search.jumps_on(dual) {
+        Ways::Guarded
+    } else if both_ways {
+        Ways::Both
+    } else {
+        Ways::One
+    };
+    let (mut expansions, mut evaluations) = (0, 0);
+    // one way's path on the map: string-pulled, checked (the dual's lemma makes the check hold;
+    // a few exact segment tests)
+    let mut way = |from: Point, to: Point, back: bool| -> Option<Vec<Point>> {
+        let e = if back {
+            validate_request(dual, &PlanRequest::new(to, from, 0.0)).ok()?
+        } else {
+            dual_ends.clone()
         };
-        let shorter = len(&back.points) < len(&found.points);
-        found.expansions += back.expansions;
-        found.evaluations += back.evaluations;
-        if shorter {
-            found.points = back.points.map(|mut p| {
-                p.reverse();
-                p
-            });
+        let f = dual_search.run(dual, &e);
+        expansions += f.expansions;
+        evaluations += f.evaluations;
+        let mut inner = f.points?;
+        if back {
+            inner.reverse();
+        }
+        let mut pts: Vec<Point> = Vec::with_capacity(inner.len() + 2);
+        pts.push(ends.start);
+        pts.extend(inner.iter().map(|p| (p.0 + 0.5, p.1 + 0.5)));
+        pts.push(ends.goal);
+        pts.dedup();
+        let pts = simplify_grid(map, &pts, ends.d);
+        geom::polyline_clear(map, &pts, ends.d).then_some(pts)
+    };
+    let len = |p: &Option<Vec<Point>>| {
+        p.as_ref()
+            .map_or(f64::INFINITY, |p| geom::polyline_length(p))
+    };
+    let shorter = |a: Option<Vec<Point>>, b: Option<Vec<Point>>| {
+        if len(&b) < len(&a) { b } else { a }
+    };
+    let mut pts = way(s, g, false);
+    let mut astar_compared = false;
+    match ways {
+        Ways::One => {}
+        Ways::Both => pts = shorter(pts, way(s, g, true)),
+        Ways::Guarded => {
+            // (no path one way: the other, as both ways would; no path either way: the caller's
+            // fallback, as before)
+            let mut back_done = false;
+            if pts.is_none() {
+                pts = way(s, g, true);
+                back_done = true;
+            }
+            if pts.is_some() {
+                let a = astar_search(map, ends)?;
+                let (ae, av) = (a.expansions, a.evaluations);
+                let la = len(&a.points);
+                if len(&pts) > la && !back_done {
+                    pts = shorter(pts, way(s, g, true));
+                }
+                if len(&pts) > la {
+                    let pulled = a.points.map(|q| simplify_grid(map, &q, ends.d));
+                    pts = shorter(pts, pulled);
+                }
+                expansions += ae;
+                evaluations += av;
+                astar_compared = true;
+            }
         }
     }
-    let Some(inner) = found.points else {
+    let Some(pts) = pts else {
         return Ok(None);
     };
-    let mut pts: Vec<Point> = Vec::with_capacity(inner.len() + 2);
-    pts.push(ends.start);
-    pts.extend(inner.iter().map(|p| (p.0 + 0.5, p.1 + 0.5)));
-    pts.push(ends.goal);
-    pts.dedup();
-    let pts = simplify_grid(map, &pts, ends.d);
-    // The dual's lemma makes this hold; checked all the same (a few exact segment tests).
-    if !geom::polyline_clear(map, &pts, ends.d) {
-        return Ok(None);
-    }
-    let found = Found {
-        points: Some(pts),
-        expansions: found.expansions,
-        evaluations: found.evaluations,
-    };
-    Ok(Some((found, s_cell || g_cell)))
+    Ok(Some(OnDual {
+        found: Found {
+            points: Some(pts),
+            expansions,
+            evaluations,
+        },
+        joined_at_cell: s_cell || g_cell,
+        astar_compared,
+    }))
 }
 
 /// At most this many passes of [`relax_bends`].

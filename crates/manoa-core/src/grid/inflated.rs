@@ -69,6 +69,75 @@ pub(crate) fn label_components(map: &GridMap) -> Vec<u32> {
     label
 }
 
+/// Labels over the cells of `map` that join at least what the exact steps at clearance `d`
+/// (grid units) can join: the side-connected components of the cells whose centre may keep
+/// `d` — a free cell whose distance to the nearest blocked centre, less ½, is at least
+/// `d − 1e-9` (a centre's distance to a blocked square is at most that), a superset of the
+/// centres that keep `d` to the last bit — joined across each diagonal step between two such
+/// cells whose cells beside it are both free on the map but neither such a cell (the steps'
+/// no-corner-cutting rule; the step's own segment test is not made). Every step of the exact
+/// search joins two cells of one label: an orthogonal step between clear centres directly, a
+/// diagonal one directly or through a cell beside it. [`NOT_FREE`] for the other cells.
+pub(crate) fn reach_labels(map: &GridMap, d: f64) -> Vec<u32> {
+    let (w, h) = (map.width(), map.height());
+    let field = map.distance_field();
+    let Ok(loose) = GridMap::from_fn(w, h, 1.0, |i, j| {
+        map.is_blocked(i as i64, j as i64) || field.centre_distance(i, j) - 0.5 < d - 1e-9
+    }) else {
+        // (a map that exists has a size that a copy of it has too)
+        return vec![0; w * h];
+    };
+    let mut label = label_components(&loose);
+    let n = label
+        .iter()
+        .filter(|&&l| l != NOT_FREE)
+        .max()
+        .map_or(0, |&m| m as usize + 1);
+    let mut parent: Vec<u32> = (0..n as u32).collect();
+    fn root(parent: &mut [u32], mut a: u32) -> u32 {
+        while parent[a as usize] != a {
+            let up = parent[parent[a as usize] as usize];
+            parent[a as usize] = up;
+            a = up;
+        }
+        a
+    }
+    let mut joined = false;
+    for j in 0..h.saturating_sub(1) {
+        for i in 0..w.saturating_sub(1) {
+            let (a, b) = (label[j * w + i], label[j * w + i + 1]);
+            let (c, e) = (label[(j + 1) * w + i], label[(j + 1) * w + i + 1]);
+            // two diagonal cells of the block, the other two not such cells but free on the map
+            let across = |p: u32, q: u32, x: (usize, usize), y: (usize, usize)| {
+                p != NOT_FREE
+                    && q != NOT_FREE
+                    && !map.is_blocked(x.0 as i64, x.1 as i64)
+                    && !map.is_blocked(y.0 as i64, y.1 as i64)
+            };
+            let mut link = |p: u32, q: u32| {
+                let (x, y) = (root(&mut parent, p), root(&mut parent, q));
+                if x != y {
+                    parent[x.max(y) as usize] = x.min(y);
+                    joined = true;
+                }
+            };
+            if b == NOT_FREE && c == NOT_FREE {
+                if across(a, e, (i + 1, j), (i, j + 1)) {
+                    link(a, e);
+                }
+            } else if a == NOT_FREE && e == NOT_FREE && across(b, c, (i, j), (i + 1, j + 1)) {
+                link(b, c);
+            }
+        }
+    }
+    if joined {
+        for l in label.iter_mut().filter(|l| **l != NOT_FREE) {
+            *l = root(&mut parent, *l);
+        }
+    }
+    label
+}
+
 /// The component label of a blocked cell ([`ClearSpace::components`]).
 pub(crate) const NOT_FREE: u32 = u32::MAX;
 
@@ -83,6 +152,7 @@ pub(crate) struct ClearSpace {
     pub(crate) cells: GridMap,
     dual: OnceLock<Option<GridMap>>,
     components: OnceLock<Vec<u32>>,
+    reach: OnceLock<Vec<u32>>,
     dead_corners: OnceLock<Vec<bool>>,
     dead_corners_thinner: OnceLock<Vec<bool>>,
 }
@@ -108,6 +178,15 @@ impl ClearSpace {
     pub(crate) fn components(&self) -> &[u32] {
         self.components
             .get_or_init(|| label_components(&self.cells))
+    }
+
+    /// Labels that join at least the cells that the exact steps at this space's clearance `d`
+    /// (grid units; the search over cell centres whose every step passes the exact segment test,
+    /// `global::search`) can join, built once on first use ([`reach_labels`] of `map`, the map
+    /// this space inflates). Different labels for a start cell and a goal cell prove that no
+    /// such search joins them.
+    pub(crate) fn reach(&self, map: &GridMap, d: f64) -> &[u32] {
+        self.reach.get_or_init(|| reach_labels(map, d))
     }
 
     /// The **dual** of the space, built once on first use: a `(width − 1) × (height − 1)` map of
@@ -170,6 +249,7 @@ impl InflatedCache {
             cells: make()?,
             dual: OnceLock::new(),
             components: OnceLock::new(),
+            reach: OnceLock::new(),
             dead_corners: OnceLock::new(),
             dead_corners_thinner: OnceLock::new(),
         });

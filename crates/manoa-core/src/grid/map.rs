@@ -40,6 +40,7 @@ pub struct GridMap {
     bits: OnceLock<BitGrid>,
     mesh: OnceLock<RectMesh>,
     transposed: OnceLock<Box<GridMap>>,
+    components: OnceLock<Vec<u32>>,
     inflated: InflatedCache,
 }
 
@@ -82,6 +83,7 @@ impl GridMap {
             bits: OnceLock::new(),
             mesh: OnceLock::new(),
             transposed: OnceLock::new(),
+            components: OnceLock::new(),
             inflated: InflatedCache::default(),
         })
     }
@@ -245,6 +247,7 @@ impl GridMap {
         self.bits = OnceLock::new();
         self.mesh = OnceLock::new();
         self.transposed = OnceLock::new();
+        self.components = OnceLock::new();
         self.inflated.clear();
     }
 
@@ -374,6 +377,16 @@ impl GridMap {
         self.bits.get_or_init(|| BitGrid::new(self))
     }
 
+    /// The free cells' connected components, built once on first use: per cell (row-major from
+    /// the bottom) a label shared by the cells joined by steps between free cells sharing a side
+    /// ([`super::inflated::NOT_FREE`] for a blocked cell). A path that does not squeeze between
+    /// two blocked cells meeting at a corner — and the 8-connected search without corner
+    /// cutting — reaches exactly the cells of its start's component.
+    pub(crate) fn components(&self) -> &[u32] {
+        self.components
+            .get_or_init(|| super::inflated::label_components(self))
+    }
+
     /// The free space as a mesh of rectangles ([`RectMesh`]), built once on first use.
     pub fn rect_mesh(&self) -> &RectMesh {
         self.mesh.get_or_init(|| RectMesh::new(self))
@@ -469,6 +482,7 @@ impl GridMap {
             bits: OnceLock::new(),
             mesh: OnceLock::new(),
             transposed: OnceLock::new(),
+            components: OnceLock::new(),
             inflated: InflatedCache::default(),
             ..*self
         };

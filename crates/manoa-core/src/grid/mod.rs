@@ -11,5 +11,5 @@ pub mod mesh;
 pub mod rect_index;
 
 pub use distance::DistanceField;
-pub(crate) use inflated::ClearSpace;
+pub(crate) use inflated::{ClearSpace, NOT_FREE};
 pub use map::{Cell, GridMap};
