@@ -149,20 +149,22 @@ pub(crate) struct Bend {
 
 /// The unit normal `n` of the line tangent to circle `(a, ra·sa)` and circle `(b, rb·sb)`
 /// travelled from `a` to `b`, with each circle on the left of the travel direction when its
-/// sense is +1; `None` when there is no such tangent. Tangent points: `a − sa·ra·n`,
-/// `b − sb·rb·n` (the travel direction is `(n.y, −n.x)`).
+/// sense is +1, and the length of the segment between the tangent points, `√(|ab|² − m²)` with
+/// `m = sb·rb − sa·ra` (one square root for both); `None` when there is no such tangent.
+/// Tangent points: `a − sa·ra·n`, `b − sb·rb·n` (the travel direction is `(n.y, −n.x)`).
 #[inline]
-fn tangent_normal(a: Point, sa: f64, ra: f64, b: Point, sb: f64, rb: f64) -> Option<Point> {
+fn tangent_normal(a: Point, sa: f64, ra: f64, b: Point, sb: f64, rb: f64) -> Option<(Point, f64)> {
     let (dx, dy) = (b.0 - a.0, b.1 - a.1);
     let dd = dx * dx + dy * dy;
     let m = sb * rb - sa * ra;
     if dd <= m * m || dd == 0.0 {
         return None;
     }
-    let dl = dd.sqrt();
-    let (al, be) = (m / dd, (1.0 - m * m / dd).sqrt() / dl);
+    // the segment's length: |Δ − m·n|² = D² − 2m(Δ·n) + m² = D² − m², as Δ·n = m
+    let seg = (dd - m * m).sqrt();
+    let (al, be) = (m / dd, seg / dd);
     // n = (m/D²)Δ + √(1 − m²/D²)·perp(Δ)/D, perp(Δ) = (−Δy, Δx)
-    Some((al * dx - be * dy, al * dy + be * dx))
+    Some(((al * dx - be * dy, al * dy + be * dx), seg))
 }
 
 /// Which corner circles a [`tangent_search`] leaves out (none of them can carry a path).
@@ -375,7 +377,7 @@ pub(crate) fn tangent_search(
                      b: Point,
                      sb: f64,
                      rb: f64| {
-            let Some(n) = tangent_normal(pc, sa, ra, b, sb, rb) else {
+            let Some((n, seg)) = tangent_normal(pc, sa, ra, b, sb, rb) else {
                 return;
             };
             // the tangent points' directions from the centres must lie in the exterior
@@ -388,7 +390,10 @@ pub(crate) fn tangent_search(
             }
             let pa = (pc.0 - sa * ra * n.0, pc.1 - sa * ra * n.1);
             let pb = (b.0 - sb * rb * n.0, b.1 - sb * rb * n.1);
-            let seg = dist(pa, pb);
+            // (|pb t| ≥ |b t| − rb: the bound without its square root first)
+            if k2 < GOAL && st.g + seg + circles[k2].to_goal - rb > bound {
+                return;
+            }
             let h = dist(pb, t);
             // the bound without the arc before the segment (≥ 0): the angles only if it passes
             if st.g + seg + h > bound {
@@ -466,7 +471,10 @@ pub(crate) fn tangent_search(
             {
                 continue;
             }
-            if dist(st.p, c2) - r + circles[k2].to_goal - r > rem {
+            // |p c2| − r + |c2 t| − r > rem, without the square root
+            let reach = rem + 2.0 * r - circles[k2].to_goal;
+            let (ex, ey) = (c2.0 - st.p.0, c2.1 - st.p.1);
+            if reach < 0.0 || ex * ex + ey * ey > reach * reach {
                 continue;
             }
             for sb in [1.0, -1.0] {
@@ -524,7 +532,7 @@ pub(crate) fn tangent_at(
         } else {
             (bends[i].c, bends[i].s, r)
         };
-        let nrm = tangent_normal(pa, sa, ra, pb, sb, rb)?;
+        let (nrm, seg) = tangent_normal(pa, sa, ra, pb, sb, rb)?;
         if i > 0 {
             let dep = quarter_angle(circles[i - 1].w0, sa, nrm, tol)?;
             let turn = sa * (dep - arrive[i - 1].1);
@@ -542,7 +550,7 @@ pub(crate) fn tangent_at(
         if !geom::segment_clear_rects(map, q, p, d) {
             return None;
         }
-        length += dist(q, p);
+        length += seg;
     }
     for i in 0..n {
         let (psi, dep) = (arrive[i].1, depart[i]);
