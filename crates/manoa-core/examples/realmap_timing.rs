@@ -2,7 +2,8 @@
 //! (warehouse×13, depot×3; skipped when `../shared/benchmarks` is absent), in Rust alone:
 //! `cargo run --release -p manoa-core --example realmap_timing -- [queries] [clearance_m] [planners]`.
 //! A planner may carry boolean options, `theta:jump=false`. Each query is timed 3 times per planner (median); the first `optimal` call on each map is
-//! printed separately (it builds the map's cached corner data). With `MAP=FILE[,FILE…]` in the
+//! printed separately (it builds the map's cached corner data), and before it each planner's first
+//! call on a freshly loaded map (everything it caches on the map built inside the call). With `MAP=FILE[,FILE…]` in the
 //! environment, those maps are timed instead, as loaded (queries in their map frame, at least
 //! 35 m apart or a third of the map's diagonal on smaller maps). With `QUERIES=x0,y0,x1,y1;…`
 //! (map frame, metres), those queries come first (then random ones up to `queries`).
@@ -139,10 +140,21 @@ fn main() {
             .iter()
             .map(|n| planner_spec(n).expect("planner"))
             .collect();
+        // each planner's first call on a freshly loaded map: everything it caches on the map
+        // (distance field, clearance space, components, mesh, corners) built inside the call
+        let mut firsts = String::from("first call on a fresh map (q0):");
+        for (n, p) in names.iter().zip(&planners) {
+            let small = manoa_core::grid::io::load(&path).expect("loaded above");
+            let fresh = if k == 1 { small } else { upscale(&small, k) };
+            let t = Instant::now();
+            let _ = p.plan(&fresh, &qs[0], &mut rng).unwrap();
+            firsts += &format!(" {n} {:.2} ms", t.elapsed().as_secs_f64() * 1e3);
+        }
+        println!("{firsts}");
         let t = Instant::now();
         let first = planners.last().unwrap().plan(&m, &qs[0], &mut rng).unwrap();
         println!(
-            "first {} call (q0): {:.2} ms",
+            "first {} call (q0) on this map: {:.2} ms",
             names.last().unwrap(),
             t.elapsed().as_secs_f64() * 1e3
         );
