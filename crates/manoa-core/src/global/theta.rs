@@ -6,7 +6,7 @@
 use super::along::along_query;
 use super::astar::{ends_may_join, finish, finish_found};
 use super::search::{Mode, grid_search};
-use super::theta_clear::theta_clear;
+use super::theta_clear::{dual_jumps, theta_clear};
 use super::theta_jump::theta_jump;
 use super::theta_mesh::theta_mesh;
 use super::theta_taut;
@@ -62,9 +62,10 @@ pub struct ThetaStar {
     /// (`global::theta_taut`; ours, never longer): Lazy Theta* can bend at free mesh nodes.
     pub taut: bool,
     /// The mesh searches (clearance 0 with `mesh`, and the clearance space's dual with a
-    /// clearance): search a mostly vertical query on the map's transpose, whose row mesh runs
-    /// along it (`global::along`; ours): ragged side walls stack one-row rectangles across a
-    /// corridor, which a search along it would cross one by one.
+    /// clearance where its mesh search runs): search a mostly vertical query on the map's
+    /// transpose, whose row mesh runs along it (`global::along`; ours): ragged side walls stack
+    /// one-row rectangles across a corridor, which a search along it would cross one by one.
+    /// (Where the dual's jump search runs, the query is searched on the map itself.)
     pub along_query: bool,
     /// With clearance 0 and `mesh`: Lazy Theta* over the jump points of jump point search
     /// (`global::theta_jump`; ours) instead of the mesh's vertices (far fewer nodes on a SLAM
@@ -165,19 +166,23 @@ impl GlobalPlanner for ThetaStar {
             return Ok(Plan::no_path(0, 0));
         }
         if self.centres || ends.d > 0.0 {
+            // (the dual's mesh search without the taut pass, as before the jump search)
+            let dual = ZeroSearch {
+                taut_mesh: false,
+                ..self.zero_search()
+            };
             let found = if self.centres {
                 grid_search(map, ends, Mode::Theta)
             } else {
+                // where the dual's jump search runs, on this map: the transpose would give the
+                // same paths (39 of 39 queries on Nav2's warehouse and depot×3 at 0.3 m, session
+                // 21) at the price of its own distance field and clearance space
+                let along = self.along_query && !dual_jumps(map, ends, dual)?;
                 along_query(
                     map,
                     ends,
-                    self.along_query,
+                    along,
                     |m, e| {
-                        // (the dual's mesh search without the taut pass, as before the jump search)
-                        let dual = ZeroSearch {
-                            taut_mesh: false,
-                            ..self.zero_search()
-                        };
                         theta_clear(
                             m,
                             e,

@@ -104,6 +104,20 @@ struct OnDual {
 
 /// The search on the dual, the ways asked for; `None` when it gives no path (the caller falls
 /// back).
+/// Whether the search on the clearance space's dual runs the jump search (`dual_search` on a
+/// dual of at least its `jump_min_cells`): there the query is searched on `map` itself, as the
+/// jump points do not follow the mesh (`along_query` only pays for the mesh search).
+pub(crate) fn dual_jumps(
+    map: &GridMap,
+    ends: &Endpoints,
+    dual_search: ZeroSearch,
+) -> Result<bool, Error> {
+    Ok(match clear_space(map, ends)? {
+        Some((space, _)) => space.dual().is_some_and(|dual| dual_search.jumps_on(dual)),
+        None => false,
+    })
+}
+
 fn on_dual(
     map: &GridMap,
     ends: &Endpoints,

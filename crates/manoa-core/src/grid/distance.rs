@@ -183,6 +183,33 @@ impl DistanceField {
         }
     }
 
+    /// The field of `map`, the transpose of the map this field was computed for (cell `(i, j)`
+    /// of one is `(j, i)` of the other): the squared distances transposed, which are exact
+    /// whole numbers and so the same as [`DistanceField::compute`]'s on `map`, without its
+    /// passes; the rectangles are `map`'s own.
+    pub(crate) fn transposed_for(&self, map: &impl Cells) -> DistanceField {
+        let (w, h) = (map.width(), map.height());
+        debug_assert!(w == self.height && h == self.width);
+        let mut centre_d2 = vec![0.0; w * h];
+        let mut cell_lower = vec![0.0; w * h];
+        for j in 0..h {
+            for i in 0..w {
+                // (i, j) here is (j, i) there, whose row is `i`, `self.width` (= h) cells long
+                centre_d2[j * w + i] = self.centre_d2[i * h + j];
+                cell_lower[j * w + i] = self.cell_lower[i * h + j];
+            }
+        }
+        DistanceField {
+            width: w,
+            height: h,
+            centre_d2,
+            cell_lower,
+            rects: boundary_rects(map),
+            filled: rects_of(map, |i, j| map.is_blocked(i, j)),
+            filled_index: std::sync::OnceLock::new(),
+        }
+    }
+
     /// The boundary squares (blocked cells with a free 4-neighbour inside the map) as rectangles
     /// `[i0, j0, i1, j1]` (inclusive cell ranges; together they cover exactly the boundary
     /// squares, without overlap), sorted by `(j0, i0)`.
@@ -411,6 +438,24 @@ mod tests {
         let dx = (x0 - x).max(0.0).max(x - x1 - 1.0);
         let dy = (y0 - y).max(0.0).max(y - y1 - 1.0);
         dx * dx + dy * dy
+    }
+
+    #[test]
+    fn a_transposed_maps_field_is_the_field_computed_on_it() {
+        let mut rng = crate::rng_from_seed(5);
+        for trial in 0..40 {
+            let (w, h) = (rng.random_range(1..30usize), rng.random_range(1..30usize));
+            let p = [0.02, 0.1, 0.3, 0.6][trial % 4];
+            let m = GridMap::from_fn(w, h, 1.0, |_, _| rng.random_bool(p)).unwrap();
+            let _ = m.distance_field(); // so the transpose takes it over
+            let t = m.transposed();
+            let fresh = super::DistanceField::compute(t);
+            let got = t.distance_field();
+            assert_eq!(got.centre_d2, fresh.centre_d2, "trial {trial}");
+            assert_eq!(got.cell_lower, fresh.cell_lower, "trial {trial}");
+            assert_eq!(got.rects, fresh.rects, "trial {trial}");
+            assert_eq!(got.filled, fresh.filled, "trial {trial}");
+        }
     }
 
     #[test]

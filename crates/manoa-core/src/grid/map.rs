@@ -413,6 +413,11 @@ impl GridMap {
             })
             .expect("the transpose of a valid map is valid");
             t.origin_m = [self.origin_m[1], self.origin_m[0]];
+            // (the distance field, when this map has one, transposed: the same values,
+            // without the transform's passes)
+            if let Some(field) = self.distance.get() {
+                let _ = t.distance.set(field.transposed_for(&t));
+            }
             Box::new(t)
         })
     }
