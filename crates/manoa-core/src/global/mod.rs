@@ -39,6 +39,7 @@ mod search;
 mod shortcut;
 mod tangent;
 mod tangent_arcs;
+mod tangent_buckets;
 mod theta;
 mod theta_clear;
 mod theta_jump;

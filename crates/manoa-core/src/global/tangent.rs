@@ -25,6 +25,7 @@
 
 use super::endpoints::Endpoints;
 use super::tangent_arcs::ArcSet;
+use super::tangent_buckets::CircleBuckets;
 use super::visibility::{Corner, convex_corners_in_box};
 use crate::geom::{self, Point, point_dist as dist};
 use crate::grid::{DistanceField, GridMap};
@@ -252,6 +253,9 @@ pub(crate) fn tangent_search(
             arcs: None,
         });
     }
+    let centres: Vec<Point> = circles.iter().map(|c| c.c).collect();
+    let buckets = CircleBuckets::new(&centres);
+    let mut near: Vec<u32> = Vec::with_capacity(circles.len());
     let mut arena: Vec<State> = Vec::with_capacity(8 * circles.len() + 16);
     let mut heap = BinaryHeap::with_capacity(8 * circles.len() + 16);
     // expanded (psi, g) per circle and sense
@@ -460,7 +464,31 @@ pub(crate) fn tangent_search(
             let w0 = circles[st.k].w0 + sa * FRAC_PI_2;
             Cone::new(w0 + lo, w0 + hi, 2.0 * r)
         });
-        for k2 in 0..circles.len() {
+        // the circles whose centres can be within reach: inside the box of the ellipse
+        // `|p c| + |c t| ≤ rem + 2r` and, leaving a circle, on the cone's side of the apex on
+        // each axis where every direction of the cone (≤ π/2 wide) points one way
+        let (mut lo, mut hi) = ellipse_box(st.p, t, rem + 2.0 * r, map);
+        if let Some(cone) = &cone {
+            let m = cone.m + 1e-9;
+            for (axis, (a, b)) in [(0, (cone.e1.0, cone.e2.0)), (1, (cone.e1.1, cone.e2.1))] {
+                let (l, h, p) = if axis == 0 {
+                    (&mut lo.0, &mut hi.0, pc.0)
+                } else {
+                    (&mut lo.1, &mut hi.1, pc.1)
+                };
+                if a >= 0.0 && b >= 0.0 {
+                    *l = l.max(p - m);
+                } else if a <= 0.0 && b <= 0.0 {
+                    *h = h.min(p + m);
+                }
+            }
+        }
+        near.clear();
+        if lo.0 <= hi.0 && lo.1 <= hi.1 {
+            buckets.in_box(lo, hi, &mut near);
+        }
+        for &k2 in &near {
+            let k2 = k2 as usize;
             if k2 == st.k {
                 continue;
             }
