@@ -204,7 +204,8 @@ fn level(axis: Axis, q: u8, lo: f64, hi: f64) -> (f64, f64) {
 
 /// The union of `v`'s intervals, sorted, overlapping ones merged.
 fn merge(mut v: Vec<(f64, f64)>) -> Vec<(f64, f64)> {
-    v.sort_by(|a, b| a.0.total_cmp(&b.0));
+    // (unstable: intervals with the same start merge to the same union in either order)
+    v.sort_unstable_by(|a, b| a.0.total_cmp(&b.0));
     let mut out: Vec<(f64, f64)> = Vec::with_capacity(v.len());
     for (a, b) in v {
         match out.last_mut() {
