@@ -28,7 +28,7 @@ use super::tangent_arcs::ArcSet;
 use super::tangent_buckets::CircleBuckets;
 use super::visibility::{Corner, convex_corners_in_box};
 use crate::geom::{self, Point, point_dist as dist};
-use crate::grid::{DistanceField, GridMap};
+use crate::grid::GridMap;
 use std::cmp::Ordering;
 use std::collections::BinaryHeap;
 use std::f64::consts::{FRAC_PI_2, TAU};
@@ -285,6 +285,9 @@ pub(crate) fn tangent_search(
         },
     );
     let tol = 1e-9;
+    // whether the distance transform proves a point closer than `d` to an obstacle (its upper
+    // bound on the clearance of the point's cell below `d`), one bit per cell
+    let near_bits = map.distance_field().proven_near(d * (1.0 - 1e-9));
     while let Some(Entry(_, _, id)) = heap.pop() {
         let st = arena[id];
         // lazy edge evaluation: the arc before the segment, the arrival point and the segment
@@ -314,13 +317,10 @@ pub(crate) fn tangent_search(
             *evaluations += 1;
             // a segment through an obstacle's clearance is mostly proved blocked by the distance
             // transform at a few of its points (its upper bound on the clearance below `d`)
-            let field = map.distance_field();
             let (q, p) = (st.q, st.p);
             let inside = |f: f64| {
                 let m = (q.0 + f * (p.0 - q.0), q.1 + f * (p.1 - q.1));
-                field
-                    .cell_bounds(m.0, m.1)
-                    .is_some_and(|(_, c2)| DistanceField::upper_bound(c2) < d * (1.0 - 1e-9))
+                near_bits.proves(m.0, m.1)
             };
             // (the midpoint was tested when pushed)
             if inside(0.25) || inside(0.75) {
@@ -367,12 +367,7 @@ pub(crate) fn tangent_search(
             (circles[st.k].c, st.s, r)
         };
         // whether the distance transform proves a point closer than `d` to an obstacle
-        let field = map.distance_field();
-        let blocked_dt = |m: Point| {
-            field
-                .cell_bounds(m.0, m.1)
-                .is_some_and(|(_, c2)| DistanceField::upper_bound(c2) < d * (1.0 - 1e-9))
-        };
+        let blocked_dt = |m: Point| near_bits.proves(m.0, m.1);
         // the departure: along the arc from the arrival, in the sense, inside the quadrant
         let leave = |arena: &mut Vec<State>,
                      heap: &mut BinaryHeap<Entry>,

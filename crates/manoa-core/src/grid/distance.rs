@@ -37,7 +37,51 @@ pub struct DistanceField {
     filled: Vec<[u32; 4]>,
     /// `filled` in buckets, built on first use.
     filled_index: std::sync::OnceLock<super::rect_index::RectIndex>,
+    /// [`DistanceField::proven_near`]'s bit grids, by threshold (the most recent first).
+    near: NearCache,
 }
+
+/// The kept bit grids of [`DistanceField::proven_near`]; a clone starts empty.
+#[derive(Debug, Default)]
+struct NearCache(std::sync::Mutex<Vec<(u64, std::sync::Arc<NearBits>)>>);
+
+impl Clone for NearCache {
+    fn clone(&self) -> Self {
+        NearCache::default()
+    }
+}
+
+/// One bit per cell: whether [`DistanceField::upper_bound`] of the cell's centre distance is
+/// below a threshold `t`, i.e. every point of the cell is proved nearer than `t` to a blocked
+/// square. The same answers as the field's `cell_bounds` test, from 1/64 of the memory (a
+/// search that probes many scattered points stays in cache).
+#[derive(Debug)]
+pub struct NearBits {
+    width: usize,
+    height: usize,
+    bits: Vec<u64>,
+}
+
+impl NearBits {
+    /// Whether the point `(gx, gy)` (grid units) lies in a cell whose every point is proved
+    /// nearer than the threshold to a blocked square; `false` outside the map, as
+    /// [`DistanceField::cell_bounds`] gives nothing there.
+    #[inline]
+    pub fn proves(&self, gx: f64, gy: f64) -> bool {
+        if !(gx >= 0.0 && gy >= 0.0 && gx <= self.width as f64 && gy <= self.height as f64) {
+            return false;
+        }
+        let (i, j) = (
+            (gx as usize).min(self.width - 1),
+            (gy as usize).min(self.height - 1),
+        );
+        let k = j * self.width + i;
+        self.bits[k >> 6] >> (k & 63) & 1 == 1
+    }
+}
+
+/// How many thresholds' bit grids a field keeps.
+const NEAR_KEEP: usize = 2;
 
 /// The boundary squares of `map` (blocked, with a free 4-neighbour inside the map) as
 /// rectangles `[i0, j0, i1, j1]` (inclusive): each row's maximal runs, a run extending the
@@ -180,6 +224,7 @@ impl DistanceField {
             rects: boundary_rects(map),
             filled: rects_of(map, |i, j| map.is_blocked(i, j)),
             filled_index: std::sync::OnceLock::new(),
+            near: NearCache::default(),
         }
     }
 
@@ -207,7 +252,39 @@ impl DistanceField {
             rects: boundary_rects(map),
             filled: rects_of(map, |i, j| map.is_blocked(i, j)),
             filled_index: std::sync::OnceLock::new(),
+            near: NearCache::default(),
         }
+    }
+
+    /// The cells whose every point is proved nearer than `t` (grid units) to a blocked square
+    /// (`upper_bound(centre_d2) < t`) as one bit per cell, built on first use for each `t` and
+    /// kept (the last [`NEAR_KEEP`] thresholds).
+    pub fn proven_near(&self, t: f64) -> std::sync::Arc<NearBits> {
+        let key = t.to_bits();
+        {
+            let kept = self.near.0.lock().unwrap_or_else(|e| e.into_inner());
+            if let Some(e) = kept.iter().find(|e| e.0 == key) {
+                return e.1.clone();
+            }
+        }
+        let mut bits = vec![0u64; self.centre_d2.len().div_ceil(64)];
+        for (k, &c2) in self.centre_d2.iter().enumerate() {
+            if Self::upper_bound(c2) < t {
+                bits[k >> 6] |= 1 << (k & 63);
+            }
+        }
+        let built = std::sync::Arc::new(NearBits {
+            width: self.width,
+            height: self.height,
+            bits,
+        });
+        let mut kept = self.near.0.lock().unwrap_or_else(|e| e.into_inner());
+        if let Some(e) = kept.iter().find(|e| e.0 == key) {
+            return e.1.clone();
+        }
+        kept.insert(0, (key, built.clone()));
+        kept.truncate(NEAR_KEEP);
+        built
     }
 
     /// The boundary squares (blocked cells with a free 4-neighbour inside the map) as rectangles
@@ -438,6 +515,31 @@ mod tests {
         let dx = (x0 - x).max(0.0).max(x - x1 - 1.0);
         let dy = (y0 - y).max(0.0).max(y - y1 - 1.0);
         dx * dx + dy * dy
+    }
+
+    #[test]
+    fn proven_near_answers_as_the_cell_bounds_test() {
+        let mut rng = crate::rng_from_seed(9);
+        for trial in 0..30 {
+            let (w, h) = (rng.random_range(1..50usize), rng.random_range(1..50usize));
+            let p = [0.02, 0.1, 0.3][trial % 3];
+            let m = GridMap::from_fn(w, h, 1.0, |_, _| rng.random_bool(p)).unwrap();
+            let f = m.distance_field();
+            for t in [0.5, 1.0, 2.5, 7.0 * (1.0 - 1e-9)] {
+                let bits = f.proven_near(t);
+                assert!(std::sync::Arc::ptr_eq(&bits, &f.proven_near(t)), "kept");
+                for _ in 0..300 {
+                    let (x, y) = (
+                        rng.random_range(-1.0..w as f64 + 1.0),
+                        rng.random_range(-1.0..h as f64 + 1.0),
+                    );
+                    let want = f
+                        .cell_bounds(x, y)
+                        .is_some_and(|(_, c2)| super::DistanceField::upper_bound(c2) < t);
+                    assert_eq!(bits.proves(x, y), want, "trial {trial} t {t} at ({x}, {y})");
+                }
+            }
+        }
     }
 
     #[test]

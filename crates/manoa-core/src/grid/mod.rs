@@ -10,6 +10,6 @@ mod map;
 pub mod mesh;
 pub mod rect_index;
 
-pub use distance::DistanceField;
+pub use distance::{DistanceField, NearBits};
 pub(crate) use inflated::{ClearSpace, NOT_FREE};
 pub use map::{Cell, GridMap};
