@@ -12,6 +12,7 @@
 //! corners on the integer grid; [`grid::GridMap`] converts between metres and grid units.
 #![deny(missing_docs)]
 
+mod csr;
 pub mod error;
 pub mod fleet;
 pub mod geom;

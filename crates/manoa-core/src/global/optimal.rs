@@ -362,20 +362,8 @@ impl Buckets {
             let by = ((p.1 / BUCKET).max(0.0) as usize).min(bh - 1);
             by * bw + bx
         };
-        let mut start = vec![0u32; bw * bh + 1];
-        for c in &nodes[1..] {
-            start[bucket(c.at) + 1] += 1;
-        }
-        for b in 0..bw * bh {
-            start[b + 1] += start[b];
-        }
-        let mut fill = start.clone();
-        let mut ids = vec![0u32; nodes.len() - 1];
-        for (k, c) in nodes.iter().enumerate().skip(1) {
-            let b = bucket(c.at);
-            ids[fill[b] as usize] = k as u32;
-            fill[b] += 1;
-        }
+        let of: Vec<usize> = nodes[1..].iter().map(|c| bucket(c.at)).collect();
+        let (start, ids) = crate::csr::group_by_bucket(&of, bw * bh, 1);
         Buckets { bw, bh, start, ids }
     }
 

@@ -46,21 +46,11 @@ impl CircleBuckets {
             side,
             bw,
             bh,
-            start: vec![0; bw * bh + 1],
-            ids: vec![0; centres.len()],
+            start: Vec::new(),
+            ids: Vec::new(),
         };
         let of: Vec<usize> = centres.iter().map(|&c| b.bucket(c)).collect();
-        for &k in &of {
-            b.start[k + 1] += 1;
-        }
-        for k in 0..bw * bh {
-            b.start[k + 1] += b.start[k];
-        }
-        let mut fill = b.start.clone();
-        for (id, &k) in of.iter().enumerate() {
-            b.ids[fill[k] as usize] = id as u32;
-            fill[k] += 1;
-        }
+        (b.start, b.ids) = crate::csr::group_by_bucket(&of, bw * bh, 0);
         b
     }
 

@@ -216,9 +216,14 @@ impl DistanceField {
                 };
             }
         }
+        DistanceField::with_rects(map, centre_d2, cell_lower)
+    }
+
+    /// The field of `map` from its per-cell values, with `map`'s rectangles.
+    fn with_rects(map: &impl Cells, centre_d2: Vec<f64>, cell_lower: Vec<f64>) -> DistanceField {
         DistanceField {
-            width: w,
-            height: h,
+            width: map.width(),
+            height: map.height(),
             centre_d2,
             cell_lower,
             rects: boundary_rects(map),
@@ -244,21 +249,12 @@ impl DistanceField {
                 cell_lower[j * w + i] = self.cell_lower[i * h + j];
             }
         }
-        DistanceField {
-            width: w,
-            height: h,
-            centre_d2,
-            cell_lower,
-            rects: boundary_rects(map),
-            filled: rects_of(map, |i, j| map.is_blocked(i, j)),
-            filled_index: std::sync::OnceLock::new(),
-            near: NearCache::default(),
-        }
+        DistanceField::with_rects(map, centre_d2, cell_lower)
     }
 
     /// The cells whose every point is proved nearer than `t` (grid units) to a blocked square
     /// (`upper_bound(centre_d2) < t`) as one bit per cell, built on first use for each `t` and
-    /// kept (the last [`NEAR_KEEP`] thresholds).
+    /// kept (the last two thresholds).
     pub fn proven_near(&self, t: f64) -> std::sync::Arc<NearBits> {
         let key = t.to_bits();
         {

@@ -34,21 +34,11 @@ impl SpatialIndex {
             cell_m,
             nx,
             ny,
-            start: vec![0; nx * ny + 1],
-            items: vec![0; points.len()],
+            start: Vec::new(),
+            items: Vec::new(),
         };
         let cells: Vec<usize> = points.iter().map(|&p| idx.cell_of(p)).collect();
-        for &c in &cells {
-            idx.start[c + 1] += 1;
-        }
-        for c in 0..nx * ny {
-            idx.start[c + 1] += idx.start[c];
-        }
-        let mut fill = idx.start.clone();
-        for (k, &c) in cells.iter().enumerate() {
-            idx.items[fill[c] as usize] = k as u32;
-            fill[c] += 1;
-        }
+        (idx.start, idx.items) = crate::csr::group_by_bucket(&cells, nx * ny, 0);
         idx
     }
 
