@@ -21,6 +21,22 @@ use crate::path::Path;
 /// assert_eq!(p, vec![(0.5, 0.5), (2.5, 2.5)]);
 /// ```
 pub fn simplify_grid(map: &GridMap, pts: &[Point], d: f64) -> Vec<Point> {
+    simplify_with(map, pts, d, geom::segment_clear)
+}
+
+/// [`simplify_grid`] with the segments tested on the blocked rectangles
+/// ([`geom::segment_clear_rects`], the same predicate; faster on long segments near walls, as
+/// on a large map's any-angle paths).
+pub(crate) fn simplify_grid_rects(map: &GridMap, pts: &[Point], d: f64) -> Vec<Point> {
+    simplify_with(map, pts, d, geom::segment_clear_rects)
+}
+
+fn simplify_with(
+    map: &GridMap,
+    pts: &[Point],
+    d: f64,
+    segment_clear: fn(&GridMap, Point, Point, f64) -> bool,
+) -> Vec<Point> {
     let n = pts.len();
     if n <= 2 {
         return pts.to_vec();
@@ -31,7 +47,7 @@ pub fn simplify_grid(map: &GridMap, pts: &[Point], d: f64) -> Vec<Point> {
     while i + 1 < n {
         let a = out[out.len() - 1];
         let (b, c) = (pts[i], pts[i + 1]);
-        let mut ok = geom::segment_clear(map, a, c, d);
+        let mut ok = segment_clear(map, a, c, d);
         if ok && d == 0.0 {
             if out.len() >= 2 {
                 ok = geom::bend_ok(map, out[out.len() - 2], a, c);
@@ -59,7 +75,8 @@ pub fn simplify(map: &GridMap, path: &Path, clearance_m: f64) -> Path {
     )
 }
 
-/// A* followed by [`simplify_grid`] with the request's clearance.
+/// A* followed by [`simplify_grid`] with the request's clearance (its segments tested on the
+/// blocked rectangles, the same predicate).
 #[derive(Debug, Clone, Default)]
 pub struct Shortcut;
 
@@ -78,7 +95,7 @@ impl Shortcut {
         let pts = found.points.map(|p| {
             let mut p = p;
             p.dedup();
-            simplify_grid(map, &p, ends.d)
+            simplify_grid_rects(map, &p, ends.d)
         });
         Ok((pts, found.expansions, found.evaluations))
     }

@@ -27,7 +27,7 @@ use super::PlanRequest;
 use super::astar::{astar_search, clear_space};
 use super::endpoints::{Endpoints, validate_request};
 use super::search::{Found, Mode, grid_search};
-use super::shortcut::simplify_grid;
+use super::shortcut::simplify_grid_rects as simplify_grid;
 use super::theta::ZeroSearch;
 use crate::error::Error;
 use crate::geom::{self, Point};
@@ -84,7 +84,7 @@ pub(crate) fn theta_clear(
         if relax_bends(map, &mut slid, ends.d) {
             let slid = simplify_grid(map, &slid, ends.d);
             // (checked like the dual's path; kept only when clear)
-            if geom::polyline_clear(map, &slid, ends.d) {
+            if geom::polyline_clear_rects(map, &slid, ends.d) {
                 found.points = Some(slid);
             }
         }
@@ -168,7 +168,7 @@ fn on_dual(
         pts.push(ends.goal);
         pts.dedup();
         let pts = simplify_grid(map, &pts, ends.d);
-        geom::polyline_clear(map, &pts, ends.d).then_some(pts)
+        geom::polyline_clear_rects(map, &pts, ends.d).then_some(pts)
     };
     let len = |p: &Option<Vec<Point>>| {
         p.as_ref()
