@@ -27,7 +27,7 @@ use super::PlanRequest;
 use super::astar::{astar_search, clear_space};
 use super::endpoints::{Endpoints, validate_request};
 use super::search::{Found, Mode, grid_search};
-use super::shortcut::simplify_grid_rects as simplify_grid;
+use super::shortcut::simplify_grid_rects;
 use super::theta::ZeroSearch;
 use crate::error::Error;
 use crate::geom::{self, Point};
@@ -75,14 +75,14 @@ pub(crate) fn theta_clear(
             && geom::polyline_length(&q) < geom::polyline_length(p)
         {
             // (string-pulled only then: the pull's segment tests cost more than the search)
-            found.points = Some(simplify_grid(map, &q, ends.d));
+            found.points = Some(simplify_grid_rects(map, &q, ends.d));
         }
     }
     // the bends slid after the choice, so that sliding never lengthens `theta`'s path
     if slide_bends && let Some(pts) = &found.points {
         let mut slid = pts.clone();
         if relax_bends(map, &mut slid, ends.d) {
-            let slid = simplify_grid(map, &slid, ends.d);
+            let slid = simplify_grid_rects(map, &slid, ends.d);
             // (checked like the dual's path; kept only when clear)
             if geom::polyline_clear_rects(map, &slid, ends.d) {
                 found.points = Some(slid);
@@ -167,7 +167,7 @@ fn on_dual(
         pts.extend(inner.iter().map(|p| (p.0 + 0.5, p.1 + 0.5)));
         pts.push(ends.goal);
         pts.dedup();
-        let pts = simplify_grid(map, &pts, ends.d);
+        let pts = simplify_grid_rects(map, &pts, ends.d);
         geom::polyline_clear_rects(map, &pts, ends.d).then_some(pts)
     };
     let len = |p: &Option<Vec<Point>>| {
@@ -198,7 +198,7 @@ fn on_dual(
                     pts = shorter(pts, way(s, g, true));
                 }
                 if len(&pts) > la {
-                    let pulled = a.points.map(|q| simplify_grid(map, &q, ends.d));
+                    let pulled = a.points.map(|q| simplify_grid_rects(map, &q, ends.d));
                     pts = shorter(pts, pulled);
                 }
                 expansions += ae;
