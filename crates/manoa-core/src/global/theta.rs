@@ -51,7 +51,7 @@ pub struct ThetaStar {
     /// With a clearance, where the dual's jump search runs (`jump` and a map of at least
     /// `jump_min_cells` cells): search from the start, and from the goal too only where that
     /// path is longer than `astar`'s at the same clearance; where both are, `astar`'s path
-    /// string-pulled. Never longer than `astar`, at about half the cost of `both_ways` on
+    /// string-pulled. Never longer than `astar`, at about two thirds of the cost of `both_ways` on
     /// Nav2's maps (ours, `docs/paper-notes.md`, "Both ways"). Overrides `both_ways` there.
     pub astar_guard: bool,
     /// With a clearance: slide the path's bends out to the clearance boundary (shorter by
